@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(geodome VERSION 0.1.0 LANGUAGES CXX)
+
+option(GEODOME_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(GEODOME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GEODOME_BUILD_TESTS "Build the tests" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+
+# Flags every geodome target takes: warnings, and no fused multiply-add contraction, so the
+# same input gives byte-identical output on every machine.
+add_library(geodome_options INTERFACE)
+add_library(geodome::options ALIAS geodome_options)
+target_compile_options(geodome_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Woverloaded-virtual -Wnull-dereference -Wformat=2 -Wimplicit-fallthrough
+  -ffp-contract=off)
+if(GEODOME_WERROR)
+  target_compile_options(geodome_options INTERFACE -Werror)
+endif()
+if(GEODOME_SANITIZE)
+  target_compile_options(geodome_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(geodome_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Geometry core: no fmt, JSON, files or argv.
+add_library(geodome_core
+  src/core/adjacency.cpp
+  src/core/geodesic.cpp
+  src/core/icosahedron_net.cpp
+  src/core/measure.cpp
+  src/core/primary_triangle.cpp)
+add_library(geodome::core ALIAS geodome_core)
+target_include_directories(geodome_core PUBLIC src)
+target_link_libraries(geodome_core PRIVATE geodome::options)
+
+# Emitters: text formats built from the core's data.
+add_library(geodome_emit src/emit/mesh_writer.cpp)
+add_library(geodome::emit ALIAS geodome_emit)
+target_link_libraries(geodome_emit PUBLIC geodome::core PRIVATE geodome::options)
+
+add_executable(geodome src/cli/main.cpp src/cli/output_file.cpp)
+target_link_libraries(geodome PRIVATE geodome::core geodome::emit fmt::fmt CLI11::CLI11
+  geodome::options)
+
+add_executable(geodome_bench_core bench/bench_core.cpp)
+target_link_libraries(geodome_bench_core PRIVATE geodome::core geodome::emit fmt::fmt
+  geodome::options)
+
+if(GEODOME_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
