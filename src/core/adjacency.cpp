@@ -1,0 +1,84 @@
+// Vertex rings and edges of a closed oriented polygon mesh, in time linear in its corners.
+#include "polyhedron.hpp"
+
+#include <stdexcept>
+
+namespace geodome {
+
+Adjacency computeAdjacency(const Polyhedron& p) {
+    const std::size_t nv = p.vertexCount(), nf = p.faceCount(), nc = p.cornerCount();
+    Adjacency adj;
+
+    // Counting sort of corners by vertex: each vertex's incidences in face order.
+    adj.ringStart.assign(nv + 1, 0);
+    for (std::uint32_t v : p.faceVertices) {
+        ++adj.ringStart[v + 1];
+    }
+    for (std::size_t v = 0; v < nv; ++v) {
+        adj.ringStart[v + 1] += adj.ringStart[v];
+    }
+    // For each incidence: the face, and its corners after and before v.
+    struct Incidence {
+        std::uint32_t face, next, prev;
+    };
+    std::vector<Incidence> inc(nc);
+    {
+        std::vector<std::uint32_t> fill(adj.ringStart.begin(), adj.ringStart.end() - 1);
+        for (std::uint32_t f = 0; f < nf; ++f) {
+            const auto corners = p.face(f);
+            const std::size_t k = corners.size();
+            for (std::size_t i = 0; i < k; ++i) {
+                inc[fill[corners[i]]++] = {f, corners[(i + 1) % k], corners[(i + k - 1) % k]};
+            }
+        }
+    }
+
+    // Order each ring: the face after f counter-clockwise around v is the one whose corner
+    // after v is f's corner before v.
+    adj.ringVertices.resize(nc);
+    adj.ringFaces.resize(nc);
+    for (std::size_t v = 0; v < nv; ++v) {
+        const std::uint32_t begin = adj.ringStart[v], end = adj.ringStart[v + 1];
+        if (end - begin < 3) {
+            throw std::logic_error("computeAdjacency: a vertex has fewer than 3 faces");
+        }
+        std::uint32_t at = begin;
+        for (std::uint32_t i = begin; i < end; ++i) {
+            adj.ringFaces[i] = inc[at].face;
+            adj.ringVertices[i] = inc[at].next;
+            const std::uint32_t want = inc[at].prev;
+            std::uint32_t found = end;
+            for (std::uint32_t j = begin; j < end; ++j) {
+                if (inc[j].next == want) {
+                    found = j;
+                    break;
+                }
+            }
+            if (found == end || (i + 1 == end) != (found == begin)) {
+                throw std::logic_error(
+                    "computeAdjacency: the mesh is not a closed oriented manifold");
+            }
+            at = found;
+        }
+    }
+
+    adj.edgeVertices.reserve(p.edgeCount());
+    adj.edgeFaces.reserve(p.edgeCount());
+    for (std::uint32_t a = 0; a < nv; ++a) {
+        const std::uint32_t begin = adj.ringStart[a], k = adj.ringStart[a + 1] - begin;
+        for (std::uint32_t i = 0; i < k; ++i) {
+            const std::uint32_t b = adj.ringVertices[begin + i];
+            if (a < b) {
+                adj.edgeVertices.push_back({a, b});
+                adj.edgeFaces.push_back(
+                    {adj.ringFaces[begin + i], adj.ringFaces[begin + (i + k - 1) % k]});
+            }
+        }
+    }
+    if (adj.edgeVertices.size() != p.edgeCount()) {
+        throw std::logic_error("computeAdjacency: the mesh is not a topological sphere");
+    }
+    return adj;
+}
+
+} // namespace geodome

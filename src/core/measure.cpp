@@ -1,0 +1,59 @@
+#include "measure.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace geodome {
+
+std::vector<double> edgeLengths(const Polyhedron& p, const Adjacency& adj) {
+    std::vector<double> out;
+    out.reserve(adj.edgeVertices.size());
+    for (const auto& [a, b] : adj.edgeVertices) {
+        out.push_back(norm(p.positions[b] - p.positions[a]));
+    }
+    return out;
+}
+
+std::vector<LengthClass> lengthClasses(std::vector<double> values, double tolerance) {
+    std::sort(values.begin(), values.end());
+    std::vector<LengthClass> out;
+    double previous = 0;
+    for (double v : values) {
+        if (out.empty() || v - previous > tolerance) {
+            out.push_back({v, 0});
+        }
+        ++out.back().count;
+        previous = v;
+    }
+    return out;
+}
+
+double faceDeviation(const Polyhedron& p, std::size_t f) {
+    const auto c = p.face(f);
+    if (c.size() <= 3) {
+        return 0.0;
+    }
+    Vec3 centre{}, normal{};
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        const Vec3 a = p.positions[c[i]], b = p.positions[c[(i + 1) % c.size()]];
+        centre = centre + a;
+        normal = normal + cross(a, b);
+    }
+    centre = centre / static_cast<double>(c.size());
+    normal = normalized(normal);
+    double worst = 0.0;
+    for (std::uint32_t v : c) {
+        worst = std::max(worst, std::abs(dot(p.positions[v] - centre, normal)));
+    }
+    return worst;
+}
+
+double maxFaceDeviation(const Polyhedron& p) {
+    double worst = 0.0;
+    for (std::size_t f = 0; f < p.faceCount(); ++f) {
+        worst = std::max(worst, faceDeviation(p, f));
+    }
+    return worst;
+}
+
+} // namespace geodome

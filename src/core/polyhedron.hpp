@@ -1,0 +1,80 @@
+// The one polyhedron type of the project, with topology apart from positions: faces as
+// index lists in one place, positions in another (geometry-central's SurfaceMesh vs
+// VertexPositionGeometry), and adjacency computed on demand.
+#pragma once
+
+#include "vec3.hpp"
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace geodome {
+
+enum class PolyhedronKind : std::uint8_t {
+    Geodesic, // GD(m,n): triangles, vertices on the sphere
+    Goldberg, // GP(m,n): 12 pentagons and 10(T-1) hexagons, the dual of GD(m,n)
+};
+
+/// How GP(m,n) is made from GD(m,n).
+enum class DualMode : std::uint8_t {
+    Planar,   // polar reciprocation: face v lies in the sphere's tangent plane at GD vertex v
+    Centroid, // vertex f is GD face f's centroid pushed out to the sphere; faces not planar
+};
+
+struct Polyhedron {
+    PolyhedronKind kind = PolyhedronKind::Geodesic;
+    int m = 0;
+    int n = 0;
+    /// GD and centroid GP: every vertex is at this distance from the centre. Planar GP:
+    /// every face touches the sphere of this radius, so its corners stand outside it.
+    double radius = 1.0;
+    DualMode dual = DualMode::Planar; // GP only
+
+    std::vector<Vec3> positions; // length vertexCount()
+    /// Face f's corners are faceVertices[faceStart[f] .. faceStart[f + 1]), 0-based vertex
+    /// indices, counter-clockwise seen from outside. Length faceCount() + 1; starts at 0.
+    std::vector<std::uint32_t> faceStart{0};
+    std::vector<std::uint32_t> faceVertices; // length faceStart.back()
+
+    std::size_t vertexCount() const { return positions.size(); }
+    std::size_t faceCount() const { return faceStart.size() - 1; }
+    std::size_t cornerCount() const { return faceVertices.size(); }
+    /// Every closed polyhedron here is a sphere: E = V + F - 2.
+    std::size_t edgeCount() const { return vertexCount() + faceCount() - 2; }
+    std::span<const std::uint32_t> face(std::size_t f) const {
+        return {faceVertices.data() + faceStart[f], faceStart[f + 1] - faceStart[f]};
+    }
+    /// T = m^2 + m n + n^2.
+    std::int64_t triangulationNumber() const {
+        return std::int64_t{m} * m + std::int64_t{m} * n + std::int64_t{n} * n;
+    }
+};
+
+/// Neighbourhoods for the fabrication layer and the dual. Vertex v's ring is the range
+/// ringStart[v] .. ringStart[v + 1] of both ringVertices and ringFaces.
+struct Adjacency {
+    std::vector<std::uint32_t> ringStart;    // length vertexCount() + 1
+    std::vector<std::uint32_t> ringVertices; // v's neighbours, counter-clockwise from outside
+    /// ringFaces[i] is the face between ringVertices[i] and the ring's next vertex.
+    std::vector<std::uint32_t> ringFaces; // length cornerCount()
+    /// Edge e joins edgeVertices[e][0] < edgeVertices[e][1]; edgeFaces[e][0] holds the
+    /// directed edge 0 -> 1 and edgeFaces[e][1] holds 1 -> 0. Both of length edgeCount().
+    std::vector<std::array<std::uint32_t, 2>> edgeVertices;
+    std::vector<std::array<std::uint32_t, 2>> edgeFaces;
+
+    std::size_t valence(std::uint32_t v) const { return ringStart[v + 1] - ringStart[v]; }
+    std::span<const std::uint32_t> ring(std::uint32_t v) const {
+        return {ringVertices.data() + ringStart[v], valence(v)};
+    }
+    std::span<const std::uint32_t> ringOfFaces(std::uint32_t v) const {
+        return {ringFaces.data() + ringStart[v], valence(v)};
+    }
+};
+
+/// Rings and edges of a closed, consistently oriented 2-manifold; O(corners).
+/// Throws std::logic_error if the mesh is not one (an internal invariant for our meshes).
+Adjacency computeAdjacency(const Polyhedron& p);
+
+} // namespace geodome
