@@ -1,0 +1,21 @@
+find_package(doctest REQUIRED)
+
+# The shared invariant checker and doctest's main, linked by every test program.
+add_library(geodome_testlib STATIC test_main.cpp invariants.cpp)
+target_link_libraries(geodome_testlib PUBLIC geodome::core doctest::doctest geodome::options)
+
+function(geodome_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE geodome_testlib geodome::emit nlohmann_json::nlohmann_json
+    geodome::options)
+  target_compile_definitions(${name} PRIVATE
+    GEODOME_CLI="$<TARGET_FILE:geodome>")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+geodome_test(test_isometric test_isometric.cpp)
+geodome_test(test_icosahedron_net test_icosahedron_net.cpp)
+geodome_test(test_polyhedra test_polyhedra.cpp)
+geodome_test(test_mesh_writer test_mesh_writer.cpp)
+geodome_test(test_cli test_cli.cpp)
+add_dependencies(test_cli geodome)

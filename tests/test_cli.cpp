@@ -1,0 +1,158 @@
+// The geodome program as a user runs it: real process, real files.
+#include <cstdio>
+#include <cstdlib>
+#include <doctest/doctest.h>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+    int code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+fs::path scratch() {
+    static const fs::path dir = [] {
+        fs::path d = fs::temp_directory_path() / ("geodome-cli-" + std::to_string(::getpid()));
+        fs::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+Run geodome(const std::string& args, const std::string& env = "") {
+    const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
+    const std::string cmd = env + " " + std::string(GEODOME_CLI) + " " + args + " >" +
+                            out.string() + " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::size_t lines(const std::string& s) {
+    std::size_t n = 0;
+    for (char c : s) {
+        n += c == '\n';
+    }
+    return n;
+}
+
+// One line on stderr, a non-zero exit, nothing on stdout and no output file.
+void checkRejected(const std::string& args, int code, const std::string& mentions) {
+    const fs::path target = scratch() / "rejected.off";
+    fs::remove(target);
+    const Run r = geodome(args + " -o " + target.string());
+    INFO(args << " -> " << r.err);
+    CHECK(r.code == code);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find(mentions) != std::string::npos);
+    CHECK(r.out.empty());
+    CHECK(!fs::exists(target));
+}
+
+} // namespace
+
+TEST_CASE("export writes OFF, OBJ and JSON to stdout or a file") {
+    const Run off = geodome("export gd 3 0 --format off");
+    CHECK(off.code == 0);
+    CHECK(off.err.empty());
+    CHECK(off.out.rfind("OFF\n92 180 270\n", 0) == 0);
+
+    const fs::path file = scratch() / "gd52.json";
+    const Run json = geodome("export gd 5 2 --format json -o " + file.string());
+    CHECK(json.code == 0);
+    const auto j = nlohmann::json::parse(slurp(file));
+    CHECK(j["kind"] == "GD");
+    CHECK(j["m"] == 5);
+    CHECK(j["n"] == 2);
+    CHECK(j["vertices"].size() == 392); // 10 T + 2, T = 39
+    CHECK(j["faces"].size() == 780);
+    for (const auto& e : fs::directory_iterator(scratch())) {
+        CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+    }
+
+    const Run gp = geodome("export gp 2 1 --radius 2 --dual centroid --format obj");
+    CHECK(gp.code == 0);
+    CHECK(gp.out.find("\nf ") != std::string::npos);
+}
+
+TEST_CASE("the same input gives byte-identical output") {
+    const Run a = geodome("export gp 4 3 --radius 1.5 --format json");
+    const Run b = geodome("export gp 4 3 --radius 1.5 --format json");
+    CHECK(a.code == 0);
+    CHECK(a.out == b.out);
+    CHECK(a.out.size() > 1000);
+    // A decimal-comma locale in the environment changes nothing.
+    const Run c =
+        geodome("export gp 4 3 --radius 1.5 --format json", "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8");
+    CHECK(c.out == a.out);
+}
+
+TEST_CASE("info summarises the polyhedron") {
+    const Run r = geodome("info gd 3 0");
+    CHECK(r.code == 0);
+    CHECK(r.out.find("GD(3,0)  class I  T = 9") != std::string::npos);
+    CHECK(r.out.find("92 (12 of valence 5, 80 of valence 6)") != std::string::npos);
+    CHECK(r.out.find("3 distinct, shortest 0.348615") != std::string::npos);
+    const Run g = geodome("info gp 2 2");
+    CHECK(g.out.find("12 pentagons, 110 hexagons") != std::string::npos);
+    CHECK(g.out.find("faces planar") != std::string::npos);
+    CHECK(geodome("info gp 5 2").out.find("class III") != std::string::npos);
+    CHECK(geodome("info gd 4 4").out.find("class II") != std::string::npos);
+}
+
+TEST_CASE("bad input: one clear line, a non-zero exit, no output file") {
+    checkRejected("export gd 0 0 --format off", 2, "not both 0: got m=0 n=0");
+    checkRejected("export gd -1 2 --format off", 2, "whole numbers >= 0");
+    checkRejected("export gd 2 -3 --format off", 2, "whole numbers >= 0");
+    checkRejected("export gd x 2 --format off", 2, "got m=x");
+    checkRejected("export gd 2.5 2 --format off", 2, "got m=2.5");
+    checkRejected("export gd 3 0 --radius 0 --format off", 2, "radius must be a finite number > 0");
+    checkRejected("export gd 3 0 --radius -2 --format off", 2, "radius");
+    checkRejected("export gd 3 0 --radius inf --format off", 2, "radius");
+    checkRejected("export gd 3 0 --radius nan --format off", 2, "radius");
+    checkRejected("export gd 3 0 --radius abc --format off", 2, "radius");
+    checkRejected("export gd 3 0 --format stl", 2, "--format must be off, obj or json");
+    checkRejected("export gx 3 0 --format off", 2, "kind must be gd");
+    checkRejected("export gp 3 0 --dual round --format off", 2,
+                  "--dual must be planar or centroid");
+    checkRejected("export gd 3 0 --format off --bogus", 2, "bogus");
+    checkRejected("export gd 3000 0 --format off", 3, "at most 4000000");
+    checkRejected("export gd 99999999999999999999 0 --format off", 3, "too large");
+    const Run none = geodome("");
+    CHECK(none.code == 2);
+    CHECK(lines(none.err) == 1);
+}
+
+TEST_CASE("an unwritable output path fails cleanly") {
+    Run r = geodome("export gd 2 0 --format off -o /nonexistent-folder/x.off");
+    CHECK(r.code == 4);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("cannot write /nonexistent-folder/x.off") != std::string::npos);
+
+    // Under a plain file: fails for root too.
+    const fs::path file = scratch() / "plain-file";
+    std::ofstream(file) << "x";
+    r = geodome("export gd 2 0 --format off -o " + (file / "x.off").string());
+    CHECK(r.code == 4);
+    CHECK(lines(r.err) == 1);
+    CHECK(slurp(file) == "x");
+
+    r = geodome("export gd 2 0 --format off -o " + scratch().string());
+    CHECK(r.code == 4);
+    CHECK(r.err.find("it is a folder") != std::string::npos);
+}
