@@ -138,6 +138,11 @@ void checkInvariants(const Polyhedron& p) {
     bool ringsOk = true;
     for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
         ringsOk = ringsOk && adj.valence(v) == static_cast<std::size_t>(valence[v]);
+        for (std::uint32_t i = 0; i < adj.valence(v); ++i) {
+            const auto ends = adj.edgeVertices[adj.ringEdge(v, i)];
+            const std::uint32_t w = adj.ring(v)[i];
+            ringsOk = ringsOk && ends[0] == std::min(v, w) && ends[1] == std::max(v, w);
+        }
     }
     bool edgesOk = true;
     for (std::size_t e = 0; e < adj.edgeVertices.size(); ++e) {

@@ -64,14 +64,29 @@ Adjacency computeAdjacency(const Polyhedron& p) {
 
     adj.edgeVertices.reserve(p.edgeCount());
     adj.edgeFaces.reserve(p.edgeCount());
+    adj.ringEdges.resize(nc);
     for (std::uint32_t a = 0; a < nv; ++a) {
         const std::uint32_t begin = adj.ringStart[a], k = adj.ringStart[a + 1] - begin;
         for (std::uint32_t i = 0; i < k; ++i) {
             const std::uint32_t b = adj.ringVertices[begin + i];
             if (a < b) {
+                adj.ringEdges[begin + i] = static_cast<std::uint32_t>(adj.edgeVertices.size());
                 adj.edgeVertices.push_back({a, b});
                 adj.edgeFaces.push_back(
                     {adj.ringFaces[begin + i], adj.ringFaces[begin + (i + k - 1) % k]});
+            }
+        }
+    }
+    // The far end of each edge finds its id in the near end's ring (a < b filled above).
+    for (std::uint32_t b = 0; b < nv; ++b) {
+        for (std::uint32_t i = adj.ringStart[b]; i < adj.ringStart[b + 1]; ++i) {
+            const std::uint32_t a = adj.ringVertices[i];
+            if (a < b) {
+                for (std::uint32_t j = adj.ringStart[a]; j < adj.ringStart[a + 1]; ++j) {
+                    if (adj.ringVertices[j] == b) {
+                        adj.ringEdges[i] = adj.ringEdges[j];
+                    }
+                }
             }
         }
     }

@@ -52,6 +52,11 @@ struct Polyhedron {
     }
 };
 
+/// "I" (m or n is 0), "II" (m = n) or "III".
+inline const char* polyhedronClass(int m, int n) {
+    return (m == 0 || n == 0) ? "I" : m == n ? "II" : "III";
+}
+
 /// Neighbourhoods for the fabrication layer and the dual. Vertex v's ring is the range
 /// ringStart[v] .. ringStart[v + 1] of both ringVertices and ringFaces.
 struct Adjacency {
@@ -59,6 +64,8 @@ struct Adjacency {
     std::vector<std::uint32_t> ringVertices; // v's neighbours, counter-clockwise from outside
     /// ringFaces[i] is the face between ringVertices[i] and the ring's next vertex.
     std::vector<std::uint32_t> ringFaces; // length cornerCount()
+    /// ringEdges[i] is the edge from the ring's vertex to ringVertices[i].
+    std::vector<std::uint32_t> ringEdges; // length cornerCount()
     /// Edge e joins edgeVertices[e][0] < edgeVertices[e][1]; edgeFaces[e][0] holds the
     /// directed edge 0 -> 1 and edgeFaces[e][1] holds 1 -> 0. Both of length edgeCount().
     std::vector<std::array<std::uint32_t, 2>> edgeVertices;
@@ -70,6 +77,10 @@ struct Adjacency {
     }
     std::span<const std::uint32_t> ringOfFaces(std::uint32_t v) const {
         return {ringFaces.data() + ringStart[v], valence(v)};
+    }
+    /// The edge from v to its i-th ring neighbour.
+    std::uint32_t ringEdge(std::uint32_t v, std::uint32_t i) const {
+        return ringEdges[ringStart[v] + i];
     }
 };
 
