@@ -44,13 +44,19 @@ add_library(geodome::core ALIAS geodome_core)
 target_include_directories(geodome_core PUBLIC src)
 target_link_libraries(geodome_core PRIVATE geodome::options)
 
-# Emitters: text formats built from the core's data.
-add_library(geodome_emit src/emit/mesh_writer.cpp)
+# Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
+add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/units.cpp)
+add_library(geodome::fab ALIAS geodome_fab)
+target_link_libraries(geodome_fab PUBLIC geodome::core PRIVATE geodome::options)
+
+# Emitters: text formats built from the core's and the fabrication layer's data.
+add_library(geodome_emit src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp)
 add_library(geodome::emit ALIAS geodome_emit)
-target_link_libraries(geodome_emit PUBLIC geodome::core PRIVATE geodome::options)
+target_link_libraries(geodome_emit PUBLIC geodome::core geodome::fab nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt geodome::options)
 
 add_executable(geodome src/cli/main.cpp src/cli/output_file.cpp)
-target_link_libraries(geodome PRIVATE geodome::core geodome::emit fmt::fmt CLI11::CLI11
+target_link_libraries(geodome PRIVATE geodome::core geodome::fab geodome::emit fmt::fmt CLI11::CLI11
   geodome::options)
 
 add_executable(geodome_bench_core bench/bench_core.cpp)

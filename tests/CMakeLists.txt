@@ -10,6 +10,7 @@ function(geodome_test name)
     geodome::options)
   target_compile_definitions(${name} PRIVATE
     GEODOME_CLI="$<TARGET_FILE:geodome>")
+  target_compile_definitions(${name} PRIVATE GEODOME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
@@ -19,3 +20,5 @@ geodome_test(test_polyhedra test_polyhedra.cpp)
 geodome_test(test_mesh_writer test_mesh_writer.cpp)
 geodome_test(test_cli test_cli.cpp)
 add_dependencies(test_cli geodome)
+geodome_test(test_fab test_fab.cpp)
+target_link_libraries(test_fab PRIVATE geodome::fab)

@@ -1,0 +1,542 @@
+// Struts, hubs and panels of a dome grouped into types, and a first-fit-decreasing
+// cutting plan. Two parts are one type when every number that shapes them agrees: to
+// 1e-9 of the radius for lengths, 1e-7 degrees for angles.
+#include "cutlist.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <string>
+
+namespace geodome {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kAngleTol = 1e-7; // degrees
+double degrees(double rad) {
+    return rad * 180.0 / kPi;
+}
+double angleBetween(Vec3 a, Vec3 b) {
+    return degrees(std::atan2(norm(cross(a, b)), dot(a, b)));
+}
+
+// Rows of numbers grouped component by component: rows share a group when each component
+// agrees with the previous row's within its tolerance, after sorting by it. Splitting one
+// component at a time keeps near-equal values of a later component from interleaving.
+// Returns each row's group, numbered in ascending order of the rows' keys.
+std::vector<std::size_t> groupRows(const std::vector<std::vector<double>>& rows,
+                                   const std::vector<double>& tolerance) {
+    std::vector<std::vector<std::size_t>> groups(1);
+    groups[0].resize(rows.size());
+    std::iota(groups[0].begin(), groups[0].end(), 0);
+    std::size_t width = 0;
+    for (const auto& r : rows) {
+        width = std::max(width, r.size());
+    }
+    for (std::size_t c = 0; c < width; ++c) {
+        std::vector<std::vector<std::size_t>> next;
+        for (auto& g : groups) {
+            auto value = [&](std::size_t i) { return c < rows[i].size() ? rows[i][c] : -INFINITY; };
+            std::stable_sort(g.begin(), g.end(),
+                             [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
+            const double tol = tolerance[std::min(c, tolerance.size() - 1)];
+            for (std::size_t k = 0; k < g.size(); ++k) {
+                if (k == 0 || value(g[k]) - value(g[k - 1]) > tol) {
+                    next.emplace_back();
+                }
+                next.back().push_back(g[k]);
+            }
+        }
+        groups = std::move(next);
+    }
+    std::vector<std::size_t> out(rows.size());
+    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+        for (std::size_t i : groups[gi]) {
+            out[i] = gi;
+        }
+    }
+    return out;
+}
+
+// -1, 0, 1 comparing two sequences element by element, equal within tol.
+int compareWithin(const std::vector<double>& a, const std::vector<double>& b, double tol) {
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+        if (a[i] < b[i] - tol) {
+            return -1;
+        }
+        if (a[i] > b[i] + tol) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+// The rotation (start index) of a cyclic sequence of fixed-size tokens that is smallest.
+std::size_t smallestRotation(const std::vector<double>& tokens, std::size_t tokenSize, double tol) {
+    const std::size_t k = tokens.size() / tokenSize;
+    auto rotated = [&](std::size_t s) {
+        std::vector<double> r;
+        for (std::size_t i = 0; i < k; ++i) {
+            const std::size_t at = ((s + i) % k) * tokenSize;
+            r.insert(r.end(), tokens.begin() + static_cast<std::ptrdiff_t>(at),
+                     tokens.begin() + static_cast<std::ptrdiff_t>(at + tokenSize));
+        }
+        return r;
+    };
+    std::size_t best = 0;
+    std::vector<double> bestSeq = rotated(0);
+    for (std::size_t s = 1; s < k; ++s) {
+        std::vector<double> seq = rotated(s);
+        if (compareWithin(seq, bestSeq, tol) < 0) {
+            best = s;
+            bestSeq = std::move(seq);
+        }
+    }
+    return best;
+}
+
+Vec3 newellNormal(const Polyhedron& p, std::uint32_t f) {
+    const auto c = p.face(f);
+    Vec3 n{};
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        n = n + cross(p.positions[c[i]], p.positions[c[(i + 1) % c.size()]]);
+    }
+    return normalized(n);
+}
+
+void checkOptions(const FabricationOptions& o) {
+    auto nonNegative = [](double v, const char* what) {
+        if (!std::isfinite(v) || v < 0) {
+            throw Error(ErrorCode::InvalidInput,
+                        std::string(what) + " must be a length >= 0: got " + std::to_string(v));
+        }
+    };
+    nonNegative(o.hubOffset, "--hub-offset");
+    nonNegative(o.overlap, "--overlap");
+    nonNegative(o.panelThickness, "--panel-thickness");
+    nonNegative(o.kerf, "--kerf");
+    if (o.stock && (!std::isfinite(*o.stock) || *o.stock <= 0)) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--stock must be a length > 0: got " + std::to_string(*o.stock));
+    }
+}
+
+// ---- struts ----------------------------------------------------------------------------
+
+struct StrutEnds {
+    double bendA, bendB; // at edgeVertices[0], [1]
+};
+
+StrutEnds strutEnds(const Polyhedron& p, std::uint32_t a, std::uint32_t b) {
+    const Vec3 pa = p.positions[a], pb = p.positions[b];
+    const Vec3 u = normalized(pb - pa);
+    return {degrees(std::asin(std::min(1.0, std::abs(dot(u, normalized(pa)))))),
+            degrees(std::asin(std::min(1.0, std::abs(dot(u, normalized(pb))))))};
+}
+
+void typeStruts(const Dome& d, CutList& out) {
+    const Polyhedron& p = d.sphere;
+    const Adjacency& adj = d.adjacency;
+    const double tolLength = 1e-9 * p.radius;
+    std::vector<std::vector<double>> rows;
+    for (std::uint32_t e : d.struts) {
+        const auto [a, b] = adj.edgeVertices[e];
+        const StrutEnds s = strutEnds(p, a, b);
+        rows.push_back({norm(p.positions[b] - p.positions[a]), std::min(s.bendA, s.bendB),
+                        std::max(s.bendA, s.bendB)});
+    }
+    const auto group = groupRows(rows, {tolLength, kAngleTol});
+    const std::size_t types =
+        d.struts.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
+    out.struts.assign(types, {});
+    out.strutTypeOfEdge.assign(adj.edgeVertices.size(), -1);
+    for (std::size_t i = 0; i < d.struts.size(); ++i) {
+        const std::uint32_t e = d.struts[i];
+        StrutType& t = out.struts[group[i]];
+        out.strutTypeOfEdge[e] = static_cast<std::int32_t>(group[i]);
+        if (t.edges.empty()) {
+            t.length = rows[i][0];
+            t.bend = {rows[i][1], rows[i][2]};
+            t.axial = {90.0 - rows[i][1], 90.0 - rows[i][2]};
+        }
+        t.edges.push_back(e);
+        if (d.panelsOn(e) == 2) {
+            const double dihedral = 180.0 - angleBetween(newellNormal(p, adj.edgeFaces[e][0]),
+                                                         newellNormal(p, adj.edgeFaces[e][1]));
+            t.dihedralMin = std::min(t.dihedralMin.value_or(dihedral), dihedral);
+            t.dihedralMax = std::max(t.dihedralMax.value_or(dihedral), dihedral);
+        }
+    }
+    const FabricationOptions& o = out.options;
+    for (std::size_t i = 0; i < types; ++i) {
+        StrutType& t = out.struts[i];
+        t.name = strutLetter(i);
+        t.count = t.edges.size();
+        t.chordFactor = t.length / p.radius;
+        t.cutLength = t.length - 2 * o.hubOffset + 2 * o.overlap;
+        if (!(t.cutLength > 0)) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--hub-offset " + std::to_string(o.hubOffset) + " leaves strut " + t.name +
+                            " (" + std::to_string(t.length) + " hub to hub) with no length");
+        }
+    }
+}
+
+// ---- hubs ------------------------------------------------------------------------------
+
+struct HubShape {
+    std::vector<std::uint32_t> ringIndex; // the kept struts, in fan or ring order
+    bool base = false;
+};
+
+// The kept struts around v, counter-clockwise from outside; for a base hub, the fan from
+// the base strut that follows the open sector.
+HubShape hubShape(const Dome& d, std::uint32_t v) {
+    const Adjacency& adj = d.adjacency;
+    const std::uint32_t begin = adj.ringStart[v];
+    const auto k = static_cast<std::uint32_t>(adj.valence(v));
+    HubShape h;
+    h.base = d.baseHub[v] != 0;
+    std::uint32_t start = 0;
+    if (h.base) {
+        for (std::uint32_t i = 0; i < k; ++i) {
+            const std::uint32_t before = adj.ringFaces[begin + (i + k - 1) % k];
+            if (!d.panelKept[before] && d.hubKept[adj.ringVertices[begin + i]]) {
+                start = i;
+                break;
+            }
+        }
+    }
+    for (std::uint32_t j = 0; j < k; ++j) {
+        const std::uint32_t i = (start + j) % k;
+        if (d.hubKept[adj.ringVertices[begin + i]]) {
+            h.ringIndex.push_back(i);
+        }
+        if (h.base && j > 0 && !d.panelKept[adj.ringFaces[begin + i]] &&
+            d.hubKept[adj.ringVertices[begin + i]]) {
+            break; // the other base strut closes the fan
+        }
+    }
+    return h;
+}
+
+struct HubGeometry {
+    std::vector<double> azimuth, elevation; // per kept strut in hubShape order
+};
+
+HubGeometry hubGeometry(const Polyhedron& p, const Adjacency& adj, std::uint32_t v,
+                        const std::vector<std::uint32_t>& ringIndex, std::size_t first) {
+    const Vec3 hub = p.positions[v];
+    const Vec3 z = normalized(hub);
+    auto dir = [&](std::uint32_t i) {
+        return normalized(p.positions[adj.ringVertices[adj.ringStart[v] + i]] - hub);
+    };
+    const Vec3 u0 = dir(ringIndex[first]);
+    const Vec3 x = normalized(u0 - dot(u0, z) * z);
+    const Vec3 y = cross(z, x);
+    HubGeometry g;
+    for (std::size_t j = 0; j < ringIndex.size(); ++j) {
+        const Vec3 u = dir(ringIndex[(first + j) % ringIndex.size()]);
+        double az = j == 0 ? 0.0 : degrees(std::atan2(dot(u, y), dot(u, x)));
+        if (az < 0) {
+            az += 360.0;
+        }
+        g.azimuth.push_back(az);
+        g.elevation.push_back(degrees(std::asin(std::clamp(-dot(u, z), -1.0, 1.0))));
+    }
+    return g;
+}
+
+void typeHubs(const Dome& d, CutList& out) {
+    const Polyhedron& p = d.sphere;
+    const Adjacency& adj = d.adjacency;
+    out.hubTypeOfVertex.assign(p.vertexCount(), -1);
+    out.hubFirstStrut.assign(p.vertexCount(), 0);
+    std::vector<std::vector<double>> rows;
+    std::vector<HubShape> shapes;
+    std::vector<std::size_t> firsts;
+    for (std::uint32_t v : d.hubs) {
+        HubShape h = hubShape(d, v);
+        const std::size_t k = h.ringIndex.size();
+        auto strutType = [&](std::size_t j) {
+            return static_cast<double>(out.strutTypeOfEdge[adj.ringEdge(v, h.ringIndex[j])]);
+        };
+        // Tokens (strut type, elevation, azimuth step to the next strut), from strut 0.
+        const HubGeometry g0 = hubGeometry(p, adj, v, h.ringIndex, 0);
+        std::vector<double> tokens;
+        for (std::size_t j = 0; j < k; ++j) {
+            const double step = j + 1 < k ? g0.azimuth[j + 1] - g0.azimuth[j]
+                                          : (h.base ? 0.0 : 360.0 - g0.azimuth[j]);
+            tokens.insert(tokens.end(), {strutType(j), g0.elevation[j], step});
+        }
+        const std::size_t first = h.base ? 0 : smallestRotation(tokens, 3, kAngleTol);
+        std::vector<double> row = {static_cast<double>(k), h.base ? 1.0 : 0.0};
+        for (std::size_t j = 0; j < k; ++j) {
+            const std::size_t at = 3 * ((first + j) % k);
+            row.insert(row.end(), tokens.begin() + static_cast<std::ptrdiff_t>(at),
+                       tokens.begin() + static_cast<std::ptrdiff_t>(at + 3));
+        }
+        rows.push_back(std::move(row));
+        shapes.push_back(std::move(h));
+        firsts.push_back(first);
+    }
+    const auto group = groupRows(rows, {0.5, 0.5, 0.5, kAngleTol, kAngleTol});
+    const std::size_t types =
+        d.hubs.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
+    out.hubs.assign(types, {});
+    for (std::size_t i = 0; i < d.hubs.size(); ++i) {
+        const std::uint32_t v = d.hubs[i];
+        HubType& t = out.hubs[group[i]];
+        out.hubTypeOfVertex[v] = static_cast<std::int32_t>(group[i]);
+        out.hubFirstStrut[v] = shapes[i].ringIndex[firsts[i]];
+        if (t.vertices.empty()) {
+            const HubShape& h = shapes[i];
+            const HubGeometry g = hubGeometry(p, adj, v, h.ringIndex, firsts[i]);
+            t.valence = h.ringIndex.size();
+            t.base = h.base;
+            const Vec3 hub = p.positions[v];
+            std::vector<Vec3> dirs;
+            for (std::size_t j = 0; j < t.valence; ++j) {
+                const std::uint32_t ri = h.ringIndex[(firsts[i] + j) % t.valence];
+                t.struts.push_back(
+                    {static_cast<std::size_t>(out.strutTypeOfEdge[adj.ringEdge(v, ri)]),
+                     g.azimuth[j], g.elevation[j]});
+                dirs.push_back(
+                    normalized(p.positions[adj.ringVertices[adj.ringStart[v] + ri]] - hub));
+            }
+            for (std::size_t j = 0; j + (t.base ? 1 : 0) < t.valence; ++j) {
+                t.neighbourAngles.push_back(angleBetween(dirs[j], dirs[(j + 1) % t.valence]));
+            }
+        }
+        t.vertices.push_back(v);
+    }
+    for (std::size_t i = 0; i < types; ++i) {
+        out.hubs[i].name = "H" + std::to_string(i + 1);
+        out.hubs[i].count = out.hubs[i].vertices.size();
+    }
+}
+
+// ---- panels ----------------------------------------------------------------------------
+
+struct PanelFrame {
+    Vec3 origin, x, y, normal;
+};
+
+PanelFrame panelFrame(const Polyhedron& p, std::uint32_t f, std::size_t first) {
+    const auto c = p.face(f);
+    const Vec3 o = p.positions[c[first]], next = p.positions[c[(first + 1) % c.size()]];
+    const Vec3 n = newellNormal(p, f);
+    const Vec3 x = normalized((next - o) - dot(next - o, n) * n);
+    return {o, x, cross(n, x), n};
+}
+
+void typePanels(const Dome& d, CutList& out) {
+    const Polyhedron& p = d.sphere;
+    const Adjacency& adj = d.adjacency;
+    const double tolLength = 1e-9 * p.radius;
+    const bool bevelled = out.options.panelThickness > 0;
+    out.panelTypeOfFace.assign(p.faceCount(), -1);
+    out.panelFirstCorner.assign(p.faceCount(), 0);
+
+    // Edge id of each face corner's outgoing edge, from the rings.
+    auto edgeFrom = [&](std::uint32_t a, std::uint32_t b) {
+        const auto ring = adj.ring(a);
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            if (ring[i] == b) {
+                return adj.ringEdge(a, static_cast<std::uint32_t>(i));
+            }
+        }
+        return std::uint32_t{0};
+    };
+    struct Corner {
+        double length, angle, bevel;
+        std::uint32_t edge;
+    };
+    std::vector<std::vector<Corner>> corners;
+    std::vector<std::vector<double>> rows;
+    std::vector<std::size_t> firsts;
+    for (std::uint32_t f : d.panels) {
+        const auto c = p.face(f);
+        const std::size_t k = c.size();
+        const Vec3 n = newellNormal(p, f);
+        std::vector<Corner> cs;
+        std::vector<double> tokens;
+        for (std::size_t i = 0; i < k; ++i) {
+            const Vec3 a = p.positions[c[i]], b = p.positions[c[(i + 1) % k]],
+                       z = p.positions[c[(i + k - 1) % k]];
+            const std::uint32_t e = edgeFrom(c[i], c[(i + 1) % k]);
+            double bevel = 0;
+            if (d.panelsOn(e) == 2) {
+                const auto faces = adj.edgeFaces[e];
+                const std::uint32_t other = faces[0] == f ? faces[1] : faces[0];
+                bevel = angleBetween(n, newellNormal(p, other)) / 2;
+            }
+            cs.push_back({norm(b - a), angleBetween(b - a, z - a), bevel, e});
+            tokens.insert(tokens.end(),
+                          {cs.back().length, cs.back().angle, bevelled ? bevel : 0.0});
+        }
+        const std::size_t first = smallestRotation(tokens, 3, 1e-7);
+        std::vector<double> row = {static_cast<double>(k)};
+        for (std::size_t j = 0; j < k; ++j) {
+            const std::size_t at = 3 * ((first + j) % k);
+            row.insert(row.end(), tokens.begin() + static_cast<std::ptrdiff_t>(at),
+                       tokens.begin() + static_cast<std::ptrdiff_t>(at + 3));
+        }
+        rows.push_back(std::move(row));
+        corners.push_back(std::move(cs));
+        firsts.push_back(first);
+    }
+    const auto group = groupRows(rows, {0.5, tolLength, kAngleTol, kAngleTol});
+    const std::size_t types =
+        d.panels.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
+    out.panels.assign(types, {});
+    out.panelArea = 0;
+    for (std::size_t i = 0; i < d.panels.size(); ++i) {
+        const std::uint32_t f = d.panels[i];
+        PanelType& t = out.panels[group[i]];
+        out.panelTypeOfFace[f] = static_cast<std::int32_t>(group[i]);
+        out.panelFirstCorner[f] = static_cast<std::uint32_t>(firsts[i]);
+        const auto c = p.face(f);
+        const std::size_t k = c.size();
+        const PanelFrame fr = panelFrame(p, f, firsts[i]);
+        std::vector<std::array<double, 2>> outline;
+        double area2 = 0, flat = 0;
+        for (std::size_t j = 0; j < k; ++j) {
+            const Vec3 q = p.positions[c[(firsts[i] + j) % k]] - fr.origin;
+            outline.push_back({dot(q, fr.x), dot(q, fr.y)});
+            flat = std::max(flat, std::abs(dot(q, fr.normal)));
+        }
+        for (std::size_t j = 0; j < k; ++j) {
+            const auto& a = outline[j];
+            const auto& b = outline[(j + 1) % k];
+            area2 += a[0] * b[1] - a[1] * b[0];
+        }
+        out.panelArea += area2 / 2;
+        if (!t.faces.empty()) {
+            t.faces.push_back(f);
+            continue;
+        }
+        t.sides = k;
+        t.area = area2 / 2;
+        t.outline = outline;
+        t.flatness = flat;
+        for (std::size_t j = 0; j < k; ++j) {
+            const Corner& cj = corners[i][(firsts[i] + j) % k];
+            std::optional<double> dihedral;
+            if (d.panelsOn(cj.edge) == 2) {
+                dihedral = 180.0 - 2 * cj.bevel;
+            }
+            t.edges.push_back({cj.length, static_cast<std::size_t>(out.strutTypeOfEdge[cj.edge]),
+                               cj.bevel, dihedral});
+            t.cornerAngles.push_back(cj.angle);
+        }
+        if (bevelled) {
+            // Each edge line moves inward by thickness * tan(bevel); consecutive lines meet
+            // at the inner corners.
+            const double th = out.options.panelThickness;
+            for (std::size_t j = 0; j < k; ++j) {
+                const std::size_t jp = (j + k - 1) % k;
+                auto line = [&](std::size_t e) {
+                    const auto& a = outline[e];
+                    const auto& b = outline[(e + 1) % k];
+                    const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+                    const double dx = (b[0] - a[0]) / len, dy = (b[1] - a[1]) / len;
+                    const double off = th * std::tan(t.edges[e].bevel * kPi / 180.0);
+                    return std::array<double, 4>{a[0] - dy * off, a[1] + dx * off, dx, dy};
+                };
+                const auto l1 = line(jp), l2 = line(j);
+                // Solve l1.p + s l1.d = l2.p + u l2.d for s.
+                const double den = l1[2] * l2[3] - l1[3] * l2[2];
+                const double s = ((l2[0] - l1[0]) * l2[3] - (l2[1] - l1[1]) * l2[2]) / den;
+                t.innerOutline.push_back({l1[0] + s * l1[2], l1[1] + s * l1[3]});
+            }
+            for (std::size_t j = 0; j < k; ++j) {
+                const auto& a = t.innerOutline[j];
+                const auto& b = t.innerOutline[(j + 1) % k];
+                const auto& oa = outline[j];
+                const auto& ob = outline[(j + 1) % k];
+                // An inner edge that flips direction means the panel is too thick.
+                if ((b[0] - a[0]) * (ob[0] - oa[0]) + (b[1] - a[1]) * (ob[1] - oa[1]) <= 0) {
+                    throw Error(ErrorCode::InvalidInput,
+                                "--panel-thickness " + std::to_string(th) +
+                                    " is too thick for the panels: their inner faces vanish");
+                }
+            }
+        }
+        t.faces.push_back(f);
+    }
+    for (std::size_t i = 0; i < types; ++i) {
+        out.panels[i].name = "P" + std::to_string(i + 1);
+        out.panels[i].count = out.panels[i].faces.size();
+    }
+}
+
+// ---- cutting plan ----------------------------------------------------------------------
+
+CuttingPlan planCuts(const CutList& cl) {
+    CuttingPlan plan;
+    plan.stock = *cl.options.stock;
+    plan.kerf = cl.options.kerf;
+    std::vector<std::size_t> pieces;
+    double longest = 0;
+    for (std::size_t t = 0; t < cl.struts.size(); ++t) {
+        pieces.insert(pieces.end(), cl.struts[t].count, t);
+        longest = std::max(longest, cl.struts[t].cutLength);
+    }
+    if (longest + plan.kerf > plan.stock) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--stock " + std::to_string(plan.stock) +
+                        " is shorter than the longest strut cut plus kerf (" +
+                        std::to_string(longest + plan.kerf) + ")");
+    }
+    // First fit decreasing: longest first, each into the first stock piece it fits.
+    std::stable_sort(pieces.begin(), pieces.end(), [&](std::size_t a, std::size_t b) {
+        return cl.struts[a].cutLength > cl.struts[b].cutLength;
+    });
+    const double slack = 1e-9 * plan.stock;
+    for (std::size_t t : pieces) {
+        const double need = cl.struts[t].cutLength + plan.kerf;
+        auto it = std::find_if(plan.pieces.begin(), plan.pieces.end(), [&](const StockPiece& s) {
+            return s.used + need <= plan.stock + slack;
+        });
+        if (it == plan.pieces.end()) {
+            plan.pieces.emplace_back();
+            it = plan.pieces.end() - 1;
+        }
+        it->cuts.push_back(t);
+        it->used += need;
+    }
+    for (StockPiece& s : plan.pieces) {
+        s.offcut = std::max(0.0, plan.stock - s.used);
+        plan.waste += s.offcut;
+    }
+    return plan;
+}
+
+} // namespace
+
+std::string strutLetter(std::size_t index) {
+    std::string s;
+    for (std::size_t i = index + 1; i > 0; i = (i - 1) / 26) {
+        s.insert(s.begin(), static_cast<char>('A' + (i - 1) % 26));
+    }
+    return s;
+}
+
+CutList makeCutList(const Dome& dome, const FabricationOptions& options) {
+    checkOptions(options);
+    CutList cl;
+    cl.options = options;
+    typeStruts(dome, cl);
+    typeHubs(dome, cl);
+    typePanels(dome, cl);
+    if (options.stock) {
+        cl.plan = planCuts(cl);
+    }
+    return cl;
+}
+
+} // namespace geodome

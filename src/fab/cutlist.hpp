@@ -1,0 +1,118 @@
+// The cut list of a dome: strut types, hub types, panel types and a cutting plan. All
+// lengths are in the dome's units (those of its radius); angles are in degrees.
+#pragma once
+
+#include "dome.hpp"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace geodome {
+
+struct FabricationOptions {
+    double hubOffset = 0;        // subtracted from each strut end (hub centre to strut end), >= 0
+    double overlap = 0;          // added at each strut end (flattened conduit), >= 0
+    double panelThickness = 0;   // > 0: bevels and inner outlines, outer faces on the sphere
+    std::optional<double> stock; // stock length to cut struts from; none: no plan
+    double kerf = 0;             // saw kerf per cut, >= 0
+};
+
+struct StrutType {
+    std::string name; // A, B, ... in ascending length
+    std::size_t count = 0;
+    double length = 0;      // chord, hub centre to hub centre
+    double chordFactor = 0; // length / radius
+    double cutLength = 0;   // length - 2 hubOffset + 2 overlap
+    /// At each end, smaller first: the angle between the strut and the hub's tangent plane
+    /// (the bend for flattened conduit; asin(chord / 2R) on a sphere), and the angle
+    /// between the strut and the hub's radius line (90 degrees minus the bend).
+    std::array<double, 2> bend{};
+    std::array<double, 2> axial{};
+    /// The dihedral angle between the two panels on the strut, over the members that have
+    /// two; none when no member does (a base strut).
+    std::optional<double> dihedralMin, dihedralMax;
+    std::vector<std::uint32_t> edges; // the sphere's edge ids, ascending
+};
+
+struct HubStrut {
+    std::size_t strutType = 0; // index into CutList::struts
+    double azimuth = 0;        // around the hub axis, counter-clockwise from outside, from strut 0
+    double elevation = 0;      // below the hub's tangent plane
+};
+
+struct HubType {
+    std::string name; // H1, H2, ...
+    std::size_t valence = 0;
+    std::size_t count = 0;
+    bool base = false; // a base hub: its struts are a fan, not a full ring
+    /// Counter-clockwise seen from outside, from the marked first strut (for a base hub,
+    /// from one base strut round to the other).
+    std::vector<HubStrut> struts;
+    /// Angle between strut i and strut i + 1 (cyclic unless base).
+    std::vector<double> neighbourAngles;
+    std::vector<std::uint32_t> vertices; // the sphere's vertex ids, ascending
+};
+
+struct PanelEdge {
+    double length = 0;
+    std::size_t strutType = 0; // index into CutList::struts
+    double bevel = 0;          // tilt of the edge cut from the panel normal: half the outside angle
+    std::optional<double> dihedral; // with the neighbouring panel; none on the base
+};
+
+struct PanelType {
+    std::string name; // P1, P2, ...
+    std::size_t sides = 0;
+    std::size_t count = 0;
+    double area = 0;
+    /// Corners in the panel's plane, counter-clockwise seen from outside; corner 0 at the
+    /// origin, edge 0 along +x. Edge i runs from corner i to corner i + 1.
+    std::vector<std::array<double, 2>> outline;
+    std::vector<PanelEdge> edges;
+    std::vector<double> cornerAngles;
+    /// With a panel thickness: the inside face's outline in the same frame.
+    std::vector<std::array<double, 2>> innerOutline;
+    double flatness = 0; // largest corner distance from the panel's plane (0 when flat)
+    std::vector<std::uint32_t> faces; // the sphere's face ids, ascending
+};
+
+struct StockPiece {
+    std::vector<std::size_t> cuts; // strut type indices, longest first
+    double used = 0;               // cut lengths plus one kerf per cut
+    double offcut = 0;             // stock - used
+};
+
+struct CuttingPlan {
+    double stock = 0;
+    double kerf = 0;
+    std::vector<StockPiece> pieces;
+    double waste = 0; // sum of the offcuts
+};
+
+struct CutList {
+    FabricationOptions options;
+    std::vector<StrutType> struts;
+    std::vector<HubType> hubs;
+    std::vector<PanelType> panels;
+    double panelArea = 0; // all kept panels
+    std::optional<CuttingPlan> plan;
+
+    // Per element of the sphere, -1 where the dome does not keep it.
+    std::vector<std::int32_t> strutTypeOfEdge, hubTypeOfVertex, panelTypeOfFace;
+    /// Per vertex: the ring index (into Adjacency::ring) of the hub's marked first strut.
+    std::vector<std::uint32_t> hubFirstStrut;
+    /// Per face: the face corner that is the panel type's corner 0.
+    std::vector<std::uint32_t> panelFirstCorner;
+};
+
+/// Throws Error(InvalidInput) for a negative offset, overlap, thickness or kerf, an offset
+/// that leaves a strut no length, or stock shorter than the longest strut plus a kerf.
+CutList makeCutList(const Dome& dome, const FabricationOptions& options);
+
+/// "A".."Z", "AA", "AB", ...
+std::string strutLetter(std::size_t index);
+
+} // namespace geodome

@@ -1,0 +1,10 @@
+// geodome's fabrication layer: the one public header of src/fab. It stands on the core
+// and knows nothing of fmt, JSON, files or argv.
+//
+// makeDome sets a polyhedron upright and cuts it (dome.hpp); makeCutList types its struts,
+// hubs and panels and plans the cuts (cutlist.hpp); units.hpp reads lengths with units.
+#pragma once
+
+#include "cutlist.hpp"
+#include "dome.hpp"
+#include "units.hpp"

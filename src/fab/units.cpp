@@ -1,0 +1,85 @@
+#include "units.hpp"
+
+#include "core/error.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace geodome {
+
+std::optional<Unit> parseUnit(std::string_view name) {
+    if (name == "mm") {
+        return Unit::Millimetre;
+    }
+    if (name == "cm") {
+        return Unit::Centimetre;
+    }
+    if (name == "m") {
+        return Unit::Metre;
+    }
+    if (name == "in") {
+        return Unit::Inch;
+    }
+    if (name == "ft") {
+        return Unit::Foot;
+    }
+    return std::nullopt;
+}
+
+std::string_view unitName(Unit u) {
+    switch (u) {
+    case Unit::Millimetre:
+        return "mm";
+    case Unit::Centimetre:
+        return "cm";
+    case Unit::Metre:
+        return "m";
+    case Unit::Inch:
+        return "in";
+    case Unit::Foot:
+        return "ft";
+    }
+    return "mm";
+}
+
+double millimetresPer(Unit u) {
+    switch (u) {
+    case Unit::Millimetre:
+        return 1.0;
+    case Unit::Centimetre:
+        return 10.0;
+    case Unit::Metre:
+        return 1000.0;
+    case Unit::Inch:
+        return 25.4;
+    case Unit::Foot:
+        return 304.8;
+    }
+    return 1.0;
+}
+
+double parseLength(std::string_view text, Unit units, std::string_view what) {
+    const std::string shown(text);
+    double value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (ec != std::errc() || !std::isfinite(value)) {
+        throw Error(ErrorCode::InvalidInput, std::string(what) +
+                                                 " must be a number with an optional unit "
+                                                 "(mm, cm, m, in, ft): got '" +
+                                                 shown + "'");
+    }
+    const std::string_view suffix(ptr, static_cast<std::size_t>(end - ptr));
+    if (suffix.empty()) {
+        return value;
+    }
+    const auto u = parseUnit(suffix);
+    if (!u) {
+        throw Error(ErrorCode::InvalidInput,
+                    std::string(what) + " has an unknown unit '" + std::string(suffix) +
+                        "' (use mm, cm, m, in or ft): got '" + shown + "'");
+    }
+    return value * millimetresPer(*u) / millimetresPer(units);
+}
+
+} // namespace geodome

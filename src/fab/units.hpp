@@ -1,0 +1,23 @@
+// Lengths as makers type them: "2.5m", "30mm", "96in", "8ft", or a bare number in the
+// output units.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace geodome {
+
+enum class Unit { Millimetre, Centimetre, Metre, Inch, Foot };
+
+/// "mm", "cm", "m", "in", "ft"; nullopt otherwise.
+std::optional<Unit> parseUnit(std::string_view name);
+std::string_view unitName(Unit u);
+/// Millimetres in one u (exact: 1 in = 25.4 mm).
+double millimetresPer(Unit u);
+
+/// A length in `units`: a finite number, optionally followed by a unit suffix, which is
+/// converted. Throws Error(InvalidInput) naming `what` for anything else.
+double parseLength(std::string_view text, Unit units, std::string_view what);
+
+} // namespace geodome

@@ -1,0 +1,437 @@
+// The fabrication layer against the published dome tables, exact formulas and its own
+// bookkeeping.
+#include "core/core.hpp"
+#include "fab/fab.hpp"
+#include "invariants.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <doctest/doctest.h>
+#include <map>
+
+using namespace geodome;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Dome gdDome(int m, int n, std::optional<double> cut, double radius = 1.0, Up up = Up::Vertex,
+            bool flatBase = false) {
+    DomeOptions o;
+    o.cut = cut;
+    o.up = up;
+    o.flatBase = flatBase;
+    return makeDome(buildGeodesic(m, n, {radius}), o);
+}
+
+std::map<std::size_t, std::size_t> hubsByValence(const CutList& cl) {
+    std::map<std::size_t, std::size_t> out;
+    for (const HubType& h : cl.hubs) {
+        out[h.valence] += h.count;
+    }
+    return out;
+}
+
+// Sums and Euler: what every dome's cut list must satisfy.
+void checkBookkeeping(const Dome& d, const CutList& cl) {
+    std::size_t struts = 0, hubs = 0, panels = 0;
+    for (const auto& t : cl.struts) {
+        struts += t.count;
+        CHECK(t.count == t.edges.size());
+    }
+    for (const auto& t : cl.hubs) {
+        hubs += t.count;
+    }
+    for (const auto& t : cl.panels) {
+        panels += t.count;
+    }
+    CHECK(struts == d.struts.size());
+    CHECK(hubs == d.hubs.size());
+    CHECK(panels == d.panels.size());
+    const auto euler = static_cast<std::int64_t>(d.hubs.size()) -
+                       static_cast<std::int64_t>(d.struts.size()) +
+                       static_cast<std::int64_t>(d.panels.size());
+    CHECK(euler == (d.cut && d.panels.size() < d.sphere.faceCount() ? 1 : 2));
+    // Each panel matches its type's outline edge for edge, in the 3D positions.
+    const Polyhedron& p = d.sphere;
+    double worst = 0;
+    for (std::uint32_t f : d.panels) {
+        const PanelType& t = cl.panels[static_cast<std::size_t>(cl.panelTypeOfFace[f])];
+        const auto c = p.face(f);
+        const std::size_t k = c.size(), first = cl.panelFirstCorner[f];
+        REQUIRE(t.sides == k);
+        for (std::size_t j = 0; j < k; ++j) {
+            const double in3d =
+                norm(p.positions[c[(first + j + 1) % k]] - p.positions[c[(first + j) % k]]);
+            const auto& a = t.outline[j];
+            const auto& b = t.outline[(j + 1) % k];
+            worst = std::max(worst, std::abs(std::hypot(b[0] - a[0], b[1] - a[1]) - in3d));
+        }
+    }
+    CHECK(worst <= 1e-9 * p.radius);
+    // A clean base: every GD hub keeps four struts (three in a zigzag base), so none is a
+    // spike and no strut hangs without a panel.
+    if (p.kind == PolyhedronKind::Geodesic) {
+        for (const HubType& h : cl.hubs) {
+            CHECK(h.valence >= static_cast<std::size_t>(d.cut ? d.cut->minBaseStruts : 5));
+        }
+    }
+    for (std::uint32_t e : d.struts) {
+        CHECK(d.panelsOn(e) >= 1);
+    }
+}
+
+} // namespace
+
+TEST_CASE("the published Class I domes and spheres") {
+    // ../shared/reference/class-I-published.md; radius 1, compared by length and count.
+    struct Row {
+        int m;
+        std::optional<double> cut;
+        std::vector<std::pair<double, std::size_t>> struts;
+        std::map<std::size_t, std::size_t> hubs;
+    };
+    const Row rows[] = {
+        {1, std::nullopt, {{1.05146, 30}}, {{5, 12}}},
+        {2, std::nullopt, {{0.54653, 60}, {0.61803, 60}}, {{5, 12}, {6, 30}}},
+        {3, std::nullopt, {{0.34862, 60}, {0.40355, 90}, {0.41241, 120}}, {{5, 12}, {6, 80}}},
+        {1, 0.72, {{1.05146, 25}}, {{4, 5}, {5, 6}}},
+        {2, 0.5, {{0.54653, 30}, {0.61803, 35}}, {{4, 10}, {5, 6}, {6, 10}}},
+        {3, 3.0 / 8, {{0.34862, 30}, {0.40355, 40}, {0.41241, 50}}, {{4, 15}, {5, 6}, {6, 25}}},
+        {3, 5.0 / 8, {{0.34862, 30}, {0.40355, 55}, {0.41241, 80}}, {{4, 15}, {5, 6}, {6, 40}}},
+    };
+    for (const Row& row : rows) {
+        INFO(row.m << "V cut " << (row.cut ? *row.cut : 1.0));
+        const Dome d = gdDome(row.m, 0, row.cut);
+        const CutList cl = makeCutList(d, {});
+        REQUIRE(cl.struts.size() == row.struts.size());
+        for (std::size_t i = 0; i < cl.struts.size(); ++i) {
+            CHECK(std::abs(cl.struts[i].chordFactor - row.struts[i].first) < 5e-6);
+            CHECK(cl.struts[i].count == row.struts[i].second);
+            CHECK(cl.struts[i].name == std::string(1, static_cast<char>('A' + i)));
+        }
+        CHECK(hubsByValence(cl) == row.hubs);
+        CHECK((!d.cut || d.cut->minBaseStruts == 4));
+        checkBookkeeping(d, cl);
+    }
+    // The guides' 3/8 keeps about 0.414 of the height, their 5/8 about 0.594, with base hubs
+    // at 0.1716 and 0.1876 of the radius: 0.016 R out of level.
+    const Dome d38 = gdDome(3, 0, 3.0 / 8), d58 = gdDome(3, 0, 5.0 / 8);
+    CHECK(d38.cut->kept == doctest::Approx(0.414).epsilon(1e-3));
+    CHECK(d58.cut->kept == doctest::Approx(0.594).epsilon(1e-3));
+    CHECK(d38.cut->baseSpread == doctest::Approx(0.1876 - 0.1716).epsilon(1e-2));
+    CHECK(d58.cut->baseHubs == 15);
+    CHECK(gdDome(2, 0, 0.5).cut->baseSpread < 1e-12);
+}
+
+TEST_CASE("bend angles are asin(chord / 2R) on a sphere; axial angles their complement") {
+    for (const auto& [m, n] : std::vector<std::pair<int, int>>{{3, 0}, {2, 2}, {3, 1}, {4, 0}}) {
+        const Dome d = gdDome(m, n, 5.0 / 8, 2.5);
+        const CutList cl = makeCutList(d, {});
+        for (const StrutType& s : cl.struts) {
+            const double want = std::asin(s.length / (2 * 2.5)) * 180 / kPi;
+            CHECK(s.bend[0] == doctest::Approx(want).epsilon(1e-12));
+            CHECK(s.bend[1] == doctest::Approx(want).epsilon(1e-12));
+            CHECK(s.axial[0] == doctest::Approx(90 - want).epsilon(1e-12));
+        }
+        // 3V: 10.04, 11.64 and 11.90 degrees in the guides.
+        if (m == 3 && n == 0) {
+            CHECK(cl.struts[0].bend[0] == doctest::Approx(10.04).epsilon(5e-4));
+            CHECK(cl.struts[1].bend[0] == doctest::Approx(11.64).epsilon(5e-4));
+            CHECK(cl.struts[2].bend[0] == doctest::Approx(11.90).epsilon(5e-4));
+        }
+        // A hub's elevations are its struts' bends.
+        for (const HubType& h : cl.hubs) {
+            for (const HubStrut& x : h.struts) {
+                CHECK(x.elevation == doctest::Approx(cl.struts[x.strutType].bend[0]).epsilon(1e-9));
+            }
+        }
+    }
+}
+
+// Corner angle at hub v of face f, from the panel type (not from the 3D positions).
+double cornerAngleAt(const Dome& d, const CutList& cl, std::uint32_t f, std::uint32_t v) {
+    const auto c = d.sphere.face(f);
+    const std::size_t k = c.size();
+    const std::size_t at = static_cast<std::size_t>(std::find(c.begin(), c.end(), v) - c.begin());
+    const PanelType& t = cl.panels[static_cast<std::size_t>(cl.panelTypeOfFace[f])];
+    return t.cornerAngles[(at + k - cl.panelFirstCorner[f]) % k];
+}
+
+TEST_CASE("dihedral and corner angles at each hub are consistent") {
+    // GP hubs are trihedral: with corner angles a, b, c, the dihedral on the edge between the
+    // faces with a and b is acos((cos c - cos a cos b) / (sin a sin b)) (spherical law of
+    // cosines on the hub's vertex figure).
+    for (const auto& [m, n] : std::vector<std::pair<int, int>>{{2, 0}, {2, 1}, {3, 3}}) {
+        DomeOptions o;
+        const Dome d = makeDome(buildGoldberg(m, n), o);
+        const CutList cl = makeCutList(d, {});
+        checkBookkeeping(d, cl);
+        const Adjacency& adj = d.adjacency;
+        double worst = 0;
+        for (std::uint32_t v : d.hubs) {
+            const auto faces = adj.ringOfFaces(v);
+            REQUIRE(faces.size() == 3);
+            double a[3];
+            for (int i = 0; i < 3; ++i) {
+                a[i] = cornerAngleAt(d, cl, faces[static_cast<std::size_t>(i)], v) * kPi / 180;
+            }
+            // Ring edge i lies between ring faces i - 1 and i.
+            for (int i = 0; i < 3; ++i) {
+                const double x = a[(i + 2) % 3], y = a[i], opposite = a[(i + 1) % 3];
+                const double want = std::acos((std::cos(opposite) - std::cos(x) * std::cos(y)) /
+                                              (std::sin(x) * std::sin(y)));
+                // The dihedral of that edge, from the panel type of face i.
+                const std::uint32_t f = faces[static_cast<std::size_t>(i)];
+                const auto c = d.sphere.face(f);
+                const std::size_t k = c.size();
+                const std::size_t at =
+                    static_cast<std::size_t>(std::find(c.begin(), c.end(), v) - c.begin());
+                const PanelType& t = cl.panels[static_cast<std::size_t>(cl.panelTypeOfFace[f])];
+                // Face f's edges at v: (v -> next) and (prev -> v); edge i is v -> ring vertex i,
+                // which is f's outgoing edge at v.
+                const PanelEdge& e = t.edges[(at + k - cl.panelFirstCorner[f]) % k];
+                REQUIRE(e.dihedral.has_value());
+                worst = std::max(worst, std::abs(*e.dihedral * kPi / 180 - want));
+            }
+        }
+        INFO("GP(" << m << "," << n << ")");
+        CHECK(worst < 1e-9);
+    }
+    // Descartes: the angle defects of a closed polyhedron's hubs add up to 720 degrees.
+    for (const auto& [m, n] : std::vector<std::pair<int, int>>{{3, 0}, {2, 2}, {4, 1}}) {
+        const Dome d = gdDome(m, n, std::nullopt);
+        const CutList cl = makeCutList(d, {});
+        double defect = 0;
+        for (std::uint32_t v : d.hubs) {
+            double sum = 0;
+            for (std::uint32_t f : d.adjacency.ringOfFaces(v)) {
+                sum += cornerAngleAt(d, cl, f, v);
+            }
+            defect += 360 - sum;
+        }
+        CHECK(defect == doctest::Approx(720).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("GP domes keep whole panels: 12 pentagons and 10(T-1) hexagons on the sphere") {
+    for (const auto& [m, n] :
+         std::vector<std::pair<int, int>>{{1, 0}, {2, 1}, {3, 0}, {2, 2}, {5, 2}}) {
+        const std::int64_t t = m * m + m * n + n * n;
+        DomeOptions whole;
+        const Dome sphere = makeDome(buildGoldberg(m, n), whole);
+        const CutList cl = makeCutList(sphere, {});
+        std::map<std::size_t, std::int64_t> sides;
+        for (const PanelType& p : cl.panels) {
+            sides[p.sides] += static_cast<std::int64_t>(p.count);
+            CHECK(p.flatness < 1e-12);
+        }
+        CHECK(sides[5] == 12);
+        CHECK(sides[6] == 10 * (t - 1));
+        checkBookkeeping(sphere, cl);
+        DomeOptions half;
+        half.cut = 0.5;
+        const Dome dome = makeDome(buildGoldberg(m, n), half);
+        const CutList dl = makeCutList(dome, {});
+        INFO("GP(" << m << "," << n << ") 1/2");
+        checkBookkeeping(dome, dl);
+        for (std::uint32_t f : dome.panels) {
+            for (std::uint32_t v : dome.sphere.face(f)) {
+                CHECK(dome.hubKept[v]);
+            }
+        }
+    }
+}
+
+TEST_CASE("Class II and III domes are self-consistent, and mirror images agree") {
+    for (const auto& [m, n] :
+         std::vector<std::pair<int, int>>{{2, 2}, {2, 1}, {1, 2}, {3, 2}, {4, 1}, {5, 2}}) {
+        for (double cut : {0.5, 5.0 / 8, 3.0 / 8, 0.8}) {
+            INFO("GD(" << m << "," << n << ") cut " << cut);
+            const Dome d = gdDome(m, n, cut);
+            const CutList cl = makeCutList(d, {});
+            checkBookkeeping(d, cl);
+            CHECK(std::abs(d.cut->kept - cut) < 0.07);
+            const Dome mirror = gdDome(n, m, cut);
+            const CutList ml = makeCutList(mirror, {});
+            REQUIRE(ml.struts.size() == cl.struts.size());
+            for (std::size_t i = 0; i < cl.struts.size(); ++i) {
+                CHECK(ml.struts[i].count == cl.struts[i].count);
+                CHECK(ml.struts[i].length == doctest::Approx(cl.struts[i].length).epsilon(1e-12));
+            }
+            CHECK(ml.hubs.size() == cl.hubs.size());
+            CHECK(mirror.cut->kept == doctest::Approx(d.cut->kept).epsilon(1e-12));
+        }
+    }
+}
+
+TEST_CASE("each option changes only what it should") {
+    const Dome d = gdDome(3, 0, 5.0 / 8, 2500);
+    const CutList plain = makeCutList(d, {});
+    FabricationOptions offset;
+    offset.hubOffset = 30;
+    const CutList shorter = makeCutList(d, offset);
+    FabricationOptions overlap;
+    overlap.overlap = 12.5;
+    const CutList longer = makeCutList(d, overlap);
+    for (std::size_t i = 0; i < plain.struts.size(); ++i) {
+        CHECK(plain.struts[i].cutLength - shorter.struts[i].cutLength ==
+              doctest::Approx(60).epsilon(1e-12));
+        CHECK(longer.struts[i].cutLength - plain.struts[i].cutLength ==
+              doctest::Approx(25).epsilon(1e-12));
+        CHECK(shorter.struts[i].length == plain.struts[i].length);
+    }
+    // The radius scales lengths and areas; angles and counts stay.
+    const CutList small = makeCutList(gdDome(3, 0, 5.0 / 8, 1.0), {});
+    for (std::size_t i = 0; i < plain.struts.size(); ++i) {
+        CHECK(plain.struts[i].length ==
+              doctest::Approx(2500 * small.struts[i].length).epsilon(1e-12));
+        CHECK(plain.struts[i].bend[0] == doctest::Approx(small.struts[i].bend[0]).epsilon(1e-12));
+        CHECK(plain.struts[i].dihedralMin.value() ==
+              doctest::Approx(small.struts[i].dihedralMin.value()).epsilon(1e-12));
+        CHECK(plain.struts[i].count == small.struts[i].count);
+    }
+    CHECK(plain.panelArea == doctest::Approx(2500.0 * 2500.0 * small.panelArea).epsilon(1e-12));
+    CHECK(plain.hubs.size() == small.hubs.size());
+    // Inches are millimetres / 25.4.
+    const double inches = parseLength("2500mm", Unit::Inch, "r");
+    CHECK(inches == doctest::Approx(2500 / 25.4).epsilon(1e-15));
+    const CutList inch = makeCutList(gdDome(3, 0, 5.0 / 8, inches), {});
+    for (std::size_t i = 0; i < plain.struts.size(); ++i) {
+        CHECK(inch.struts[i].length ==
+              doctest::Approx(plain.struts[i].length / 25.4).epsilon(1e-12));
+    }
+    CHECK(parseLength("2.5m", Unit::Millimetre, "r") == 2500);
+    CHECK(parseLength("8ft", Unit::Inch, "r") == doctest::Approx(96).epsilon(1e-15));
+    CHECK(parseLength("42", Unit::Centimetre, "r") == 42);
+}
+
+TEST_CASE("panel bevels: half the outside angle, inner outline offset by t tan(bevel)") {
+    const Dome d = gdDome(3, 0, 5.0 / 8, 2500);
+    FabricationOptions o;
+    o.panelThickness = 12;
+    const CutList cl = makeCutList(d, o);
+    for (const PanelType& t : cl.panels) {
+        REQUIRE(t.innerOutline.size() == t.sides);
+        for (std::size_t j = 0; j < t.sides; ++j) {
+            const PanelEdge& e = t.edges[j];
+            CHECK(e.bevel ==
+                  doctest::Approx(e.dihedral ? (180 - *e.dihedral) / 2 : 0.0).epsilon(1e-12));
+            // Distance of both inner corners of edge j from the outer edge line.
+            const auto& a = t.outline[j];
+            const auto& b = t.outline[(j + 1) % t.sides];
+            const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+            for (const auto& q : {t.innerOutline[j], t.innerOutline[(j + 1) % t.sides]}) {
+                const double dist =
+                    ((b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])) / len;
+                CHECK(dist == doctest::Approx(12 * std::tan(e.bevel * kPi / 180)).epsilon(1e-9));
+            }
+        }
+    }
+    // A base panel's base edge is cut square: more panel types than without thickness.
+    CHECK(cl.panels.size() > makeCutList(d, {}).panels.size());
+}
+
+TEST_CASE("the cutting plan fits every stock piece and uses every strut once") {
+    const Dome d = gdDome(3, 0, 5.0 / 8, 2500);
+    FabricationOptions o;
+    o.hubOffset = 30;
+    o.stock = 6000;
+    o.kerf = 3;
+    const CutList cl = makeCutList(d, o);
+    REQUIRE(cl.plan.has_value());
+    std::map<std::size_t, std::size_t> used;
+    double need = 0;
+    for (const StockPiece& s : cl.plan->pieces) {
+        double sum = 0;
+        for (std::size_t t : s.cuts) {
+            ++used[t];
+            sum += cl.struts[t].cutLength + o.kerf;
+        }
+        CHECK(sum == doctest::Approx(s.used).epsilon(1e-12));
+        CHECK(sum <= 6000 + 1e-6);
+        CHECK(s.offcut == doctest::Approx(6000 - sum).epsilon(1e-9));
+        need += sum;
+    }
+    for (std::size_t t = 0; t < cl.struts.size(); ++t) {
+        CHECK(used[t] == cl.struts[t].count);
+    }
+    // First fit decreasing is within 11/9 OPT + 1 of the lower bound.
+    const double lower = std::ceil(need / 6000);
+    CHECK(static_cast<double>(cl.plan->pieces.size()) <= 11.0 / 9 * lower + 1);
+}
+
+TEST_CASE("flat base: base hubs level and on the sphere, changed struts typed apart") {
+    const Dome d = gdDome(3, 0, 5.0 / 8, 1.0, Up::Vertex, true);
+    CHECK(d.cut->baseSpread == 0);
+    for (std::uint32_t v : d.hubs) {
+        if (d.baseHub[v]) {
+            CHECK(d.sphere.positions[v].z == doctest::Approx(d.cut->baseHeight).epsilon(1e-15));
+            CHECK(norm(d.sphere.positions[v]) == doctest::Approx(1.0).epsilon(1e-14));
+        }
+    }
+    const CutList flat = makeCutList(d, {});
+    const CutList raw = makeCutList(gdDome(3, 0, 5.0 / 8), {});
+    checkBookkeeping(d, flat);
+    CHECK(flat.struts.size() > raw.struts.size());
+    std::size_t total = 0;
+    for (const auto& s : flat.struts) {
+        total += s.count;
+    }
+    CHECK(total == 165);
+}
+
+TEST_CASE("--up face and edge put an icosahedron face or edge centre on top") {
+    const Dome face = gdDome(3, 0, std::nullopt, 1.0, Up::Face);
+    const Dome edge = gdDome(2, 0, std::nullopt, 1.0, Up::Edge);
+    const Vec3 top{0, 0, 1};
+    // GD(3,0) has a hub at each icosahedron face centre; GD(2,0) at each edge midpoint.
+    double best = 0;
+    for (const Vec3& v : face.sphere.positions) {
+        best = std::max(best, dot(v, top));
+    }
+    CHECK(best == doctest::Approx(1.0).epsilon(1e-14));
+    best = 0;
+    for (const Vec3& v : edge.sphere.positions) {
+        best = std::max(best, dot(v, top));
+    }
+    CHECK(best == doctest::Approx(1.0).epsilon(1e-14));
+    // With a vertex up, the top hub is 5-valent.
+    const Dome vtx = gdDome(3, 0, 0.5);
+    const CutList cl = makeCutList(vtx, {});
+    std::uint32_t topHub = 0;
+    for (std::uint32_t v : vtx.hubs) {
+        if (vtx.sphere.positions[v].z > vtx.sphere.positions[topHub].z) {
+            topHub = v;
+        }
+    }
+    CHECK(cl.hubs[static_cast<std::size_t>(cl.hubTypeOfVertex[topHub])].valence == 5);
+}
+
+TEST_CASE("bad fabrication input is rejected with a typed error") {
+    const Polyhedron gd = buildGeodesic(3, 0, {2500});
+    for (double cut : {0.0, -0.1, 1.5, double(NAN)}) {
+        DomeOptions o;
+        o.cut = cut;
+        CHECK_THROWS_AS(makeDome(gd, o), Error);
+    }
+    const Dome d = gdDome(3, 0, 5.0 / 8, 2500);
+    FabricationOptions o;
+    o.kerf = -1;
+    CHECK_THROWS_AS(makeCutList(d, o), Error);
+    o = {};
+    o.hubOffset = 500; // the shortest strut is 871.5: 2 x 500 leaves nothing
+    CHECK_THROWS_AS(makeCutList(d, o), Error);
+    o = {};
+    o.stock = 900; // the longest strut is 1031
+    CHECK_THROWS_AS(makeCutList(d, o), Error);
+    o = {};
+    o.panelThickness = 5000;
+    CHECK_THROWS_AS(makeCutList(d, o), Error);
+    CHECK_THROWS_AS(parseLength("3furlong", Unit::Millimetre, "--stock"), Error);
+    CHECK_THROWS_AS(parseLength("abc", Unit::Millimetre, "--stock"), Error);
+    DomeOptions flat;
+    flat.flatBase = true;
+    flat.cut = 0.5;
+    CHECK_THROWS_AS(makeDome(buildGoldberg(2, 1), flat), Error);
+}
