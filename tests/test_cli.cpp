@@ -156,3 +156,105 @@ TEST_CASE("an unwritable output path fails cleanly") {
     CHECK(r.code == 4);
     CHECK(r.err.find("it is a folder") != std::string::npos);
 }
+
+TEST_CASE("cutlist: the 3V 5/8 dome of the issue, in metres from the radius's unit") {
+    const Run r =
+        geodome("cutlist gd 3 0 --radius 2.5m --cut 5/8 --hub-offset 30mm --stock 6m --kerf 3mm");
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["schema"] == "geodome.cutlist/1");
+    CHECK(j["units"] == "m");
+    CHECK(j["polyhedron"]["T"] == 9);
+    CHECK(j["polyhedron"]["class"] == "I");
+    CHECK(j["counts"]["struts"] == 165);
+    CHECK(j["counts"]["hubs"] == 61);
+    const double factors[] = {0.34862, 0.40355, 0.41241};
+    const int counts[] = {30, 55, 80};
+    REQUIRE(j["struts"].size() == 3);
+    for (int i = 0; i < 3; ++i) {
+        const auto& s = j["struts"][static_cast<std::size_t>(i)];
+        CHECK(s["count"] == counts[i]);
+        CHECK(std::abs(s["length"].get<double>() - 2.5 * factors[i]) < 2.5 * 5e-6);
+        CHECK(s["cutLength"].get<double>() ==
+              doctest::Approx(s["length"].get<double>() - 0.06).epsilon(1e-12));
+    }
+    CHECK(j["cut"]["kept"].get<double>() == doctest::Approx(0.594).epsilon(1e-3));
+    CHECK(j["plan"]["pieces"].get<int>() >= 1);
+    // --units in is millimetres / 25.4.
+    const auto mm = nlohmann::json::parse(geodome("cutlist gd 3 0 --radius 2500 --units mm").out);
+    const auto in = nlohmann::json::parse(geodome("cutlist gd 3 0 --radius 2500mm --units in").out);
+    CHECK(in["struts"][0]["length"].get<double>() ==
+          doctest::Approx(mm["struts"][0]["length"].get<double>() / 25.4).epsilon(1e-12));
+}
+
+TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
+    const std::string cases[] = {
+        "gd 3 0 --cut 5/8 --stock 6 --kerf 0.003 --panel-thickness 0.012",
+        "gd 2 0",
+        "gp 2 1 --cut 1/2 --radius 1200mm",
+        "gp 3 0 --dual centroid",
+        "gd 5 2 --cut 0.5 --up face --flat-base --units ft",
+        "gd 2 2 --cut 3/8 --up edge --hub-offset 0.01 --overlap 0.02",
+    };
+    std::string files;
+    int i = 0;
+    for (const std::string& c : cases) {
+        const fs::path f = scratch() / ("cut" + std::to_string(i++) + ".json");
+        const Run r = geodome("cutlist " + c + " -o " + f.string());
+        INFO(c << ": " << r.err);
+        REQUIRE(r.code == 0);
+        files += " " + f.string();
+    }
+    const std::string cmd = std::string("/usr/bin/python3 ") + GEODOME_SOURCE_DIR +
+                            "/tests/validate_schema.py " + GEODOME_SOURCE_DIR +
+                            "/schema/cutlist.schema.json" + files + " > " +
+                            (scratch() / "schema.log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    INFO(slurp(scratch() / "schema.log"));
+    CHECK(status == 0);
+    CHECK(slurp(scratch() / "schema.log") == "6 valid\n");
+}
+
+TEST_CASE("info prints the cut list as tables, inches to 1/16, and writes CSV") {
+    const fs::path dir = scratch() / "csv";
+    const Run r = geodome("info gd 3 0 --radius 8ft --units in --cut 5/8 --csv " + dir.string());
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("STRUTS (in)") != std::string::npos);
+    // 0.34862 x 96 in = 33.468 in: 33 7/16" to the nearest sixteenth.
+    CHECK(r.out.find("33 7/16\"") != std::string::npos);
+    CHECK(r.out.find("HUBS") != std::string::npos);
+    CHECK(r.out.find("PANELS") != std::string::npos);
+    const std::string struts = slurp(dir / "struts.csv");
+    CHECK(struts.rfind("type,count,length,", 0) == 0);
+    CHECK(lines(struts) == 4);
+    CHECK(slurp(dir / "hubs.csv").find("H1,") != std::string::npos);
+    CHECK(slurp(dir / "panels.csv").find("P1,3,") != std::string::npos);
+}
+
+TEST_CASE("bad cut-list input: one clear line and a non-zero exit") {
+    auto rejected = [](const std::string& args, const std::string& mentions) {
+        const fs::path target = scratch() / "bad-cut.json";
+        fs::remove(target);
+        const Run r = geodome("cutlist " + args + " -o " + target.string());
+        INFO(args << " -> " << r.err);
+        CHECK(r.code == 2);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find(mentions) != std::string::npos);
+        CHECK(!fs::exists(target));
+    };
+    rejected("gd 3 0 --cut 0", "--cut must be a fraction");
+    rejected("gd 3 0 --cut 1.5", "--cut must be a fraction");
+    rejected("gd 3 0 --cut -1/2", "--cut must be a fraction");
+    rejected("gd 3 0 --cut 5/0", "zero denominator");
+    rejected("gd 3 0 --cut half", "--cut must be a fraction");
+    rejected("gd 3 0 --radius 2.5m --stock 0.5m", "shorter than the longest strut");
+    rejected("gd 3 0 --radius 2.5m --stock 6m --kerf -3mm", "--kerf must be a length >= 0");
+    rejected("gd 3 0 --radius 2.5m --hub-offset 600mm", "with no length");
+    rejected("gd 3 0 --radius 2.5m --units furlong", "--units must be mm, cm, m, in or ft");
+    rejected("gd 3 0 --radius 2.5furlong", "unknown unit 'furlong'");
+    rejected("gd 3 0 --up sideways", "--up must be vertex, face or edge");
+    rejected("gp 2 1 --cut 1/2 --flat-base", "GD domes");
+    const Run csv = geodome("info gd 2 0 --csv /proc/no-such/dir");
+    CHECK(csv.code == 4);
+    CHECK(lines(csv.err) == 1);
+}

@@ -3,12 +3,16 @@
 // Exit codes: 0 done; 1 internal error; 2 bad input or usage; 3 too large for memory;
 // 4 an output could not be written. Every error is one line on stderr.
 #include "core/core.hpp"
+#include "emit/cutlist_writer.hpp"
 #include "emit/mesh_writer.hpp"
+#include "fab/fab.hpp"
 #include "output_file.hpp"
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fmt/core.h>
 #include <iostream>
 #include <map>
@@ -64,7 +68,7 @@ DualMode parseDual(const std::string& text) {
 // What every subcommand that makes a polyhedron takes.
 struct PolyhedronArgs {
     std::string kind, m, n;
-    double radius = 1.0;
+    std::string radius = "1";
     std::string dual = "planar";
 
     void addTo(CLI::App* cmd) {
@@ -74,7 +78,8 @@ struct PolyhedronArgs {
         cmd->add_option("n", n, "second index, a whole number >= 0 (n > m mirrors GD(n,m))")
             ->required();
         cmd->add_option("--radius,-r", radius,
-                        "GD: sphere through every vertex; GP: sphere every face touches")
+                        "GD: sphere through every vertex; GP: sphere every face touches. A "
+                        "length, with an optional unit: 2.5m, 1200mm, 96in")
             ->capture_default_str();
         cmd->add_option("--dual", dual,
                         "GP only: planar (flat faces, polar reciprocal) or centroid "
@@ -82,29 +87,129 @@ struct PolyhedronArgs {
             ->capture_default_str();
     }
 
-    Polyhedron build() const {
+    /// The unit the radius was typed in, if any ("2.5m" -> m).
+    std::optional<Unit> radiusUnit() const {
+        const auto at = radius.find_first_not_of("0123456789.+-eE");
+        return at == std::string::npos ? std::nullopt : parseUnit(radius.substr(at));
+    }
+
+    /// The polyhedron with its radius in `units` (a bare radius is already in them).
+    Polyhedron build(Unit units) const {
         const PolyhedronKind k = parseKind(kind);
         const std::int64_t mi = parseIndex("m", m), ni = parseIndex("n", n);
         checkIndices(mi, ni);
         const DualMode d = parseDual(dual);
+        const double r = parseLength(radius, units, "--radius");
         if (k == PolyhedronKind::Geodesic) {
-            return buildGeodesic(static_cast<int>(mi), static_cast<int>(ni), {radius});
+            return buildGeodesic(static_cast<int>(mi), static_cast<int>(ni), {r});
         }
-        return buildGoldberg(static_cast<int>(mi), static_cast<int>(ni), {radius, d});
+        return buildGoldberg(static_cast<int>(mi), static_cast<int>(ni), {r, d});
     }
+    /// For mesh files: the radius in the unit it was typed in.
+    Polyhedron build() const { return build(radiusUnit().value_or(Unit::Metre)); }
 };
 
-std::string className(int m, int n) {
-    if (m == 0 || n == 0) {
-        return "I";
+// A fraction as makers write it: 5/8, 0.6, 1/2.
+double parseFraction(const std::string& text) {
+    auto number = [&](std::string_view t) {
+        double v = 0;
+        const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v)) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--cut must be a fraction of the height in (0, 1], like 5/8 or 0.6: got '" +
+                            text + "'");
+        }
+        return v;
+    };
+    const auto slash = text.find('/');
+    if (slash == std::string::npos) {
+        return number(text);
     }
-    return m == n ? "II" : "III";
+    const double den = number(std::string_view(text).substr(slash + 1));
+    if (den == 0) {
+        throw Error(ErrorCode::InvalidInput, "--cut has a zero denominator: got '" + text + "'");
+    }
+    return number(std::string_view(text).substr(0, slash)) / den;
 }
+
+Up parseUp(const std::string& text) {
+    if (text == "vertex") {
+        return Up::Vertex;
+    }
+    if (text == "face") {
+        return Up::Face;
+    }
+    if (text == "edge") {
+        return Up::Edge;
+    }
+    throw Error(ErrorCode::InvalidInput, "--up must be vertex, face or edge: got '" + text + "'");
+}
+
+// What the cut list takes beyond the polyhedron.
+struct FabricationArgs {
+    std::string units, up = "vertex", cut, hubOffset = "0", overlap = "0", panelThickness = "0",
+                       stock, kerf = "0";
+    bool flatBase = false;
+
+    void addTo(CLI::App* cmd) {
+        cmd->add_option("--units", units,
+                        "output units: mm, cm, m, in, ft (default: the radius's unit, else m)");
+        cmd->add_option("--up", up, "on top: vertex (GD: 5-valent hub; GP: pentagon), face or edge")
+            ->capture_default_str();
+        cmd->add_option("--cut", cut,
+                        "keep this fraction of the sphere's height (5/8, 0.6), cut at the nearest "
+                        "ring of hubs with a clean base");
+        cmd->add_flag("--flat-base", flatBase, "GD: move the base hubs onto one level plane");
+        cmd->add_option("--hub-offset", hubOffset, "length taken off each strut end")
+            ->capture_default_str();
+        cmd->add_option("--overlap", overlap, "length added at each strut end (flattened conduit)")
+            ->capture_default_str();
+        cmd->add_option("--panel-thickness", panelThickness,
+                        "panel thickness, for edge bevels and inner outlines")
+            ->capture_default_str();
+        cmd->add_option("--stock", stock, "stock length to plan strut cuts from");
+        cmd->add_option("--kerf", kerf, "saw kerf per cut")->capture_default_str();
+    }
+
+    Unit outputUnits(const PolyhedronArgs& poly) const {
+        if (units.empty()) {
+            return poly.radiusUnit().value_or(Unit::Metre);
+        }
+        const auto u = parseUnit(units);
+        if (!u) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--units must be mm, cm, m, in or ft: got '" + units + "'");
+        }
+        return *u;
+    }
+
+    DomeOptions dome() const {
+        DomeOptions o;
+        o.up = parseUp(up);
+        if (!cut.empty()) {
+            o.cut = parseFraction(cut);
+        }
+        o.flatBase = flatBase;
+        return o;
+    }
+
+    FabricationOptions fabrication(Unit u) const {
+        FabricationOptions o;
+        o.hubOffset = parseLength(hubOffset, u, "--hub-offset");
+        o.overlap = parseLength(overlap, u, "--overlap");
+        o.panelThickness = parseLength(panelThickness, u, "--panel-thickness");
+        if (!stock.empty()) {
+            o.stock = parseLength(stock, u, "--stock");
+        }
+        o.kerf = parseLength(kerf, u, "--kerf");
+        return o;
+    }
+};
 
 void printInfo(const Polyhedron& p) {
     const Adjacency adj = computeAdjacency(p);
     const char* kind = p.kind == PolyhedronKind::Geodesic ? "GD" : "GP";
-    fmt::print("{}({},{})  class {}  T = {}\n", kind, p.m, p.n, className(p.m, p.n),
+    fmt::print("{}({},{})  class {}  T = {}\n", kind, p.m, p.n, polyhedronClass(p.m, p.n),
                p.triangulationNumber());
     std::map<std::size_t, std::size_t> valences, sides;
     for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
@@ -139,6 +244,33 @@ void printInfo(const Polyhedron& p) {
     }
 }
 
+// To a file (atomically) or, for "" and "-", to standard output.
+void writeText(const std::string& path, const std::string& text) {
+    if (path.empty() || path == "-") {
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        if (std::fflush(stdout) != 0) {
+            throw OutputError("cannot write to standard output");
+        }
+        return;
+    }
+    writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+void writeCsvFiles(const std::string& dir, const CutListView& view) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir)) {
+        throw OutputError("cannot write to folder " + dir + ": " +
+                          (ec ? ec.message() : std::string("not a folder")));
+    }
+    // Make all three before writing any, so a failure leaves none half-done.
+    const std::string struts = strutsCsv(view), hubs = hubsCsv(view), panels = panelsCsv(view);
+    const std::filesystem::path d(dir);
+    writeText((d / "struts.csv").string(), struts);
+    writeText((d / "hubs.csv").string(), hubs);
+    writeText((d / "panels.csv").string(), panels);
+}
+
 int run(int argc, char** argv) {
     CLI::App app{"geodome: geodesic domes and Goldberg polyhedra, GD(m,n) and GP(m,n), for "
                  "makers"};
@@ -154,9 +286,24 @@ int run(int argc, char** argv) {
     exportCmd->add_option("-o,--output", outPath, "output file (default: standard output)");
 
     PolyhedronArgs infoArgs;
-    CLI::App* infoCmd = app.add_subcommand("info", "print a summary: T, class, counts, edge "
-                                                   "lengths, planarity");
+    FabricationArgs infoFab;
+    std::string csvDir;
+    CLI::App* infoCmd = app.add_subcommand(
+        "info", "print a summary (T, class, counts, edge lengths, planarity) and the cut list "
+                "as tables");
     infoArgs.addTo(infoCmd);
+    infoFab.addTo(infoCmd);
+    infoCmd->add_option("--csv", csvDir, "also write struts.csv, hubs.csv, panels.csv here");
+
+    PolyhedronArgs cutArgs;
+    FabricationArgs cutFab;
+    std::string cutOut;
+    CLI::App* cutCmd = app.add_subcommand(
+        "cutlist", "print the cut list as JSON (schema geodome.cutlist/1): struts, hubs, "
+                   "panels, cutting plan");
+    cutArgs.addTo(cutCmd);
+    cutFab.addTo(cutCmd);
+    cutCmd->add_option("-o,--output", cutOut, "output file (default: standard output)");
 
     try {
         app.parse(argc, argv);
@@ -188,7 +335,23 @@ int run(int argc, char** argv) {
             writeFileAtomically(outPath, [&](std::ostream& out) { writeMesh(out, p, *fmtKind); });
         }
     } else if (*infoCmd) {
-        printInfo(infoArgs.build());
+        const Unit units = infoFab.outputUnits(infoArgs);
+        const Polyhedron p = infoArgs.build(units);
+        const Dome dome = makeDome(p, infoFab.dome());
+        const CutList cl = makeCutList(dome, infoFab.fabrication(units));
+        const CutListView view{dome, cl, units};
+        if (!csvDir.empty()) {
+            writeCsvFiles(csvDir, view);
+        }
+        printInfo(p);
+        fmt::print("\n{}", cutListTables(view));
+    } else if (*cutCmd) {
+        const Unit units = cutFab.outputUnits(cutArgs);
+        const Polyhedron p = cutArgs.build(units);
+        const Dome dome = makeDome(p, cutFab.dome());
+        const CutList cl = makeCutList(dome, cutFab.fabrication(units));
+        const std::string text = cutListJson({dome, cl, units}).dump(2) + "\n";
+        writeText(cutOut, text);
     }
     return kOk;
 }

@@ -1,0 +1,355 @@
+#include "cutlist_writer.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+
+namespace geodome {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const char* upName(Up u) {
+    switch (u) {
+    case Up::Vertex:
+        return "vertex";
+    case Up::Face:
+        return "face";
+    case Up::Edge:
+        return "edge";
+    }
+    return "vertex";
+}
+
+Json optionalNumber(const std::optional<double>& x) {
+    return x ? Json(*x) : Json(nullptr);
+}
+
+Json points(const std::vector<std::array<double, 2>>& pts) {
+    Json out = Json::array();
+    for (const auto& p : pts) {
+        out.push_back({p[0], p[1]});
+    }
+    return out;
+}
+
+std::string kindText(const Polyhedron& p) {
+    return fmt::format("{}({},{})", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n);
+}
+
+std::string dihedralText(const StrutType& s) {
+    if (!s.dihedralMin) {
+        return "-";
+    }
+    if (*s.dihedralMax - *s.dihedralMin < 0.005) {
+        return fmt::format("{:.2f}", *s.dihedralMin);
+    }
+    return fmt::format("{:.2f}-{:.2f}", *s.dihedralMin, *s.dihedralMax);
+}
+
+std::string letters(const CutList& cl, const std::vector<std::size_t>& cuts) {
+    std::string s;
+    for (std::size_t t : cuts) {
+        s += (s.empty() ? "" : " ") + cl.struts[t].name;
+    }
+    return s;
+}
+
+// Identical stock pieces, with how many of each.
+std::vector<std::pair<const StockPiece*, std::size_t>> patterns(const CuttingPlan& plan) {
+    std::vector<std::pair<const StockPiece*, std::size_t>> out;
+    std::map<std::vector<std::size_t>, std::size_t> at;
+    for (const StockPiece& s : plan.pieces) {
+        const auto [it, fresh] = at.try_emplace(s.cuts, out.size());
+        if (fresh) {
+            out.push_back({&s, 0});
+        }
+        ++out[it->second].second;
+    }
+    return out;
+}
+
+std::string humanArea(double value, Unit units) {
+    switch (units) {
+    case Unit::Millimetre:
+        return fmt::format("{:.0f}", value);
+    case Unit::Centimetre:
+    case Unit::Inch:
+        return fmt::format("{:.2f}", value);
+    case Unit::Metre:
+    case Unit::Foot:
+        return fmt::format("{:.4f}", value);
+    }
+    return fmt::format("{}", value);
+}
+
+} // namespace
+
+std::string humanLength(double value, Unit units) {
+    switch (units) {
+    case Unit::Millimetre:
+        return fmt::format("{:.1f}", value);
+    case Unit::Centimetre:
+        return fmt::format("{:.2f}", value);
+    case Unit::Metre:
+        return fmt::format("{:.4f}", value);
+    case Unit::Inch:
+    case Unit::Foot: {
+        const double inches = units == Unit::Foot ? value * 12.0 : value;
+        const auto sixteenths = static_cast<long long>(std::llround(std::abs(inches) * 16.0));
+        long long whole = sixteenths / 16, frac = sixteenths % 16, den = 16;
+        while (frac != 0 && frac % 2 == 0) {
+            frac /= 2;
+            den /= 2;
+        }
+        std::string s = inches < 0 ? "-" : "";
+        if (units == Unit::Foot && whole >= 12) {
+            s += fmt::format("{}' ", whole / 12);
+            whole %= 12;
+        }
+        if (frac == 0) {
+            s += fmt::format("{}\"", whole);
+        } else {
+            s += whole ? fmt::format("{} {}/{}\"", whole, frac, den)
+                       : fmt::format("{}/{}\"", frac, den);
+        }
+        return s;
+    }
+    }
+    return fmt::format("{}", value);
+}
+
+Json cutListJson(const CutListView& v) {
+    const Polyhedron& p = v.dome.sphere;
+    const CutList& cl = v.cutList;
+    Json j;
+    j["schema"] = "geodome.cutlist/1";
+    j["polyhedron"] = {{"kind", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP"},
+                       {"m", p.m},
+                       {"n", p.n},
+                       {"T", p.triangulationNumber()},
+                       {"class", polyhedronClass(p.m, p.n)},
+                       {"dual", p.kind == PolyhedronKind::Goldberg
+                                    ? Json(p.dual == DualMode::Planar ? "planar" : "centroid")
+                                    : Json(nullptr)}};
+    j["radius"] = p.radius;
+    j["units"] = std::string(unitName(v.units));
+    j["up"] = upName(v.dome.up);
+    if (v.dome.cut) {
+        const CutReport& c = *v.dome.cut;
+        j["cut"] = {{"requested", c.requested},   {"kept", c.kept},
+                    {"baseHeight", c.baseHeight}, {"baseHubs", c.baseHubs},
+                    {"baseRadius", c.baseRadius}, {"baseSpread", c.baseSpread},
+                    {"flatBase", c.flatBase},     {"minBaseStruts", c.minBaseStruts}};
+    } else {
+        j["cut"] = nullptr;
+    }
+    j["options"] = {{"hubOffset", cl.options.hubOffset},
+                    {"overlap", cl.options.overlap},
+                    {"panelThickness", cl.options.panelThickness},
+                    {"stock", optionalNumber(cl.options.stock)},
+                    {"kerf", cl.options.kerf}};
+    j["counts"] = {{"struts", v.dome.struts.size()},
+                   {"hubs", v.dome.hubs.size()},
+                   {"panels", v.dome.panels.size()}};
+
+    Json struts = Json::array();
+    for (const StrutType& s : cl.struts) {
+        struts.push_back(
+            {{"type", s.name},
+             {"count", s.count},
+             {"length", s.length},
+             {"chordFactor", s.chordFactor},
+             {"cutLength", s.cutLength},
+             {"bend", {s.bend[0], s.bend[1]}},
+             {"axial", {s.axial[0], s.axial[1]}},
+             {"dihedral",
+              {{"min", optionalNumber(s.dihedralMin)}, {"max", optionalNumber(s.dihedralMax)}}}});
+    }
+    j["struts"] = std::move(struts);
+
+    Json hubs = Json::array();
+    for (const HubType& h : cl.hubs) {
+        Json hs = Json::array();
+        for (const HubStrut& s : h.struts) {
+            hs.push_back({{"strut", cl.struts[s.strutType].name},
+                          {"azimuth", s.azimuth},
+                          {"elevation", s.elevation}});
+        }
+        hubs.push_back({{"type", h.name},
+                        {"valence", h.valence},
+                        {"count", h.count},
+                        {"base", h.base},
+                        {"struts", std::move(hs)},
+                        {"neighbourAngles", h.neighbourAngles}});
+    }
+    j["hubs"] = std::move(hubs);
+
+    Json panels = Json::array();
+    for (const PanelType& t : cl.panels) {
+        Json edges = Json::array();
+        for (const PanelEdge& e : t.edges) {
+            edges.push_back({{"length", e.length},
+                             {"strut", cl.struts[e.strutType].name},
+                             {"bevel", e.bevel},
+                             {"dihedral", optionalNumber(e.dihedral)}});
+        }
+        Json pj = {{"type", t.name},
+                   {"sides", t.sides},
+                   {"count", t.count},
+                   {"area", t.area},
+                   {"outline", points(t.outline)},
+                   {"edges", std::move(edges)},
+                   {"cornerAngles", t.cornerAngles},
+                   {"flatness", t.flatness}};
+        pj["innerOutline"] = t.innerOutline.empty() ? Json(nullptr) : points(t.innerOutline);
+        panels.push_back(std::move(pj));
+    }
+    j["panels"] = std::move(panels);
+    j["panelArea"] = cl.panelArea;
+
+    if (cl.plan) {
+        Json pieces = Json::array();
+        for (const auto& [piece, count] : patterns(*cl.plan)) {
+            Json cuts = Json::array();
+            for (std::size_t t : piece->cuts) {
+                cuts.push_back(cl.struts[t].name);
+            }
+            pieces.push_back({{"count", count},
+                              {"cuts", std::move(cuts)},
+                              {"used", piece->used},
+                              {"offcut", piece->offcut}});
+        }
+        const double total = cl.plan->stock * static_cast<double>(cl.plan->pieces.size());
+        j["plan"] = {{"stock", cl.plan->stock},
+                     {"kerf", cl.plan->kerf},
+                     {"pieces", cl.plan->pieces.size()},
+                     {"waste", cl.plan->waste},
+                     {"wasteFraction", total > 0 ? cl.plan->waste / total : 0.0},
+                     {"patterns", std::move(pieces)}};
+    } else {
+        j["plan"] = nullptr;
+    }
+    return j;
+}
+
+std::string cutListTables(const CutListView& v) {
+    const Polyhedron& p = v.dome.sphere;
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    // A length with its unit; feet and inches carry their own marks.
+    const bool marked = v.units == Unit::Inch || v.units == Unit::Foot;
+    auto lenU = [&](double x) { return marked ? len(x) : len(x) + " " + u; };
+    std::string s;
+    s += fmt::format("{}  class {}  T = {}  radius {}  {} on top\n", kindText(p),
+                     polyhedronClass(p.m, p.n), p.triangulationNumber(), lenU(p.radius),
+                     upName(v.dome.up));
+    if (v.dome.cut) {
+        const CutReport& c = *v.dome.cut;
+        s += fmt::format(
+            "cut: asked {:.4f} of the height, kept {:.4f}; base ring {} hubs, radius {}, "
+            "{} from level{}{}\n",
+            c.requested, c.kept, c.baseHubs, lenU(c.baseRadius), lenU(c.baseSpread),
+            c.flatBase ? " (flattened)" : "",
+            c.minBaseStruts == 3 ? "; zigzag base, valley hubs keep 3 struts" : "");
+    } else {
+        s += "whole sphere\n";
+    }
+    s += fmt::format("{} struts, {} hubs, {} panels\n\n", v.dome.struts.size(), v.dome.hubs.size(),
+                     v.dome.panels.size());
+
+    s += fmt::format("STRUTS ({})\n{:<5}{:>6}{:>14}{:>10}{:>14}{:>16}{:>16}{:>16}\n", u, "type",
+                     "count", "chord", "factor", "cut", "bend deg", "axial deg", "dihedral deg");
+    for (const StrutType& t : cl.struts) {
+        s += fmt::format("{:<5}{:>6}{:>14}{:>10.5f}{:>14}{:>16}{:>16}{:>16}\n", t.name, t.count,
+                         len(t.length), t.chordFactor, len(t.cutLength),
+                         fmt::format("{:.2f} {:.2f}", t.bend[0], t.bend[1]),
+                         fmt::format("{:.2f} {:.2f}", t.axial[0], t.axial[1]), dihedralText(t));
+    }
+
+    s += "\nHUBS (struts counter-clockwise from outside: type azimuth/elevation in degrees)\n";
+    s += fmt::format("{:<5}{:>8}{:>6}{:>6}  {}\n", "type", "valence", "count", "base", "struts");
+    for (const HubType& h : cl.hubs) {
+        std::string st;
+        for (const HubStrut& x : h.struts) {
+            st += fmt::format("{}{} {:.2f}/{:.2f}", st.empty() ? "" : ", ",
+                              cl.struts[x.strutType].name, x.azimuth, x.elevation);
+        }
+        s += fmt::format("{:<5}{:>8}{:>6}{:>6}  {}\n", h.name, h.valence, h.count,
+                         h.base ? "yes" : "", st);
+    }
+
+    s += fmt::format("\nPANELS ({}; edges: strut length, corner angles in degrees)\n", u);
+    s += fmt::format("{:<5}{:>6}{:>6}{:>16}  {}\n", "type", "sides", "count", "area",
+                     "edges / corner angles");
+    for (const PanelType& t : cl.panels) {
+        std::string e, a;
+        for (std::size_t i = 0; i < t.edges.size(); ++i) {
+            e += fmt::format("{}{} {}", e.empty() ? "" : ", ", cl.struts[t.edges[i].strutType].name,
+                             len(t.edges[i].length));
+            a += fmt::format("{}{:.2f}", a.empty() ? "" : " ", t.cornerAngles[i]);
+        }
+        s += fmt::format("{:<5}{:>6}{:>6}{:>16}  {} / {}\n", t.name, t.sides, t.count,
+                         humanArea(t.area, v.units), e, a);
+    }
+    s += fmt::format("total panel area {} {}^2\n", humanArea(cl.panelArea, v.units), u);
+
+    if (cl.plan) {
+        const CuttingPlan& pl = *cl.plan;
+        const double total = pl.stock * static_cast<double>(pl.pieces.size());
+        s += fmt::format("\nCUTTING PLAN: stock {}, kerf {}: {} pieces, waste {} ({:.1f}%)\n",
+                         lenU(pl.stock), lenU(pl.kerf), pl.pieces.size(), lenU(pl.waste),
+                         total > 0 ? 100 * pl.waste / total : 0.0);
+        for (const auto& [piece, count] : patterns(pl)) {
+            s += fmt::format("{:>5} x  {}   offcut {}\n", count, letters(cl, piece->cuts),
+                             lenU(piece->offcut));
+        }
+    }
+    return s;
+}
+
+std::string strutsCsv(const CutListView& v) {
+    std::string s =
+        "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
+        "dihedral_max,units\n";
+    for (const StrutType& t : v.cutList.struts) {
+        s += fmt::format(
+            "{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n", t.name, t.count,
+            t.length, t.chordFactor, t.cutLength, t.bend[0], t.bend[1], t.axial[0], t.axial[1],
+            t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
+            t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "", unitName(v.units));
+    }
+    return s;
+}
+
+std::string hubsCsv(const CutListView& v) {
+    std::string s = "type,valence,count,base,strut_index,strut,azimuth,elevation,angle_to_next\n";
+    for (const HubType& h : v.cutList.hubs) {
+        for (std::size_t i = 0; i < h.struts.size(); ++i) {
+            const HubStrut& x = h.struts[i];
+            s += fmt::format(
+                "{},{},{},{},{},{},{:.4f},{:.4f},{}\n", h.name, h.valence, h.count,
+                h.base ? "yes" : "no", i, v.cutList.struts[x.strutType].name, x.azimuth,
+                x.elevation,
+                i < h.neighbourAngles.size() ? fmt::format("{:.4f}", h.neighbourAngles[i]) : "");
+        }
+    }
+    return s;
+}
+
+std::string panelsCsv(const CutListView& v) {
+    std::string s = "type,sides,count,area,edge_index,strut,length,corner_angle,bevel,x,y,units\n";
+    for (const PanelType& t : v.cutList.panels) {
+        for (std::size_t i = 0; i < t.edges.size(); ++i) {
+            s += fmt::format("{},{},{},{:.6f},{},{},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{}\n",
+                             t.name, t.sides, t.count, t.area, i,
+                             v.cutList.struts[t.edges[i].strutType].name, t.edges[i].length,
+                             t.cornerAngles[i], t.edges[i].bevel, t.outline[i][0], t.outline[i][1],
+                             unitName(v.units));
+        }
+    }
+    return s;
+}
+
+} // namespace geodome

@@ -1,0 +1,32 @@
+// The cut list as JSON (schema geodome.cutlist/1, schema/cutlist.schema.json), as tables
+// for people, and as CSV for spreadsheets.
+#pragma once
+
+#include "fab/fab.hpp"
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace geodome {
+
+/// Everything that describes one cut list.
+struct CutListView {
+    const Dome& dome;
+    const CutList& cutList;
+    Unit units;
+};
+
+nlohmann::ordered_json cutListJson(const CutListView& v);
+
+/// The cut list as fmt tables; lengths in inches are shown to 1/16.
+std::string cutListTables(const CutListView& v);
+
+/// struts.csv, hubs.csv, panels.csv: one row per strut type, per hub strut, per panel edge.
+std::string strutsCsv(const CutListView& v);
+std::string hubsCsv(const CutListView& v);
+std::string panelsCsv(const CutListView& v);
+
+/// A length for people: fixed decimals by unit, or feet and inches to 1/16 for in and ft.
+std::string humanLength(double value, Unit units);
+
+} // namespace geodome
