@@ -280,7 +280,8 @@ std::string cutListTables(const CutListView& v) {
                          h.base ? "yes" : "", st);
     }
 
-    s += fmt::format("\nPANELS ({}; edges: strut length, corner angles in degrees)\n", u);
+    s += fmt::format("\nPANELS ({}; edges: strut length{}, corner angles in degrees)\n", u,
+                     cl.options.panelThickness > 0 ? " bevel" : "");
     s += fmt::format("{:<5}{:>6}{:>6}{:>16}  {}\n", "type", "sides", "count", "area",
                      "edges / corner angles");
     for (const PanelType& t : cl.panels) {
@@ -288,6 +289,9 @@ std::string cutListTables(const CutListView& v) {
         for (std::size_t i = 0; i < t.edges.size(); ++i) {
             e += fmt::format("{}{} {}", e.empty() ? "" : ", ", cl.struts[t.edges[i].strutType].name,
                              len(t.edges[i].length));
+            if (!t.innerOutline.empty()) {
+                e += fmt::format(" bevel {:.2f}", t.edges[i].bevel);
+            }
             a += fmt::format("{}{:.2f}", a.empty() ? "" : " ", t.cornerAngles[i]);
         }
         s += fmt::format("{:<5}{:>6}{:>6}{:>16}  {} / {}\n", t.name, t.sides, t.count,
