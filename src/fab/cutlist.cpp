@@ -321,9 +321,7 @@ void typeHubs(const Dome& d, CutList& out) {
 
 // ---- panels ----------------------------------------------------------------------------
 
-struct PanelFrame {
-    Vec3 origin, x, y, normal;
-};
+using PanelFrame = PanelPlacement;
 
 PanelFrame panelFrame(const Polyhedron& p, std::uint32_t f, std::size_t first) {
     const auto c = p.face(f);
@@ -517,6 +515,10 @@ CuttingPlan planCuts(const CutList& cl) {
 }
 
 } // namespace
+
+PanelPlacement panelPlacement(const Dome& dome, const CutList& cutList, std::uint32_t face) {
+    return panelFrame(dome.sphere, face, cutList.panelFirstCorner[face]);
+}
 
 std::string strutLetter(std::size_t index) {
     std::string s;

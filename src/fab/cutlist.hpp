@@ -112,6 +112,13 @@ struct CutList {
 /// that leaves a strut no length, or stock shorter than the longest strut plus a kerf.
 CutList makeCutList(const Dome& dome, const FabricationOptions& options);
 
+/// Where face f's panel sits: its type's outline corner 0 at origin, edge 0 along x, the
+/// outline's plane spanned by x and y, normal outward.
+struct PanelPlacement {
+    Vec3 origin, x, y, normal;
+};
+PanelPlacement panelPlacement(const Dome& dome, const CutList& cutList, std::uint32_t face);
+
 /// "A".."Z", "AA", "AB", ...
 std::string strutLetter(std::size_t index);
 

@@ -7,4 +7,5 @@
 
 #include "cutlist.hpp"
 #include "dome.hpp"
+#include "frame_mesh.hpp"
 #include "units.hpp"
