@@ -45,17 +45,30 @@ target_include_directories(geodome_core PUBLIC src)
 target_link_libraries(geodome_core PRIVATE geodome::options)
 
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
-add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/units.cpp)
+add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/frame_mesh.cpp
+  src/fab/units.cpp src/fab/detail/convex_hull.cpp)
 add_library(geodome::fab ALIAS geodome_fab)
 target_link_libraries(geodome_fab PUBLIC geodome::core PRIVATE geodome::options)
 
+# templates/ built into the program (emit/templates.hpp reads them).
+file(GLOB GEODOME_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.scad
+  ${PROJECT_SOURCE_DIR}/templates/*.in ${PROJECT_SOURCE_DIR}/templates/*.svg)
+set(GEODOME_EMBEDDED ${PROJECT_BINARY_DIR}/embedded_templates.cpp)
+add_custom_command(OUTPUT ${GEODOME_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${GEODOME_EMBEDDED} -DDIR=${PROJECT_SOURCE_DIR}/templates
+    -P ${PROJECT_SOURCE_DIR}/cmake/embed_templates.cmake
+  DEPENDS ${GEODOME_TEMPLATES} ${PROJECT_SOURCE_DIR}/cmake/embed_templates.cmake
+  COMMENT "Embedding templates/")
+
 # Emitters: text formats built from the core's and the fabrication layer's data.
-add_library(geodome_emit src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp)
+add_library(geodome_emit src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp
+  src/emit/scad_project.cpp src/emit/stl.cpp src/emit/templates.cpp ${GEODOME_EMBEDDED})
+target_include_directories(geodome_emit PUBLIC src)
 add_library(geodome::emit ALIAS geodome_emit)
 target_link_libraries(geodome_emit PUBLIC geodome::core geodome::fab nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt geodome::options)
 
-add_executable(geodome src/cli/main.cpp src/cli/output_file.cpp)
+add_executable(geodome src/cli/main.cpp src/cli/output_file.cpp src/cli/render.cpp)
 target_link_libraries(geodome PRIVATE geodome::core geodome::fab geodome::emit fmt::fmt CLI11::CLI11
   geodome::options)
 

@@ -1,0 +1,219 @@
+#include "scad_project.hpp"
+
+#include "core/error.hpp"
+#include "templates.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <sstream>
+
+namespace geodome {
+namespace {
+
+using Json = nlohmann::json;
+
+std::string number(double x) {
+    return Json(x).dump();
+}
+
+std::string domeName(const Dome& d) {
+    const Polyhedron& p = d.sphere;
+    std::string s =
+        fmt::format("{}({},{})", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n);
+    if (d.cut) {
+        s += fmt::format(", {:.4f} of the height", d.cut->kept);
+    }
+    return s;
+}
+
+void checkOptions(const ScadOptions& o) {
+    auto positive = [](double v, const char* what) {
+        if (!std::isfinite(v) || v <= 0) {
+            throw Error(ErrorCode::InvalidInput, std::string(what) + " must be a length > 0");
+        }
+    };
+    auto nonNegative = [](double v, const char* what) {
+        if (!std::isfinite(v) || v < 0) {
+            throw Error(ErrorCode::InvalidInput, std::string(what) + " must be a length >= 0");
+        }
+    };
+    positive(o.strutDiameter, "--strut-diameter");
+    positive(o.socketDepth, "--socket-depth");
+    positive(o.wall, "--wall");
+    positive(o.panelThickness, "--panel-thickness");
+    nonNegative(o.clearance, "--clearance");
+    nonNegative(o.boltHole, "--bolt-hole");
+    if (o.boltHole >= o.socketDepth) {
+        throw Error(ErrorCode::InvalidInput, "--bolt-hole must be smaller than --socket-depth");
+    }
+}
+
+} // namespace
+
+double socketHubOffset(const Dome& dome, const ScadOptions& o) {
+    double offset = 0;
+    const double needed = o.strutDiameter / 2 + o.clearance + o.wall / 2;
+    for (std::uint32_t v : dome.hubs) {
+        offset = std::max(offset, needed / std::sin(smallestStrutAngle(dome, v) / 2));
+    }
+    return offset;
+}
+
+std::string partsCsv(const std::vector<ProjectPart>& parts) {
+    std::string s = "scad,stl,kind,name,count\n";
+    for (const ProjectPart& p : parts) {
+        s += fmt::format("{},{},{},{},{}\n", p.scad, p.stl, p.kind, p.name, p.count);
+    }
+    return s;
+}
+
+std::vector<ProjectPart> parsePartsCsv(const std::string& text) {
+    std::vector<ProjectPart> out;
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line); // header
+    while (std::getline(in, line)) {
+        std::istringstream row(line);
+        ProjectPart p;
+        std::string count;
+        if (std::getline(row, p.scad, ',') && std::getline(row, p.stl, ',') &&
+            std::getline(row, p.kind, ',') && std::getline(row, p.name, ',') &&
+            std::getline(row, count)) {
+            p.count = static_cast<std::size_t>(std::stoul(count));
+            out.push_back(p);
+        }
+    }
+    return out;
+}
+
+ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
+    checkOptions(o);
+    const Dome& d = view.dome;
+    const CutList& cl = view.cutList;
+    const double mm = millimetresPer(view.units); // the project is in mm
+    const std::string dome = domeName(d);
+
+    FrameMeshOptions frameOptions;
+    frameOptions.strutDiameter = o.strutDiameter;
+    frameOptions.sides = o.frameSides;
+    frameOptions.nodeFactor = o.nodeFactor;
+    const TriangleMesh frame = fuseFrame(d, frameOptions);
+    double node = 0;
+    for (std::uint32_t v : d.hubs) {
+        node = std::max(node, nodeDistance(d, v, frameOptions));
+    }
+
+    Json strutTypes = Json::array();
+    for (const StrutType& s : cl.struts) {
+        strutTypes.push_back({s.name, s.length * mm});
+    }
+    Json hubTypes = Json::array();
+    for (const HubType& h : cl.hubs) {
+        Json sockets = Json::array();
+        for (const HubStrut& s : h.struts) {
+            sockets.push_back({s.azimuth, s.elevation, cl.struts[s.strutType].name});
+        }
+        hubTypes.push_back({h.name, h.count, h.base, sockets});
+    }
+    Json panelTypes = Json::array();
+    for (const PanelType& t : cl.panels) {
+        Json outline = Json::array(), bevels = Json::array(), struts = Json::array();
+        for (std::size_t i = 0; i < t.sides; ++i) {
+            outline.push_back({t.outline[i][0] * mm, t.outline[i][1] * mm});
+            bevels.push_back(t.edges[i].bevel);
+            struts.push_back(cl.struts[t.edges[i].strutType].name);
+        }
+        panelTypes.push_back({t.name, t.count, outline, bevels, struts});
+    }
+    Json places = Json::array();
+    for (std::uint32_t f : d.panels) {
+        const PanelPlacement pl = panelPlacement(d, cl, f);
+        const Vec3 o3 = mm * pl.origin;
+        places.push_back({cl.panels[static_cast<std::size_t>(cl.panelTypeOfFace[f])].name,
+                          {{pl.x.x, pl.y.x, pl.normal.x, o3.x},
+                           {pl.x.y, pl.y.y, pl.normal.y, o3.y},
+                           {pl.x.z, pl.y.z, pl.normal.z, o3.z},
+                           {0, 0, 0, 1}}});
+    }
+    Json hubs = Json::array(), struts = Json::array();
+    std::vector<std::int64_t> hubIndex(d.sphere.vertexCount(), -1);
+    for (std::uint32_t v : d.hubs) {
+        hubIndex[v] = static_cast<std::int64_t>(hubs.size());
+        const Vec3 q = mm * d.sphere.positions[v];
+        hubs.push_back({q.x, q.y, q.z});
+    }
+    for (std::uint32_t e : d.struts) {
+        struts.push_back(
+            {hubIndex[d.adjacency.edgeVertices[e][0]], hubIndex[d.adjacency.edgeVertices[e][1]]});
+    }
+    Json points = Json::array(), faces = Json::array();
+    for (const Vec3& q : frame.points) {
+        points.push_back({q.x * mm, q.y * mm, q.z * mm});
+    }
+    for (const auto& t : frame.triangles) {
+        faces.push_back({t[0], t[2], t[1]}); // OpenSCAD wants faces clockwise from outside
+    }
+
+    ScadProject project;
+    project.files.push_back({"geodome.scad", std::string(templateText("geodome.scad"))});
+    project.files.push_back(
+        {"dome_data.scad",
+         fillTemplate(
+             templateText("dome_data.scad.in"),
+             {{"DOME", dome},
+              {"STRUT_DIAMETER", number(o.strutDiameter * mm)},
+              {"CLEARANCE", number(o.clearance * mm)},
+              {"SOCKET_DEPTH", number(o.socketDepth * mm)},
+              {"WALL", number(o.wall * mm)},
+              {"BOLT_HOLE", number(o.boltHole * mm)},
+              {"CORE", Json(o.cylinderCore ? "cylinder" : "sphere").dump()},
+              {"LABELS", o.labels ? "true" : "false"},
+              {"PANEL_THICKNESS", number(o.panelThickness * mm)},
+              {"FRAME_STRUT_DIAMETER", number(o.strutDiameter * mm)},
+              {"FRAME_NODE_DIAMETER", number(2 * std::hypot(node, o.strutDiameter / 2) * mm)},
+              {"STRUT_TYPES", strutTypes.dump()},
+              {"HUB_TYPES", hubTypes.dump()},
+              {"PANEL_TYPES", panelTypes.dump()},
+              {"PANEL_PLACES", places.dump()},
+              {"FRAME_HUBS", hubs.dump()},
+              {"FRAME_STRUTS", struts.dump()},
+              {"FRAME_SUMMARY", fmt::format("{} hubs, {} struts, {}-sided, {} points, {} triangles",
+                                            d.hubs.size(), d.struts.size(), o.frameSides,
+                                            frame.points.size(), frame.triangles.size())},
+              {"FRAME_POINTS", points.dump()},
+              {"FRAME_FACES", faces.dump()}})});
+
+    auto part = [&](const std::string& tpl, const std::string& stem, const std::string& kind,
+                    const std::string& name, std::size_t count, bool render) {
+        project.files.push_back(
+            {stem + ".scad", fillTemplate(templateText(tpl), {{"NAME", name},
+                                                              {"DOME", dome},
+                                                              {"COUNT", std::to_string(count)},
+                                                              {"STEM", stem}})});
+        if (render) {
+            project.parts.push_back({stem + ".scad", stem + ".stl", kind, name, count});
+        }
+    };
+    for (const HubType& h : cl.hubs) {
+        if (o.plateHubs) {
+            part("part_hub_plate.scad.in", "hub_" + h.name, "hub", h.name, h.count, true);
+        } else {
+            part("part_hub.scad.in", "hub_" + h.name, "hub", h.name, h.count, true);
+        }
+    }
+    for (const PanelType& t : cl.panels) {
+        part("part_panel.scad.in", "panel_" + t.name, "panel", t.name, t.count, true);
+    }
+    for (const StrutType& s : cl.struts) {
+        part("part_strut.scad.in", "strut_" + s.name, "strut", s.name, s.count, false);
+    }
+    project.files.push_back({"frame.scad", fillTemplate(templateText("part_frame.scad.in"),
+                                                        {{"DOME", dome}, {"STEM", "frame"}})});
+    project.parts.push_back({"frame.scad", "frame.stl", "frame", "frame", 1});
+    project.files.push_back(
+        {"shell.scad", fillTemplate(templateText("part_shell.scad.in"), {{"DOME", dome}})});
+    project.files.push_back({"parts.csv", partsCsv(project.parts)});
+    return project;
+}
+
+} // namespace geodome

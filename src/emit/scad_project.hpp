@@ -1,0 +1,57 @@
+// An OpenSCAD project for a dome: the library (templates/geodome.scad), the dome's numbers
+// (dome_data.scad), and one small .scad per hub type, panel type and strut type, plus the
+// frame and the panel shell. All text comes from templates/; this fills in data.
+#pragma once
+
+#include "cutlist_writer.hpp"
+#include "fab/fab.hpp"
+
+#include <string>
+#include <vector>
+
+namespace geodome {
+
+struct ScadOptions {
+    // Lengths in the dome's units; the project is written in mm.
+    double strutDiameter = 0;  // outer diameter of the struts, > 0
+    double clearance = 0;      // added to each socket's radius
+    double socketDepth = 0;    // how far a strut goes into its socket, > 0
+    double wall = 0;           // socket wall, > 0
+    double boltHole = 0;       // bolt across each socket; 0 for none
+    double panelThickness = 0; // > 0
+    bool labels = false;       // engrave hub and strut names
+    bool cylinderCore = false; // a puck instead of a ball at the hub's centre
+    bool plateHubs = false;    // bolted plates instead of socket hubs
+    int frameSides = 16;       // sides of each strut prism in the fused frame
+    double nodeFactor = 1.25;  // see FrameMeshOptions
+};
+
+/// Where a strut ends in a socket hub: the library's hub_offset, the same for every hub,
+/// so that neighbouring sockets keep half a wall apart at the tightest hub:
+/// max over hubs of (d/2 + clearance + wall/2) / sin(smallest strut angle / 2).
+double socketHubOffset(const Dome& dome, const ScadOptions& options);
+
+struct ProjectFile {
+    std::string name; // file name inside the project folder
+    std::string text;
+};
+
+/// A part to render and print: its .scad, the .stl it renders to, what it is, how many.
+struct ProjectPart {
+    std::string scad, stl, kind, name;
+    std::size_t count = 0;
+};
+
+struct ScadProject {
+    std::vector<ProjectFile> files; // geodome.scad, dome_data.scad, the parts, parts.csv
+    std::vector<ProjectPart> parts; // hubs, panels and the frame: what --stl renders
+};
+
+/// Throws Error(InvalidInput) for out-of-range options, or struts too thick for the dome.
+ScadProject makeScadProject(const CutListView& view, const ScadOptions& options);
+
+/// parts.csv: "scad,stl,kind,name,count", one row per part to render.
+std::string partsCsv(const std::vector<ProjectPart>& parts);
+std::vector<ProjectPart> parsePartsCsv(const std::string& text);
+
+} // namespace geodome

@@ -1,0 +1,129 @@
+#include "stl.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <tuple>
+
+namespace geodome {
+namespace {
+
+std::optional<TriangleSoup> parseBinary(std::string_view b) {
+    if (b.size() < 84) {
+        return std::nullopt;
+    }
+    std::uint32_t n = 0;
+    std::memcpy(&n, b.data() + 80, 4);
+    if (b.size() != 84 + std::size_t{n} * 50) {
+        return std::nullopt;
+    }
+    TriangleSoup out(n);
+    for (std::uint32_t t = 0; t < n; ++t) {
+        const char* at = b.data() + 84 + std::size_t{t} * 50 + 12; // skip the normal
+        for (int c = 0; c < 3; ++c) {
+            float xyz[3];
+            std::memcpy(xyz, at + 12 * c, 12);
+            out[t][static_cast<std::size_t>(c)] = {xyz[0], xyz[1], xyz[2]};
+        }
+    }
+    return out;
+}
+
+std::optional<TriangleSoup> parseAscii(std::string_view b) {
+    std::istringstream in{std::string(b)};
+    std::string word;
+    in >> word;
+    if (word != "solid") {
+        return std::nullopt;
+    }
+    TriangleSoup out;
+    std::array<Vec3, 3> tri{};
+    int corner = 0;
+    while (in >> word) {
+        if (word == "vertex") {
+            Vec3 v;
+            if (!(in >> v.x >> v.y >> v.z) || corner > 2) {
+                return std::nullopt;
+            }
+            tri[static_cast<std::size_t>(corner++)] = v;
+        } else if (word == "endloop") {
+            if (corner != 3) {
+                return std::nullopt;
+            }
+            out.push_back(tri);
+            corner = 0;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+std::optional<TriangleSoup> parseStl(std::string_view bytes) {
+    if (auto binary = parseBinary(bytes)) {
+        return binary;
+    }
+    return parseAscii(bytes);
+}
+
+MeshCheck checkMesh(const TriangleSoup& soup) {
+    MeshCheck c;
+    std::map<std::tuple<double, double, double>, std::uint32_t> ids;
+    std::vector<std::array<std::uint32_t, 3>> tris;
+    c.min = {INFINITY, INFINITY, INFINITY};
+    c.max = {-INFINITY, -INFINITY, -INFINITY};
+    for (const auto& t : soup) {
+        std::array<std::uint32_t, 3> ix{};
+        for (std::size_t k = 0; k < 3; ++k) {
+            const Vec3 v = t[k];
+            const auto [it, fresh] =
+                ids.try_emplace({v.x, v.y, v.z}, static_cast<std::uint32_t>(ids.size()));
+            ix[k] = it->second;
+            c.min = {std::min(c.min.x, v.x), std::min(c.min.y, v.y), std::min(c.min.z, v.z)};
+            c.max = {std::max(c.max.x, v.x), std::max(c.max.y, v.y), std::max(c.max.z, v.z)};
+        }
+        c.volume += dot(t[0], cross(t[1], t[2])) / 6;
+        if (ix[0] != ix[1] && ix[1] != ix[2] && ix[0] != ix[2]) {
+            tris.push_back(ix);
+        }
+    }
+    c.vertices = ids.size();
+    c.triangles = tris.size();
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> directed;
+    for (std::uint32_t t = 0; t < tris.size(); ++t) {
+        for (int k = 0; k < 3; ++k) {
+            directed[{tris[t][k], tris[t][(k + 1) % 3]}].push_back(t);
+        }
+    }
+    std::vector<std::uint32_t> parent(tris.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto root = [&](std::uint32_t i) {
+        while (parent[i] != i) {
+            i = parent[i] = parent[parent[i]];
+        }
+        return i;
+    };
+    for (const auto& [e, faces] : directed) {
+        const auto twin = directed.find({e.second, e.first});
+        const bool good = faces.size() == 1 && twin != directed.end() && twin->second.size() == 1;
+        if (e.first < e.second || twin == directed.end()) {
+            ++c.edges;
+            c.openEdges += good ? 0 : 1;
+        }
+        for (std::uint32_t f : faces) {
+            parent[root(f)] = root(faces[0]);
+        }
+        if (twin != directed.end()) {
+            parent[root(twin->second[0])] = root(faces[0]);
+        }
+    }
+    for (std::uint32_t t = 0; t < tris.size(); ++t) {
+        c.shells += root(t) == t;
+    }
+    return c;
+}
+
+} // namespace geodome

@@ -1,0 +1,191 @@
+// geodome OpenSCAD library: printable hubs, struts, the frame and the panels of a geodesic
+// dome. A generated project folder carries a copy of this file and needs nothing else.
+//
+//   hub(name)        printable connector: one socket per strut, along its exact direction
+//   hub_plate(name)  flat bolted plate with a bolt hole at each strut's azimuth
+//   strut(name)      a strut at its cut length, with an end mark near each end
+//   frame()          the whole dome, hubs and struts, one closed solid
+//   panel(name)      a panel with its thickness and bevelled edges
+//   shell()          every panel in place
+//
+// The dome's numbers are in dome_data.scad, which each part file includes after this one,
+// so its build options win over the defaults below, and `openscad -D name=value` wins over
+// both. Lengths are in mm, angles in degrees. A hub's frame: z is its radius line, outward;
+// a socket at azimuth a (counter-clockwise seen from outside) and elevation e (below the
+// tangent plane) points along [cos e cos a, cos e sin a, -sin e].
+
+/* [Struts and sockets] */
+// Outer diameter of the struts
+strut_diameter = 21.3; // [5:0.1:60]
+// Added to the socket's radius so a strut slides in
+clearance = 0.3; // [0:0.05:2]
+// How far each strut goes into its socket
+socket_depth = 30; // [5:1:100]
+// Socket wall thickness
+wall = 3; // [1:0.5:10]
+// Bolt hole across each socket, diameter; 0 for none
+bolt_hole = 0; // [0:0.5:12]
+
+/* [Core] */
+core = "sphere"; // [sphere, cylinder]
+// Facets around the core sphere; fewer renders faster (the sockets keep $fn)
+core_fn = 24; // [8:4:96]
+// Engrave the hub type on the core and each strut's letter on its socket (slower)
+labels = false;
+label_size = 6; // [3:0.5:15]
+label_depth = 0.8; // [0.2:0.1:3]
+
+/* [Bolted plate hubs] */
+plate_thickness = 5; // [2:0.5:20]
+plate_bolt = 6.5; // [2:0.5:16]
+// Distance of the bolt holes from the hub centre
+plate_bolt_circle = 45; // [10:1:200]
+
+/* [Frame] */
+// mesh: the fused frame geodome computed, one polyhedron (fast); csg: union of spheres and
+// cylinders from the parameters below (fully parametric, slow)
+frame_mode = "mesh"; // [mesh, csg]
+frame_strut_diameter = 21.3; // [1:0.1:100]
+frame_node_diameter = 50; // [1:0.5:200]
+
+/* [Panels] */
+panel_thickness = 3; // [0.5:0.5:30]
+
+$fn = 32;
+
+// The data a project's dome_data.scad replaces; empty here so the library parses alone.
+strut_types = [];   // [name, chord: hub centre to hub centre]
+hub_types = [];     // [name, count, base, [[azimuth, elevation, strut], ...]]
+panel_types = [];   // [name, count, outline [[x, y], ...], bevels [...], struts [...]]
+panel_places = [];  // [name, 4x4 matrix from the panel's plane to the dome]
+frame_hubs = [];    // hub centres
+frame_struts = [];  // [hub, hub]
+frame_points = [];  // the fused frame mesh
+frame_faces = [];
+
+function geodome_find(list, name) =
+    let(i = search([name], list, 1, 0)[0])
+    assert(is_num(i), str("geodome: no part named ", name))
+    list[i];
+function hub_type(name) = geodome_find(hub_types, name);
+function strut_type(name) = geodome_find(strut_types, name);
+function panel_type(name) = geodome_find(panel_types, name);
+
+function socket_dir(s) = [cos(s[1]) * cos(s[0]), cos(s[1]) * sin(s[0]), -sin(s[1])];
+function hub_dirs(h) = [for (s = h[3]) socket_dir(s)];
+function angle_between(a, b) = acos(max(-1, min(1, a * b)));
+function smallest_angle(dirs) =
+    min([for (i = [0:len(dirs) - 1]) for (j = [0:len(dirs) - 1]) if (j > i) angle_between(dirs[i], dirs[j])]);
+
+socket_radius = strut_diameter / 2 + clearance;
+socket_outer = socket_radius + wall;
+// Where a strut ends: far enough out that neighbouring sockets keep half a wall apart at
+// the hub whose struts are closest. The same for every hub, so a strut's cut length is its
+// chord less twice this.
+hub_offset = len(hub_types) == 0 ? 0
+    : max([for (h = hub_types) (socket_radius + wall / 2) / sin(smallest_angle(hub_dirs(h)) / 2)]);
+function strut_cut_length(name) = strut_type(name)[1] - 2 * hub_offset;
+
+module along(d) rotate([0, acos(d[2] / norm(d)), atan2(d[1], d[0])]) children();
+
+// A socket's tube starts just inside the core, where its surface meets the sphere, so the
+// tubes need not be unioned with each other near the centre (a third of the render time).
+socket_start = core == "sphere" && hub_offset > socket_outer
+    ? 0.9 * sqrt(pow(hub_offset, 2) - pow(socket_outer, 2)) : 0;
+
+module hub_core() {
+    if (core == "cylinder")
+        cylinder(r = hub_offset, h = 2 * socket_outer, center = true);
+    else
+        sphere(r = hub_offset, $fn = core_fn);
+}
+
+module hub(name) {
+    h = hub_type(name);
+    dirs = hub_dirs(h);
+    difference() {
+        union() {
+            hub_core();
+            for (d = dirs) along(d) translate([0, 0, socket_start])
+                cylinder(r = socket_outer, h = hub_offset + socket_depth - socket_start);
+        }
+        for (d = dirs) along(d) translate([0, 0, hub_offset]) cylinder(r = socket_radius, h = socket_depth + 1);
+        if (bolt_hole > 0)
+            for (d = dirs) along(d) translate([0, 0, hub_offset + socket_depth / 2])
+                rotate([90, 0, 0]) cylinder(d = bolt_hole, h = 2 * socket_outer + 2, center = true);
+        if (labels) {
+            top = core == "cylinder" ? socket_outer : hub_offset;
+            translate([0, 0, top - label_depth]) linear_extrude(label_depth + 1)
+                text(name, size = label_size, halign = "center", valign = "center");
+            for (i = [0:len(dirs) - 1]) along(dirs[i])
+                translate([-socket_outer + label_depth, 0, hub_offset + socket_depth / 2]) rotate([0, -90, 0])
+                    linear_extrude(label_depth + 1)
+                        text(h[3][i][2], size = min(label_size, socket_outer), halign = "center", valign = "center");
+        }
+    }
+}
+
+module hub_plate(name) {
+    h = hub_type(name);
+    difference() {
+        hull() {
+            cylinder(r = 2 * plate_bolt, h = plate_thickness);
+            for (s = h[3]) rotate(s[0]) translate([plate_bolt_circle, 0, 0]) cylinder(r = 1.5 * plate_bolt, h = plate_thickness);
+        }
+        for (s = h[3]) rotate(s[0]) translate([plate_bolt_circle, 0, -1]) cylinder(d = plate_bolt, h = plate_thickness + 2);
+    }
+}
+
+module strut(name) {
+    length = strut_cut_length(name);
+    assert(length > 0, str("geodome: strut ", name, " is shorter than its two sockets"));
+    difference() {
+        cylinder(d = strut_diameter, h = length);
+        for (z = [min(5, length / 4), length - min(5, length / 4)]) translate([0, 0, z])
+            difference() {
+                cylinder(d = strut_diameter + 1, h = 1, center = true);
+                cylinder(d = strut_diameter - 1, h = 2, center = true);
+            }
+    }
+}
+
+module strut_between(a, b, d) {
+    v = b - a;
+    translate(a) along(v) cylinder(d = d, h = norm(v));
+}
+
+module frame() {
+    if (frame_mode == "csg")
+        union() {
+            for (p = frame_hubs) translate(p) sphere(d = frame_node_diameter);
+            for (e = frame_struts) strut_between(frame_hubs[e[0]], frame_hubs[e[1]], frame_strut_diameter);
+        }
+    else
+        polyhedron(points = frame_points, faces = frame_faces);
+}
+
+// Edge i of outline o, moved inward (to the left of a counter-clockwise outline) by d.
+function offset_line(o, i, d) =
+    let(n = len(o), a = o[i], b = o[(i + 1) % n], t = (b - a) / norm(b - a)) [a + d * [-t[1], t[0]], t];
+function meet(l1, l2) =
+    let(den = l1[1][0] * l2[1][1] - l1[1][1] * l2[1][0], w = l2[0] - l1[0],
+        s = (w[0] * l2[1][1] - w[1] * l2[1][0]) / den) l1[0] + s * l1[1];
+// The inside face: each edge cut at its bevel, so it sits thickness * tan(bevel) inward.
+function inner_outline(o, bevels, t) =
+    let(n = len(o)) [for (i = [0:n - 1]) let(j = (i + n - 1) % n)
+        meet(offset_line(o, j, t * tan(bevels[j])), offset_line(o, i, t * tan(bevels[i])))];
+
+module panel(name) {
+    p = panel_type(name);
+    o = p[2];
+    n = len(o);
+    inner = inner_outline(o, p[3], panel_thickness);
+    polyhedron(
+        points = concat([for (q = o) [q[0], q[1], 0]], [for (q = inner) [q[0], q[1], -panel_thickness]]),
+        faces = concat([[for (i = [n - 1:-1:0]) i]], [[for (i = [0:n - 1]) n + i]],
+                       [for (i = [0:n - 1]) [i, (i + 1) % n, n + (i + 1) % n, n + i]]));
+}
+
+module shell() {
+    for (p = panel_places) multmatrix(p[1]) panel(p[0]);
+}
