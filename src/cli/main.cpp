@@ -1,12 +1,15 @@
 // geodome's command line: the only place that reads argv and decides where files go.
 //
 // Exit codes: 0 done; 1 internal error; 2 bad input or usage; 3 too large for memory;
-// 4 an output could not be written. Every error is one line on stderr.
+// 4 an output could not be written; 5 openscad is missing or a render failed. Every error is
+// one line on stderr.
 #include "core/core.hpp"
 #include "emit/cutlist_writer.hpp"
 #include "emit/mesh_writer.hpp"
+#include "emit/scad_project.hpp"
 #include "fab/fab.hpp"
 #include "output_file.hpp"
+#include "render.hpp"
 
 #include <CLI/CLI.hpp>
 #include <charconv>
@@ -14,16 +17,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <fmt/core.h>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <new>
 #include <optional>
+#include <sstream>
 #include <string>
 
 namespace geodome::cli {
 namespace {
 
-enum Exit { kOk = 0, kInternal = 1, kBadInput = 2, kTooLarge = 3, kOutput = 4 };
+enum Exit { kOk = 0, kInternal = 1, kBadInput = 2, kTooLarge = 3, kOutput = 4, kTool = 5 };
 
 struct Usage : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -244,6 +249,141 @@ void printInfo(const Polyhedron& p) {
     }
 }
 
+// The OpenSCAD project's options.
+struct BuildArgs {
+    std::string strutDiameter = "21.3mm", clearance = "0.3mm", socketDepth = "30mm", wall = "3mm",
+                boltHole = "0", core = "sphere", hubStyle = "socket", out, openscad;
+    bool labels = false, stl = false;
+    int frameSides = 16, jobs = 0;
+    double nodeSize = 1.25;
+
+    void addTo(CLI::App* cmd) {
+        cmd->add_option("--strut-diameter", strutDiameter, "outer diameter of the struts")
+            ->capture_default_str();
+        cmd->add_option("--clearance", clearance, "added to each socket's radius")
+            ->capture_default_str();
+        cmd->add_option("--socket-depth", socketDepth, "how far a strut goes into its socket")
+            ->capture_default_str();
+        cmd->add_option("--wall", wall, "socket wall thickness")->capture_default_str();
+        cmd->add_option("--bolt-hole", boltHole,
+                        "diameter of a bolt hole across each socket; 0 for none")
+            ->capture_default_str();
+        cmd->add_option("--core", core, "hub core: sphere or cylinder")->capture_default_str();
+        cmd->add_flag("--labels", labels,
+                      "engrave hub and strut names on the hubs (slower to render)");
+        cmd->add_option("--hub-style", hubStyle,
+                        "socket (printed sockets) or plate (bolted plates, "
+                        "flattened conduit)")
+            ->capture_default_str();
+        cmd->add_option("--frame-sides", frameSides, "sides of each strut in the fused frame")
+            ->capture_default_str();
+        cmd->add_option("--node-size", nodeSize,
+                        "frame node size, as a multiple of the least that keeps struts apart")
+            ->capture_default_str();
+        cmd->add_option("-o,--output", out, "the project folder to write")->required();
+        cmd->add_flag("--stl", stl,
+                      "also render every hub, panel and the frame to STL with openscad");
+        addRenderOptions(cmd);
+    }
+    void addRenderOptions(CLI::App* cmd) {
+        cmd->add_option("-j,--jobs", jobs, "renders at once (default: the number of cores)");
+        cmd->add_option("--openscad", openscad, "the openscad binary (default: the one on PATH)");
+    }
+    RenderOptions render() const {
+        if (jobs < 0) {
+            throw Error(ErrorCode::InvalidInput, "-j must be a whole number >= 1");
+        }
+        return {openscad, jobs};
+    }
+};
+
+std::filesystem::path makeFolder(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir)) {
+        throw OutputError("cannot write to folder " + dir + ": " +
+                          (ec ? ec.message() : std::string("not a folder")));
+    }
+    return dir;
+}
+
+void runBuild(const PolyhedronArgs& poly, const FabricationArgs& fab, const BuildArgs& b) {
+    const Unit units = fab.outputUnits(poly);
+    ScadOptions so;
+    so.strutDiameter = parseLength(b.strutDiameter, units, "--strut-diameter");
+    so.clearance = parseLength(b.clearance, units, "--clearance");
+    so.socketDepth = parseLength(b.socketDepth, units, "--socket-depth");
+    so.wall = parseLength(b.wall, units, "--wall");
+    so.boltHole = parseLength(b.boltHole, units, "--bolt-hole");
+    so.labels = b.labels;
+    if (b.core != "sphere" && b.core != "cylinder") {
+        throw Error(ErrorCode::InvalidInput,
+                    "--core must be sphere or cylinder: got '" + b.core + "'");
+    }
+    so.cylinderCore = b.core == "cylinder";
+    if (b.hubStyle != "socket" && b.hubStyle != "plate") {
+        throw Error(ErrorCode::InvalidInput,
+                    "--hub-style must be socket or plate: got '" + b.hubStyle + "'");
+    }
+    so.plateHubs = b.hubStyle == "plate";
+    so.frameSides = b.frameSides;
+    so.nodeFactor = b.nodeSize;
+    FabricationOptions fo = fab.fabrication(units);
+    so.panelThickness =
+        fo.panelThickness > 0 ? fo.panelThickness : parseLength("3mm", units, "--panel-thickness");
+    fo.panelThickness = so.panelThickness;
+    const RenderOptions ro = b.render();
+    if (b.stl) {
+        findOpenscad(ro.openscad); // fail before writing anything
+    }
+
+    const Polyhedron p = poly.build(units);
+    const Dome dome = makeDome(p, fab.dome());
+    if (!so.plateHubs) {
+        if (fo.hubOffset > 0) {
+            throw Error(ErrorCode::InvalidInput, "--hub-offset does not apply to socket hubs, "
+                                                 "whose sockets set it; use --hub-style plate");
+        }
+        fo.hubOffset = socketHubOffset(dome, so);
+    }
+    const CutList cl = makeCutList(dome, fo);
+    const CutListView view{dome, cl, units};
+    const ScadProject project = makeScadProject(view, so);
+    const std::string cutJson = cutListJson(view).dump(2) + "\n";
+
+    const std::filesystem::path dir = makeFolder(b.out);
+    for (const ProjectFile& f : project.files) {
+        writeFileAtomically(dir / f.name, [&](std::ostream& out) { out << f.text; });
+    }
+    writeFileAtomically(dir / "cutlist.json", [&](std::ostream& out) { out << cutJson; });
+    std::size_t hubs = 0, panels = 0;
+    for (const ProjectPart& part : project.parts) {
+        hubs += part.kind == "hub";
+        panels += part.kind == "panel";
+    }
+    fmt::print("wrote {} files to {}: {} hub types, {} panel types, {} strut types, the frame; "
+               "struts end {} {} "
+               "from hub centres\n",
+               project.files.size() + 1, dir.string(), hubs, panels, cl.struts.size(),
+               humanLength(fo.hubOffset, units), unitName(units));
+    std::fflush(stdout);
+    if (b.stl) {
+        renderParts(dir, project.parts, ro, std::cout);
+    }
+}
+
+void runRender(const std::string& dirText, const BuildArgs& b) {
+    const std::filesystem::path dir(dirText);
+    std::ifstream in(dir / "parts.csv");
+    if (!in) {
+        throw Error(ErrorCode::InvalidInput,
+                    dir.string() + " has no parts.csv: make it with geodome build");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    renderParts(dir, parsePartsCsv(text.str()), b.render(), std::cout);
+}
+
 // To a file (atomically) or, for "" and "-", to standard output.
 void writeText(const std::string& path, const std::string& text) {
     if (path.empty() || path == "-") {
@@ -305,6 +445,23 @@ int run(int argc, char** argv) {
     cutFab.addTo(cutCmd);
     cutCmd->add_option("-o,--output", cutOut, "output file (default: standard output)");
 
+    PolyhedronArgs buildPoly;
+    FabricationArgs buildFab;
+    BuildArgs build;
+    CLI::App* buildCmd = app.add_subcommand(
+        "build", "write an OpenSCAD project for the dome (hubs, struts, frame, panels, cut list) "
+                 "and with --stl render it");
+    buildPoly.addTo(buildCmd);
+    buildFab.addTo(buildCmd);
+    build.addTo(buildCmd);
+
+    BuildArgs renderArgs;
+    std::string renderDir;
+    CLI::App* renderCmd =
+        app.add_subcommand("render", "render a build folder's parts to STL with openscad");
+    renderCmd->add_option("dir", renderDir, "a folder written by geodome build")->required();
+    renderArgs.addRenderOptions(renderCmd);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -345,6 +502,10 @@ int run(int argc, char** argv) {
         }
         printInfo(p);
         fmt::print("\n{}", cutListTables(view));
+    } else if (*buildCmd) {
+        runBuild(buildPoly, buildFab, build);
+    } else if (*renderCmd) {
+        runRender(renderDir, renderArgs);
     } else if (*cutCmd) {
         const Unit units = cutFab.outputUnits(cutArgs);
         const Polyhedron p = cutArgs.build(units);
@@ -374,6 +535,8 @@ int main(int argc, char** argv) {
         return fail(e.code() == geodome::ErrorCode::TooLarge ? kTooLarge : kBadInput, e.what());
     } catch (const OutputError& e) {
         return fail(kOutput, e.what());
+    } catch (const ToolError& e) {
+        return fail(kTool, e.what());
     } catch (const std::bad_alloc&) {
         return fail(kTooLarge, "out of memory");
     } catch (const std::exception& e) {

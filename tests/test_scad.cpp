@@ -1,0 +1,384 @@
+// The OpenSCAD project, rendered by the real openscad binary; every STL read back.
+#include "core/core.hpp"
+#include "emit/scad_project.hpp"
+#include "emit/stl.hpp"
+#include "emit/templates.hpp"
+#include "fab/fab.hpp"
+#include "stl_probe.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <doctest/doctest.h>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace geodome;
+using geodome::test::insideSolid;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+fs::path scratch() {
+    static const fs::path dir = [] {
+        fs::path d = fs::temp_directory_path() / ("geodome-scad-" + std::to_string(::getpid()));
+        fs::remove_all(d);
+        fs::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+struct Run {
+    int code = -1;
+    std::string out, err;
+};
+
+Run runGeodome(const std::string& args, const std::string& env = "") {
+    const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
+    const std::string cmd =
+        env + " " + GEODOME_CLI + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::size_t lines(const std::string& s) {
+    return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+TriangleSoup readStl(const fs::path& p) {
+    auto soup = parseStl(slurp(p));
+    REQUIRE(soup.has_value());
+    return *soup;
+}
+
+// A built and rendered project, once per test run.
+struct Project {
+    fs::path dir;
+    nlohmann::json cut;
+};
+
+const Project& project(const std::string& name, const std::string& args) {
+    static std::map<std::string, Project> built;
+    auto it = built.find(name);
+    if (it == built.end()) {
+        const fs::path dir = scratch() / name;
+        const Run r = runGeodome("build " + args + " -o " + dir.string() + " --stl");
+        INFO(r.err);
+        REQUIRE(r.code == 0);
+        it = built.emplace(name, Project{dir, nlohmann::json::parse(slurp(dir / "cutlist.json"))})
+                 .first;
+    }
+    return it->second;
+}
+
+// The build options every project here uses, in mm.
+constexpr double kStrut = 21.3, kClearance = 0.3, kDepth = 30, kWall = 3;
+
+Vec3 socketDir(const nlohmann::json& s) {
+    const double az = s["azimuth"].get<double>() * kPi / 180,
+                 el = s["elevation"].get<double>() * kPi / 180;
+    return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), -std::sin(el)};
+}
+
+// The spec's hub offset: (d/2 + clearance + wall/2) / sin(theta/2) at the tightest hub.
+double expectedHubOffset(const nlohmann::json& cut, double strut) {
+    double h = 0;
+    for (const auto& hub : cut["hubs"]) {
+        double smallest = kPi;
+        for (std::size_t i = 0; i < hub["struts"].size(); ++i) {
+            for (std::size_t j = i + 1; j < hub["struts"].size(); ++j) {
+                smallest = std::min(smallest, std::acos(std::clamp(dot(socketDir(hub["struts"][i]),
+                                                                       socketDir(hub["struts"][j])),
+                                                                   -1.0, 1.0)));
+            }
+        }
+        h = std::max(h, (strut / 2 + kClearance + kWall / 2) / std::sin(smallest / 2));
+    }
+    return h;
+}
+
+double mmPerUnit(const nlohmann::json& cut) {
+    const std::string u = cut["units"];
+    return u == "mm" ? 1 : u == "cm" ? 10 : u == "m" ? 1000 : u == "in" ? 25.4 : 304.8;
+}
+
+void checkPrintable(const TriangleSoup& soup, const std::string& what) {
+    INFO(what);
+    const MeshCheck c = checkMesh(soup);
+    CHECK(c.closed());
+    CHECK(c.shells == 1);
+    CHECK(c.volume > 0);
+}
+
+// Every hub of a project: printable, the size the geometry says, sockets where struts go.
+void checkHubs(const Project& p) {
+    const double h = expectedHubOffset(p.cut, kStrut);
+    CHECK(p.cut["options"]["hubOffset"].get<double>() * mmPerUnit(p.cut) ==
+          doctest::Approx(h).epsilon(1e-9));
+    const double rb = kStrut / 2 + kClearance, ro = rb + kWall;
+    for (const auto& hub : p.cut["hubs"]) {
+        const std::string name = hub["type"];
+        INFO(p.dir.filename().string() << " hub " << name);
+        const TriangleSoup soup = readStl(p.dir / ("hub_" + name + ".stl"));
+        checkPrintable(soup, name);
+        // Bounding box: the core sphere (radius h) and each socket tube, a cylinder of radius
+        // ro from the core out to h + depth along its direction.
+        Vec3 lo{-h, -h, -h}, hi{h, h, h};
+        for (const auto& s : hub["struts"]) {
+            const Vec3 d = socketDir(s), end = (h + kDepth) * d;
+            const Vec3 spread{ro * std::sqrt(1 - d.x * d.x), ro * std::sqrt(1 - d.y * d.y),
+                              ro * std::sqrt(1 - d.z * d.z)};
+            lo = {std::min(lo.x, end.x - spread.x), std::min(lo.y, end.y - spread.y),
+                  std::min(lo.z, end.z - spread.z)};
+            hi = {std::max(hi.x, end.x + spread.x), std::max(hi.y, end.y + spread.y),
+                  std::max(hi.z, end.z + spread.z)};
+        }
+        const MeshCheck c = checkMesh(soup);
+        CHECK(std::abs(c.min.x - lo.x) < 0.5);
+        CHECK(std::abs(c.min.y - lo.y) < 0.5);
+        CHECK(std::abs(c.min.z - lo.z) < 0.5);
+        CHECK(std::abs(c.max.x - hi.x) < 0.5);
+        CHECK(std::abs(c.max.y - hi.y) < 0.5);
+        CHECK(std::abs(c.max.z - hi.z) < 0.5);
+        // Each socket: its axis at mid-depth is open (the strut's place), its wall is solid.
+        for (const auto& s : hub["struts"]) {
+            const Vec3 d = socketDir(s);
+            const Vec3 side = normalized(cross(d, Vec3{0.3, -0.7, 0.64}));
+            const Vec3 mid = (h + kDepth / 2) * d;
+            CHECK_FALSE(insideSolid(soup, mid));
+            CHECK(insideSolid(soup, mid + (rb + kWall / 2) * side));
+            CHECK_FALSE(insideSolid(soup, mid + (ro + 1) * side));
+        }
+    }
+}
+
+} // namespace
+
+TEST_CASE(
+    "hubs of a 2V dome, a 3V 5/8 dome and a GP(2,1) sphere render printable, sockets in place") {
+    checkHubs(project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m"));
+    checkHubs(project("gd30", "gd 3 0 --cut 5/8 --radius 2m"));
+    const Project& gp = project("gp21", "gp 2 1 --radius 1m");
+    checkHubs(gp);
+    for (const auto& hub : gp.cut["hubs"]) {
+        CHECK(hub["valence"] == 3);
+    }
+}
+
+// The hubs' sockets, turned into the dome's frame at each hub, point along the dome's
+// struts: the cut list's directions are the dome's.
+TEST_CASE("socket directions are the dome's strut directions at every hub") {
+    for (const auto& [m, n, cut] :
+         std::vector<std::tuple<int, int, double>>{{3, 0, 5.0 / 8}, {2, 1, 0.5}}) {
+        DomeOptions o;
+        o.cut = cut;
+        const Dome d = makeDome(buildGeodesic(m, n, {2000}), o);
+        const CutList cl = makeCutList(d, {});
+        double worst = 0;
+        for (std::uint32_t v : d.hubs) {
+            const HubType& t = cl.hubs[static_cast<std::size_t>(cl.hubTypeOfVertex[v])];
+            const Vec3 hub = d.sphere.positions[v], z = normalized(hub);
+            const auto ring = d.adjacency.ring(v);
+            std::vector<Vec3> actual;
+            for (std::uint32_t i = 0; i < ring.size(); ++i) {
+                if (d.strutKept[d.adjacency.ringEdge(v, i)]) {
+                    actual.push_back(normalized(d.sphere.positions[ring[i]] - hub));
+                }
+            }
+            const Vec3 first = normalized(d.sphere.positions[ring[cl.hubFirstStrut[v]]] - hub);
+            const Vec3 x = normalized(first - dot(first, z) * z), y = cross(z, x);
+            REQUIRE(actual.size() == t.struts.size());
+            for (const HubStrut& s : t.struts) {
+                const double az = s.azimuth * kPi / 180, el = s.elevation * kPi / 180;
+                const Vec3 dir = (std::cos(el) * std::cos(az)) * x +
+                                 (std::cos(el) * std::sin(az)) * y + (-std::sin(el)) * z;
+                double best = INFINITY;
+                for (const Vec3& a : actual) {
+                    best = std::min(best, norm(a - dir));
+                }
+                worst = std::max(worst, best);
+            }
+        }
+        CHECK(worst < 1e-9);
+    }
+}
+
+TEST_CASE(
+    "the fused frame of a 2V dome and of GP(2,1) is one closed shell with E - V + 1 handles") {
+    for (const char* name : {"gd20", "gp21"}) {
+        const Project& p =
+            project(name, std::string(name) == "gd20" ? "gd 2 0 --cut 1/2 --radius 1.5m"
+                                                      : "gp 2 1 --radius 1m");
+        INFO(name);
+        const TriangleSoup soup = readStl(p.dir / "frame.stl");
+        checkPrintable(soup, "frame");
+        const MeshCheck c = checkMesh(soup);
+        const long long V = p.cut["counts"]["hubs"], E = p.cut["counts"]["struts"];
+        CHECK(c.euler() == 2 - 2 * (E - V + 1));
+        // Its size: the dome's hubs plus at most a node's reach. The top node is the hull of
+        // its struts' end rings, which slope down from the hub, so it rises a little above
+        // the top hub's centre but less than a strut radius.
+        const double mm = mmPerUnit(p.cut), r = p.cut["radius"].get<double>() * mm;
+        CHECK(c.max.z <= r + kStrut / 2);
+        CHECK(c.max.z > r);
+        CHECK(c.max.x <= r + 60);
+        CHECK(c.max.x >= 0.9 * r);
+    }
+}
+
+TEST_CASE("a panel renders as a closed solid of the panel's outline and thickness") {
+    const Project& p = project("gd30", "gd 3 0 --cut 5/8 --radius 2m");
+    const auto& panel = p.cut["panels"][0];
+    const TriangleSoup soup =
+        readStl(p.dir / ("panel_" + panel["type"].get<std::string>() + ".stl"));
+    checkPrintable(soup, "panel");
+    const MeshCheck c = checkMesh(soup);
+    const double mm = mmPerUnit(p.cut);
+    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    for (const auto& q : panel["outline"]) {
+        xmin = std::min(xmin, q[0].get<double>() * mm);
+        xmax = std::max(xmax, q[0].get<double>() * mm);
+        ymin = std::min(ymin, q[1].get<double>() * mm);
+        ymax = std::max(ymax, q[1].get<double>() * mm);
+    }
+    CHECK(std::abs(c.min.x - xmin) < 0.5);
+    CHECK(std::abs(c.max.x - xmax) < 0.5);
+    CHECK(std::abs(c.min.y - ymin) < 0.5);
+    CHECK(std::abs(c.max.y - ymax) < 0.5);
+    CHECK(c.min.z == doctest::Approx(-3.0).epsilon(1e-6)); // the default 3 mm panel
+    CHECK(c.max.z == doctest::Approx(0.0));
+    // The volume lies between the inner and outer outline's prisms.
+    CHECK(c.volume < panel["area"].get<double>() * mm * mm * 3);
+    CHECK(c.volume > 0.9 * panel["area"].get<double>() * mm * mm * 3);
+}
+
+TEST_CASE("-D overrides reach the render: a larger strut diameter makes larger sockets") {
+    const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m");
+    const std::string hub = p.cut["hubs"][0]["type"];
+    const fs::path wide = scratch() / "wide.stl";
+    const std::string cmd = "openscad -D strut_diameter=30 --export-format binstl -o " +
+                            wide.string() + " " + (p.dir / ("hub_" + hub + ".scad")).string() +
+                            " > " + (scratch() / "wide.log").string() + " 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const TriangleSoup normal = readStl(p.dir / ("hub_" + hub + ".stl")), big = readStl(wide);
+    // Radius 12.45 from the axis: in the 21.3 mm socket's wall, inside the 30 mm socket's bore.
+    const Vec3 d = socketDir(p.cut["hubs"][0]["struts"][0]);
+    const Vec3 side = normalized(cross(d, Vec3{0.3, -0.7, 0.64}));
+    const double probe = kStrut / 2 + kClearance + kWall / 2;
+    CHECK(insideSolid(normal, (expectedHubOffset(p.cut, kStrut) + kDepth / 2) * d + probe * side));
+    CHECK_FALSE(insideSolid(big, (expectedHubOffset(p.cut, 30) + kDepth / 2) * d + probe * side));
+    CHECK(checkMesh(big).max.x - checkMesh(big).min.x >
+          checkMesh(normal).max.x - checkMesh(normal).min.x);
+}
+
+TEST_CASE("the library computes the same hub offset as the cut list") {
+    const Project& p = project("gd30", "gd 3 0 --cut 5/8 --radius 2m");
+    const fs::path probe = p.dir / "echo_offset.scad", out = scratch() / "offset.echo";
+    std::ofstream(probe) << "include <geodome.scad>\ninclude <dome_data.scad>\necho(hub_offset);\n";
+    const std::string cmd =
+        "openscad -o " + out.string() + " " + probe.string() + " > /dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const std::string echo = slurp(out);
+    const double scad = std::stod(echo.substr(echo.find("ECHO: ") + 6));
+    CHECK(scad == doctest::Approx(p.cut["options"]["hubOffset"].get<double>() * mmPerUnit(p.cut))
+                      .epsilon(1e-5));
+    fs::remove(probe);
+}
+
+TEST_CASE("rendering fails cleanly: no openscad, a broken template, an unwritable folder") {
+    const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m");
+    auto stls = [](const fs::path& dir) {
+        std::size_t n = 0;
+        for (const auto& e : fs::directory_iterator(dir)) {
+            const std::string f = e.path().filename().string();
+            n += f.size() > 4 && f.substr(f.size() - 4) == ".stl";
+            CHECK(f.find(".partial-") == std::string::npos);
+        }
+        return n;
+    };
+    // A copy without its STLs.
+    const fs::path copy = scratch() / "copy";
+    fs::remove_all(copy);
+    fs::create_directories(copy);
+    for (const auto& e : fs::directory_iterator(p.dir)) {
+        if (e.path().extension() != ".stl") {
+            fs::copy_file(e.path(), copy / e.path().filename());
+        }
+    }
+    Run r = runGeodome("render " + copy.string(), "PATH=/nonexistent");
+    CHECK(r.code == 5);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("openscad was not found") != std::string::npos);
+    CHECK(stls(copy) == 0);
+    r = runGeodome("build gd 2 0 -o " + (scratch() / "never").string() +
+                   " --stl --openscad /nonexistent/openscad");
+    CHECK(r.code == 5);
+    CHECK(!fs::exists(scratch() / "never"));
+
+    std::ofstream(copy / "geodome.scad", std::ios::app) << "\nthis is not openscad (\n";
+    r = runGeodome("render " + copy.string() + " -j 2");
+    CHECK(r.code == 5);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("rendering") != std::string::npos);
+    CHECK(r.err.find("ERROR") != std::string::npos); // openscad's own message
+    CHECK(stls(copy) == 0);
+
+    std::ofstream(scratch() / "plain") << "x";
+    r = runGeodome("build gd 2 0 -o " + (scratch() / "plain" / "dome").string());
+    CHECK(r.code == 4);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("cannot write") != std::string::npos);
+}
+
+TEST_CASE("templates: every placeholder filled, nothing left over") {
+    CHECK(fillTemplate("a @X@ b @Y@", {{"X", "1"}, {"Y", "2"}}) == "a 1 b 2");
+    CHECK(fillTemplate("mail@example, @X@", {{"X", "1"}}) == "mail@example, 1");
+    CHECK_THROWS_AS(fillTemplate("@X@ @Z@", {{"X", "1"}}), std::logic_error);
+    CHECK_THROWS_AS(fillTemplate("@X@", {{"X", "1"}, {"W", "2"}}), std::logic_error);
+    CHECK(templateText("geodome.scad").find("module hub(name)") != std::string_view::npos);
+}
+
+TEST_CASE("the fused frame mesh is closed for every class and for GP") {
+    std::vector<Dome> domes;
+    for (const auto& [m, n] : std::vector<std::pair<int, int>>{{1, 0}, {3, 0}, {2, 2}, {4, 1}}) {
+        DomeOptions o;
+        o.cut = 0.6;
+        domes.push_back(makeDome(buildGeodesic(m, n, {1500}), o));
+        domes.push_back(makeDome(buildGeodesic(m, n, {1500}), {}));
+    }
+    domes.push_back(makeDome(buildGoldberg(2, 1, {1000}), {}));
+    for (const Dome& d : domes) {
+        FrameMeshOptions o;
+        o.strutDiameter = 21.3;
+        o.sides = 12;
+        const TriangleMesh mesh = fuseFrame(d, o);
+        TriangleSoup soup;
+        for (const auto& t : mesh.triangles) {
+            soup.push_back({mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]});
+        }
+        const MeshCheck c = checkMesh(soup);
+        CHECK(c.closed());
+        CHECK(c.shells == 1);
+        CHECK(c.volume > 0);
+        const auto V = static_cast<long long>(d.hubs.size()),
+                   E = static_cast<long long>(d.struts.size());
+        CHECK(c.euler() == 2 - 2 * (E - V + 1));
+    }
+    // Struts too thick to fit.
+    FrameMeshOptions fat;
+    fat.strutDiameter = 900;
+    CHECK_THROWS_AS(fuseFrame(domes[0], fat), Error);
+}
