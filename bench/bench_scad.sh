@@ -18,7 +18,7 @@ time_render() { # file [openscad args...] -> seconds, and whether the STL is one
   end=$(date +%s.%N)
   local warn=""
   grep -q "WARNING" "$work/log" && warn=" (openscad warned: $(grep -m1 WARNING "$work/log" | cut -c1-60))"
-  printf "%.1f s%s" "$(echo "$end - $start" | bc)" "$warn"
+  awk -v a="$start" -v b="$end" -v w="$warn" 'BEGIN { printf "%.1f s%s", b - a, w }'
 }
 
 "$geodome" build gd 5 0 --radius 2m --strut-diameter 21.3mm -o "$work/5v" >/dev/null
@@ -45,4 +45,4 @@ for h in "$work"/3v/hub_H*.scad; do
 done
 start=$(date +%s.%N)
 "$geodome" render "$work/3v" >/dev/null
-echo "geodome render of all 13 parts of the 3V 5/8 dome, $(nproc) at a time: $(printf '%.1f' "$(echo "$(date +%s.%N) - $start" | bc)") s"
+echo "geodome render of all 13 parts of the 3V 5/8 dome, $(nproc) at a time: $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s"
