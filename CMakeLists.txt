@@ -46,7 +46,7 @@ target_link_libraries(geodome_core PRIVATE geodome::options)
 
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
 add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/frame_mesh.cpp
-  src/fab/units.cpp src/fab/detail/convex_hull.cpp)
+  src/fab/layout.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp)
 add_library(geodome::fab ALIAS geodome_fab)
 target_link_libraries(geodome_fab PUBLIC geodome::core PRIVATE geodome::options)
 
@@ -62,7 +62,8 @@ add_custom_command(OUTPUT ${GEODOME_EMBEDDED}
 
 # Emitters: text formats built from the core's and the fabrication layer's data.
 add_library(geodome_emit src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp
-  src/emit/scad_project.cpp src/emit/stl.cpp src/emit/templates.cpp ${GEODOME_EMBEDDED})
+  src/emit/scad_project.cpp src/emit/stl.cpp src/emit/svg_writer.cpp src/emit/templates.cpp
+  ${GEODOME_EMBEDDED})
 target_include_directories(geodome_emit PUBLIC src)
 add_library(geodome::emit ALIAS geodome_emit)
 target_link_libraries(geodome_emit PUBLIC geodome::core geodome::fab nlohmann_json::nlohmann_json

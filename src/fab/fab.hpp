@@ -8,4 +8,5 @@
 #include "cutlist.hpp"
 #include "dome.hpp"
 #include "frame_mesh.hpp"
+#include "layout.hpp"
 #include "units.hpp"

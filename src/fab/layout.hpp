@@ -1,0 +1,101 @@
+// Laying a dome's panels out flat: panel sheets for a laser cutter (every panel, nested),
+// and a foldable net (the dome unfolded into pieces that do not overlap). Lengths are in
+// the dome's units; the plane's y axis points up, (0, 0) is a sheet's lower left corner.
+#pragma once
+
+#include "cutlist.hpp"
+#include "polygon2d.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace geodome {
+
+struct SheetOptions {
+    double width = 600, height = 400; // the sheet
+    double margin = 10;               // nothing cut closer to the sheet's edge than this
+    double gap = 3;                   // at least this between two cut paths
+    double kerf = 0;                  // cut paths are moved out by kerf / 2
+};
+
+struct PlacedPanel {
+    std::uint32_t face = 0; // the sphere's face id
+    std::size_t type = 0;   // index into CutList::panels
+    std::size_t serial = 0; // 1-based, in the order of Dome::panels
+    std::size_t sheet = 0;  // 0-based
+    Polygon2 outline;       // the panel's true outline on its sheet, edge i = type edge i
+    Polygon2 cut;           // the cut path: outline moved out by kerf / 2
+};
+
+struct SheetLayout {
+    std::vector<PlacedPanel> panels; // in serial order
+    std::size_t sheetCount = 0;
+    double usedFraction = 0; // panel area / sheet area
+};
+
+/// Throws Error(InvalidInput) for a sheet of no size, a negative margin, gap or kerf, or a
+/// margin that leaves no room.
+void checkSheetOptions(const SheetOptions& options);
+
+/// Nests every panel (bottom-left fill, each tried at every edge-horizontal turn, both ways
+/// up). Throws Error(InvalidInput) for a negative kerf or gap, or a sheet too small for a
+/// panel.
+SheetLayout layOutPanels(const Dome& dome, const CutList& cutList, const SheetOptions& options);
+
+/// Serial number of each kept face (1-based), 0 for the others.
+std::vector<std::size_t> panelSerials(const Dome& dome);
+
+struct NetOptions {
+    SheetOptions sheet;      // kerf and gap unused
+    bool tabs = false;       // glue tabs on one side of each glued pair
+    double tabHeight = 6;    // a tab's height where there is room
+    double minTabHeight = 1; // below this a tab is left out
+};
+
+struct NetFace {
+    std::uint32_t face = 0; // the sphere's face id
+    Polygon2 outline;       // true shape, counter-clockwise seen from outside
+    int parent = -1;        // index in NetPiece::faces of the face it folds from; -1 root
+};
+
+struct NetEdge {
+    std::size_t face = 0;   // index in NetPiece::faces
+    std::size_t side = 0;   // the edge from outline[side] to outline[side + 1]
+    std::uint32_t edge = 0; // the sphere's edge id
+    int number = 0;         // cut edges: the number both sides carry; 0 on the dome's base
+};
+
+struct NetFold {
+    std::size_t a = 0, b = 0; // faces (indices in NetPiece::faces), b folds from a
+    std::uint32_t edge = 0;
+    Vec2 p, q; // the fold line
+};
+
+struct NetTab {
+    std::size_t face = 0; // the face it hangs from
+    std::uint32_t edge = 0;
+    Polygon2 outline; // outline[0], outline[3] are the edge it folds along
+};
+
+struct NetPiece {
+    std::vector<NetFace> faces;
+    std::vector<NetFold> folds; // a spanning tree of faces
+    std::vector<NetEdge> cuts;  // every face edge that is not a fold
+    std::vector<NetTab> tabs;
+    std::size_t sheet = 0;
+};
+
+struct Net {
+    std::vector<NetPiece> pieces; // coordinates on their sheets
+    std::size_t sheetCount = 0;
+    std::size_t tabsLeftOut = 0; // glued pairs with no room for a tab on either side
+};
+
+/// Unfolds the dome's panels: pieces grown breadth-first from the highest face, a face
+/// joining a piece only where it overlaps nothing and the piece still fits a sheet.
+Net unfoldNet(const Dome& dome, const NetOptions& options);
+
+/// A face's true shape in its own plane: corner 0 at the origin, edge 0 along +x.
+Polygon2 faceShape(const Polyhedron& p, std::uint32_t face);
+
+} // namespace geodome
