@@ -7,6 +7,7 @@
 #include "emit/cutlist_writer.hpp"
 #include "emit/mesh_writer.hpp"
 #include "emit/scad_project.hpp"
+#include "emit/svg_writer.hpp"
 #include "fab/fab.hpp"
 #include "output_file.hpp"
 #include "render.hpp"
@@ -252,8 +253,9 @@ void printInfo(const Polyhedron& p) {
 // The OpenSCAD project's options.
 struct BuildArgs {
     std::string strutDiameter = "21.3mm", clearance = "0.3mm", socketDepth = "30mm", wall = "3mm",
-                boltHole = "0", core = "sphere", hubStyle = "socket", out, openscad;
-    bool labels = false, stl = false;
+                boltHole = "0", core = "sphere", hubStyle = "socket", out, openscad, sheet,
+                margin = "10mm", gap = "3mm", tabHeight = "6mm";
+    bool labels = false, stl = false, tabs = false;
     int frameSides = 16, jobs = 0;
     double nodeSize = 1.25;
 
@@ -279,6 +281,15 @@ struct BuildArgs {
             ->capture_default_str();
         cmd->add_option("--node-size", nodeSize,
                         "frame node size, as a multiple of the least that keeps struts apart")
+            ->capture_default_str();
+        cmd->add_option("--sheet", sheet,
+                        "sheet size WxH for panel sheets and nets, in mm unless a unit "
+                        "follows: 600x400, 24x12in (default 600x400)");
+        cmd->add_option("--margin", margin, "no cut nearer the sheet's edge than this")
+            ->capture_default_str();
+        cmd->add_option("--gap", gap, "space between panels on a sheet")->capture_default_str();
+        cmd->add_flag("--tabs", tabs, "glue tabs on the net");
+        cmd->add_option("--tab-height", tabHeight, "a glue tab's height where there is room")
             ->capture_default_str();
         cmd->add_option("-o,--output", out, "the project folder to write")->required();
         cmd->add_flag("--stl", stl,
@@ -307,6 +318,25 @@ std::filesystem::path makeFolder(const std::string& dir) {
     return dir;
 }
 
+// "600x400", "24x12in": a sheet in mm unless a unit follows, converted to `units`.
+std::pair<double, double> parseSheet(const std::string& text, Unit units) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--sheet must be WxH, like 600x400 or 24x12in: got '" + text + "'");
+    }
+    std::string w = text.substr(0, x), h = text.substr(x + 1);
+    const auto at = h.find_first_not_of("0123456789.");
+    const std::string unit = at == std::string::npos ? "mm" : h.substr(at);
+    if (w.empty() || w.find_first_not_of("0123456789.") != std::string::npos) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--sheet must be WxH, like 600x400 or 24x12in: got '" + text + "'");
+    }
+    h = h.substr(0, at);
+    return {parseLength(w + unit, units, "--sheet width"),
+            parseLength(h + unit, units, "--sheet height")};
+}
+
 void runBuild(const PolyhedronArgs& poly, const FabricationArgs& fab, const BuildArgs& b) {
     const Unit units = fab.outputUnits(poly);
     ScadOptions so;
@@ -332,6 +362,22 @@ void runBuild(const PolyhedronArgs& poly, const FabricationArgs& fab, const Buil
     so.panelThickness =
         fo.panelThickness > 0 ? fo.panelThickness : parseLength("3mm", units, "--panel-thickness");
     fo.panelThickness = so.panelThickness;
+    SheetOptions sheet;
+    const auto [sw, sh] = parseSheet(b.sheet.empty() ? "600x400" : b.sheet, units);
+    sheet.width = sw;
+    sheet.height = sh;
+    sheet.margin = parseLength(b.margin, units, "--margin");
+    sheet.gap = parseLength(b.gap, units, "--gap");
+    sheet.kerf = fo.kerf;
+    NetOptions netOptions;
+    netOptions.sheet = sheet;
+    netOptions.tabs = b.tabs;
+    netOptions.tabHeight = parseLength(b.tabHeight, units, "--tab-height");
+    netOptions.minTabHeight =
+        std::min(netOptions.tabHeight, parseLength("1mm", units, "--tab-height"));
+    if (!(netOptions.tabHeight > 0)) {
+        throw Error(ErrorCode::InvalidInput, "--tab-height must be a length > 0");
+    }
     const RenderOptions ro = b.render();
     if (b.stl) {
         findOpenscad(ro.openscad); // fail before writing anything
@@ -350,22 +396,51 @@ void runBuild(const PolyhedronArgs& poly, const FabricationArgs& fab, const Buil
     const CutListView view{dome, cl, units};
     const ScadProject project = makeScadProject(view, so);
     const std::string cutJson = cutListJson(view).dump(2) + "\n";
+    // Panel sheets and nets need panels that fit the sheet: a --sheet that is too small is an
+    // error; the default sheet is only skipped, with a note, for a dome too big to cut from it.
+    checkSheetOptions(sheet);
+    std::vector<SvgFile> svgs{schematicSvg(view, sheet)};
+    std::string svgNote;
+    try {
+        const SheetLayout layout = layOutPanels(dome, cl, sheet);
+        for (SvgFile& f : panelSheetsSvg(view, layout, sheet)) {
+            svgs.push_back(std::move(f));
+        }
+        const Net net = unfoldNet(dome, netOptions);
+        for (SvgFile& f : netSvg(view, net, netOptions)) {
+            svgs.push_back(std::move(f));
+        }
+        svgNote = fmt::format(
+            "; {} panel sheet(s), {:.0f}% of their area used; a net on {} sheet(s) in {} piece(s)",
+            layout.sheetCount, 100 * layout.usedFraction, net.sheetCount, net.pieces.size());
+        if (net.tabsLeftOut > 0) {
+            svgNote += fmt::format(" ({} glued pairs had no room for a tab)", net.tabsLeftOut);
+        }
+    } catch (const Error& e) {
+        if (!b.sheet.empty()) {
+            throw;
+        }
+        svgNote = "; no panel sheets or net: the panels do not fit the default 600x400 mm sheet "
+                  "(set --sheet)";
+    }
 
     const std::filesystem::path dir = makeFolder(b.out);
     for (const ProjectFile& f : project.files) {
         writeFileAtomically(dir / f.name, [&](std::ostream& out) { out << f.text; });
     }
     writeFileAtomically(dir / "cutlist.json", [&](std::ostream& out) { out << cutJson; });
+    for (const SvgFile& f : svgs) {
+        writeFileAtomically(dir / f.name, [&](std::ostream& out) { out << f.text; });
+    }
     std::size_t hubs = 0, panels = 0;
     for (const ProjectPart& part : project.parts) {
         hubs += part.kind == "hub";
         panels += part.kind == "panel";
     }
     fmt::print("wrote {} files to {}: {} hub types, {} panel types, {} strut types, the frame; "
-               "struts end {} {} "
-               "from hub centres\n",
-               project.files.size() + 1, dir.string(), hubs, panels, cl.struts.size(),
-               humanLength(fo.hubOffset, units), unitName(units));
+               "struts end {} {} from hub centres{}\n",
+               project.files.size() + 1 + svgs.size(), dir.string(), hubs, panels, cl.struts.size(),
+               humanLength(fo.hubOffset, units), unitName(units), svgNote);
     std::fflush(stdout);
     if (b.stl) {
         renderParts(dir, project.parts, ro, std::cout);

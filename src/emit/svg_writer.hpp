@@ -1,0 +1,34 @@
+// SVG for the laser cutter and the build site: panel sheets, foldable nets and the
+// assembly schematic, true to size (1 unit = 1 mm, width and height in mm). Layers follow
+// laser conventions: cut red (#ff0000) hairline, score and fold blue (#0000ff), engrave
+// black. All SVG text comes from templates/svg_*; this fills in data.
+#pragma once
+
+#include "cutlist_writer.hpp"
+#include "fab/fab.hpp"
+
+#include <string>
+#include <vector>
+
+namespace geodome {
+
+struct SvgFile {
+    std::string name;
+    std::string text;
+};
+
+/// panels-1.svg, panels-2.svg, ...: every panel cut (kerf-offset), its type and serial
+/// engraved, and on each edge the serial of the panel it joins. The layout and the options
+/// are in the dome's units.
+std::vector<SvgFile> panelSheetsSvg(const CutListView& view, const SheetLayout& layout,
+                                    const SheetOptions& sheet);
+
+/// net-1.svg, ...: the unfolded pieces; folds dashed blue, cuts red, each cut edge's number
+/// on both sides, tabs if any.
+std::vector<SvgFile> netSvg(const CutListView& view, const Net& net, const NetOptions& options);
+
+/// schematic.svg: the dome seen from above, each strut coloured and lettered by type, each
+/// hub labelled, with a legend of counts. Sized to the sheet.
+SvgFile schematicSvg(const CutListView& view, const SheetOptions& sheet);
+
+} // namespace geodome
