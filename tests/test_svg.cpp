@@ -1,0 +1,487 @@
+// The SVG a laser cutter and a folder read: parsed with a real XML parser (pugixml, and
+// xmllint), rendered by rsvg-convert, and measured exactly.
+#include "core/core.hpp"
+#include "fab/fab.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <doctest/doctest.h>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <pugixml.hpp>
+#include <set>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace geodome;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+fs::path scratch() {
+    static const fs::path dir = [] {
+        fs::path d = fs::temp_directory_path() / ("geodome-svg-" + std::to_string(::getpid()));
+        fs::remove_all(d);
+        fs::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+struct Run {
+    int code = -1;
+    std::string out, err;
+};
+
+Run runGeodome(const std::string& args) {
+    const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
+    const std::string cmd =
+        std::string(GEODOME_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+// Exact coordinates: the files carry 9 decimals, so nanometres are integers.
+using I = long long;
+__extension__ typedef __int128 I2; // products of nanometre coordinates need 81 bits
+struct P {
+    I x, y;
+};
+I toNano(const std::string& s) {
+    const auto dot = s.find('.');
+    std::string whole = s.substr(0, dot), frac = dot == std::string::npos ? "" : s.substr(dot + 1);
+    frac.resize(9, '0');
+    const bool neg = !whole.empty() && whole[0] == '-';
+    const I w = std::llabs(std::stoll(whole.empty() || whole == "-" ? "0" : whole));
+    const I v = w * 1000000000LL + std::stoll(frac);
+    return neg ? -v : v;
+}
+std::vector<P> parsePoints(const std::string& d) {
+    std::vector<P> out;
+    std::string token;
+    std::istringstream in(d);
+    while (in >> token) {
+        if (token == "Z") {
+            continue;
+        }
+        if (token[0] == 'M' || token[0] == 'L') {
+            token = token.substr(1);
+        }
+        const auto comma = token.find(',');
+        out.push_back({toNano(token.substr(0, comma)), toNano(token.substr(comma + 1))});
+    }
+    return out;
+}
+
+// Exact: do two convex polygons' interiors overlap? No separating edge-normal axis.
+bool overlapExact(const std::vector<P>& a, const std::vector<P>& b) {
+    for (const auto* poly : {&a, &b}) {
+        const auto& p = *poly;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const P e0 = p[i], e1 = p[(i + 1) % p.size()];
+            const I nx = e1.y - e0.y, ny = -(e1.x - e0.x);
+            I2 aMin = 0, aMax = 0, bMin = 0, bMax = 0;
+            bool first = true;
+            for (const P& v : a) {
+                const I2 t = I2(v.x) * nx + I2(v.y) * ny;
+                aMin = first ? t : std::min(aMin, t);
+                aMax = first ? t : std::max(aMax, t);
+                first = false;
+            }
+            first = true;
+            for (const P& v : b) {
+                const I2 t = I2(v.x) * nx + I2(v.y) * ny;
+                bMin = first ? t : std::min(bMin, t);
+                bMax = first ? t : std::max(bMax, t);
+                first = false;
+            }
+            if (aMax <= bMin || bMax <= aMin) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+std::vector<Vec2> toMm(const std::vector<P>& p) {
+    std::vector<Vec2> out;
+    for (const P& q : p) {
+        out.push_back({static_cast<double>(q.x) * 1e-9, static_cast<double>(q.y) * 1e-9});
+    }
+    return out;
+}
+
+struct Svg {
+    pugi::xml_document doc;
+    double width = 0, height = 0;
+};
+
+// Parses with pugixml and xmllint, renders with rsvg-convert, checks the mm size.
+void loadSvg(const fs::path& file, Svg& svg) {
+    INFO(file.string());
+    REQUIRE(svg.doc.load_file(file.c_str()));
+    const std::string lint = "xmllint --noout " + file.string() + " 2>/dev/null";
+    CHECK(std::system(lint.c_str()) == 0);
+    const fs::path png = scratch() / (file.stem().string() + ".png");
+    const std::string render =
+        "rsvg-convert -w 400 " + file.string() + " -o " + png.string() + " 2>/dev/null";
+    CHECK(std::system(render.c_str()) == 0);
+    CHECK(fs::file_size(png) > 0);
+    const pugi::xml_node root = svg.doc.child("svg");
+    const std::string w = root.attribute("width").value(), h = root.attribute("height").value();
+    REQUIRE(w.size() > 2);
+    REQUIRE(w.substr(w.size() - 2) == "mm");
+    REQUIRE(h.substr(h.size() - 2) == "mm");
+    svg.width = std::stod(w.substr(0, w.size() - 2));
+    svg.height = std::stod(h.substr(0, h.size() - 2));
+    std::istringstream vb(root.attribute("viewBox").value());
+    double x0 = 1, y0 = 1, vw = 0, vh = 0;
+    vb >> x0 >> y0 >> vw >> vh;
+    CHECK(x0 == 0);
+    CHECK(y0 == 0);
+    CHECK(vw == svg.width);
+    CHECK(vh == svg.height);
+}
+
+pugi::xml_node layer(const Svg& svg, const char* id) {
+    return svg.doc.child("svg").find_child_by_attribute("g", "id", id);
+}
+
+std::vector<fs::path> filesLike(const fs::path& dir, const std::string& prefix) {
+    std::vector<fs::path> out;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string n = e.path().filename().string();
+        if (n.rfind(prefix, 0) == 0 && e.path().extension() == ".svg") {
+            out.push_back(e.path());
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+struct Build {
+    fs::path dir;
+    nlohmann::json cut;
+};
+Build build(const std::string& name, const std::string& args) {
+    const fs::path dir = scratch() / name;
+    const Run r = runGeodome("build " + args + " -o " + dir.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    return {dir, nlohmann::json::parse(slurp(dir / "cutlist.json"))};
+}
+
+// Panel sheets: all there once, true size, kerf offsets, inside the margin, no overlaps.
+void checkPanelSheets(const Build& b, double kerf, double margin) {
+    INFO(b.dir.filename().string());
+    std::map<std::string, const nlohmann::json*> types;
+    std::size_t expected = 0;
+    for (const auto& t : b.cut["panels"]) {
+        types[t["type"]] = &t;
+        expected += t["count"].get<std::size_t>();
+    }
+    std::set<std::size_t> serials;
+    std::map<std::string, std::size_t> perType;
+    double worstLength = 0, worstOffset = 0;
+    for (const fs::path& f : filesLike(b.dir, "panels-")) {
+        Svg svg;
+        loadSvg(f, svg);
+        std::vector<std::vector<P>> cuts;
+        std::set<std::string> labels;
+        for (const auto& t : layer(svg, "engrave").children("text")) {
+            labels.insert(t.text().get());
+        }
+        const I lo = toNano(std::to_string(margin)),
+                hiX = toNano(std::to_string(svg.width - margin)),
+                hiY = toNano(std::to_string(svg.height - margin));
+        for (const auto& path : layer(svg, "cut").children("path")) {
+            const std::string type = path.attribute("data-type").value();
+            const std::size_t serial = path.attribute("data-serial").as_ullong();
+            CHECK(serials.insert(serial).second);
+            ++perType[type];
+            CHECK(labels.count(type + "-" + std::to_string(serial)) == 1);
+            const std::vector<P> cut = parsePoints(path.attribute("d").value());
+            std::vector<P> outline;
+            std::istringstream o(path.attribute("data-outline").value());
+            std::string pt;
+            while (o >> pt) {
+                const auto comma = pt.find(',');
+                outline.push_back({toNano(pt.substr(0, comma)), toNano(pt.substr(comma + 1))});
+            }
+            REQUIRE(types.count(type) == 1);
+            const auto& edges = (*types[type])["edges"];
+            REQUIRE(cut.size() == edges.size());
+            REQUIRE(outline.size() == edges.size());
+            const auto cm = toMm(cut), om = toMm(outline);
+            for (std::size_t i = 0; i < edges.size(); ++i) {
+                const Vec2 a = om[i], bb = om[(i + 1) % om.size()];
+                const double want = edges[i]["length"].get<double>();
+                worstLength = std::max(worstLength, std::abs(norm(bb - a) - want));
+                if (kerf == 0) {
+                    worstLength = std::max(worstLength,
+                                           std::abs(norm(cm[(i + 1) % cm.size()] - cm[i]) - want));
+                }
+                // Both cut corners of edge i lie kerf/2 outside the outline's edge line
+                // (outside is to the right in the page's y-down frame... by distance).
+                for (const Vec2& q : {cm[i], cm[(i + 1) % cm.size()]}) {
+                    const double dist = std::abs(cross(bb - a, q - a)) / norm(bb - a);
+                    worstOffset = std::max(worstOffset, std::abs(dist - kerf / 2));
+                }
+            }
+            for (const P& q : cut) {
+                CHECK((q.x >= lo && q.x <= hiX && q.y >= lo && q.y <= hiY));
+            }
+            cuts.push_back(cut);
+        }
+        for (std::size_t i = 0; i < cuts.size(); ++i) {
+            for (std::size_t j = i + 1; j < cuts.size(); ++j) {
+                CHECK_FALSE(overlapExact(cuts[i], cuts[j]));
+            }
+        }
+    }
+    CHECK(worstLength < 1e-6);
+    CHECK(worstOffset < 1e-6);
+    CHECK(serials.size() == expected);
+    CHECK(*serials.rbegin() == expected);
+    for (const auto& [name, t] : types) {
+        CHECK(perType[name] == (*t)["count"].get<std::size_t>());
+    }
+}
+
+// 3D faces of the same dome, through the library, for re-folding.
+Dome sameDome(const nlohmann::json& cut, double radius) {
+    const int m = cut["polyhedron"]["m"], n = cut["polyhedron"]["n"];
+    const bool gd = cut["polyhedron"]["kind"] == "GD";
+    DomeOptions o;
+    if (!cut["cut"].is_null()) {
+        o.cut = cut["cut"]["requested"].get<double>();
+    }
+    return makeDome(gd ? buildGeodesic(m, n, {radius}) : buildGoldberg(m, n, {radius}), o);
+}
+
+Vec3 normalOf(const Polyhedron& p, std::uint32_t f) {
+    const auto c = p.face(f);
+    Vec3 n{};
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        n = n + cross(p.positions[c[i]], p.positions[c[(i + 1) % c.size()]]);
+    }
+    return normalized(n);
+}
+
+Vec3 rotateAbout(Vec3 v, Vec3 axis, double angle) { // Rodrigues, axis unit
+    return std::cos(angle) * v + std::sin(angle) * cross(axis, v) +
+           (1 - std::cos(angle)) * dot(axis, v) * axis;
+}
+
+// The net: no overlaps, a tree per piece, every face once, numbers on both sides, and it
+// folds back into the dome.
+void checkNet(const Build& b, double radiusMm) {
+    INFO(b.dir.filename().string());
+    const Dome d = sameDome(b.cut, radiusMm);
+    const Polyhedron& p = d.sphere;
+    std::set<std::uint32_t> seen;
+    std::map<std::string, int> numbers;
+    std::size_t tabs = 0;
+    double worst = 0;
+    for (const fs::path& f : filesLike(b.dir, "net-")) {
+        Svg svg;
+        loadSvg(f, svg);
+        // Faces (in <defs>) back to the sheet's y-up frame, so they are counter-clockwise.
+        std::map<std::uint32_t, std::vector<P>> faces;
+        std::map<std::uint32_t, std::string> piece;
+        std::map<std::uint32_t, std::int64_t> parent;
+        const I H = toNano(std::to_string(svg.height));
+        for (const auto& path : svg.doc.child("svg").child("defs").children("path")) {
+            const auto face = static_cast<std::uint32_t>(path.attribute("data-face").as_ullong());
+            auto pts = parsePoints(path.attribute("d").value());
+            for (P& q : pts) {
+                q.y = H - q.y;
+            }
+            CHECK(seen.insert(face).second);
+            faces[face] = pts;
+            piece[face] = path.attribute("data-piece").value();
+            const std::string par = path.attribute("data-parent").value();
+            parent[face] = par.empty() ? -1 : std::stoll(par);
+        }
+        std::vector<std::vector<P>> shapes;
+        for (const auto& [face, pts] : faces) {
+            shapes.push_back(pts);
+        }
+        for (const auto& path : layer(svg, "cut").children("path")) {
+            const int number = path.attribute("data-number").as_int();
+            if (number > 0) {
+                ++numbers[std::to_string(number)];
+            }
+            if (!path.attribute("data-tab-face").empty()) {
+                ++tabs;
+                auto pts = parsePoints(path.attribute("d").value());
+                for (P& q : pts) {
+                    q.y = H - q.y;
+                }
+                shapes.push_back(pts);
+            }
+        }
+        for (std::size_t i = 0; i < shapes.size(); ++i) {
+            for (std::size_t j = i + 1; j < shapes.size(); ++j) {
+                CHECK_FALSE(overlapExact(shapes[i], shapes[j]));
+            }
+        }
+        // The folds of each piece form a spanning tree of its faces.
+        std::map<std::string, std::pair<std::size_t, std::size_t>> pieceCounts; // faces, folds
+        for (const auto& [face, pc] : piece) {
+            ++pieceCounts[pc].first;
+        }
+        std::map<std::uint32_t, std::set<std::uint32_t>> folds;
+        for (const auto& path : layer(svg, "score").children("path")) {
+            std::istringstream ab(path.attribute("data-fold").value());
+            std::string a, bb;
+            ab >> a >> bb;
+            if (bb == "tab") {
+                continue;
+            }
+            ++pieceCounts[path.attribute("data-piece").value()].second;
+            folds[static_cast<std::uint32_t>(std::stoul(a))].insert(
+                static_cast<std::uint32_t>(std::stoul(bb)));
+            CHECK(parent[static_cast<std::uint32_t>(std::stoul(bb))] == std::stoll(a));
+        }
+        for (const auto& [pc, counts] : pieceCounts) {
+            CHECK(counts.second + 1 ==
+                  counts.first); // connected (every non-root has its parent) and acyclic
+        }
+        // Re-fold each piece from its root: each face's plane map, 2D sheet (mm) -> 3D.
+        struct Frame {
+            Vec3 o, a, b; // x -> o + x.x a + x.y b
+        };
+        std::map<std::uint32_t, Frame> frames;
+        std::vector<std::uint32_t> queue;
+        for (const auto& [face, par] : parent) {
+            if (par < 0) {
+                const auto pts = toMm(faces[face]);
+                const auto c = p.face(face);
+                const Vec2 e = (1 / norm(pts[1] - pts[0])) * (pts[1] - pts[0]), en{-e.y, e.x};
+                const Vec3 A = normalized(p.positions[c[1]] - p.positions[c[0]]),
+                           B = cross(normalOf(p, face), A);
+                // o + pts0 maps to corner 0: the 2D basis (e, en) goes to (A, B).
+                const Vec3 ax = e.x * A + en.x * B, bx = e.y * A + en.y * B;
+                frames[face] = {p.positions[c[0]] - (pts[0].x * ax + pts[0].y * bx), ax, bx};
+                queue.push_back(face);
+            }
+        }
+        for (std::size_t qi = 0; qi < queue.size(); ++qi) {
+            const std::uint32_t here = queue[qi];
+            for (std::uint32_t g : folds[here]) {
+                const Frame& F = frames[here];
+                auto lay = [&](const Frame& fr, Vec2 x) { return fr.o + x.x * fr.a + x.y * fr.b; };
+                // The fold line: the corners g shares with f.
+                const auto gc = p.face(g), fc = p.face(here);
+                std::vector<std::size_t> shared;
+                for (std::size_t i = 0; i < gc.size(); ++i) {
+                    if (std::find(fc.begin(), fc.end(), gc[i]) != fc.end()) {
+                        shared.push_back(i);
+                    }
+                }
+                REQUIRE(shared.size() == 2);
+                const auto gpts = toMm(faces[g]);
+                const Vec3 u = lay(F, gpts[shared[0]]), v = lay(F, gpts[shared[1]]);
+                const Vec3 axis = normalized(v - u);
+                // Fold by the outside angle between the two faces, toward the inside.
+                const double dihedral =
+                    std::acos(std::clamp(dot(normalOf(p, here), normalOf(p, g)), -1.0, 1.0));
+                Vec3 centre{};
+                for (const Vec2& q : gpts) {
+                    centre = centre + lay(F, q);
+                }
+                centre = (1.0 / static_cast<double>(gpts.size())) * centre;
+                const Vec3 fn = cross(F.a, F.b);
+                double angle = dihedral;
+                if (dot(rotateAbout(centre - u, axis, angle), fn) > 0) {
+                    angle = -angle;
+                }
+                const Frame G{u + rotateAbout(F.o - u, axis, angle), rotateAbout(F.a, axis, angle),
+                              rotateAbout(F.b, axis, angle)};
+                frames[g] = G;
+                for (std::size_t i = 0; i < gc.size(); ++i) {
+                    worst = std::max(worst, norm(lay(G, gpts[i]) - p.positions[gc[i]]));
+                }
+                queue.push_back(g);
+            }
+        }
+    }
+    CHECK(seen.size() == d.panels.size());
+    CHECK(worst < 1e-9 * radiusMm);
+    for (const auto& [n, count] : numbers) {
+        INFO("edge number " << n);
+        CHECK(count == 2);
+    }
+    (void)tabs;
+}
+
+} // namespace
+
+TEST_CASE("panel sheets: true size, every panel once, labelled, nothing overlapping") {
+    checkPanelSheets(build("gd30", "gd 3 0 --cut 5/8 --radius 250mm"), 0, 10);
+    checkPanelSheets(
+        build("gd30k", "gd 3 0 --cut 5/8 --radius 250mm --kerf 0.2mm --margin 5mm --gap 1mm"), 0.2,
+        5);
+    checkPanelSheets(build("gp21", "gp 2 1 --radius 150mm --strut-diameter 4mm"), 0, 10);
+    checkPanelSheets(build("gd52", "gd 5 2 --radius 300mm --strut-diameter 3mm --sheet 500x300"), 0,
+                     10);
+    checkPanelSheets(build("gd21", "gd 2 1 --cut 1/2 --radius 200mm --kerf 0.15mm"), 0.15, 10);
+}
+
+TEST_CASE("nets: no overlaps, a tree per piece, numbered cut edges, and they fold back") {
+    checkNet(build("net30", "gd 3 0 --cut 5/8 --radius 250mm"), 250);
+    checkNet(build("netgp", "gp 2 1 --radius 150mm --strut-diameter 4mm --tabs"), 150);
+    checkNet(build("net52", "gd 5 2 --radius 300mm --strut-diameter 3mm --tabs"), 300);
+    checkNet(build("net31", "gd 3 1 --cut 5/8 --radius 200mm --tabs --tab-height 4mm"), 200);
+}
+
+TEST_CASE("the schematic draws every strut by type with a legend of counts") {
+    const Build b = build("sch", "gd 3 0 --cut 5/8 --radius 250mm");
+    Svg svg;
+    loadSvg(b.dir / "schematic.svg", svg);
+    std::map<std::string, std::size_t> drawn;
+    for (const auto& line : layer(svg, "struts").children("line")) {
+        ++drawn[line.attribute("data-strut").value()];
+    }
+    std::string legend;
+    for (const auto& t : layer(svg, "legend").children("text")) {
+        legend += std::string(t.text().get()) + "\n";
+    }
+    for (const auto& s : b.cut["struts"]) {
+        CHECK(drawn[s["type"]] == s["count"].get<std::size_t>());
+        CHECK(legend.find(s["type"].get<std::string>() + " x " +
+                          std::to_string(s["count"].get<int>())) != std::string::npos);
+    }
+    std::size_t hubs = 0;
+    for (const auto& c : layer(svg, "hubs").children("circle")) {
+        (void)c;
+        ++hubs;
+    }
+    CHECK(hubs == b.cut["counts"]["hubs"].get<std::size_t>());
+}
+
+TEST_CASE("bad sheet input: one clear line and a non-zero exit") {
+    auto rejected = [](const std::string& args, const std::string& mentions) {
+        const Run r = runGeodome("build " + args + " -o " + (scratch() / "bad").string());
+        INFO(args << " -> " << r.err);
+        CHECK(r.code == 2);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        CHECK(r.err.find(mentions) != std::string::npos);
+    };
+    rejected("gd 3 0 --cut 5/8 --radius 250mm --sheet 80x60", "smaller than panel");
+    rejected("gd 3 0 --radius 250mm --kerf -0.1mm", "--kerf must be a length >= 0");
+    rejected("gd 3 0 --radius 250mm --gap -1mm", "--gap must be a length >= 0");
+    rejected("gd 3 0 --radius 250mm --sheet 600by400", "--sheet must be WxH");
+    CHECK(!fs::exists(scratch() / "bad"));
+}
