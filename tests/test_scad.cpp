@@ -382,3 +382,37 @@ TEST_CASE("the fused frame mesh is closed for every class and for GP") {
     fat.strutDiameter = 900;
     CHECK_THROWS_AS(fuseFrame(domes[0], fat), Error);
 }
+
+TEST_CASE("plate hubs and struts render: bolt holes at the hub angles, struts at cut length") {
+    const Project& p = project("plates", "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate");
+    for (const auto& hub : p.cut["hubs"]) {
+        const std::string name = hub["type"];
+        INFO("plate " << name);
+        const TriangleSoup soup = readStl(p.dir / ("hub_" + name + ".stl"));
+        checkPrintable(soup, name);
+        // Library defaults: 5 mm thick, 6.5 mm bolts on a 45 mm circle, lugs 1.5 bolts wide.
+        for (const auto& s : hub["struts"]) {
+            const double az = s["azimuth"].get<double>() * kPi / 180;
+            const Vec3 bolt{45 * std::cos(az), 45 * std::sin(az), 2.5};
+            CHECK_FALSE(insideSolid(soup, bolt)); // the hole
+            CHECK(insideSolid(
+                soup, bolt + Vec3{6 * std::cos(az), 6 * std::sin(az), 0})); // the lug around it
+        }
+    }
+    // A strut: the chord less a socket hub's offset at each end, along z.
+    const Project& s = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m");
+    const auto& strut = s.cut["struts"][0];
+    const fs::path stl = scratch() / "strut.stl";
+    const std::string cmd =
+        "openscad --export-format binstl -o " + stl.string() + " " +
+        (s.dir / ("strut_" + strut["type"].get<std::string>() + ".scad")).string() + " > " +
+        (scratch() / "strut.log").string() + " 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const TriangleSoup soup = readStl(stl);
+    checkPrintable(soup, "strut");
+    const MeshCheck c = checkMesh(soup);
+    const double mm = mmPerUnit(s.cut);
+    CHECK(c.max.z - c.min.z ==
+          doctest::Approx(strut["cutLength"].get<double>() * mm).epsilon(1e-6));
+    CHECK(c.max.x - c.min.x == doctest::Approx(kStrut).epsilon(1e-3));
+}
