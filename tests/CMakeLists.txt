@@ -1,8 +1,9 @@
 find_package(doctest REQUIRED)
 
 # The shared invariant checker and doctest's main, linked by every test program.
-add_library(geodome_testlib STATIC test_main.cpp invariants.cpp)
+add_library(geodome_testlib STATIC test_main.cpp invariants.cpp cli_harness.cpp)
 target_link_libraries(geodome_testlib PUBLIC geodome::core doctest::doctest geodome::options)
+target_compile_definitions(geodome_testlib PRIVATE GEODOME_CLI="$<TARGET_FILE:geodome>")
 
 function(geodome_test name)
   add_executable(${name} ${ARGN})

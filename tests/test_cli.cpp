@@ -1,4 +1,6 @@
 // The geodome program as a user runs it: real process, real files.
+#include "cli_harness.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <doctest/doctest.h>
@@ -11,51 +13,15 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
+using namespace geodome::test;
 
 namespace {
-
-struct Run {
-    int code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-fs::path scratch() {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / ("geodome-cli-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
-}
-
-Run geodome(const std::string& args, const std::string& env = "") {
-    const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-    const std::string cmd = env + " " + std::string(GEODOME_CLI) + " " + args + " >" +
-                            out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
-std::size_t lines(const std::string& s) {
-    std::size_t n = 0;
-    for (char c : s) {
-        n += c == '\n';
-    }
-    return n;
-}
 
 // One line on stderr, a non-zero exit, nothing on stdout and no output file.
 void checkRejected(const std::string& args, int code, const std::string& mentions) {
     const fs::path target = scratch() / "rejected.off";
     fs::remove(target);
-    const Run r = geodome(args + " -o " + target.string());
+    const Run r = runGeodome(args + " -o " + target.string());
     INFO(args << " -> " << r.err);
     CHECK(r.code == code);
     CHECK(lines(r.err) == 1);
@@ -67,13 +33,13 @@ void checkRejected(const std::string& args, int code, const std::string& mention
 } // namespace
 
 TEST_CASE("export writes OFF, OBJ and JSON to stdout or a file") {
-    const Run off = geodome("export gd 3 0 --format off");
+    const Run off = runGeodome("export gd 3 0 --format off");
     CHECK(off.code == 0);
     CHECK(off.err.empty());
     CHECK(off.out.rfind("OFF\n92 180 270\n", 0) == 0);
 
     const fs::path file = scratch() / "gd52.json";
-    const Run json = geodome("export gd 5 2 --format json -o " + file.string());
+    const Run json = runGeodome("export gd 5 2 --format json -o " + file.string());
     CHECK(json.code == 0);
     const auto j = nlohmann::json::parse(slurp(file));
     CHECK(j["kind"] == "GD");
@@ -85,34 +51,34 @@ TEST_CASE("export writes OFF, OBJ and JSON to stdout or a file") {
         CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
     }
 
-    const Run gp = geodome("export gp 2 1 --radius 2 --dual centroid --format obj");
+    const Run gp = runGeodome("export gp 2 1 --radius 2 --dual centroid --format obj");
     CHECK(gp.code == 0);
     CHECK(gp.out.find("\nf ") != std::string::npos);
 }
 
 TEST_CASE("the same input gives byte-identical output") {
-    const Run a = geodome("export gp 4 3 --radius 1.5 --format json");
-    const Run b = geodome("export gp 4 3 --radius 1.5 --format json");
+    const Run a = runGeodome("export gp 4 3 --radius 1.5 --format json");
+    const Run b = runGeodome("export gp 4 3 --radius 1.5 --format json");
     CHECK(a.code == 0);
     CHECK(a.out == b.out);
     CHECK(a.out.size() > 1000);
     // A decimal-comma locale in the environment changes nothing.
-    const Run c =
-        geodome("export gp 4 3 --radius 1.5 --format json", "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8");
+    const Run c = runGeodome("export gp 4 3 --radius 1.5 --format json",
+                             "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8");
     CHECK(c.out == a.out);
 }
 
 TEST_CASE("info summarises the polyhedron") {
-    const Run r = geodome("info gd 3 0");
+    const Run r = runGeodome("info gd 3 0");
     CHECK(r.code == 0);
     CHECK(r.out.find("GD(3,0)  class I  T = 9") != std::string::npos);
     CHECK(r.out.find("92 (12 of valence 5, 80 of valence 6)") != std::string::npos);
     CHECK(r.out.find("3 distinct, shortest 0.348615") != std::string::npos);
-    const Run g = geodome("info gp 2 2");
+    const Run g = runGeodome("info gp 2 2");
     CHECK(g.out.find("12 pentagons, 110 hexagons") != std::string::npos);
     CHECK(g.out.find("faces planar") != std::string::npos);
-    CHECK(geodome("info gp 5 2").out.find("class III") != std::string::npos);
-    CHECK(geodome("info gd 4 4").out.find("class II") != std::string::npos);
+    CHECK(runGeodome("info gp 5 2").out.find("class III") != std::string::npos);
+    CHECK(runGeodome("info gd 4 4").out.find("class II") != std::string::npos);
 }
 
 TEST_CASE("bad input: one clear line, a non-zero exit, no output file") {
@@ -133,13 +99,13 @@ TEST_CASE("bad input: one clear line, a non-zero exit, no output file") {
     checkRejected("export gd 3 0 --format off --bogus", 2, "bogus");
     checkRejected("export gd 3000 0 --format off", 3, "at most 4000000");
     checkRejected("export gd 99999999999999999999 0 --format off", 3, "too large");
-    const Run none = geodome("");
+    const Run none = runGeodome("");
     CHECK(none.code == 2);
     CHECK(lines(none.err) == 1);
 }
 
 TEST_CASE("an unwritable output path fails cleanly") {
-    Run r = geodome("export gd 2 0 --format off -o /nonexistent-folder/x.off");
+    Run r = runGeodome("export gd 2 0 --format off -o /nonexistent-folder/x.off");
     CHECK(r.code == 4);
     CHECK(lines(r.err) == 1);
     CHECK(r.err.find("cannot write /nonexistent-folder/x.off") != std::string::npos);
@@ -147,19 +113,19 @@ TEST_CASE("an unwritable output path fails cleanly") {
     // Under a plain file: fails for root too.
     const fs::path file = scratch() / "plain-file";
     std::ofstream(file) << "x";
-    r = geodome("export gd 2 0 --format off -o " + (file / "x.off").string());
+    r = runGeodome("export gd 2 0 --format off -o " + (file / "x.off").string());
     CHECK(r.code == 4);
     CHECK(lines(r.err) == 1);
     CHECK(slurp(file) == "x");
 
-    r = geodome("export gd 2 0 --format off -o " + scratch().string());
+    r = runGeodome("export gd 2 0 --format off -o " + scratch().string());
     CHECK(r.code == 4);
     CHECK(r.err.find("it is a folder") != std::string::npos);
 }
 
 TEST_CASE("cutlist: the 3V 5/8 dome of the issue, in metres from the radius's unit") {
-    const Run r =
-        geodome("cutlist gd 3 0 --radius 2.5m --cut 5/8 --hub-offset 30mm --stock 6m --kerf 3mm");
+    const Run r = runGeodome(
+        "cutlist gd 3 0 --radius 2.5m --cut 5/8 --hub-offset 30mm --stock 6m --kerf 3mm");
     REQUIRE(r.code == 0);
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["schema"] == "geodome.cutlist/1");
@@ -181,8 +147,10 @@ TEST_CASE("cutlist: the 3V 5/8 dome of the issue, in metres from the radius's un
     CHECK(j["cut"]["kept"].get<double>() == doctest::Approx(0.594).epsilon(1e-3));
     CHECK(j["plan"]["pieces"].get<int>() >= 1);
     // --units in is millimetres / 25.4.
-    const auto mm = nlohmann::json::parse(geodome("cutlist gd 3 0 --radius 2500 --units mm").out);
-    const auto in = nlohmann::json::parse(geodome("cutlist gd 3 0 --radius 2500mm --units in").out);
+    const auto mm =
+        nlohmann::json::parse(runGeodome("cutlist gd 3 0 --radius 2500 --units mm").out);
+    const auto in =
+        nlohmann::json::parse(runGeodome("cutlist gd 3 0 --radius 2500mm --units in").out);
     CHECK(in["struts"][0]["length"].get<double>() ==
           doctest::Approx(mm["struts"][0]["length"].get<double>() / 25.4).epsilon(1e-12));
 }
@@ -200,7 +168,7 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
     int i = 0;
     for (const std::string& c : cases) {
         const fs::path f = scratch() / ("cut" + std::to_string(i++) + ".json");
-        const Run r = geodome("cutlist " + c + " -o " + f.string());
+        const Run r = runGeodome("cutlist " + c + " -o " + f.string());
         INFO(c << ": " << r.err);
         REQUIRE(r.code == 0);
         files += " " + f.string();
@@ -217,7 +185,7 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
 
 TEST_CASE("info prints the cut list as tables, inches to 1/16, and writes CSV") {
     const fs::path dir = scratch() / "csv";
-    const Run r = geodome("info gd 3 0 --radius 8ft --units in --cut 5/8 --csv " + dir.string());
+    const Run r = runGeodome("info gd 3 0 --radius 8ft --units in --cut 5/8 --csv " + dir.string());
     REQUIRE(r.code == 0);
     CHECK(r.out.find("STRUTS (in)") != std::string::npos);
     // 0.34862 x 96 in = 33.468 in: 33 7/16" to the nearest sixteenth.
@@ -235,7 +203,7 @@ TEST_CASE("bad cut-list input: one clear line and a non-zero exit") {
     auto rejected = [](const std::string& args, const std::string& mentions) {
         const fs::path target = scratch() / "bad-cut.json";
         fs::remove(target);
-        const Run r = geodome("cutlist " + args + " -o " + target.string());
+        const Run r = runGeodome("cutlist " + args + " -o " + target.string());
         INFO(args << " -> " << r.err);
         CHECK(r.code == 2);
         CHECK(lines(r.err) == 1);
@@ -254,7 +222,7 @@ TEST_CASE("bad cut-list input: one clear line and a non-zero exit") {
     rejected("gd 3 0 --radius 2.5furlong", "unknown unit 'furlong'");
     rejected("gd 3 0 --up sideways", "--up must be vertex, face or edge");
     rejected("gp 2 1 --cut 1/2 --flat-base", "GD domes");
-    const Run csv = geodome("info gd 2 0 --csv /proc/no-such/dir");
+    const Run csv = runGeodome("info gd 2 0 --csv /proc/no-such/dir");
     CHECK(csv.code == 4);
     CHECK(lines(csv.err) == 1);
 }

@@ -1,4 +1,5 @@
 // The OpenSCAD project, rendered by the real openscad binary; every STL read back.
+#include "cli_harness.hpp"
 #include "core/core.hpp"
 #include "emit/scad_project.hpp"
 #include "emit/stl.hpp"
@@ -18,45 +19,12 @@
 
 namespace fs = std::filesystem;
 using namespace geodome;
+using namespace geodome::test;
 using geodome::test::insideSolid;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-fs::path scratch() {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / ("geodome-scad-" + std::to_string(::getpid()));
-        fs::remove_all(d);
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
-}
-
-struct Run {
-    int code = -1;
-    std::string out, err;
-};
-
-Run runGeodome(const std::string& args, const std::string& env = "") {
-    const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-    const std::string cmd =
-        env + " " + GEODOME_CLI + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
-std::size_t lines(const std::string& s) {
-    return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
-}
 
 TriangleSoup readStl(const fs::path& p) {
     auto soup = parseStl(slurp(p));

@@ -1,5 +1,6 @@
 // The SVG a laser cutter and a folder read: parsed with a real XML parser (pugixml, and
 // xmllint), rendered by rsvg-convert, and measured exactly.
+#include "cli_harness.hpp"
 #include "core/core.hpp"
 #include "fab/fab.hpp"
 
@@ -18,38 +19,9 @@
 
 namespace fs = std::filesystem;
 using namespace geodome;
+using namespace geodome::test;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-fs::path scratch() {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / ("geodome-svg-" + std::to_string(::getpid()));
-        fs::remove_all(d);
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
-}
-
-struct Run {
-    int code = -1;
-    std::string out, err;
-};
-
-Run runGeodome(const std::string& args) {
-    const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-    const std::string cmd =
-        std::string(GEODOME_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
 
 // Exact coordinates: the files carry 9 decimals, so nanometres are integers.
 using I = long long;
@@ -269,15 +241,6 @@ Dome sameDome(const nlohmann::json& cut, double radius) {
     return makeDome(gd ? buildGeodesic(m, n, {radius}) : buildGoldberg(m, n, {radius}), o);
 }
 
-Vec3 normalOf(const Polyhedron& p, std::uint32_t f) {
-    const auto c = p.face(f);
-    Vec3 n{};
-    for (std::size_t i = 0; i < c.size(); ++i) {
-        n = n + cross(p.positions[c[i]], p.positions[c[(i + 1) % c.size()]]);
-    }
-    return normalized(n);
-}
-
 Vec3 rotateAbout(Vec3 v, Vec3 axis, double angle) { // Rodrigues, axis unit
     return std::cos(angle) * v + std::sin(angle) * cross(axis, v) +
            (1 - std::cos(angle)) * dot(axis, v) * axis;
@@ -370,7 +333,7 @@ void checkNet(const Build& b, double radiusMm) {
                 const auto c = p.face(face);
                 const Vec2 e = (1 / norm(pts[1] - pts[0])) * (pts[1] - pts[0]), en{-e.y, e.x};
                 const Vec3 A = normalized(p.positions[c[1]] - p.positions[c[0]]),
-                           B = cross(normalOf(p, face), A);
+                           B = cross(faceNormal(p, face), A);
                 // o + pts0 maps to corner 0: the 2D basis (e, en) goes to (A, B).
                 const Vec3 ax = e.x * A + en.x * B, bx = e.y * A + en.y * B;
                 frames[face] = {p.positions[c[0]] - (pts[0].x * ax + pts[0].y * bx), ax, bx};
@@ -396,7 +359,7 @@ void checkNet(const Build& b, double radiusMm) {
                 const Vec3 axis = normalized(v - u);
                 // Fold by the outside angle between the two faces, toward the inside.
                 const double dihedral =
-                    std::acos(std::clamp(dot(normalOf(p, here), normalOf(p, g)), -1.0, 1.0));
+                    std::acos(std::clamp(dot(faceNormal(p, here), faceNormal(p, g)), -1.0, 1.0));
                 Vec3 centre{};
                 for (const Vec2& q : gpts) {
                     centre = centre + lay(F, q);

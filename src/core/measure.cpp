@@ -28,19 +28,26 @@ std::vector<LengthClass> lengthClasses(std::vector<double> values, double tolera
     return out;
 }
 
+Vec3 faceNormal(const Polyhedron& p, std::size_t f) {
+    const auto c = p.face(f);
+    Vec3 normal{};
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        normal = normal + cross(p.positions[c[i]], p.positions[c[(i + 1) % c.size()]]);
+    }
+    return normalized(normal);
+}
+
 double faceDeviation(const Polyhedron& p, std::size_t f) {
     const auto c = p.face(f);
     if (c.size() <= 3) {
         return 0.0;
     }
-    Vec3 centre{}, normal{};
-    for (std::size_t i = 0; i < c.size(); ++i) {
-        const Vec3 a = p.positions[c[i]], b = p.positions[c[(i + 1) % c.size()]];
-        centre = centre + a;
-        normal = normal + cross(a, b);
+    Vec3 centre{};
+    for (std::uint32_t v : c) {
+        centre = centre + p.positions[v];
     }
     centre = centre / static_cast<double>(c.size());
-    normal = normalized(normal);
+    const Vec3 normal = faceNormal(p, f);
     double worst = 0.0;
     for (std::uint32_t v : c) {
         worst = std::max(worst, std::abs(dot(p.positions[v] - centre, normal)));

@@ -21,6 +21,10 @@ struct LengthClass {
 /// tolerance. Classes come out in ascending order.
 std::vector<LengthClass> lengthClasses(std::vector<double> values, double tolerance);
 
+/// A face's outward unit normal (Newell's, so a non-planar face gets its best fit): for a
+/// planar GP face it points at the tangent point, for a GD face at its middle.
+Vec3 faceNormal(const Polyhedron& p, std::size_t f);
+
 /// Largest distance of a face's corners from the plane through its centroid with its
 /// Newell normal; 0 for every triangle.
 double faceDeviation(const Polyhedron& p, std::size_t f);

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 namespace geodome {
@@ -77,6 +78,15 @@ struct Adjacency {
     }
     std::span<const std::uint32_t> ringOfFaces(std::uint32_t v) const {
         return {ringFaces.data() + ringStart[v], valence(v)};
+    }
+    /// The edge joining a and b, which must be neighbours.
+    std::uint32_t edgeBetween(std::uint32_t a, std::uint32_t b) const {
+        for (std::uint32_t i = ringStart[a]; i < ringStart[a + 1]; ++i) {
+            if (ringVertices[i] == b) {
+                return ringEdges[i];
+            }
+        }
+        throw std::logic_error("edgeBetween: not neighbours");
     }
     /// The edge from v to its i-th ring neighbour.
     std::uint32_t ringEdge(std::uint32_t v, std::uint32_t i) const {

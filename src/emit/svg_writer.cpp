@@ -129,14 +129,7 @@ std::vector<SvgFile> panelSheetsSvg(const CutListView& v, const SheetLayout& lay
         const std::size_t k = c.size(), first = v.cutList.panelFirstCorner[p.face];
         for (std::size_t i = 0; i < k; ++i) {
             const std::uint32_t a = c[(first + i) % k], b = c[(first + i + 1) % k];
-            std::uint32_t edge = 0;
-            const auto ring = d.adjacency.ring(a);
-            for (std::uint32_t j = 0; j < ring.size(); ++j) {
-                if (ring[j] == b) {
-                    edge = d.adjacency.ringEdge(a, j);
-                }
-            }
-            const auto faces = d.adjacency.edgeFaces[edge];
+            const auto faces = d.adjacency.edgeFaces[d.adjacency.edgeBetween(a, b)];
             const std::uint32_t mate = faces[0] == p.face ? faces[1] : faces[0];
             if (d.panelKept[mate]) {
                 const Vec2 along = p.outline[(i + 1) % k] - p.outline[i];

@@ -4,6 +4,7 @@
 #include "cutlist.hpp"
 
 #include "core/error.hpp"
+#include "core/measure.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -98,15 +99,6 @@ std::size_t smallestRotation(const std::vector<double>& tokens, std::size_t toke
     return best;
 }
 
-Vec3 newellNormal(const Polyhedron& p, std::uint32_t f) {
-    const auto c = p.face(f);
-    Vec3 n{};
-    for (std::size_t i = 0; i < c.size(); ++i) {
-        n = n + cross(p.positions[c[i]], p.positions[c[(i + 1) % c.size()]]);
-    }
-    return normalized(n);
-}
-
 void checkOptions(const FabricationOptions& o) {
     auto nonNegative = [](double v, const char* what) {
         if (!std::isfinite(v) || v < 0) {
@@ -164,8 +156,8 @@ void typeStruts(const Dome& d, CutList& out) {
         }
         t.edges.push_back(e);
         if (d.panelsOn(e) == 2) {
-            const double dihedral = 180.0 - angleBetween(newellNormal(p, adj.edgeFaces[e][0]),
-                                                         newellNormal(p, adj.edgeFaces[e][1]));
+            const double dihedral = 180.0 - angleBetween(faceNormal(p, adj.edgeFaces[e][0]),
+                                                         faceNormal(p, adj.edgeFaces[e][1]));
             t.dihedralMin = std::min(t.dihedralMin.value_or(dihedral), dihedral);
             t.dihedralMax = std::max(t.dihedralMax.value_or(dihedral), dihedral);
         }
@@ -326,7 +318,7 @@ using PanelFrame = PanelPlacement;
 PanelFrame panelFrame(const Polyhedron& p, std::uint32_t f, std::size_t first) {
     const auto c = p.face(f);
     const Vec3 o = p.positions[c[first]], next = p.positions[c[(first + 1) % c.size()]];
-    const Vec3 n = newellNormal(p, f);
+    const Vec3 n = faceNormal(p, f);
     const Vec3 x = normalized((next - o) - dot(next - o, n) * n);
     return {o, x, cross(n, x), n};
 }
@@ -339,16 +331,6 @@ void typePanels(const Dome& d, CutList& out) {
     out.panelTypeOfFace.assign(p.faceCount(), -1);
     out.panelFirstCorner.assign(p.faceCount(), 0);
 
-    // Edge id of each face corner's outgoing edge, from the rings.
-    auto edgeFrom = [&](std::uint32_t a, std::uint32_t b) {
-        const auto ring = adj.ring(a);
-        for (std::size_t i = 0; i < ring.size(); ++i) {
-            if (ring[i] == b) {
-                return adj.ringEdge(a, static_cast<std::uint32_t>(i));
-            }
-        }
-        return std::uint32_t{0};
-    };
     struct Corner {
         double length, angle, bevel;
         std::uint32_t edge;
@@ -359,18 +341,18 @@ void typePanels(const Dome& d, CutList& out) {
     for (std::uint32_t f : d.panels) {
         const auto c = p.face(f);
         const std::size_t k = c.size();
-        const Vec3 n = newellNormal(p, f);
+        const Vec3 n = faceNormal(p, f);
         std::vector<Corner> cs;
         std::vector<double> tokens;
         for (std::size_t i = 0; i < k; ++i) {
             const Vec3 a = p.positions[c[i]], b = p.positions[c[(i + 1) % k]],
                        z = p.positions[c[(i + k - 1) % k]];
-            const std::uint32_t e = edgeFrom(c[i], c[(i + 1) % k]);
+            const std::uint32_t e = adj.edgeBetween(c[i], c[(i + 1) % k]);
             double bevel = 0;
             if (d.panelsOn(e) == 2) {
                 const auto faces = adj.edgeFaces[e];
                 const std::uint32_t other = faces[0] == f ? faces[1] : faces[0];
-                bevel = angleBetween(n, newellNormal(p, other)) / 2;
+                bevel = angleBetween(n, faceNormal(p, other)) / 2;
             }
             cs.push_back({norm(b - a), angleBetween(b - a, z - a), bevel, e});
             tokens.insert(tokens.end(),

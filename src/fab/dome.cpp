@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/icosahedron_net.hpp"
+#include "core/measure.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,17 +39,6 @@ Mat3 rotationToTop(Vec3 d) {
     return {{{c + k.x * k.x * t, k.x * k.y * t - k.z * s, k.x * k.z * t + k.y * s},
              {k.y * k.x * t + k.z * s, c + k.y * k.y * t, k.y * k.z * t - k.x * s},
              {k.z * k.x * t - k.y * s, k.z * k.y * t + k.x * s, c + k.z * k.z * t}}};
-}
-
-// A face's outward direction (its Newell normal): for a planar GP face it points at the
-// tangent point, for a GD face at its middle.
-Vec3 faceDirection(const Polyhedron& p, std::size_t f) {
-    const auto c = p.face(f);
-    Vec3 normal{};
-    for (std::size_t i = 0; i < c.size(); ++i) {
-        normal = normal + cross(p.positions[c[i]], p.positions[c[(i + 1) % c.size()]]);
-    }
-    return normalized(normal);
 }
 
 struct Selection {
@@ -215,7 +205,7 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
 
     std::vector<double> panelZ(s.faceCount());
     for (std::size_t f = 0; f < s.faceCount(); ++f) {
-        panelZ[f] = r * faceDirection(s, f).z;
+        panelZ[f] = r * faceNormal(s, f).z;
     }
     // Candidate levels, top down: hub heights (GD) or panel-centre heights (GP).
     std::vector<double> levels;

@@ -1,6 +1,7 @@
 #include "layout.hpp"
 
 #include "core/error.hpp"
+#include "core/measure.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -192,11 +193,7 @@ SheetLayout layOutPanels(const Dome& dome, const CutList& cl, const SheetOptions
 
 Polygon2 faceShape(const Polyhedron& p, std::uint32_t f) {
     const auto c = p.face(f);
-    Vec3 n{};
-    for (std::size_t i = 0; i < c.size(); ++i) {
-        n = n + cross(p.positions[c[i]], p.positions[c[(i + 1) % c.size()]]);
-    }
-    n = normalized(n);
+    const Vec3 n = faceNormal(p, f);
     const Vec3 o = p.positions[c[0]];
     const Vec3 x = normalized(p.positions[c[1]] - o), y = cross(n, x);
     Polygon2 out;
@@ -242,14 +239,7 @@ Net unfoldNet(const Dome& d, const NetOptions& o) {
     // The edge across each face side, and the face beyond it (if kept).
     auto edgeAt = [&](std::uint32_t f, std::size_t side) {
         const auto c = p.face(f);
-        const std::uint32_t a = c[side], b = c[(side + 1) % c.size()];
-        const auto ring = adj.ring(a);
-        for (std::uint32_t i = 0; i < ring.size(); ++i) {
-            if (ring[i] == b) {
-                return adj.ringEdge(a, i);
-            }
-        }
-        return std::uint32_t{0};
+        return adj.edgeBetween(c[side], c[(side + 1) % c.size()]);
     };
     auto across = [&](std::uint32_t f, std::uint32_t e) {
         const auto faces = adj.edgeFaces[e];
