@@ -75,22 +75,26 @@ int compareWithin(const std::vector<double>& a, const std::vector<double>& b, do
     return 0;
 }
 
+// A cyclic sequence of fixed-size tokens, rotated to start at token `start`.
+std::vector<double> rotatedTokens(const std::vector<double>& tokens, std::size_t tokenSize,
+                                  std::size_t start) {
+    const std::size_t k = tokens.size() / tokenSize;
+    std::vector<double> r;
+    r.reserve(tokens.size());
+    for (std::size_t i = 0; i < k; ++i) {
+        const auto at = static_cast<std::ptrdiff_t>(((start + i) % k) * tokenSize);
+        r.insert(r.end(), tokens.begin() + at,
+                 tokens.begin() + at + static_cast<std::ptrdiff_t>(tokenSize));
+    }
+    return r;
+}
+
 // The rotation (start index) of a cyclic sequence of fixed-size tokens that is smallest.
 std::size_t smallestRotation(const std::vector<double>& tokens, std::size_t tokenSize, double tol) {
-    const std::size_t k = tokens.size() / tokenSize;
-    auto rotated = [&](std::size_t s) {
-        std::vector<double> r;
-        for (std::size_t i = 0; i < k; ++i) {
-            const std::size_t at = ((s + i) % k) * tokenSize;
-            r.insert(r.end(), tokens.begin() + static_cast<std::ptrdiff_t>(at),
-                     tokens.begin() + static_cast<std::ptrdiff_t>(at + tokenSize));
-        }
-        return r;
-    };
     std::size_t best = 0;
-    std::vector<double> bestSeq = rotated(0);
-    for (std::size_t s = 1; s < k; ++s) {
-        std::vector<double> seq = rotated(s);
+    std::vector<double> bestSeq = rotatedTokens(tokens, tokenSize, 0);
+    for (std::size_t s = 1; s < tokens.size() / tokenSize; ++s) {
+        std::vector<double> seq = rotatedTokens(tokens, tokenSize, s);
         if (compareWithin(seq, bestSeq, tol) < 0) {
             best = s;
             bestSeq = std::move(seq);
@@ -266,11 +270,8 @@ void typeHubs(const Dome& d, CutList& out) {
         }
         const std::size_t first = h.base ? 0 : smallestRotation(tokens, 3, kAngleTol);
         std::vector<double> row = {static_cast<double>(k), h.base ? 1.0 : 0.0};
-        for (std::size_t j = 0; j < k; ++j) {
-            const std::size_t at = 3 * ((first + j) % k);
-            row.insert(row.end(), tokens.begin() + static_cast<std::ptrdiff_t>(at),
-                       tokens.begin() + static_cast<std::ptrdiff_t>(at + 3));
-        }
+        const std::vector<double> sequence = rotatedTokens(tokens, 3, first);
+        row.insert(row.end(), sequence.begin(), sequence.end());
         rows.push_back(std::move(row));
         shapes.push_back(std::move(h));
         firsts.push_back(first);
@@ -360,11 +361,8 @@ void typePanels(const Dome& d, CutList& out) {
         }
         const std::size_t first = smallestRotation(tokens, 3, 1e-7);
         std::vector<double> row = {static_cast<double>(k)};
-        for (std::size_t j = 0; j < k; ++j) {
-            const std::size_t at = 3 * ((first + j) % k);
-            row.insert(row.end(), tokens.begin() + static_cast<std::ptrdiff_t>(at),
-                       tokens.begin() + static_cast<std::ptrdiff_t>(at + 3));
-        }
+        const std::vector<double> sequence = rotatedTokens(tokens, 3, first);
+        row.insert(row.end(), sequence.begin(), sequence.end());
         rows.push_back(std::move(row));
         corners.push_back(std::move(cs));
         firsts.push_back(first);
