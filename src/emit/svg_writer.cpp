@@ -191,13 +191,24 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
             const Vec2 a = outline[c.side], b = outline[(c.side + 1) % outline.size()];
             const auto tab = tabOn.find(c.edge);
             const bool tabHere = tab != tabOn.end() && tab->second->face == c.face;
-            if (tabHere) { // the face's edge folds; the tab's three outer sides are cut
+            if (tabHere) { // the tab folds along its base; its three outer sides are cut
                 const Polygon2& t = tab->second->outline;
                 score[s] += fillTemplate(templateText("svg_fold.in"),
                                          {{"A", std::to_string(piece.faces[c.face].face)},
                                           {"B", "tab"},
                                           {"PIECE", std::to_string(pi + 1)},
-                                          {"D", pg.path({a, b}, false)}});
+                                          {"D", pg.path({t[0], t[3]}, false)}});
+                // Where the tab covers only part of the edge, the rest of the edge is cut.
+                const double from = tab->second->from, to = tab->second->to;
+                for (const auto& [p0, p1] :
+                     {std::pair{a, a + from * (b - a)}, std::pair{a + to * (b - a), b}}) {
+                    if (norm(p1 - p0) > 0) {
+                        cut[s] += fillTemplate(templateText("svg_net_cut.in"),
+                                               {{"FACE", std::to_string(piece.faces[c.face].face)},
+                                                {"NUMBER", "0"},
+                                                {"D", pg.path({p0, p1}, false)}});
+                    }
+                }
                 cut[s] += fillTemplate(templateText("svg_net_tab.in"),
                                        {{"FACE", std::to_string(piece.faces[c.face].face)},
                                         {"NUMBER", std::to_string(c.number)},

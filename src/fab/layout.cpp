@@ -364,14 +364,27 @@ Net unfoldNet(const Dome& d, const NetOptions& o) {
                 const Vec2 a = outline[c->side], b = outline[(c->side + 1) % outline.size()];
                 const double len = norm(b - a);
                 const Vec2 t = (1 / len) * (b - a), n{t.y, -t.x};
-                for (double h = std::min(o.tabHeight, 0.45 * len * std::tan(kPi / 3));
-                     h >= o.minTabHeight && !done; h *= 0.75) {
-                    const double inset = h / std::tan(kPi / 3);
-                    const Polygon2 tab = {a, a + h * n + inset * t, b + h * n - inset * t, b};
-                    if (!occupied[pi].hits(tab, 1e-7 * p.radius)) {
-                        occupied[pi].add(tab);
-                        tabs[pi].push_back({c->face, e, tab});
-                        done = true;
+                // The whole edge first; then the end of it where a slit between two
+                // petals of the net is widest; each as tall as fits.
+                constexpr double kSpans[][2] = {{0, 1}, {0.35, 1}, {0, 0.65}, {0.55, 1}, {0, 0.45}};
+                const double lift = 1e-6 * p.radius; // keeps a tab off every face, exactly
+                for (const auto& span : kSpans) {
+                    const Vec2 a0 = a + (span[0] * len) * t + lift * n,
+                               b0 = a + (span[1] * len) * t + lift * n;
+                    const double base = (span[1] - span[0]) * len;
+                    for (double h = std::min(o.tabHeight, 0.45 * base * std::tan(kPi / 3));
+                         h >= o.minTabHeight && !done; h *= 0.75) {
+                        const double inset = h / std::tan(kPi / 3);
+                        const Polygon2 tab = {a0, a0 + h * n + inset * t, b0 + h * n - inset * t,
+                                              b0};
+                        if (!occupied[pi].hits(tab, 0.0)) {
+                            occupied[pi].add(tab);
+                            tabs[pi].push_back({c->face, e, tab, span[0], span[1]});
+                            done = true;
+                        }
+                    }
+                    if (done) {
+                        break;
                     }
                 }
                 if (done) {

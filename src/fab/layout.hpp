@@ -74,7 +74,10 @@ struct NetFold {
 struct NetTab {
     std::size_t face = 0; // the face it hangs from
     std::uint32_t edge = 0;
-    Polygon2 outline; // outline[0], outline[3] are the edge it folds along
+    /// outline[0] -> outline[3] runs along the stretch of the face's edge it folds on, a
+    /// micron outside it so that it never shares a point with any face.
+    Polygon2 outline;
+    double from = 0, to = 1; // the stretch, as fractions of the face's edge
 };
 
 struct NetPiece {
