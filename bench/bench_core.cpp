@@ -11,7 +11,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fmt/core.h>
-#include <fstream>
+#include <ostream>
+#include <streambuf>
 #include <string>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -23,6 +24,19 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+// Counts what is written and keeps none of it: the OFF text of GD(1000,0) is 1.5 GB.
+struct CountingBuffer : std::streambuf {
+    std::size_t bytes = 0;
+    std::streamsize xsputn(const char*, std::streamsize n) override {
+        bytes += static_cast<std::size_t>(n);
+        return n;
+    }
+    int_type overflow(int_type c) override {
+        ++bytes;
+        return c;
+    }
+};
+
 double seconds(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
 }
@@ -31,22 +45,23 @@ void measure(int m) {
     const auto t0 = Clock::now();
     const Polyhedron gd = buildGeodesic(m, 0);
     const auto t1 = Clock::now();
-    std::size_t bytes = 0;
+    CountingBuffer counter;
     {
-        std::ofstream out("/dev/null", std::ios::binary);
+        std::ostream out(&counter);
         writeMesh(out, gd, MeshFormat::Off);
-        bytes = static_cast<std::size_t>(out.tellp());
     }
+    const std::size_t bytes = counter.bytes;
     const auto t2 = Clock::now();
     const Adjacency adj = computeAdjacency(gd);
     const auto t3 = Clock::now();
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     const double T = static_cast<double>(gd.triangulationNumber());
-    fmt::print("{:>6} {:>9.0f} {:>10} {:>9.3f} {:>10.1f} {:>9.3f} {:>10.3f} {:>9.0f}\n", m, T,
-               gd.faceCount(), seconds(t0, t1), 1e9 * seconds(t0, t1) / T, seconds(t1, t2),
-               seconds(t2, t3), static_cast<double>(ru.ru_maxrss) / 1024.0);
-    (void)bytes;
+    // The adjacency is built only to be timed.
+    fmt::print("{:>6} {:>9.0f} {:>10} {:>9.3f} {:>10.1f} {:>9.3f} {:>8.0f} {:>10.3f} {:>9.0f}\n", m,
+               T, gd.faceCount(), seconds(t0, t1), 1e9 * seconds(t0, t1) / T, seconds(t1, t2),
+               static_cast<double>(bytes) / 1e6, seconds(t2, t3),
+               static_cast<double>(ru.ru_maxrss) / 1024.0);
     (void)adj;
 }
 
@@ -57,10 +72,11 @@ int main(int argc, char** argv) {
     if (argc > 1) {
         sizes = {std::atoi(argv[1])};
     }
-    fmt::print("GD(m,0): build = buildGeodesic, OFF = writeMesh to /dev/null, adjacency = "
-               "computeAdjacency\n");
-    fmt::print("{:>6} {:>9} {:>10} {:>9} {:>10} {:>9} {:>10} {:>9}\n", "m", "T", "faces", "build s",
-               "ns per T", "OFF s", "adjac. s", "peak MB");
+    fmt::print(
+        "GD(m,0): build = buildGeodesic, OFF = writeMesh, counted and discarded, adjacency = "
+        "computeAdjacency\n");
+    fmt::print("{:>6} {:>9} {:>10} {:>9} {:>10} {:>9} {:>8} {:>10} {:>9}\n", "m", "T", "faces",
+               "build s", "ns per T", "OFF s", "OFF MB", "adjac. s", "peak MB");
     std::fflush(stdout);
     for (int m : sizes) {
         const pid_t pid = fork();

@@ -254,7 +254,6 @@ void checkNet(const Build& b, double radiusMm) {
     const Polyhedron& p = d.sphere;
     std::set<std::uint32_t> seen;
     std::map<std::string, int> numbers;
-    std::size_t tabs = 0;
     double worst = 0;
     for (const fs::path& f : filesLike(b.dir, "net-")) {
         Svg svg;
@@ -286,7 +285,6 @@ void checkNet(const Build& b, double radiusMm) {
                 ++numbers[std::to_string(number)];
             }
             if (!path.attribute("data-tab-face").empty()) {
-                ++tabs;
                 auto pts = parsePoints(path.attribute("d").value());
                 for (P& q : pts) {
                     q.y = H - q.y;
@@ -386,7 +384,6 @@ void checkNet(const Build& b, double radiusMm) {
         INFO("edge number " << n);
         CHECK(count == 2);
     }
-    (void)tabs;
 }
 
 } // namespace
@@ -426,11 +423,8 @@ TEST_CASE("the schematic draws every strut by type with a legend of counts") {
         CHECK(legend.find(s["type"].get<std::string>() + " x " +
                           std::to_string(s["count"].get<int>())) != std::string::npos);
     }
-    std::size_t hubs = 0;
-    for (const auto& c : layer(svg, "hubs").children("circle")) {
-        (void)c;
-        ++hubs;
-    }
+    const auto circles = layer(svg, "hubs").children("circle");
+    const auto hubs = static_cast<std::size_t>(std::distance(circles.begin(), circles.end()));
     CHECK(hubs == b.cut["counts"]["hubs"].get<std::size_t>());
 }
 

@@ -82,7 +82,7 @@ void cleanUp(const Running& r) {
 }
 
 // Why a finished render is not acceptable, or "" if it is.
-std::string judge(const ProjectPart& part, int status, const Running& r) {
+std::string judge(int status, const Running& r) {
     const std::string log = slurp(r.log);
     const std::string problem = firstProblem(log);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -107,7 +107,6 @@ std::string judge(const ProjectPart& part, int status, const Running& r) {
     if (!(c.volume > 0)) {
         return "the STL has its faces turned inside out";
     }
-    (void)part;
     return {};
 }
 
@@ -181,7 +180,7 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
         const Running r = it->second;
         running.erase(it);
         const ProjectPart& part = parts[r.part];
-        const std::string why = judge(part, status, r);
+        const std::string why = judge(status, r);
         if (!why.empty()) {
             cleanUp(r);
             stopAll();
