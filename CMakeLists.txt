@@ -69,9 +69,19 @@ add_library(geodome::emit ALIAS geodome_emit)
 target_link_libraries(geodome_emit PUBLIC geodome::core geodome::fab nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt geodome::options)
 
-add_executable(geodome src/cli/main.cpp src/cli/output_file.cpp src/cli/render.cpp)
-target_link_libraries(geodome PRIVATE geodome::core geodome::fab geodome::emit fmt::fmt CLI11::CLI11
-  geodome::options)
+# The command line: one file per command (src/cli/), in a library the fuzz targets link too.
+add_library(geodome_cli STATIC src/cli/args.cpp src/cli/build.cpp src/cli/cutlist.cpp
+  src/cli/export.cpp src/cli/info.cpp src/cli/openscad_runner.cpp src/cli/output_file.cpp
+  src/cli/render.cpp)
+add_library(geodome::cli ALIAS geodome_cli)
+target_link_libraries(geodome_cli PUBLIC geodome::core geodome::fab geodome::emit fmt::fmt
+  CLI11::CLI11 PRIVATE geodome::options)
+
+add_executable(geodome src/cli/main.cpp)
+# GCC 12 sees a null dereference in CLI11's own detail::split (StringTools.hpp:50) as
+# instantiated here; it is a false positive in a system header's inlined code.
+set_source_files_properties(src/cli/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+target_link_libraries(geodome PRIVATE geodome::cli geodome::options)
 
 add_executable(geodome_bench_core bench/bench_core.cpp)
 target_link_libraries(geodome_bench_core PRIVATE geodome::core geodome::emit fmt::fmt

@@ -1,0 +1,228 @@
+#include "args.hpp"
+
+#include "output_file.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+
+namespace geodome::cli {
+namespace {
+
+PolyhedronKind parseKind(const std::string& text) {
+    if (text == "gd" || text == "GD") {
+        return PolyhedronKind::Geodesic;
+    }
+    if (text == "gp" || text == "GP") {
+        return PolyhedronKind::Goldberg;
+    }
+    throw Error(ErrorCode::InvalidInput,
+                "the kind must be gd (geodesic) or gp (Goldberg): got '" + text + "'");
+}
+
+DualMode parseDual(const std::string& text) {
+    if (text == "planar") {
+        return DualMode::Planar;
+    }
+    if (text == "centroid") {
+        return DualMode::Centroid;
+    }
+    throw Error(ErrorCode::InvalidInput, "--dual must be planar or centroid: got '" + text + "'");
+}
+
+Up parseUp(const std::string& text) {
+    if (text == "vertex") {
+        return Up::Vertex;
+    }
+    if (text == "face") {
+        return Up::Face;
+    }
+    if (text == "edge") {
+        return Up::Edge;
+    }
+    throw Error(ErrorCode::InvalidInput, "--up must be vertex, face or edge: got '" + text + "'");
+}
+
+} // namespace
+
+std::int64_t parseIndex(const std::string& name, const std::string& text) {
+    std::int64_t v = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+    if (ec == std::errc::result_out_of_range) {
+        throw Error(ErrorCode::TooLarge, name + " is far too large: got " + text);
+    }
+    if (ec != std::errc() || ptr != end) {
+        throw Error(ErrorCode::InvalidInput,
+                    "m and n must be whole numbers >= 0, not both 0: got " + name + "=" + text);
+    }
+    return v;
+}
+
+double parseFraction(const std::string& text) {
+    auto number = [&](std::string_view t) {
+        double v = 0;
+        const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v)) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--cut must be a fraction of the height in (0, 1], like 5/8 or 0.6: got '" +
+                            text + "'");
+        }
+        return v;
+    };
+    const auto slash = text.find('/');
+    if (slash == std::string::npos) {
+        return number(text);
+    }
+    const double den = number(std::string_view(text).substr(slash + 1));
+    if (den == 0) {
+        throw Error(ErrorCode::InvalidInput, "--cut has a zero denominator: got '" + text + "'");
+    }
+    return number(std::string_view(text).substr(0, slash)) / den;
+}
+
+std::pair<double, double> parseSheet(const std::string& text, Unit units) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--sheet must be WxH, like 600x400 or 24x12in: got '" + text + "'");
+    }
+    std::string w = text.substr(0, x), h = text.substr(x + 1);
+    const auto at = h.find_first_not_of("0123456789.");
+    const std::string unit = at == std::string::npos ? "mm" : h.substr(at);
+    if (w.empty() || w.find_first_not_of("0123456789.") != std::string::npos) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--sheet must be WxH, like 600x400 or 24x12in: got '" + text + "'");
+    }
+    h = h.substr(0, at);
+    return {parseLength(w + unit, units, "--sheet width"),
+            parseLength(h + unit, units, "--sheet height")};
+}
+
+void PolyhedronArgs::addTo(CLI::App* cmd, bool required) {
+    CLI::Option* k =
+        cmd->add_option("kind", kind, "gd (geodesic polyhedron) or gp (Goldberg polyhedron)");
+    CLI::Option* a = cmd->add_option("m", m, "first index, a whole number >= 0");
+    CLI::Option* b =
+        cmd->add_option("n", n, "second index, a whole number >= 0 (n > m mirrors GD(n,m))");
+    if (required) {
+        k->required();
+        a->required();
+        b->required();
+    }
+    cmd->add_option("--radius,-r", radius,
+                    "GD: sphere through every vertex; GP: sphere every face touches. A "
+                    "length, with an optional unit: 2.5m, 1200mm, 96in")
+        ->capture_default_str();
+    cmd->add_option("--dual", dual,
+                    "GP only: planar (flat faces, polar reciprocal) or centroid "
+                    "(vertices on the sphere)")
+        ->capture_default_str();
+}
+
+std::optional<Unit> PolyhedronArgs::radiusUnit() const {
+    const auto at = radius.find_first_not_of("0123456789.+-eE");
+    return at == std::string::npos ? std::nullopt : parseUnit(radius.substr(at));
+}
+
+Polyhedron PolyhedronArgs::build(Unit units) const {
+    const PolyhedronKind k = parseKind(kind);
+    const std::int64_t mi = parseIndex("m", m), ni = parseIndex("n", n);
+    checkIndices(mi, ni);
+    const DualMode d = parseDual(dual);
+    const double r = parseLength(radius, units, "--radius");
+    if (k == PolyhedronKind::Geodesic) {
+        return buildGeodesic(static_cast<int>(mi), static_cast<int>(ni), {r});
+    }
+    return buildGoldberg(static_cast<int>(mi), static_cast<int>(ni), {r, d});
+}
+
+void FabricationArgs::addTo(CLI::App* cmd) {
+    cmd->add_option("--units", units,
+                    "output units: mm, cm, m, in, ft (default: the radius's unit, else m)");
+    cmd->add_option("--up", up, "on top: vertex (GD: 5-valent hub; GP: pentagon), face or edge")
+        ->capture_default_str();
+    cmd->add_option("--cut", cut,
+                    "keep this fraction of the sphere's height (5/8, 0.6), cut at the nearest "
+                    "ring of hubs with a clean base");
+    cmd->add_flag("--flat-base", flatBase, "GD: move the base hubs onto one level plane");
+    cmd->add_option("--hub-offset", hubOffset, "length taken off each strut end")
+        ->capture_default_str();
+    cmd->add_option("--overlap", overlap, "length added at each strut end (flattened conduit)")
+        ->capture_default_str();
+    cmd->add_option("--panel-thickness", panelThickness,
+                    "panel thickness, for edge bevels and inner outlines")
+        ->capture_default_str();
+    cmd->add_option("--stock", stock, "stock length to plan strut cuts from");
+    cmd->add_option("--kerf", kerf, "saw kerf per cut")->capture_default_str();
+}
+
+Unit FabricationArgs::outputUnits(const PolyhedronArgs& poly) const {
+    if (units.empty()) {
+        return poly.radiusUnit().value_or(Unit::Metre);
+    }
+    const auto u = parseUnit(units);
+    if (!u) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--units must be mm, cm, m, in or ft: got '" + units + "'");
+    }
+    return *u;
+}
+
+DomeOptions FabricationArgs::dome() const {
+    DomeOptions o;
+    o.up = parseUp(up);
+    if (!cut.empty()) {
+        o.cut = parseFraction(cut);
+    }
+    o.flatBase = flatBase;
+    return o;
+}
+
+FabricationOptions FabricationArgs::fabrication(Unit u) const {
+    FabricationOptions o;
+    o.hubOffset = parseLength(hubOffset, u, "--hub-offset");
+    o.overlap = parseLength(overlap, u, "--overlap");
+    o.panelThickness = parseLength(panelThickness, u, "--panel-thickness");
+    if (!stock.empty()) {
+        o.stock = parseLength(stock, u, "--stock");
+    }
+    o.kerf = parseLength(kerf, u, "--kerf");
+    return o;
+}
+
+void RenderArgs::addTo(CLI::App* cmd) {
+    cmd->add_option("-j,--jobs", jobs, "renders at once (default: the number of cores)");
+    cmd->add_option("--openscad", openscad, "the openscad binary (default: the one on PATH)");
+}
+
+RenderOptions RenderArgs::options() const {
+    if (jobs < 0) {
+        throw Error(ErrorCode::InvalidInput, "-j must be a whole number >= 1");
+    }
+    return {openscad, jobs};
+}
+
+std::filesystem::path makeFolder(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir)) {
+        throw OutputError("cannot write to folder " + dir + ": " +
+                          (ec ? ec.message() : std::string("not a folder")));
+    }
+    return dir;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    if (path.empty() || path == "-") {
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        if (std::fflush(stdout) != 0) {
+            throw OutputError("cannot write to standard output");
+        }
+        return;
+    }
+    writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+} // namespace geodome::cli

@@ -1,0 +1,90 @@
+// What several commands parse from argv: the polyhedron, the dome and fabrication options,
+// and the small text formats makers type (fractions, sheet sizes). Each parser throws
+// geodome::Error(InvalidInput) with one line naming the option and what was typed.
+#pragma once
+
+#include "core/core.hpp"
+#include "fab/fab.hpp"
+#include "openscad_runner.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace geodome::cli {
+
+/// A command line that does not parse (unknown option, missing argument).
+struct Usage : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// A registered subcommand and what runs it once argv is parsed.
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<void()> run;
+};
+
+/// A whole number >= 0 as the user typed it; the range check is checkIndices'.
+std::int64_t parseIndex(const std::string& name, const std::string& text);
+
+/// A fraction as makers write it: 5/8, 0.6, 1/2 (any finite number; the range is the
+/// dome's to check).
+double parseFraction(const std::string& text);
+
+/// "600x400", "24x12in": a sheet in mm unless a unit follows, converted to `units`.
+std::pair<double, double> parseSheet(const std::string& text, Unit units);
+
+/// What every subcommand that makes a polyhedron takes.
+struct PolyhedronArgs {
+    std::string kind, m, n;
+    std::string radius = "1";
+    std::string dual = "planar";
+
+    void addTo(CLI::App* cmd, bool required = true);
+    /// The unit the radius was typed in, if any ("2.5m" -> m).
+    std::optional<Unit> radiusUnit() const;
+    /// The polyhedron with its radius in `units` (a bare radius is already in them).
+    Polyhedron build(Unit units) const;
+    /// For mesh files: the radius in the unit it was typed in.
+    Polyhedron build() const { return build(radiusUnit().value_or(Unit::Metre)); }
+};
+
+/// What the cut list takes beyond the polyhedron.
+struct FabricationArgs {
+    std::string units, up = "vertex", cut, hubOffset = "0", overlap = "0", panelThickness = "0",
+                       stock, kerf = "0";
+    bool flatBase = false;
+
+    void addTo(CLI::App* cmd);
+    Unit outputUnits(const PolyhedronArgs& poly) const;
+    DomeOptions dome() const;
+    FabricationOptions fabrication(Unit u) const;
+};
+
+/// -j and --openscad, for the commands that render.
+struct RenderArgs {
+    int jobs = 0;
+    std::string openscad;
+
+    void addTo(CLI::App* cmd);
+    RenderOptions options() const;
+};
+
+/// Creates dir (and its parents) if needed; throws OutputError if it is not a writable folder.
+std::filesystem::path makeFolder(const std::string& dir);
+
+/// To a file (atomically) or, for "" and "-", to standard output.
+void writeText(const std::string& path, const std::string& text);
+
+Command addExportCommand(CLI::App& app);
+Command addInfoCommand(CLI::App& app);
+Command addCutlistCommand(CLI::App& app);
+Command addBuildCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
+
+} // namespace geodome::cli

@@ -1,0 +1,91 @@
+// geodome info: the polyhedron's summary, then the cut list as tables (and CSV).
+#include "args.hpp"
+#include "emit/cutlist_writer.hpp"
+
+#include <fmt/core.h>
+#include <map>
+#include <memory>
+
+namespace geodome::cli {
+namespace {
+
+struct InfoArgs {
+    PolyhedronArgs poly;
+    FabricationArgs fab;
+    std::string csvDir;
+};
+
+void printSummary(const Polyhedron& p) {
+    const Adjacency adj = computeAdjacency(p);
+    const char* kind = p.kind == PolyhedronKind::Geodesic ? "GD" : "GP";
+    fmt::print("{}({},{})  class {}  T = {}\n", kind, p.m, p.n, polyhedronClass(p.m, p.n),
+               p.triangulationNumber());
+    std::map<std::size_t, std::size_t> valences, sides;
+    for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
+        ++valences[adj.valence(v)];
+    }
+    for (std::size_t f = 0; f < p.faceCount(); ++f) {
+        ++sides[p.face(f).size()];
+    }
+    std::string valenceText, sideText;
+    for (const auto& [k, count] : valences) {
+        valenceText += fmt::format("{}{} of valence {}", valenceText.empty() ? "" : ", ", count, k);
+    }
+    static const std::map<std::size_t, std::string> names = {
+        {3, "triangles"}, {5, "pentagons"}, {6, "hexagons"}};
+    for (const auto& [k, count] : sides) {
+        const auto it = names.find(k);
+        sideText += fmt::format("{}{} {}", sideText.empty() ? "" : ", ", count,
+                                it != names.end() ? it->second : fmt::format("{}-gons", k));
+    }
+    fmt::print("vertices  {} ({})\n", p.vertexCount(), valenceText);
+    fmt::print("edges     {}\n", p.edgeCount());
+    fmt::print("faces     {} ({})\n", p.faceCount(), sideText);
+    const auto classes = lengthClasses(edgeLengths(p, adj), 1e-9 * p.radius);
+    fmt::print("edge lengths (radius {}): {} distinct, shortest {:.6f}, longest {:.6f}, "
+               "longest/shortest {:.6f}\n",
+               p.radius, classes.size(), classes.front().value, classes.back().value,
+               classes.back().value / classes.front().value);
+    if (p.kind == PolyhedronKind::Goldberg) {
+        fmt::print("faces {} ({} dual): largest corner distance from a face's plane {:.3g}\n",
+                   p.dual == DualMode::Planar ? "planar" : "not planar",
+                   p.dual == DualMode::Planar ? "planar" : "centroid", maxFaceDeviation(p));
+    }
+}
+
+void writeCsvFiles(const std::string& dir, const CutListView& view) {
+    const std::filesystem::path d = makeFolder(dir);
+    // Make all three before writing any, so a failure leaves none half-done.
+    const std::string struts = strutsCsv(view), hubs = hubsCsv(view), panels = panelsCsv(view);
+    writeText((d / "struts.csv").string(), struts);
+    writeText((d / "hubs.csv").string(), hubs);
+    writeText((d / "panels.csv").string(), panels);
+}
+
+void runInfo(const InfoArgs& a) {
+    const Unit units = a.fab.outputUnits(a.poly);
+    const Polyhedron p = a.poly.build(units);
+    const Dome dome = makeDome(p, a.fab.dome());
+    const CutList cl = makeCutList(dome, a.fab.fabrication(units));
+    const CutListView view{dome, cl, units};
+    if (!a.csvDir.empty()) {
+        writeCsvFiles(a.csvDir, view);
+    }
+    printSummary(p);
+    fmt::print("\n{}", cutListTables(view));
+}
+
+} // namespace
+
+Command addInfoCommand(CLI::App& app) {
+    auto a = std::make_shared<InfoArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "info", "print a summary (T, class, counts, edge lengths, planarity) and the cut list "
+                "as tables");
+    a->poly.addTo(cmd);
+    a->fab.addTo(cmd);
+    cmd->add_option("--csv", a->csvDir, "also write struts.csv, hubs.csv, panels.csv here");
+    return {cmd, [a] { runInfo(*a); }};
+}
+
+} // namespace geodome::cli
