@@ -61,7 +61,7 @@ add_custom_command(OUTPUT ${GEODOME_EMBEDDED}
   COMMENT "Embedding templates/")
 
 # Emitters: text formats built from the core's and the fabrication layer's data.
-add_library(geodome_emit src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp
+add_library(geodome_emit src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp src/emit/file_names.cpp
   src/emit/scad_project.cpp src/emit/stl.cpp src/emit/svg_writer.cpp src/emit/templates.cpp
   ${GEODOME_EMBEDDED})
 target_include_directories(geodome_emit PUBLIC src)
@@ -71,7 +71,7 @@ target_link_libraries(geodome_emit PUBLIC geodome::core geodome::fab nlohmann_js
 
 # The command line: one file per command (src/cli/), in a library the fuzz targets link too.
 add_library(geodome_cli STATIC src/cli/args.cpp src/cli/build.cpp src/cli/cutlist.cpp
-  src/cli/export.cpp src/cli/info.cpp src/cli/openscad_runner.cpp src/cli/output_file.cpp
+  src/cli/export.cpp src/cli/info.cpp src/cli/interrupt.cpp src/cli/openscad_runner.cpp src/cli/output_file.cpp
   src/cli/render.cpp)
 add_library(geodome::cli ALIAS geodome_cli)
 target_link_libraries(geodome_cli PUBLIC geodome::core geodome::fab geodome::emit fmt::fmt

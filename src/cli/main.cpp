@@ -3,9 +3,11 @@
 // this registers them, runs the one asked for and turns errors into exit codes.
 //
 // Exit codes: 0 done; 1 internal error; 2 bad input or usage; 3 too large for memory;
-// 4 an output could not be written; 5 openscad is missing or a render failed. Every error is
-// one line on stderr.
+// 4 an output could not be written; 5 openscad is missing or a render failed; 128 + N
+// stopped by signal N (130 SIGINT, 143 SIGTERM, 129 SIGHUP) after removing its temporaries.
+// Every error is one line on stderr.
 #include "args.hpp"
+#include "interrupt.hpp"
 #include "output_file.hpp"
 
 #include <cstdio>
@@ -65,6 +67,8 @@ int main(int argc, char** argv) {
         return fail(kOutput, e.what());
     } catch (const ToolError& e) {
         return fail(kTool, e.what());
+    } catch (const Interrupted& e) {
+        return fail(128 + e.signal, e.what());
     } catch (const std::bad_alloc&) {
         return fail(kTooLarge, "out of memory");
     } catch (const std::exception& e) {

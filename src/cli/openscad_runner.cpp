@@ -1,5 +1,6 @@
 #include "openscad_runner.hpp"
 
+#include "core/error.hpp"
 #include "emit/stl.hpp"
 #include "output_file.hpp"
 
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -55,11 +57,35 @@ struct Running {
     Clock::time_point start;
 };
 
+// A folder of geodome's own inside the build folder, made fresh (mkdtemp: mode 0700, a
+// name no one could have prepared), removed with everything in it when done.
+class TempFolder {
+  public:
+    explicit TempFolder(const fs::path& dir) {
+        std::string name = (dir / ".geodome-render-XXXXXX").string();
+        if (!::mkdtemp(name.data())) {
+            throw OutputError("cannot write to folder " + dir.string() + ": " +
+                              std::strerror(errno));
+        }
+        path_ = name;
+    }
+    ~TempFolder() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    TempFolder(const TempFolder&) = delete;
+    TempFolder& operator=(const TempFolder&) = delete;
+    const fs::path& path() const { return path_; }
+
+  private:
+    fs::path path_;
+};
+
 pid_t spawn(const std::string& openscad, const fs::path& scad, const fs::path& tmp,
             const fs::path& log) {
     const pid_t pid = ::fork();
     if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
         if (fd >= 0) {
             ::dup2(fd, 1);
             ::dup2(fd, 2);
@@ -75,14 +101,8 @@ pid_t spawn(const std::string& openscad, const fs::path& scad, const fs::path& t
     return pid;
 }
 
-void cleanUp(const Running& r) {
-    std::error_code ec;
-    fs::remove(r.tmp, ec);
-    fs::remove(r.log, ec);
-}
-
-// Why a finished render is not acceptable, or "" if it is.
-std::string judge(int status, const Running& r) {
+// Why a finished render is not acceptable, or "" if it is; stl gets the STL's bytes.
+std::string judge(int status, const Running& r, std::string& stl) {
     const std::string log = slurp(r.log);
     const std::string problem = firstProblem(log);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -93,7 +113,8 @@ std::string judge(int status, const Running& r) {
     if (!problem.empty()) {
         return problem;
     }
-    const auto soup = parseStl(slurp(r.tmp));
+    stl = slurp(r.tmp);
+    const auto soup = parseStl(stl);
     if (!soup) {
         return "openscad wrote no readable STL";
     }
@@ -108,6 +129,15 @@ std::string judge(int status, const Running& r) {
         return "the STL has its faces turned inside out";
     }
     return {};
+}
+
+// What lstat says of dir/name: 'n' none, 'f' a plain file, 'l' a link, 'o' anything else.
+char entryKind(const fs::path& dir, const std::string& name) {
+    struct stat st;
+    if (::lstat((dir / name).c_str(), &st) != 0) {
+        return 'n';
+    }
+    return S_ISLNK(st.st_mode) ? 'l' : S_ISREG(st.st_mode) ? 'f' : 'o';
 }
 
 } // namespace
@@ -133,46 +163,106 @@ std::string findOpenscad(const std::string& given) {
         "pass --openscad PATH");
 }
 
+void checkPartFiles(const fs::path& dir, const std::vector<ProjectPart>& parts) {
+    auto refuse = [&](std::size_t i, const std::string& name, const std::string& why) {
+        throw Error(ErrorCode::InvalidInput,
+                    fmt::format("parts.csv row {}: {} in {} {}", i + 2, name, dir.string(), why));
+    };
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        switch (entryKind(dir, parts[i].scad)) {
+        case 'n':
+            refuse(i, parts[i].scad, "is missing (is it a geodome build folder?)");
+            break;
+        case 'l':
+            refuse(i, parts[i].scad, "is a symbolic link; geodome reads only plain files there");
+            break;
+        case 'o':
+            refuse(i, parts[i].scad, "is not a plain file");
+            break;
+        default:
+            break;
+        }
+        const char stl = entryKind(dir, parts[i].stl);
+        if (stl == 'l') {
+            refuse(i, parts[i].stl, "is a symbolic link; geodome writes only plain files there");
+        }
+        if (stl == 'o') {
+            refuse(i, parts[i].stl, "is not a plain file");
+        }
+    }
+    if (entryKind(dir, "print-list.csv") == 'l' || entryKind(dir, "print-list.csv") == 'o') {
+        throw Error(ErrorCode::InvalidInput, "print-list.csv in " + dir.string() +
+                                                 " is not a plain file; geodome will not "
+                                                 "write through it");
+    }
+}
+
 void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
-                 const RenderOptions& options, std::ostream& progress) {
+                 const RenderOptions& options, std::ostream& progress, const PlacedFile& placed) {
     const std::string openscad = findOpenscad(options.openscad);
-    const int jobs = options.jobs > 0
-                         ? options.jobs
-                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    checkPartFiles(dir, parts);
+    const int jobs = std::min(
+        kMaxChildren, options.jobs > 0
+                          ? options.jobs
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+    const InterruptGuard guard;
+    const TempFolder temp(dir);
     const auto begin = Clock::now();
     std::map<pid_t, Running> running;
     std::size_t next = 0, done = 0;
-    auto stopAll = [&] {
+    // Stops every render: sig to each, SIGKILL to any still there after five seconds.
+    auto stopAll = [&](int sig) {
         for (auto& [pid, r] : running) {
-            ::kill(pid, SIGTERM);
+            ::kill(pid, sig);
         }
-        for (auto& [pid, r] : running) {
+        const auto deadline = Clock::now() + std::chrono::seconds(5);
+        while (!running.empty()) {
             int st = 0;
-            ::waitpid(pid, &st, 0);
-            cleanUp(r);
+            const pid_t pid = ::waitpid(-1, &st, Clock::now() < deadline ? WNOHANG : 0);
+            if (pid > 0) {
+                forgetChild(pid);
+                running.erase(pid);
+            } else if (pid == 0) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                if (Clock::now() >= deadline) {
+                    for (auto& [p, r] : running) {
+                        ::kill(p, SIGKILL);
+                    }
+                }
+            } else if (errno == ECHILD) {
+                break;
+            }
         }
         running.clear();
     };
     while (done < parts.size()) {
+        if (const int sig = pendingSignal()) {
+            stopAll(sig);
+            throw Interrupted(sig);
+        }
         while (next < parts.size() && static_cast<int>(running.size()) < jobs) {
             const ProjectPart& part = parts[next];
-            const std::string tag = fmt::format(".{}.partial-{}", part.stl, ::getpid());
-            Running r{next, 0, dir / (tag + ".stl"), dir / (tag + ".log"), Clock::now()};
-            if (!fs::exists(dir / part.scad)) {
-                stopAll();
-                throw ToolError("the project has no " + part.scad + " (is " + dir.string() +
-                                " a geodome build folder?)");
-            }
+            const fs::path stem = temp.path() / fs::path(part.stl).stem();
+            Running r{next, 0, stem.string() + ".stl", stem.string() + ".log", Clock::now()};
             r.pid = spawn(openscad, dir / part.scad, r.tmp, r.log);
             if (r.pid < 0) {
-                stopAll();
+                stopAll(SIGTERM);
                 throw ToolError(std::string("cannot start openscad: ") + std::strerror(errno));
             }
+            watchChild(r.pid);
             running[r.pid] = r;
             ++next;
         }
         int status = 0;
         const pid_t pid = ::waitpid(-1, &status, 0);
+        if (pid < 0) {
+            if (errno == EINTR) {
+                continue; // a signal: the loop's head sees it
+            }
+            stopAll(SIGTERM);
+            throw ToolError(std::string("waiting for openscad failed: ") + std::strerror(errno));
+        }
+        forgetChild(pid);
         const auto it = running.find(pid);
         if (it == running.end()) {
             continue;
@@ -180,20 +270,24 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
         const Running r = it->second;
         running.erase(it);
         const ProjectPart& part = parts[r.part];
-        const std::string why = judge(status, r);
+        std::string stl;
+        const std::string why = judge(status, r, stl);
         if (!why.empty()) {
-            cleanUp(r);
-            stopAll();
+            stopAll(SIGTERM);
+            if (const int sig = pendingSignal()) {
+                throw Interrupted(sig); // openscad died of the signal we forwarded
+            }
             throw ToolError("rendering " + part.scad + " failed: " + why);
         }
         std::error_code ec;
-        fs::rename(r.tmp, dir / part.stl, ec);
+        fs::rename(r.tmp, dir / part.stl, ec); // replaces a name, never writes through a link
         if (ec) {
-            cleanUp(r);
-            stopAll();
+            stopAll(SIGTERM);
             throw OutputError("cannot write " + (dir / part.stl).string() + ": " + ec.message());
         }
-        cleanUp(r);
+        if (placed) {
+            placed(part.stl, stl);
+        }
         ++done;
         const double took = std::chrono::duration<double>(Clock::now() - r.start).count();
         progress << fmt::format("[{}/{}] {} rendered in {:.1f} s ({:.1f} s elapsed)\n", done,
@@ -206,6 +300,9 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
         list += fmt::format("{},{},{},{}\n", p.stl, p.kind, p.name, p.count);
     }
     writeFileAtomically(dir / "print-list.csv", [&](std::ostream& out) { out << list; });
+    if (placed) {
+        placed("print-list.csv", list);
+    }
 }
 
 } // namespace geodome::cli

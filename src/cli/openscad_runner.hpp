@@ -1,12 +1,15 @@
 // Rendering a project's parts to STL with the openscad binary, several at a time. Each part
-// renders to a fresh temporary name, is checked (openscad exit code, warnings on its stderr,
-// and the STL itself: closed 2-manifold, one shell, positive volume) and only then renamed
-// into place, so a failure never leaves a partial or stale STL behind.
+// renders into a private temporary folder inside the build folder (made fresh, so nothing a
+// shared folder holds can redirect it), is checked (openscad exit code, warnings on its
+// stderr, and the STL itself: closed 2-manifold, one shell, positive volume) and only then
+// renamed into place, so a failure or an interrupt never leaves a partial or stale STL.
 #pragma once
 
 #include "emit/scad_project.hpp"
+#include "interrupt.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -22,17 +25,28 @@ class ToolError : public std::runtime_error {
 
 struct RenderOptions {
     std::string openscad; // a path; empty: find "openscad" on PATH
-    int jobs = 0;         // renders at once; 0: the number of cores
+    int jobs = 0;         // renders at once, at most kMaxChildren; 0: the number of cores
 };
 
 /// The openscad to run: options.openscad if it is an executable file, else the first on
 /// PATH. Throws ToolError saying how to get one.
 std::string findOpenscad(const std::string& given);
 
+/// Called with each file renderParts puts into the folder (each STL, then print-list.csv)
+/// and its bytes, as soon as it is in place.
+using PlacedFile = std::function<void(const std::string& name, const std::string& bytes)>;
+
+/// Refuses, with Error(InvalidInput) naming the parts.csv row, a part whose .scad is not a
+/// plain file in dir or whose .stl (or print-list.csv) is there as anything but a plain file:
+/// a symbolic link, a folder. Checked before any render starts.
+void checkPartFiles(const std::filesystem::path& dir, const std::vector<ProjectPart>& parts);
+
 /// Renders parts (their .scad files in dir) to their .stl, printing a progress line per
 /// part to progress; writes print-list.csv. Throws ToolError on the first failure, after
-/// stopping the other renders and removing their temporaries.
+/// stopping the other renders and removing their temporaries; on SIGINT, SIGTERM or SIGHUP
+/// does the same and throws Interrupted.
 void renderParts(const std::filesystem::path& dir, const std::vector<ProjectPart>& parts,
-                 const RenderOptions& options, std::ostream& progress);
+                 const RenderOptions& options, std::ostream& progress,
+                 const PlacedFile& placed = {});
 
 } // namespace geodome::cli

@@ -1,17 +1,40 @@
 #include "output_file.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
 
 namespace geodome::cli {
+namespace {
+
+mode_t currentUmask() {
+    static const mode_t mask = [] {
+        const mode_t m = ::umask(0);
+        ::umask(m);
+        return m;
+    }();
+    return mask;
+}
+
+} // namespace
 
 void writeFileAtomically(const std::filesystem::path& path,
                          const std::function<void(std::ostream&)>& fill) {
     namespace fs = std::filesystem;
-    const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+    // A fresh name beside path (mkstemp: created exclusively, never through a link).
+    const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    std::string name = (folder / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) {
+        throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
+    }
+    ::fchmod(fd, 0666 & ~currentUmask());
+    ::close(fd);
+    const fs::path tmp = name;
     auto fail = [&](const std::string& why) {
         std::error_code ignored;
         fs::remove(tmp, ignored);

@@ -17,6 +17,11 @@ struct RenderCommandArgs {
 
 void runRender(const RenderCommandArgs& a) {
     const std::filesystem::path dir(a.dir);
+    if (std::filesystem::is_symlink(dir / "parts.csv")) {
+        throw Error(ErrorCode::InvalidInput, (dir / "parts.csv").string() +
+                                                 " is a symbolic link; geodome reads only plain "
+                                                 "files in a build folder");
+    }
     std::ifstream in(dir / "parts.csv");
     if (!in) {
         throw Error(ErrorCode::InvalidInput,

@@ -1,11 +1,16 @@
 #include "scad_project.hpp"
 
 #include "core/error.hpp"
+#include "file_names.hpp"
 #include "templates.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
+#include <set>
 #include <sstream>
+#include <string_view>
 
 namespace geodome {
 namespace {
@@ -69,19 +74,65 @@ std::string partsCsv(const std::vector<ProjectPart>& parts) {
 
 std::vector<ProjectPart> parsePartsCsv(const std::string& text) {
     std::vector<ProjectPart> out;
-    std::istringstream in(text);
-    std::string line;
-    std::getline(in, line); // header
-    while (std::getline(in, line)) {
-        std::istringstream row(line);
-        ProjectPart p;
-        std::string count;
-        if (std::getline(row, p.scad, ',') && std::getline(row, p.stl, ',') &&
-            std::getline(row, p.kind, ',') && std::getline(row, p.name, ',') &&
-            std::getline(row, count)) {
-            p.count = static_cast<std::size_t>(std::stoul(count));
-            out.push_back(p);
+    std::set<std::string> names;
+    std::size_t row = 0, at = 0;
+    auto fail = [&](const std::string& why) {
+        throw Error(ErrorCode::InvalidInput, fmt::format("parts.csv row {}: {}", row, why));
+    };
+    while (at < text.size()) {
+        const std::size_t eol = std::min(text.find('\n', at), text.size());
+        std::string_view line(text.data() + at, eol - at);
+        at = eol + 1;
+        ++row;
+        if (!line.empty() && line.back() == '\r') { // saved on Windows
+            line.remove_suffix(1);
         }
+        if (row == 1) {
+            if (line != "scad,stl,kind,name,count") {
+                fail("the header is not scad,stl,kind,name,count");
+            }
+            continue;
+        }
+        if (line.empty() && at >= text.size()) {
+            break; // the last line's newline
+        }
+        std::vector<std::string_view> cells;
+        for (std::size_t from = 0;;) {
+            const std::size_t comma = line.find(',', from);
+            cells.push_back(line.substr(from, comma - from));
+            if (comma == std::string_view::npos) {
+                break;
+            }
+            from = comma + 1;
+        }
+        if (cells.size() != 5) {
+            fail(fmt::format("has {} fields, not 5 (scad,stl,kind,name,count)", cells.size()));
+        }
+        ProjectPart p{std::string(cells[0]), std::string(cells[1]), std::string(cells[2]),
+                      std::string(cells[3]), 0};
+        for (const auto& [name, ext] : {std::pair{&p.scad, ".scad"}, std::pair{&p.stl, ".stl"}}) {
+            if (const std::string why = fileNameProblem(*name, ext); !why.empty()) {
+                fail(why);
+            }
+            if (!names.insert(*name).second) {
+                fail("'" + *name + "' is named twice");
+            }
+        }
+        if (p.kind != "hub" && p.kind != "panel" && p.kind != "frame" && p.kind != "strut") {
+            fail("the kind must be hub, panel, frame or strut");
+        }
+        if (!fileNameProblem(p.name + ".x", ".x").empty() || p.name.find(',') != p.name.npos) {
+            fail("the part's name is not a plain name");
+        }
+        const std::string_view count = cells[4];
+        const auto [ptr, ec] = std::from_chars(count.data(), count.data() + count.size(), p.count);
+        if (ec != std::errc() || ptr != count.data() + count.size() || p.count == 0) {
+            fail("the count must be a whole number >= 1");
+        }
+        out.push_back(std::move(p));
+    }
+    if (row == 0) {
+        fail("the file is empty");
     }
     return out;
 }

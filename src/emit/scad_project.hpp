@@ -52,6 +52,8 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& options)
 
 /// parts.csv: "scad,stl,kind,name,count", one row per part to render.
 std::string partsCsv(const std::vector<ProjectPart>& parts);
+/// Strict: the header, five fields a row, plain file names (fileNameProblem) each named
+/// once, a known kind and a count >= 1. Throws Error(InvalidInput) naming the row.
 std::vector<ProjectPart> parsePartsCsv(const std::string& text);
 
 } // namespace geodome
