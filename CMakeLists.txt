@@ -70,18 +70,24 @@ target_link_libraries(geodome_emit PUBLIC geodome::core geodome::fab nlohmann_js
   PRIVATE fmt::fmt geodome::options)
 
 # The command line: one file per command (src/cli/), in a library the fuzz targets link too.
-add_library(geodome_cli STATIC src/cli/args.cpp src/cli/build.cpp src/cli/cutlist.cpp
-  src/cli/export.cpp src/cli/info.cpp src/cli/interrupt.cpp src/cli/openscad_runner.cpp src/cli/output_file.cpp
-  src/cli/render.cpp)
+find_package(OpenSSL REQUIRED) # SHA-256 for the build manifest
+set(GEODOME_CLI_SOURCES src/cli/args.cpp src/cli/build.cpp src/cli/build_folder.cpp
+  src/cli/cutlist.cpp src/cli/export.cpp src/cli/info.cpp src/cli/interrupt.cpp
+  src/cli/manifest.cpp src/cli/openscad_runner.cpp src/cli/output_file.cpp src/cli/render.cpp)
+add_library(geodome_cli STATIC ${GEODOME_CLI_SOURCES})
 add_library(geodome::cli ALIAS geodome_cli)
 target_link_libraries(geodome_cli PUBLIC geodome::core geodome::fab geodome::emit fmt::fmt
-  CLI11::CLI11 PRIVATE geodome::options)
+  CLI11::CLI11 PRIVATE OpenSSL::Crypto geodome::options)
+target_compile_definitions(geodome_cli PRIVATE GEODOME_VERSION="${PROJECT_VERSION}")
+# GCC 12 sees a null dereference in CLI11's own detail::split (StringTools.hpp:50) wherever
+# it is inlined; a false positive in a system header's code, so off where CLI11 is used (a
+# source property, which comes after the target's warning flags).
+set_source_files_properties(${GEODOME_CLI_SOURCES} src/cli/main.cpp PROPERTIES
+  COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
 
 add_executable(geodome src/cli/main.cpp)
-# GCC 12 sees a null dereference in CLI11's own detail::split (StringTools.hpp:50) as
-# instantiated here; it is a false positive in a system header's inlined code.
-set_source_files_properties(src/cli/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 target_link_libraries(geodome PRIVATE geodome::cli geodome::options)
+target_compile_definitions(geodome PRIVATE GEODOME_VERSION="${PROJECT_VERSION}")
 
 add_executable(geodome_bench_core bench/bench_core.cpp)
 target_link_libraries(geodome_bench_core PRIVATE geodome::core geodome::emit fmt::fmt

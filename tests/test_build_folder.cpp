@@ -2,12 +2,22 @@
 // folder holds, geodome reads and writes only plain files inside it (issue 15).
 #include "cli_harness.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <doctest/doctest.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace geodome::test;
@@ -32,6 +42,14 @@ std::map<std::string, std::string> snapshot(const fs::path& root) {
 
 void write(const fs::path& file, const std::string& text) {
     std::ofstream(file, std::ios::binary) << text;
+}
+
+// coreutils' SHA-256 of a file: a second opinion on the manifest's hashes.
+std::string sha256sumOf(const fs::path& file) {
+    const fs::path out = scratch() / "sha256sum.out";
+    const std::string cmd = "sha256sum '" + file.string() + "' > " + out.string();
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    return slurp(out).substr(0, 64);
 }
 
 // A small real build folder, made once; each case copies it.
@@ -138,5 +156,251 @@ TEST_CASE("a plain parts.csv still renders, and leaves no temporary behind") {
     CHECK(slurp(box / "dome" / "print-list.csv") == "stl,kind,name,count\nhub_H1.stl,hub,H1,5\n");
     for (const auto& e : fs::directory_iterator(box / "dome")) {
         CHECK(e.path().filename().string().front() != '.');
+    }
+    // The folder's manifest now knows the STL and the print list.
+    const auto m = nlohmann::json::parse(slurp(box / "dome" / "geodome.json"));
+    std::map<std::string, std::string> hashes;
+    for (const auto& f : m["files"]) {
+        hashes[f["name"]] = f["sha256"];
+    }
+    CHECK(hashes["hub_H1.stl"] == sha256sumOf(box / "dome" / "hub_H1.stl"));
+    CHECK(hashes["print-list.csv"] == sha256sumOf(box / "dome" / "print-list.csv"));
+}
+
+// ---- Rebuilds (issue 10): a manifest, no lost edits, no stale parts ----
+
+namespace {
+
+// The manifest's files against the folder: every file listed is there with that SHA-256,
+// as coreutils' sha256sum computes it, and every file in the folder but the manifest is
+// listed.
+void checkManifestTrue(const fs::path& dir) {
+    const auto m = nlohmann::json::parse(slurp(dir / "geodome.json"));
+    CHECK(m["schema"] == "geodome.build/1");
+    std::set<std::string> listed;
+    for (const auto& f : m["files"]) {
+        const std::string name = f["name"];
+        listed.insert(name);
+        CHECK_MESSAGE(sha256sumOf(dir / name) == f["sha256"].get<std::string>(), name);
+    }
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name != "geodome.json") {
+            CHECK_MESSAGE(listed.count(name) == 1, name << " is not in the manifest");
+        }
+    }
+}
+
+std::set<std::string> namesIn(const fs::path& dir) {
+    std::set<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        out.insert(e.path().filename().string());
+    }
+    return out;
+}
+
+const std::string kSmall = "build gd 2 0 --cut 1/2 --radius 250mm --strut-diameter 4mm -o ";
+const std::string kLarge = "build gd 3 0 --cut 5/8 --radius 250mm --strut-diameter 4mm -o ";
+
+} // namespace
+
+TEST_CASE("a build writes a manifest of every file with its SHA-256") {
+    const fs::path d = scratch() / "manifest";
+    fs::remove_all(d);
+    REQUIRE(runGeodome(kLarge + d.string()).code == 0);
+    checkManifestTrue(d);
+    const auto m = nlohmann::json::parse(slurp(d / "geodome.json"));
+    CHECK(m["command"] ==
+          "geodome build gd 3 0 --radius 250mm --cut 5/8 --strut-diameter 4mm -o " + d.string());
+    CHECK(m["options"]["cut"] == "5/8");
+    CHECK(m["options"]["clearance"] == "0.3mm"); // a default, recorded too
+    CHECK(m["options"]["tabs"] == false);
+    // The same input, the same bytes.
+    const fs::path again = scratch() / "manifest-again";
+    fs::remove_all(again);
+    REQUIRE(runGeodome(kLarge + again.string()).code == 0);
+    CHECK(nlohmann::json::parse(slurp(again / "geodome.json"))["files"] == m["files"]);
+}
+
+TEST_CASE("a rebuild removes the previous build's files and leaves the maker's alone") {
+    const fs::path d = scratch() / "rebuild";
+    fs::remove_all(d);
+    REQUIRE(runGeodome(kLarge + d.string()).code == 0);
+    const auto large = namesIn(d);
+    write(d / "notes.txt", "my notes\n");
+    const Run r = runGeodome(kSmall + d.string());
+    CHECK(r.code == 0);
+    CHECK(r.out.find("removed") != std::string::npos);
+    CHECK(slurp(d / "notes.txt") == "my notes\n");
+    // Exactly what a fresh build of the small dome writes, and the notes.
+    const fs::path fresh = scratch() / "rebuild-fresh";
+    fs::remove_all(fresh);
+    REQUIRE(runGeodome(kSmall + fresh.string()).code == 0);
+    auto expected = namesIn(fresh);
+    expected.insert("notes.txt");
+    CHECK(namesIn(d) == expected);
+    CHECK(large.count("hub_H6.scad") == 1); // the large dome had parts the small one has not
+    CHECK(namesIn(d).count("hub_H6.scad") == 0);
+    fs::remove(d / "notes.txt");
+    checkManifestTrue(d);
+}
+
+TEST_CASE("a rebuild over an edited file stops before writing anything, unless --force") {
+    const fs::path d = scratch() / "edited";
+    fs::remove_all(d);
+    REQUIRE(runGeodome(kLarge + d.string()).code == 0);
+    std::ofstream(d / "hub_H1.scad", std::ios::app) << "// my change\n";
+    const auto before = snapshot(d);
+    const Run r = runGeodome(kSmall + d.string());
+    CHECK(r.code == 2);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("hub_H1.scad was changed since geodome wrote it") != std::string::npos);
+    CHECK(r.err.find("--force") != std::string::npos);
+    CHECK(snapshot(d) == before);
+    // Editing a file the rebuild would only remove stops it too.
+    const Run forced = runGeodome(kSmall + d.string() + " --force");
+    CHECK(forced.code == 0);
+    CHECK(slurp(d / "hub_H1.scad").find("my change") == std::string::npos);
+    checkManifestTrue(d);
+}
+
+TEST_CASE("into a folder without a manifest, a build overwrites nothing unless --force") {
+    const fs::path d = scratch() / "foreign";
+    fs::remove_all(d);
+    fs::create_directories(d);
+    write(d / "cutlist.json", "{\"mine\": true}\n");
+    const auto before = snapshot(d);
+    const Run r = runGeodome(kSmall + d.string());
+    CHECK(r.code == 2);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("cutlist.json is not from an earlier geodome build") != std::string::npos);
+    CHECK(snapshot(d) == before);
+    // Unrelated files: the build goes ahead beside them.
+    fs::remove(d / "cutlist.json");
+    write(d / "photo.jpg", "jpeg");
+    CHECK(runGeodome(kSmall + d.string()).code == 0);
+    CHECK(slurp(d / "photo.jpg") == "jpeg");
+    // A broken manifest is not trusted.
+    write(d / "geodome.json", "{\"schema\": \"something else\"}");
+    const Run broken = runGeodome(kSmall + d.string());
+    CHECK(broken.code == 2);
+    CHECK(broken.err.find("geodome.json is not a geodome build manifest") != std::string::npos);
+    // Nor one that lists a path out of the folder.
+    write(d / "geodome.json", "{\"schema\": \"geodome.build/1\", \"geodome\": \"0\", \"command\": "
+                              "\"\", \"arguments\": [], \"files\": [{\"name\": \"../photo.jpg\", "
+                              "\"sha256\": \"" +
+                                  std::string(64, '0') + "\"}]}");
+    const Run escape = runGeodome(kSmall + d.string());
+    CHECK(escape.code == 2);
+    CHECK(escape.err.find("is a path") != std::string::npos);
+}
+
+TEST_CASE("build --from rebuilds a folder from its manifest alone") {
+    const fs::path d = scratch() / "from", copy = scratch() / "from-copy";
+    fs::remove_all(d);
+    fs::remove_all(copy);
+    REQUIRE(runGeodome(kLarge + d.string() + " --tabs --sheet 297x210").code == 0);
+    const Run r =
+        runGeodome("build --from " + (d / "geodome.json").string() + " -o " + copy.string());
+    CHECK(r.code == 0);
+    auto a = snapshot(d), b = snapshot(copy);
+    CHECK(a.size() == b.size());
+    a.erase("geodome.json");
+    b.erase("geodome.json");
+    CHECK(a == b);
+    // In place, it is a no-op rebuild.
+    CHECK(runGeodome("build --from " + (d / "geodome.json").string()).code == 0);
+    checkManifestTrue(d);
+    const Run extra = runGeodome("build --from " + (d / "geodome.json").string() + " --radius 3");
+    CHECK(extra.code == 2);
+    CHECK(extra.err.find("--radius") != std::string::npos);
+    const Run none =
+        runGeodome("build --from " + (scratch() / "nowhere" / "geodome.json").string());
+    CHECK(none.code == 2);
+    CHECK(lines(none.err) == 1);
+}
+
+// ---- Interrupts (issue 10): no orphaned openscad, no temporaries ----
+
+namespace {
+
+// Processes (other than zombies) whose command line mentions text.
+int processesMentioning(const std::string& text) {
+    int count = 0;
+    for (const auto& e : fs::directory_iterator("/proc")) {
+        const std::string pid = e.path().filename().string();
+        if (pid.find_first_not_of("0123456789") != std::string::npos) {
+            continue;
+        }
+        std::string cmd = slurp(e.path() / "cmdline");
+        std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+        const std::string stat = slurp(e.path() / "stat");
+        const bool zombie = stat.find(") Z") != std::string::npos;
+        count += !zombie && cmd.find(text) != std::string::npos;
+    }
+    return count;
+}
+
+// Starts `geodome render dir -j 2`, waits until openscad is at work, sends sig, and returns
+// geodome's exit code and its stderr.
+std::pair<int, std::string> interruptRender(const fs::path& dir, int sig) {
+    const fs::path err = scratch() / "interrupt.err";
+    std::fflush(nullptr); // or the child flushes our buffered output again
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::freopen("/dev/null", "w", stdout);
+        ::freopen(err.c_str(), "w", stderr);
+        ::execl(GEODOME_CLI, GEODOME_CLI, "render", dir.c_str(), "-j", "2",
+                static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    // openscad has started when its log appears in geodome's temporary folder.
+    bool started = false;
+    for (int i = 0; i < 400 && !started; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+        for (const auto& e : fs::directory_iterator(dir)) {
+            if (e.path().filename().string().rfind(".geodome-render-", 0) == 0 &&
+                !fs::is_empty(e.path())) {
+                started = true;
+            }
+        }
+    }
+    CHECK(started);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    CHECK(processesMentioning(dir.string()) >= 2); // geodome and its openscad children
+    ::kill(pid, sig);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+}
+
+} // namespace
+
+TEST_CASE("an interrupted render stops its openscad children and removes their temporaries") {
+    const fs::path d = scratch() / "interrupt";
+    fs::remove_all(d);
+    // Engraved labels make each hub take seconds to render.
+    REQUIRE(runGeodome("build gd 3 0 --cut 5/8 --radius 2m --labels -o " + d.string()).code == 0);
+    const auto before = snapshot(d);
+    for (const auto& [sig, code] : {std::pair{SIGTERM, 143}, {SIGINT, 130}, {SIGHUP, 129}}) {
+        const auto [exit, err] = interruptRender(d, sig);
+        INFO("signal " << sig << ": " << err);
+        CHECK(exit == code);
+        CHECK(lines(err) == 1);
+        CHECK(err.find("interrupted by") != std::string::npos);
+        CHECK(processesMentioning(d.string()) == 0);
+        for (const auto& e : fs::directory_iterator(d)) {
+            const std::string name = e.path().filename().string();
+            CHECK_MESSAGE(name.front() != '.', name);
+            CHECK_MESSAGE(name.find("partial") == std::string::npos, name);
+        }
+        // Whatever finished is in place and in the manifest; nothing else changed.
+        auto now = snapshot(d);
+        for (const auto& [name, bytes] : before) {
+            if (name != "geodome.json") {
+                CHECK_MESSAGE(now[name] == bytes, name);
+            }
+        }
+        checkManifestTrue(d);
     }
 }

@@ -1,6 +1,7 @@
 // geodome build: the dome's OpenSCAD project, cut list and SVGs in one folder, and with
 // --stl its rendered parts.
 #include "args.hpp"
+#include "build_folder.hpp"
 #include "emit/cutlist_writer.hpp"
 #include "emit/scad_project.hpp"
 #include "emit/svg_writer.hpp"
@@ -22,13 +23,20 @@ struct BuildArgs {
     std::string strutDiameter = "21.3mm", clearance = "0.3mm", socketDepth = "30mm", wall = "3mm",
                 boltHole = "0", core = "sphere", hubStyle = "socket", out, sheet, margin = "10mm",
                 gap = "3mm", tabHeight = "6mm";
-    bool labels = false, stl = false, tabs = false;
+    std::string from; // a manifest to rebuild from
+    bool labels = false, stl = false, tabs = false, force = false;
     int frameSides = 16;
     double nodeSize = 1.25;
     RenderArgs render;
 
     void addTo(CLI::App* cmd) {
-        poly.addTo(cmd);
+        poly.addTo(cmd, false); // not with --from
+        cmd->add_option("--from", from,
+                        "rebuild from a build folder's manifest, DIR/geodome.json (into DIR "
+                        "unless -o is given)");
+        cmd->add_flag("--force", force,
+                      "replace files edited since geodome wrote them, and files geodome did not "
+                      "write");
         fab.addTo(cmd);
         cmd->add_option("--strut-diameter", strutDiameter, "outer diameter of the struts")
             ->capture_default_str();
@@ -61,14 +69,74 @@ struct BuildArgs {
         cmd->add_flag("--tabs", tabs, "glue tabs on the net");
         cmd->add_option("--tab-height", tabHeight, "a glue tab's height where there is room")
             ->capture_default_str();
-        cmd->add_option("-o,--output", out, "the project folder to write")->required();
+        cmd->add_option("-o,--output", out, "the project folder to write");
         cmd->add_flag("--stl", stl,
                       "also render every hub, panel and the frame to STL with openscad");
         render.addTo(cmd);
     }
 };
 
-void runBuild(const BuildArgs& b) {
+// Options that say where and how, not what: a manifest does not record them.
+bool isWhereOrHow(const CLI::Option* o) {
+    const std::string n = o->get_name();
+    return n == "--help" || n == "--output" || n == "--force" || n == "--from" || n == "--jobs" ||
+           n == "--openscad";
+}
+
+std::string shellQuoted(const std::string& s) {
+    if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789-_./=:,+@%") == std::string::npos) {
+        return s;
+    }
+    std::string q = "'";
+    for (char c : s) {
+        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    }
+    return q + "'";
+}
+
+// The manifest's record of what this build was asked: the arguments as given, and every
+// option's value, given or default.
+Manifest describe(const CLI::App& cmd, const BuildArgs& b) {
+    Manifest m;
+    m.version = GEODOME_VERSION;
+    m.options = nlohmann::json::object();
+    for (const CLI::Option* o : cmd.get_options()) {
+        if (isWhereOrHow(o)) {
+            continue;
+        }
+        const bool flag = o->get_items_expected_max() == 0;
+        const std::string key = o->get_positional() ? o->get_name() : o->get_lnames().front();
+        if (flag) {
+            m.options[key] = o->count() > 0;
+        } else {
+            m.options[key] = o->count() > 0 ? o->results().front() : o->get_default_str();
+        }
+        if (o->count() == 0) {
+            continue;
+        }
+        if (!o->get_positional()) {
+            m.arguments.push_back("--" + o->get_lnames().front());
+        }
+        if (!flag) {
+            m.arguments.push_back(o->results().front());
+        }
+    }
+    m.command = "geodome build";
+    for (const std::string& a : m.arguments) {
+        m.command += " " + shellQuoted(a);
+    }
+    m.command += " -o " + shellQuoted(b.out);
+    return m;
+}
+
+void runBuild(const BuildArgs& b, const CLI::App& cmd) {
+    if (b.poly.kind.empty() || b.poly.m.empty() || b.poly.n.empty()) {
+        throw Usage("build needs KIND M N (gd 3 0), or --from DIR/geodome.json");
+    }
+    if (b.out.empty()) {
+        throw Usage("build needs -o DIR, the folder to write");
+    }
     const Unit units = b.fab.outputUnits(b.poly);
     ScadOptions so;
     so.strutDiameter = parseLength(b.strutDiameter, units, "--strut-diameter");
@@ -155,14 +223,16 @@ void runBuild(const BuildArgs& b) {
                   "(set --sheet)";
     }
 
+    std::vector<ProjectFile> files = project.files;
+    files.push_back({"cutlist.json", cutJson});
+    for (SvgFile& f : svgs) {
+        files.push_back({std::move(f.name), std::move(f.text)});
+    }
     const std::filesystem::path dir = makeFolder(b.out);
-    for (const ProjectFile& f : project.files) {
-        writeFileAtomically(dir / f.name, [&](std::ostream& out) { out << f.text; });
-    }
-    writeFileAtomically(dir / "cutlist.json", [&](std::ostream& out) { out << cutJson; });
-    for (const SvgFile& f : svgs) {
-        writeFileAtomically(dir / f.name, [&](std::ostream& out) { out << f.text; });
-    }
+    const RebuildPlan plan = planRebuild(dir, files, b.force);
+    const InterruptGuard guard; // until the folder and its manifest agree
+    Manifest manifest = describe(cmd, b);
+    writeBuild(dir, files, plan, manifest);
     std::size_t hubs = 0, panels = 0;
     for (const ProjectPart& part : project.parts) {
         hubs += part.kind == "hub";
@@ -170,12 +240,71 @@ void runBuild(const BuildArgs& b) {
     }
     fmt::print("wrote {} files to {}: {} hub types, {} panel types, {} strut types, the frame; "
                "struts end {} {} from hub centres{}\n",
-               project.files.size() + 1 + svgs.size(), dir.string(), hubs, panels, cl.struts.size(),
+               files.size() + 1, dir.string(), hubs, panels, cl.struts.size(),
                humanLength(fo.hubOffset, units), unitName(units), svgNote);
     std::fflush(stdout);
-    if (b.stl) {
-        renderParts(dir, project.parts, ro, std::cout);
+    if (plan.stale.size() > 0) {
+        fmt::print("removed {} file(s) of the previous build that this one does not make\n",
+                   plan.stale.size());
     }
+    std::fflush(stdout);
+    if (b.stl) {
+        renderParts(dir, project.parts, ro, std::cout,
+                    [&](const std::string& name, const std::string& bytes) {
+                        manifest.record(name, bytes);
+                        writeManifest(dir, manifest);
+                    });
+    }
+}
+
+// build --from DIR/geodome.json: the manifest's arguments, into its folder unless -o says
+// otherwise; only -o, --force, --stl, -j and --openscad may join it.
+void rebuildFrom(const BuildArgs& b, const CLI::App& cmd) {
+    for (const CLI::Option* o : cmd.get_options()) {
+        const std::string n = o->get_name();
+        if (o->count() > 0 && !isWhereOrHow(o) && n != "--stl") {
+            throw Usage("--from rebuilds what the manifest says; give " + n +
+                        " in a build without --from");
+        }
+    }
+    const std::filesystem::path file(b.from);
+    if (file.filename() != "geodome.json") {
+        throw Error(ErrorCode::InvalidInput,
+                    "--from takes a build folder's manifest, DIR/geodome.json: got " + b.from);
+    }
+    const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
+    const std::optional<Manifest> m = readManifest(folder);
+    if (!m) {
+        throw Error(ErrorCode::InvalidInput, b.from + " does not exist");
+    }
+    std::vector<std::string> args{"geodome", "build"};
+    args.insert(args.end(), m->arguments.begin(), m->arguments.end());
+    args.insert(args.end(), {"-o", b.out.empty() ? folder.string() : b.out});
+    if (b.force) {
+        args.push_back("--force");
+    }
+    if (b.stl) {
+        args.push_back("--stl");
+    }
+    if (b.render.jobs != 0) {
+        args.insert(args.end(), {"-j", std::to_string(b.render.jobs)});
+    }
+    if (!b.render.openscad.empty()) {
+        args.insert(args.end(), {"--openscad", b.render.openscad});
+    }
+    std::vector<const char*> argv;
+    for (const std::string& a : args) {
+        argv.push_back(a.c_str());
+    }
+    CLI::App app;
+    const Command rebuild = addBuildCommand(app);
+    try {
+        app.parse(static_cast<int>(argv.size()), argv.data());
+    } catch (const CLI::ParseError& e) {
+        throw Error(ErrorCode::InvalidInput, b.from + " has arguments geodome cannot read: " +
+                                                 std::string(e.what()));
+    }
+    rebuild.run();
 }
 
 } // namespace
@@ -186,7 +315,7 @@ Command addBuildCommand(CLI::App& app) {
         "build", "write an OpenSCAD project for the dome (hubs, struts, frame, panels, cut list) "
                  "and with --stl render it");
     b->addTo(cmd);
-    return {cmd, [b] { runBuild(*b); }};
+    return {cmd, [b, cmd] { b->from.empty() ? runBuild(*b, *cmd) : rebuildFrom(*b, *cmd); }};
 }
 
 } // namespace geodome::cli

@@ -24,7 +24,7 @@ int run(int argc, char** argv) {
     CLI::App app{"geodome: geodesic domes and Goldberg polyhedra, GD(m,n) and GP(m,n), for "
                  "makers"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "geodome 0.1.0");
+    app.set_version_flag("--version", "geodome " GEODOME_VERSION);
     const std::vector<Command> commands{addExportCommand(app), addInfoCommand(app),
                                         addCutlistCommand(app), addBuildCommand(app),
                                         addRenderCommand(app)};

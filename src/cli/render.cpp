@@ -1,5 +1,6 @@
 // geodome render: render a build folder's parts again, after editing its .scad files.
 #include "args.hpp"
+#include "build_folder.hpp"
 #include "emit/scad_project.hpp"
 
 #include <fstream>
@@ -29,7 +30,15 @@ void runRender(const RenderCommandArgs& a) {
     }
     std::ostringstream text;
     text << in.rdbuf();
-    renderParts(dir, parsePartsCsv(text.str()), a.render.options(), std::cout);
+    // A folder with a manifest keeps it true: each STL is recorded as it lands.
+    std::optional<Manifest> manifest = readManifest(dir);
+    renderParts(dir, parsePartsCsv(text.str()), a.render.options(), std::cout,
+                [&](const std::string& name, const std::string& bytes) {
+                    if (manifest) {
+                        manifest->record(name, bytes);
+                        writeManifest(dir, *manifest);
+                    }
+                });
 }
 
 } // namespace

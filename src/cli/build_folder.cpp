@@ -1,0 +1,140 @@
+#include "build_folder.hpp"
+
+#include "core/error.hpp"
+#include "interrupt.hpp"
+#include "output_file.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace geodome::cli {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kManifestName = "geodome.json";
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// What lstat says of p: 'n' none, 'f' a plain file, 'l' a link, 'd' a folder, 'o' other.
+char entryKind(const fs::path& p) {
+    struct stat st;
+    if (::lstat(p.c_str(), &st) != 0) {
+        return 'n';
+    }
+    return S_ISLNK(st.st_mode) ? 'l' : S_ISREG(st.st_mode) ? 'f' : S_ISDIR(st.st_mode) ? 'd' : 'o';
+}
+
+} // namespace
+
+std::optional<Manifest> readManifest(const fs::path& dir) {
+    const fs::path p = dir / kManifestName;
+    switch (entryKind(p)) {
+    case 'n':
+        return std::nullopt;
+    case 'f':
+        break;
+    default:
+        throw Error(ErrorCode::InvalidInput,
+                    p.string() + " is not a plain file; geodome reads only plain files there");
+    }
+    try {
+        return parseManifest(slurp(p));
+    } catch (const Error& e) {
+        throw Error(ErrorCode::InvalidInput, dir.string() + "/" + e.what());
+    }
+}
+
+RebuildPlan planRebuild(const fs::path& dir, const std::vector<ProjectFile>& files, bool force) {
+    RebuildPlan plan;
+    try {
+        plan.previous = readManifest(dir);
+    } catch (const Error&) {
+        if (!force) {
+            throw;
+        }
+    }
+    std::set<std::string> writing;
+    for (const ProjectFile& f : files) {
+        writing.insert(f.name);
+        const char kind = entryKind(dir / f.name);
+        if (kind == 'd' || kind == 'o') {
+            throw OutputError("cannot write " + (dir / f.name).string() +
+                              ": it is there and not a file");
+        }
+        const bool listed = plan.previous && plan.previous->find(f.name);
+        if (kind != 'n' && !listed && !force) {
+            throw Error(ErrorCode::InvalidInput,
+                        (dir / f.name).string() +
+                            " is not from an earlier geodome build of this folder; geodome will "
+                            "not overwrite it (build into an empty folder, or add --force)");
+        }
+    }
+    if (!plan.previous) {
+        return plan;
+    }
+    const std::set<std::string> newBytes = [&] {
+        std::set<std::string> s;
+        for (const ProjectFile& f : files) {
+            s.insert(f.name + '\0' + sha256Hex(f.text));
+        }
+        return s;
+    }();
+    for (const ManifestFile& old : plan.previous->files) {
+        const fs::path p = dir / old.name;
+        const char kind = entryKind(p);
+        if (kind == 'n') {
+            continue;
+        }
+        if (kind != 'f') {
+            if (!writing.count(old.name)) {
+                continue; // a link or folder in its place now: the maker's, left alone
+            }
+            throw OutputError("cannot write " + p.string() + ": it is there and not a file");
+        }
+        const std::string now = sha256Hex(slurp(p));
+        // Unchanged, or already what this build writes (a build that stopped halfway).
+        const bool ours = now == old.sha256 || newBytes.count(old.name + '\0' + now);
+        if (!ours && !force) {
+            throw Error(ErrorCode::InvalidInput,
+                        p.string() + " was changed since geodome wrote it; move your edits "
+                                     "elsewhere, or rebuild with --force to replace them");
+        }
+        if (!writing.count(old.name)) {
+            plan.stale.push_back(old.name);
+        }
+    }
+    return plan;
+}
+
+void writeBuild(const fs::path& dir, const std::vector<ProjectFile>& files,
+                const RebuildPlan& plan, Manifest& manifest) {
+    const InterruptGuard guard; // a signal now waits until the folder is whole again
+    for (const ProjectFile& f : files) {
+        writeFileAtomically(dir / f.name, [&](std::ostream& out) { out << f.text; });
+        manifest.record(f.name, f.text);
+    }
+    for (const std::string& name : plan.stale) {
+        std::error_code ec;
+        fs::remove(dir / name, ec);
+        if (ec) {
+            throw OutputError("cannot remove " + (dir / name).string() +
+                              ", left from the previous build: " + ec.message());
+        }
+    }
+    writeManifest(dir, manifest);
+    throwIfInterrupted();
+}
+
+void writeManifest(const fs::path& dir, const Manifest& manifest) {
+    const std::string text = manifestText(manifest);
+    writeFileAtomically(dir / kManifestName, [&](std::ostream& out) { out << text; });
+}
+
+} // namespace geodome::cli

@@ -1,0 +1,129 @@
+#include "manifest.hpp"
+
+#include "core/error.hpp"
+#include "emit/file_names.hpp"
+
+#include <algorithm>
+#include <openssl/evp.h>
+
+namespace geodome::cli {
+namespace {
+
+constexpr const char* kSchema = "geodome.build/1";
+
+[[noreturn]] void bad(const std::string& why) {
+    throw Error(ErrorCode::InvalidInput, "geodome.json is not a geodome build manifest: " + why);
+}
+
+bool isHash(const std::string& s) {
+    return s.size() == 64 && std::all_of(s.begin(), s.end(), [](char c) {
+               return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+           });
+}
+
+} // namespace
+
+const ManifestFile* Manifest::find(std::string_view name) const {
+    const auto it = std::lower_bound(files.begin(), files.end(), name,
+                                     [](const ManifestFile& f, std::string_view n) {
+                                         return f.name < n;
+                                     });
+    return it != files.end() && it->name == name ? &*it : nullptr;
+}
+
+void Manifest::record(const std::string& name, std::string_view bytes) {
+    const auto it = std::lower_bound(
+        files.begin(), files.end(), name,
+        [](const ManifestFile& f, const std::string& n) { return f.name < n; });
+    if (it != files.end() && it->name == name) {
+        it->sha256 = sha256Hex(bytes);
+    } else {
+        files.insert(it, {name, sha256Hex(bytes)});
+    }
+}
+
+std::string sha256Hex(std::string_view bytes) {
+    unsigned char digest[EVP_MAX_MD_SIZE];
+    unsigned int size = 0;
+    if (EVP_Digest(bytes.data(), bytes.size(), digest, &size, EVP_sha256(), nullptr) != 1) {
+        throw std::runtime_error("SHA-256 failed");
+    }
+    static const char* hex = "0123456789abcdef";
+    std::string out;
+    for (unsigned int i = 0; i < size; ++i) {
+        out += hex[digest[i] >> 4];
+        out += hex[digest[i] & 15];
+    }
+    return out;
+}
+
+std::string manifestText(const Manifest& m) {
+    nlohmann::ordered_json j;
+    j["schema"] = kSchema;
+    j["geodome"] = m.version;
+    j["command"] = m.command;
+    j["arguments"] = m.arguments;
+    j["options"] = m.options;
+    auto& files = j["files"] = nlohmann::ordered_json::array();
+    for (const ManifestFile& f : m.files) {
+        files.push_back({{"name", f.name}, {"sha256", f.sha256}});
+    }
+    return j.dump(2) + "\n";
+}
+
+Manifest parseManifest(std::string_view text) {
+    const nlohmann::json j = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+    if (j.is_discarded() || !j.is_object()) {
+        bad("it is not a JSON object");
+    }
+    if (!j.contains("schema") || j["schema"] != kSchema) {
+        bad(std::string("its schema is not ") + kSchema);
+    }
+    Manifest m;
+    auto text_ = [&](const char* key) {
+        if (!j.contains(key) || !j[key].is_string()) {
+            bad(std::string("\"") + key + "\" is not a string");
+        }
+        return j[key].get<std::string>();
+    };
+    m.version = text_("geodome");
+    m.command = text_("command");
+    if (!j.contains("arguments") || !j["arguments"].is_array()) {
+        bad("\"arguments\" is not a list");
+    }
+    for (const auto& a : j["arguments"]) {
+        if (!a.is_string()) {
+            bad("an argument is not a string");
+        }
+        m.arguments.push_back(a.get<std::string>());
+    }
+    m.options = j.contains("options") && j["options"].is_object() ? j["options"]
+                                                                   : nlohmann::json::object();
+    if (!j.contains("files") || !j["files"].is_array()) {
+        bad("\"files\" is not a list");
+    }
+    for (const auto& f : j["files"]) {
+        if (!f.is_object() || !f.contains("name") || !f["name"].is_string() ||
+            !f.contains("sha256") || !f["sha256"].is_string()) {
+            bad("a file entry is not {\"name\": ..., \"sha256\": ...}");
+        }
+        ManifestFile mf{f["name"].get<std::string>(), f["sha256"].get<std::string>()};
+        if (const std::string why = fileNameProblem(mf.name, ""); !why.empty()) {
+            bad(why);
+        }
+        if (!isHash(mf.sha256)) {
+            bad("the SHA-256 of " + mf.name + " is not 64 hex digits");
+        }
+        m.files.push_back(std::move(mf));
+    }
+    std::sort(m.files.begin(), m.files.end(),
+              [](const ManifestFile& a, const ManifestFile& b) { return a.name < b.name; });
+    for (std::size_t i = 1; i < m.files.size(); ++i) {
+        if (m.files[i].name == m.files[i - 1].name) {
+            bad(m.files[i].name + " is listed twice");
+        }
+    }
+    return m;
+}
+
+} // namespace geodome::cli
