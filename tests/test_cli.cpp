@@ -226,3 +226,44 @@ TEST_CASE("bad cut-list input: one clear line and a non-zero exit") {
     CHECK(csv.code == 4);
     CHECK(lines(csv.err) == 1);
 }
+
+TEST_CASE("messages a maker can act on") {
+    // An unknown command is named, with the commands there are.
+    const Run unknown = runGeodome("frobnicate");
+    CHECK(unknown.code == 2);
+    CHECK(lines(unknown.err) == 1);
+    CHECK(unknown.err.find("unknown command 'frobnicate'") != std::string::npos);
+    CHECK(unknown.err.find("export, info, cutlist, build, render") != std::string::npos);
+
+    // Lengths carry units and four digits. The longest strut of a 3V 5/8 dome of radius 2 m
+    // is C, chord factor 0.41241 (the published table): 824.8 mm.
+    const Run stock = runGeodome("info gd 3 0 --cut 5/8 --radius 2m --units m --stock 10mm");
+    CHECK(stock.code == 2);
+    CHECK(stock.err.find("--stock 10 mm is shorter than the longest strut plus kerf (824.8 mm)") !=
+          std::string::npos);
+    const Run cut = runGeodome("info gd 3 0 --cut 1.5");
+    CHECK(cut.err.find("got 1.5\n") != std::string::npos);
+
+    // Struts too thick for a small dome: name the option the maker gave (or the default),
+    // and the largest diameter that fits, which does fit.
+    const fs::path out = scratch() / "too-thick";
+    fs::remove_all(out);
+    const Run thick = runGeodome("build gd 5 2 --radius 200mm -o " + out.string());
+    CHECK(thick.code == 2);
+    CHECK(lines(thick.err) == 1);
+    CHECK(thick.err.find("--strut-diameter 21.3 mm is too thick") != std::string::npos);
+    CHECK(thick.err.find("--hub-offset") == std::string::npos);
+    CHECK(!fs::exists(out));
+    const auto at = thick.err.find("at most ");
+    REQUIRE(at != std::string::npos);
+    const std::string widest = thick.err.substr(at + 8, thick.err.find(" mm fits") - at - 8);
+    CHECK(std::stod(widest) > 5);
+    CHECK(runGeodome("build gd 5 2 --radius 200mm --strut-diameter " + widest + "mm -o " +
+                     out.string())
+              .code == 0);
+
+    // -j 0 is refused, not taken silently.
+    const Run jobs = runGeodome("render " + out.string() + " -j 0");
+    CHECK(jobs.code == 2);
+    CHECK(jobs.err.find("-j must be a whole number from 1 to 64") != std::string::npos);
+}

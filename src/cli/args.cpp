@@ -189,17 +189,25 @@ FabricationOptions FabricationArgs::fabrication(Unit u) const {
         o.stock = parseLength(stock, u, "--stock");
     }
     o.kerf = parseLength(kerf, u, "--kerf");
+    o.units = u;
     return o;
 }
 
 void RenderArgs::addTo(CLI::App* cmd) {
-    cmd->add_option("-j,--jobs", jobs, "renders at once (default: the number of cores)");
+    jobsOption = cmd->add_option("-j,--jobs", jobs,
+                                 "renders at once, 1 to 64 (default: the number of cores)");
     cmd->add_option("--openscad", openscad, "the openscad binary (default: the one on PATH)");
 }
 
 RenderOptions RenderArgs::options() const {
-    if (jobs < 0) {
-        throw Error(ErrorCode::InvalidInput, "-j must be a whole number >= 1");
+    if (jobsOption && jobsOption->count() > 0 && jobs < 1) {
+        throw Error(ErrorCode::InvalidInput,
+                    "-j must be a whole number from 1 to " + std::to_string(kMaxChildren) +
+                        " (leave it out to use every core): got " + std::to_string(jobs));
+    }
+    if (jobs > kMaxChildren) {
+        throw Error(ErrorCode::InvalidInput, "-j must be at most " + std::to_string(kMaxChildren) +
+                                                 ": got " + std::to_string(jobs));
     }
     return {openscad, jobs};
 }

@@ -68,7 +68,8 @@ struct FabricationArgs {
 
 /// -j and --openscad, for the commands that render.
 struct RenderArgs {
-    int jobs = 0;
+    int jobs = 0; // 0: -j left out, every core
+    CLI::Option* jobsOption = nullptr;
     std::string openscad;
 
     void addTo(CLI::App* cmd);

@@ -8,6 +8,7 @@
 #include "openscad_runner.hpp"
 #include "output_file.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fmt/core.h>
 #include <iostream>
@@ -168,6 +169,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     sheet.margin = parseLength(b.margin, units, "--margin");
     sheet.gap = parseLength(b.gap, units, "--gap");
     sheet.kerf = fo.kerf;
+    sheet.units = units;
     NetOptions netOptions;
     netOptions.sheet = sheet;
     netOptions.tabs = b.tabs;
@@ -190,6 +192,21 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                                                  "whose sockets set it; use --hub-style plate");
         }
         fo.hubOffset = socketHubOffset(dome, so);
+        const double limit = largestSocketStrutDiameter(dome, so, fo.overlap);
+        if (so.strutDiameter >= limit) {
+            double widest = limit; // rounded down to 4 digits, so the number shown fits
+            if (widest > 0) {
+                const double step = std::pow(10.0, std::floor(std::log10(widest)) - 3);
+                widest = std::floor(widest / step) * step;
+            }
+            throw Error(ErrorCode::InvalidInput,
+                        "--strut-diameter " + formatLength(so.strutDiameter, units) +
+                            " is too thick for this dome's socket hubs: the shortest strut would "
+                            "have no length left between them; " +
+                            (widest > 0 ? "at most " + formatLength(widest, units) + " fits"
+                                        : "no diameter fits with this --wall and --clearance") +
+                            " (or use a larger --radius)");
+        }
     }
     const CutList cl = makeCutList(dome, fo);
     const CutListView view{dome, cl, units};
@@ -301,8 +318,8 @@ void rebuildFrom(const BuildArgs& b, const CLI::App& cmd) {
     try {
         app.parse(static_cast<int>(argv.size()), argv.data());
     } catch (const CLI::ParseError& e) {
-        throw Error(ErrorCode::InvalidInput, b.from + " has arguments geodome cannot read: " +
-                                                 std::string(e.what()));
+        throw Error(ErrorCode::InvalidInput,
+                    b.from + " has arguments geodome cannot read: " + std::string(e.what()));
     }
     rebuild.run();
 }

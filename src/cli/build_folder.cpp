@@ -113,8 +113,8 @@ RebuildPlan planRebuild(const fs::path& dir, const std::vector<ProjectFile>& fil
     return plan;
 }
 
-void writeBuild(const fs::path& dir, const std::vector<ProjectFile>& files,
-                const RebuildPlan& plan, Manifest& manifest) {
+void writeBuild(const fs::path& dir, const std::vector<ProjectFile>& files, const RebuildPlan& plan,
+                Manifest& manifest) {
     const InterruptGuard guard; // a signal now waits until the folder is whole again
     for (const ProjectFile& f : files) {
         writeFileAtomically(dir / f.name, [&](std::ostream& out) { out << f.text; });

@@ -10,6 +10,7 @@
 #include "interrupt.hpp"
 #include "output_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <new>
 #include <string>
@@ -28,6 +29,19 @@ int run(int argc, char** argv) {
     const std::vector<Command> commands{addExportCommand(app), addInfoCommand(app),
                                         addCutlistCommand(app), addBuildCommand(app),
                                         addRenderCommand(app)};
+    std::string names;
+    for (const Command& c : commands) {
+        names += (names.empty() ? "" : ", ") + c.app->get_name();
+    }
+    const std::string first = argc > 1 ? argv[1] : "";
+    const bool known = std::any_of(commands.begin(), commands.end(),
+                                   [&](const Command& c) { return c.app->get_name() == first; });
+    if (first.empty()) {
+        throw Usage("name a command: " + names);
+    }
+    if (first[0] != '-' && !known) {
+        throw Usage("unknown command '" + first + "': the commands are " + names);
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -24,17 +24,16 @@ bool isHash(const std::string& s) {
 } // namespace
 
 const ManifestFile* Manifest::find(std::string_view name) const {
-    const auto it = std::lower_bound(files.begin(), files.end(), name,
-                                     [](const ManifestFile& f, std::string_view n) {
-                                         return f.name < n;
-                                     });
+    const auto it =
+        std::lower_bound(files.begin(), files.end(), name,
+                         [](const ManifestFile& f, std::string_view n) { return f.name < n; });
     return it != files.end() && it->name == name ? &*it : nullptr;
 }
 
 void Manifest::record(const std::string& name, std::string_view bytes) {
-    const auto it = std::lower_bound(
-        files.begin(), files.end(), name,
-        [](const ManifestFile& f, const std::string& n) { return f.name < n; });
+    const auto it =
+        std::lower_bound(files.begin(), files.end(), name,
+                         [](const ManifestFile& f, const std::string& n) { return f.name < n; });
     if (it != files.end() && it->name == name) {
         it->sha256 = sha256Hex(bytes);
     } else {
@@ -97,8 +96,8 @@ Manifest parseManifest(std::string_view text) {
         }
         m.arguments.push_back(a.get<std::string>());
     }
-    m.options = j.contains("options") && j["options"].is_object() ? j["options"]
-                                                                   : nlohmann::json::object();
+    m.options =
+        j.contains("options") && j["options"].is_object() ? j["options"] : nlohmann::json::object();
     if (!j.contains("files") || !j["files"].is_array()) {
         bad("\"files\" is not a list");
     }

@@ -64,6 +64,20 @@ double socketHubOffset(const Dome& dome, const ScadOptions& o) {
     return offset;
 }
 
+double largestSocketStrutDiameter(const Dome& dome, const ScadOptions& o, double overlap) {
+    // socketHubOffset(d) = (d/2 + clearance + wall/2) * k, k = max 1 / sin(angle / 2); a
+    // strut keeps length while shortest - 2 offset + 2 overlap > 0.
+    double k = 0, shortest = INFINITY;
+    for (std::uint32_t v : dome.hubs) {
+        k = std::max(k, 1 / std::sin(smallestStrutAngle(dome, v) / 2));
+    }
+    for (std::uint32_t e : dome.struts) {
+        const auto [a, b] = dome.adjacency.edgeVertices[e];
+        shortest = std::min(shortest, norm(dome.sphere.positions[a] - dome.sphere.positions[b]));
+    }
+    return 2 * ((shortest / 2 + overlap) / k - o.clearance - o.wall / 2);
+}
+
 std::string partsCsv(const std::vector<ProjectPart>& parts) {
     std::string s = "scad,stl,kind,name,count\n";
     for (const ProjectPart& p : parts) {
@@ -148,6 +162,7 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
     frameOptions.strutDiameter = o.strutDiameter;
     frameOptions.sides = o.frameSides;
     frameOptions.nodeFactor = o.nodeFactor;
+    frameOptions.units = view.units;
     const TriangleMesh frame = fuseFrame(d, frameOptions);
     double node = 0;
     for (std::uint32_t v : d.hubs) {

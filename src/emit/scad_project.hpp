@@ -31,6 +31,10 @@ struct ScadOptions {
 /// max over hubs of (d/2 + clearance + wall/2) / sin(smallest strut angle / 2).
 double socketHubOffset(const Dome& dome, const ScadOptions& options);
 
+/// The largest strut diameter whose socket hubs (socketHubOffset) leave the shortest strut
+/// some length, given the overlap added at each end; <= 0 when even the thinnest does not.
+double largestSocketStrutDiameter(const Dome& dome, const ScadOptions& options, double overlap);
+
 struct ProjectFile {
     std::string name; // file name inside the project folder
     std::string text;

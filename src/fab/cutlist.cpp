@@ -104,10 +104,11 @@ std::size_t smallestRotation(const std::vector<double>& tokens, std::size_t toke
 }
 
 void checkOptions(const FabricationOptions& o) {
-    auto nonNegative = [](double v, const char* what) {
+    auto nonNegative = [&o](double v, const char* what) {
         if (!std::isfinite(v) || v < 0) {
-            throw Error(ErrorCode::InvalidInput,
-                        std::string(what) + " must be a length >= 0: got " + std::to_string(v));
+            throw Error(ErrorCode::InvalidInput, std::string(what) +
+                                                     " must be a length >= 0: got " +
+                                                     formatLength(v, o.units));
         }
     };
     nonNegative(o.hubOffset, "--hub-offset");
@@ -116,7 +117,7 @@ void checkOptions(const FabricationOptions& o) {
     nonNegative(o.kerf, "--kerf");
     if (o.stock && (!std::isfinite(*o.stock) || *o.stock <= 0)) {
         throw Error(ErrorCode::InvalidInput,
-                    "--stock must be a length > 0: got " + std::to_string(*o.stock));
+                    "--stock must be a length > 0: got " + formatLength(*o.stock, o.units));
     }
 }
 
@@ -175,8 +176,9 @@ void typeStruts(const Dome& d, CutList& out) {
         t.cutLength = t.length - 2 * o.hubOffset + 2 * o.overlap;
         if (!(t.cutLength > 0)) {
             throw Error(ErrorCode::InvalidInput,
-                        "--hub-offset " + std::to_string(o.hubOffset) + " leaves strut " + t.name +
-                            " (" + std::to_string(t.length) + " hub to hub) with no length");
+                        "--hub-offset " + formatLength(o.hubOffset, o.units) + " leaves strut " +
+                            t.name + " (" + formatLength(t.length, o.units) +
+                            " hub to hub) with no length");
         }
     }
 }
@@ -439,7 +441,7 @@ void typePanels(const Dome& d, CutList& out) {
                 // An inner edge that flips direction means the panel is too thick.
                 if ((b[0] - a[0]) * (ob[0] - oa[0]) + (b[1] - a[1]) * (ob[1] - oa[1]) <= 0) {
                     throw Error(ErrorCode::InvalidInput,
-                                "--panel-thickness " + std::to_string(th) +
+                                "--panel-thickness " + formatLength(th, out.options.units) +
                                     " is too thick for the panels: their inner faces vanish");
                 }
             }
@@ -466,9 +468,9 @@ CuttingPlan planCuts(const CutList& cl) {
     }
     if (longest + plan.kerf > plan.stock) {
         throw Error(ErrorCode::InvalidInput,
-                    "--stock " + std::to_string(plan.stock) +
-                        " is shorter than the longest strut cut plus kerf (" +
-                        std::to_string(longest + plan.kerf) + ")");
+                    "--stock " + formatLength(plan.stock, cl.options.units) +
+                        " is shorter than the longest strut plus kerf (" +
+                        formatLength(longest + plan.kerf, cl.options.units) + ")");
     }
     // First fit decreasing: longest first, each into the first stock piece it fits.
     std::stable_sort(pieces.begin(), pieces.end(), [&](std::size_t a, std::size_t b) {

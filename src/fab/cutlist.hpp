@@ -3,6 +3,7 @@
 #pragma once
 
 #include "dome.hpp"
+#include "units.hpp"
 
 #include <array>
 #include <cstdint>
@@ -18,6 +19,7 @@ struct FabricationOptions {
     double panelThickness = 0;   // > 0: bevels and inner outlines, outer faces on the sphere
     std::optional<double> stock; // stock length to cut struts from; none: no plan
     double kerf = 0;             // saw kerf per cut, >= 0
+    Unit units = Unit::Metre;    // the unit of these lengths and the radius, for messages
 };
 
 struct StrutType {

@@ -11,11 +11,18 @@
 #include "core/measure.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <string>
 
 namespace geodome {
 namespace {
+
+// The shortest text that reads back as x.
+std::string shortest(double x) {
+    char buf[32];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+}
 
 struct Mat3 {
     double a[3][3];
@@ -179,7 +186,7 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
     if (options.cut && !(*options.cut > 0.0 && *options.cut <= 1.0)) {
         throw Error(ErrorCode::InvalidInput,
                     "--cut must be a fraction of the height in (0, 1], like 5/8 or 0.6: got " +
-                        std::to_string(*options.cut));
+                        shortest(*options.cut));
     }
     if (options.flatBase && p.kind == PolyhedronKind::Goldberg) {
         throw Error(

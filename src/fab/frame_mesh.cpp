@@ -74,10 +74,12 @@ TriangleMesh fuseFrame(const Dome& d, const FrameMeshOptions& o) {
         const Vec3 pa = p.positions[a], pb = p.positions[b];
         const double length = norm(pb - pa);
         if (node[a] + node[b] >= length - 1e-9 * p.radius) {
-            throw Error(ErrorCode::InvalidInput, "the struts are too thick for this dome: at " +
-                                                     std::to_string(o.strutDiameter) +
-                                                     " across, the nodes of a strut of length " +
-                                                     std::to_string(length) + " would meet");
+            throw Error(ErrorCode::InvalidInput,
+                        "the struts are too thick for this dome: at " +
+                            formatLength(o.strutDiameter, o.units) +
+                            " across, the nodes of a strut of length " +
+                            formatLength(length, o.units) +
+                            " would meet (use a thinner --strut-diameter)");
         }
         const Vec3 u = (pb - pa) / length;
         const Vec3 w0 = normalized(cross(u, pa + pb));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "dome.hpp"
+#include "units.hpp"
 
 #include <array>
 #include <cstdint>
@@ -24,6 +25,7 @@ struct FrameMeshOptions {
     /// being the smallest angle between two struts at that hub; > 1 keeps the struts' end
     /// rings apart, so each is a face of the node's hull.
     double nodeFactor = 1.25;
+    Unit units = Unit::Metre; // the dome's unit, for messages
 };
 
 /// Throws Error(InvalidInput) when the struts are too thick for the dome (two nodes would

@@ -17,11 +17,11 @@ constexpr double kPi = 3.14159265358979323846;
 } // namespace
 
 void checkSheetOptions(const SheetOptions& o) {
-    auto check = [](double v, bool positive, const char* what) {
+    auto check = [&o](double v, bool positive, const char* what) {
         if (!std::isfinite(v) || v < 0 || (positive && v == 0)) {
             throw Error(ErrorCode::InvalidInput, std::string(what) + " must be a length " +
                                                      (positive ? "> 0" : ">= 0") + ": got " +
-                                                     std::to_string(v));
+                                                     formatLength(v, o.units));
         }
     };
     check(o.width, true, "--sheet width");
@@ -168,11 +168,11 @@ SheetLayout layOutPanels(const Dome& dome, const CutList& cl, const SheetOptions
             if (!pl.found) {
                 const Box2 b = bounds(outline);
                 throw Error(ErrorCode::InvalidInput,
-                            "the sheet (" + std::to_string(o.width) + " x " +
-                                std::to_string(o.height) + ", margin " + std::to_string(o.margin) +
-                                ") is smaller than panel " + t.name + " (" +
-                                std::to_string(b.max.x - b.min.x) + " x " +
-                                std::to_string(b.max.y - b.min.y) + ")");
+                            "the sheet (" + formatLength(o.width, o.units) + " x " +
+                                formatLength(o.height, o.units) + ", margin " +
+                                formatLength(o.margin, o.units) + ") is smaller than panel " +
+                                t.name + " (" + formatLength(b.max.x - b.min.x, o.units) + " x " +
+                                formatLength(b.max.y - b.min.y, o.units) + ")");
             }
         }
         PlacedPanel& p = layout.panels[serial[f] - 1];

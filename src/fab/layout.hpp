@@ -5,6 +5,7 @@
 
 #include "cutlist.hpp"
 #include "polygon2d.hpp"
+#include "units.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -16,6 +17,7 @@ struct SheetOptions {
     double margin = 10;               // nothing cut closer to the sheet's edge than this
     double gap = 3;                   // at least this between two cut paths
     double kerf = 0;                  // cut paths are moved out by kerf / 2
+    Unit units = Unit::Millimetre;    // the unit of these lengths, for messages
 };
 
 struct PlacedPanel {

@@ -82,4 +82,15 @@ double parseLength(std::string_view text, Unit units, std::string_view what) {
     return value * millimetresPer(*u) / millimetresPer(units);
 }
 
+std::string formatLength(double value, Unit units) {
+    Unit shown = units;
+    if (units == Unit::Millimetre || units == Unit::Centimetre || units == Unit::Metre) {
+        shown = std::abs(value * millimetresPer(units)) < 1000 ? Unit::Millimetre : Unit::Metre;
+    }
+    const double v = value * millimetresPer(units) / millimetresPer(shown);
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 4);
+    return std::string(buf, r.ptr) + " " + std::string(unitName(shown));
+}
+
 } // namespace geodome

@@ -20,4 +20,8 @@ double millimetresPer(Unit u);
 /// converted. Throws Error(InvalidInput) naming `what` for anything else.
 double parseLength(std::string_view text, Unit units, std::string_view what);
 
+/// A length in `units` for a message, to 4 significant digits with its unit: "6.181 m",
+/// "10 mm" (metric lengths under a metre in mm), "96 in".
+std::string formatLength(double value, Unit units);
+
 } // namespace geodome
