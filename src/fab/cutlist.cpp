@@ -24,80 +24,113 @@ double angleBetween(Vec3 a, Vec3 b) {
     return degrees(std::atan2(norm(cross(a, b)), dot(a, b)));
 }
 
-// Rows of numbers grouped component by component: rows share a group when each component
-// agrees with the previous row's within its tolerance, after sorting by it. Splitting one
-// component at a time keeps near-equal values of a later component from interleaving.
-// Returns each row's group, numbered in ascending order of the rows' keys.
-std::vector<std::size_t> groupRows(const std::vector<std::vector<double>>& rows,
-                                   const std::vector<double>& tolerance) {
-    std::vector<std::vector<std::size_t>> groups(1);
-    groups[0].resize(rows.size());
-    std::iota(groups[0].begin(), groups[0].end(), 0);
+// Rows of numbers of any length, one after another in one array (no allocation per row).
+struct RowTable {
+    std::vector<double> values;
+    std::vector<std::size_t> start{0}; // row i is values[start[i], start[i + 1])
+
+    std::size_t size() const { return start.size() - 1; }
+    std::size_t length(std::size_t i) const { return start[i + 1] - start[i]; }
+    const double* row(std::size_t i) const { return values.data() + start[i]; }
+    /// A component, -infinity past the row's end (a shorter row sorts first).
+    double at(std::size_t i, std::size_t c) const {
+        return c < length(i) ? values[start[i] + c] : -INFINITY;
+    }
+    void endRow() { start.push_back(values.size()); }
+};
+
+// Rows grouped component by component: rows share a group when each component agrees with
+// the previous row's within its tolerance, after sorting by it. Splitting one component at
+// a time keeps near-equal values of a later component from interleaving. Returns each
+// row's group, numbered in ascending order of the rows' keys.
+//
+// perm holds the rows group after group, and ranges delimit the groups in order. Each
+// component sorts only the groups of two or more rows that are not in order already, as
+// contiguous (value, row) pairs: n log n per component at worst, about n once the groups
+// are small. Ties are ordered by row, which changes no group: a chain split sees only the
+// sorted values.
+std::vector<std::size_t> groupRows(const RowTable& rows, const std::vector<double>& tolerance) {
+    const std::size_t n = rows.size();
+    std::vector<std::size_t> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    std::vector<std::pair<std::size_t, std::size_t>> ranges, next;
+    if (n > 0) {
+        ranges.push_back({0, n});
+    }
     std::size_t width = 0;
-    for (const auto& r : rows) {
-        width = std::max(width, r.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        width = std::max(width, rows.length(i));
     }
+    std::vector<std::pair<double, std::size_t>> keys;
+    const auto byValue = [](const auto& x, const auto& y) { return x.first < y.first; };
     for (std::size_t c = 0; c < width; ++c) {
-        std::vector<std::vector<std::size_t>> next;
-        for (auto& g : groups) {
-            auto value = [&](std::size_t i) { return c < rows[i].size() ? rows[i][c] : -INFINITY; };
-            std::stable_sort(g.begin(), g.end(),
-                             [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
-            const double tol = tolerance[std::min(c, tolerance.size() - 1)];
-            for (std::size_t k = 0; k < g.size(); ++k) {
-                if (k == 0 || value(g[k]) - value(g[k - 1]) > tol) {
-                    next.emplace_back();
-                }
-                next.back().push_back(g[k]);
+        const double tol = tolerance[std::min(c, tolerance.size() - 1)];
+        next.clear();
+        for (const auto [b, e] : ranges) {
+            if (e - b == 1) {
+                next.push_back({b, e});
+                continue;
             }
+            keys.clear();
+            for (std::size_t k = b; k < e; ++k) {
+                keys.push_back({rows.at(perm[k], c), perm[k]});
+            }
+            if (!std::is_sorted(keys.begin(), keys.end(), byValue)) {
+                std::sort(keys.begin(), keys.end());
+            }
+            std::size_t from = b;
+            for (std::size_t k = 0; k < keys.size(); ++k) {
+                perm[b + k] = keys[k].second;
+                if (k > 0 && keys[k].first - keys[k - 1].first > tol) {
+                    next.push_back({from, b + k});
+                    from = b + k;
+                }
+            }
+            next.push_back({from, e});
         }
-        groups = std::move(next);
+        std::swap(ranges, next);
     }
-    std::vector<std::size_t> out(rows.size());
-    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
-        for (std::size_t i : groups[gi]) {
-            out[i] = gi;
+    std::vector<std::size_t> out(n);
+    for (std::size_t gi = 0; gi < ranges.size(); ++gi) {
+        for (std::size_t k = ranges[gi].first; k < ranges[gi].second; ++k) {
+            out[perm[k]] = gi;
         }
     }
     return out;
 }
 
-// -1, 0, 1 comparing two sequences element by element, equal within tol.
-int compareWithin(const std::vector<double>& a, const std::vector<double>& b, double tol) {
-    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-        if (a[i] < b[i] - tol) {
-            return -1;
-        }
-        if (a[i] > b[i] + tol) {
-            return 1;
-        }
-    }
-    return 0;
-}
-
-// A cyclic sequence of fixed-size tokens, rotated to start at token `start`.
-std::vector<double> rotatedTokens(const std::vector<double>& tokens, std::size_t tokenSize,
-                                  std::size_t start) {
+// A cyclic sequence of fixed-size tokens, rotated to start at token `start`, appended to out.
+void appendRotated(const std::vector<double>& tokens, std::size_t tokenSize, std::size_t start,
+                   std::vector<double>& out) {
     const std::size_t k = tokens.size() / tokenSize;
-    std::vector<double> r;
-    r.reserve(tokens.size());
     for (std::size_t i = 0; i < k; ++i) {
         const auto at = static_cast<std::ptrdiff_t>(((start + i) % k) * tokenSize);
-        r.insert(r.end(), tokens.begin() + at,
-                 tokens.begin() + at + static_cast<std::ptrdiff_t>(tokenSize));
+        out.insert(out.end(), tokens.begin() + at,
+                   tokens.begin() + at + static_cast<std::ptrdiff_t>(tokenSize));
     }
-    return r;
 }
 
-// The rotation (start index) of a cyclic sequence of fixed-size tokens that is smallest.
+// The rotation (start index) of a cyclic sequence of fixed-size tokens that is smallest,
+// comparing element by element, equal within tol; the first of equals.
 std::size_t smallestRotation(const std::vector<double>& tokens, std::size_t tokenSize, double tol) {
+    const std::size_t n = tokens.size(), k = n / tokenSize;
+    // -1, 0, 1 comparing the rotations starting at tokens s and t.
+    auto compare = [&](std::size_t s, std::size_t t) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const double a = tokens[(s * tokenSize + i) % n], b = tokens[(t * tokenSize + i) % n];
+            if (a < b - tol) {
+                return -1;
+            }
+            if (a > b + tol) {
+                return 1;
+            }
+        }
+        return 0;
+    };
     std::size_t best = 0;
-    std::vector<double> bestSeq = rotatedTokens(tokens, tokenSize, 0);
-    for (std::size_t s = 1; s < tokens.size() / tokenSize; ++s) {
-        std::vector<double> seq = rotatedTokens(tokens, tokenSize, s);
-        if (compareWithin(seq, bestSeq, tol) < 0) {
+    for (std::size_t s = 1; s < k; ++s) {
+        if (compare(s, best) < 0) {
             best = s;
-            bestSeq = std::move(seq);
         }
     }
     return best;
@@ -138,12 +171,14 @@ void typeStruts(const Dome& d, CutList& out) {
     const Polyhedron& p = d.sphere;
     const Adjacency& adj = d.adjacency;
     const double tolLength = 1e-9 * p.radius;
-    std::vector<std::vector<double>> rows;
+    RowTable rows;
     for (std::uint32_t e : d.struts) {
         const auto [a, b] = adj.edgeVertices[e];
         const StrutEnds s = strutEnds(p, a, b);
-        rows.push_back({norm(p.positions[b] - p.positions[a]), std::min(s.bendA, s.bendB),
-                        std::max(s.bendA, s.bendB)});
+        rows.values.insert(rows.values.end(),
+                           {norm(p.positions[b] - p.positions[a]), std::min(s.bendA, s.bendB),
+                            std::max(s.bendA, s.bendB)});
+        rows.endRow();
     }
     const auto group = groupRows(rows, {tolLength, kAngleTol});
     const std::size_t types =
@@ -155,9 +190,10 @@ void typeStruts(const Dome& d, CutList& out) {
         StrutType& t = out.struts[group[i]];
         out.strutTypeOfEdge[e] = static_cast<std::int32_t>(group[i]);
         if (t.edges.empty()) {
-            t.length = rows[i][0];
-            t.bend = {rows[i][1], rows[i][2]};
-            t.axial = {90.0 - rows[i][1], 90.0 - rows[i][2]};
+            const double* r = rows.row(i);
+            t.length = r[0];
+            t.bend = {r[1], r[2]};
+            t.axial = {90.0 - r[1], 90.0 - r[2]};
         }
         t.edges.push_back(e);
         if (d.panelsOn(e) == 2) {
@@ -253,7 +289,8 @@ void typeHubs(const Dome& d, CutList& out) {
     const Adjacency& adj = d.adjacency;
     out.hubTypeOfVertex.assign(p.vertexCount(), -1);
     out.hubFirstStrut.assign(p.vertexCount(), 0);
-    std::vector<std::vector<double>> rows;
+    RowTable rows;
+    std::vector<double> tokens;
     std::vector<HubShape> shapes;
     std::vector<std::size_t> firsts;
     for (std::uint32_t v : d.hubs) {
@@ -264,17 +301,16 @@ void typeHubs(const Dome& d, CutList& out) {
         };
         // Tokens (strut type, elevation, azimuth step to the next strut), from strut 0.
         const HubGeometry g0 = hubGeometry(p, adj, v, h.ringIndex, 0);
-        std::vector<double> tokens;
+        tokens.clear();
         for (std::size_t j = 0; j < k; ++j) {
             const double step = j + 1 < k ? g0.azimuth[j + 1] - g0.azimuth[j]
                                           : (h.base ? 0.0 : 360.0 - g0.azimuth[j]);
             tokens.insert(tokens.end(), {strutType(j), g0.elevation[j], step});
         }
         const std::size_t first = h.base ? 0 : smallestRotation(tokens, 3, kAngleTol);
-        std::vector<double> row = {static_cast<double>(k), h.base ? 1.0 : 0.0};
-        const std::vector<double> sequence = rotatedTokens(tokens, 3, first);
-        row.insert(row.end(), sequence.begin(), sequence.end());
-        rows.push_back(std::move(row));
+        rows.values.insert(rows.values.end(), {static_cast<double>(k), h.base ? 1.0 : 0.0});
+        appendRotated(tokens, 3, first, rows.values);
+        rows.endRow();
         shapes.push_back(std::move(h));
         firsts.push_back(first);
     }
@@ -339,14 +375,15 @@ void typePanels(const Dome& d, CutList& out) {
         std::uint32_t edge;
     };
     std::vector<std::vector<Corner>> corners;
-    std::vector<std::vector<double>> rows;
+    RowTable rows;
+    std::vector<double> tokens;
     std::vector<std::size_t> firsts;
     for (std::uint32_t f : d.panels) {
         const auto c = p.face(f);
         const std::size_t k = c.size();
         const Vec3 n = faceNormal(p, f);
         std::vector<Corner> cs;
-        std::vector<double> tokens;
+        tokens.clear();
         for (std::size_t i = 0; i < k; ++i) {
             const Vec3 a = p.positions[c[i]], b = p.positions[c[(i + 1) % k]],
                        z = p.positions[c[(i + k - 1) % k]];
@@ -362,10 +399,9 @@ void typePanels(const Dome& d, CutList& out) {
                           {cs.back().length, cs.back().angle, bevelled ? bevel : 0.0});
         }
         const std::size_t first = smallestRotation(tokens, 3, 1e-7);
-        std::vector<double> row = {static_cast<double>(k)};
-        const std::vector<double> sequence = rotatedTokens(tokens, 3, first);
-        row.insert(row.end(), sequence.begin(), sequence.end());
-        rows.push_back(std::move(row));
+        rows.values.push_back(static_cast<double>(k));
+        appendRotated(tokens, 3, first, rows.values);
+        rows.endRow();
         corners.push_back(std::move(cs));
         firsts.push_back(first);
     }

@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <numeric>
+#include <optional>
 #include <string>
 
 namespace geodome {
@@ -54,43 +56,200 @@ struct Selection {
     double lowest = 0;
 };
 
-Selection select(const Polyhedron& p, const Adjacency& adj, const std::vector<double>& panelZ,
-                 double level, double tol, int minStruts) {
-    const bool gd = p.kind == PolyhedronKind::Geodesic;
-    Selection s;
-    s.hub.assign(p.vertexCount(), 0);
-    s.strut.assign(adj.edgeVertices.size(), 0);
-    s.panel.assign(p.faceCount(), 0);
-    if (gd) {
-        for (std::size_t v = 0; v < p.vertexCount(); ++v) {
-            s.hub[v] = p.positions[v].z >= level - tol;
+// GD: of the hubs it has not dropped, the largest set in which every hub keeps at least
+// minStruts struts, a strut being kept while both its hubs are and a panel on it is, and a
+// panel while all its corners are. Starting from the whole sphere, dropHub removes a hub
+// and peels at once whatever that leaves short, so that raising the cut level from the
+// bottom up drops each hub, strut and panel once over all levels: linear time in all. The
+// set reached is the greatest one within the hubs left, whatever the order of drops.
+class Peeler {
+  public:
+    Peeler(const Polyhedron& p, const Adjacency& adj, int minStruts)
+        : hub(p.vertexCount(), 1), strut(adj.edgeVertices.size(), 1), panel(p.faceCount(), 1),
+          hubs(static_cast<std::int64_t>(p.vertexCount())),
+          strutCount(static_cast<std::int64_t>(adj.edgeVertices.size())),
+          panelCount(static_cast<std::int64_t>(p.faceCount())), p_(p), adj_(adj),
+          minStruts_(minStruts), struts_(p.vertexCount()), panelsOn_(adj.edgeVertices.size(), 2) {
+        for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
+            struts_[v] = static_cast<int>(adj.valence(v));
         }
-        // Drop spikes until none is left: a hub with fewer than minStruts struts goes, and
-        // so does a strut with no panel.
-        std::vector<int> struts(p.vertexCount());
-        for (bool dropped = true; dropped;) {
-            dropped = false;
-            for (std::size_t f = 0; f < p.faceCount(); ++f) {
-                const auto c = p.face(f);
-                s.panel[f] =
-                    std::all_of(c.begin(), c.end(), [&](std::uint32_t v) { return s.hub[v] != 0; });
+        for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
+            if (struts_[v] < minStruts_) {
+                dropHub(v);
             }
-            std::fill(struts.begin(), struts.end(), 0);
-            for (std::size_t e = 0; e < s.strut.size(); ++e) {
-                const auto [a, b] = adj.edgeVertices[e];
-                s.strut[e] = s.hub[a] && s.hub[b] &&
-                             (s.panel[adj.edgeFaces[e][0]] || s.panel[adj.edgeFaces[e][1]]);
-                struts[a] += s.strut[e];
-                struts[b] += s.strut[e];
+        }
+    }
+
+    void dropHub(std::uint32_t v) {
+        if (!hub[v]) {
+            return;
+        }
+        hub[v] = 0;
+        --hubs;
+        stack_.push_back(v);
+        while (!stack_.empty()) {
+            const std::uint32_t h = stack_.back();
+            stack_.pop_back();
+            for (std::uint32_t f : adj_.ringOfFaces(h)) {
+                if (panel[f]) {
+                    dropPanel(f);
+                }
             }
-            for (std::size_t v = 0; v < p.vertexCount(); ++v) {
-                if (s.hub[v] && struts[v] < minStruts) {
-                    s.hub[v] = 0;
-                    dropped = true;
+            for (std::size_t i = 0; i < adj_.valence(h); ++i) {
+                const std::uint32_t e = adj_.ringEdge(h, i);
+                if (strut[e]) {
+                    dropStrut(e);
                 }
             }
         }
+    }
+
+    std::vector<std::uint8_t> hub, strut, panel;
+    std::int64_t hubs, strutCount, panelCount;
+
+  private:
+    void dropPanel(std::uint32_t f) {
+        panel[f] = 0;
+        --panelCount;
+        const auto c = p_.face(f);
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            const std::uint32_t e = adj_.edgeBetween(c[i], c[(i + 1) % c.size()]);
+            if (--panelsOn_[e] == 0 && strut[e]) {
+                dropStrut(e);
+            }
+        }
+    }
+    void dropStrut(std::uint32_t e) {
+        strut[e] = 0;
+        --strutCount;
+        for (std::uint32_t a : adj_.edgeVertices[e]) {
+            if (--struts_[a] < minStruts_ && hub[a]) {
+                hub[a] = 0;
+                --hubs;
+                stack_.push_back(a);
+            }
+        }
+    }
+
+    const Polyhedron& p_;
+    const Adjacency& adj_;
+    int minStruts_;
+    std::vector<int> struts_;   // kept struts at each hub
+    std::vector<int> panelsOn_; // kept panels on each edge
+    std::vector<std::uint32_t> stack_;
+};
+
+// Indices 0..n-1 ordered by key, ascending; ties by index.
+std::vector<std::uint32_t> orderBy(const std::vector<double>& key) {
+    std::vector<std::uint32_t> order(key.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return key[a] < key[b] || (key[a] == key[b] && a < b);
+    });
+    return order;
+}
+
+// How a cut at each candidate level turns out: is it clean, and how low is its lowest hub.
+struct LevelResult {
+    bool clean = false;
+    double lowest = 0;
+};
+
+// GD, every level (descending) at once, bottom up: see Peeler. A clean dome is a disk
+// (V - E + F = 1) or the whole sphere; the peeling already gives every hub minStruts and
+// every strut a panel.
+std::vector<LevelResult> sweepGeodesic(const Polyhedron& p, const Adjacency& adj,
+                                       const std::vector<double>& levels, double tol,
+                                       int minStruts) {
+    std::vector<double> z(p.vertexCount());
+    for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
+        z[v] = p.positions[v].z;
+    }
+    const std::vector<std::uint32_t> up = orderBy(z);
+    Peeler peel(p, adj, minStruts);
+    std::vector<LevelResult> out(levels.size());
+    std::size_t below = 0, lowest = 0;
+    for (std::size_t li = levels.size(); li-- > 0;) {
+        while (below < up.size() && z[up[below]] < levels[li] - tol) {
+            peel.dropHub(up[below++]);
+        }
+        while (lowest < up.size() && !peel.hub[up[lowest]]) {
+            ++lowest;
+        }
+        const bool whole = peel.panelCount == static_cast<std::int64_t>(p.faceCount());
+        out[li].clean =
+            peel.panelCount > 0 && (whole || peel.hubs - peel.strutCount + peel.panelCount == 1);
+        out[li].lowest = lowest < up.size() ? z[up[lowest]] : INFINITY;
+    }
+    return out;
+}
+
+// GP, every level (descending) at once, top down: a level keeps the panels whose centres
+// are at or above it, so each level adds panels and nothing leaves. Clean: a disk (or the
+// whole sphere) whose panels each join two others.
+std::vector<LevelResult> sweepGoldberg(const Polyhedron& p, const Adjacency& adj,
+                                       const std::vector<double>& panelZ,
+                                       const std::vector<double>& levels, double tol) {
+    std::vector<double> negated(panelZ.size());
+    for (std::size_t f = 0; f < panelZ.size(); ++f) {
+        negated[f] = -panelZ[f];
+    }
+    const std::vector<std::uint32_t> down = orderBy(negated);
+    std::vector<std::uint8_t> panel(p.faceCount(), 0);
+    std::vector<int> hubRefs(p.vertexCount(), 0), joined(p.faceCount(), 0);
+    std::int64_t nv = 0, ne = 0, nf = 0, lonely = 0; // lonely: kept panels joined to < 2
+    double lowest = INFINITY;
+    std::vector<LevelResult> out(levels.size());
+    std::size_t next = 0;
+    for (std::size_t li = 0; li < levels.size(); ++li) {
+        while (next < down.size() && panelZ[down[next]] >= levels[li] - tol) {
+            const std::uint32_t f = down[next++];
+            panel[f] = 1;
+            ++nf;
+            const auto c = p.face(f);
+            for (std::size_t i = 0; i < c.size(); ++i) {
+                if (hubRefs[c[i]]++ == 0) {
+                    ++nv;
+                    lowest = std::min(lowest, p.positions[c[i]].z);
+                }
+                const auto faces = adj.edgeFaces[adj.edgeBetween(c[i], c[(i + 1) % c.size()])];
+                const std::uint32_t g = faces[0] == f ? faces[1] : faces[0];
+                if (!panel[g]) {
+                    ++ne; // a new strut
+                    continue;
+                }
+                ++joined[f];
+                if (++joined[g] == 2) {
+                    --lonely;
+                }
+            }
+            lonely += joined[f] < 2;
+        }
+        const bool whole = nf == static_cast<std::int64_t>(p.faceCount());
+        out[li].clean = nf > 0 && (whole || (nv - ne + nf == 1 && (nf == 1 || lonely == 0)));
+        out[li].lowest = lowest;
+    }
+    return out;
+}
+
+// The dome cut at one level, as masks.
+Selection select(const Polyhedron& p, const Adjacency& adj, const std::vector<double>& panelZ,
+                 double level, double tol, int minStruts) {
+    Selection s;
+    if (p.kind == PolyhedronKind::Geodesic) {
+        Peeler peel(p, adj, minStruts);
+        for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
+            if (p.positions[v].z < level - tol) {
+                peel.dropHub(v);
+            }
+        }
+        s.hub = std::move(peel.hub);
+        s.strut = std::move(peel.strut);
+        s.panel = std::move(peel.panel);
     } else {
+        s.hub.assign(p.vertexCount(), 0);
+        s.strut.assign(adj.edgeVertices.size(), 0);
+        s.panel.assign(p.faceCount(), 0);
         for (std::size_t f = 0; f < p.faceCount(); ++f) {
             s.panel[f] = panelZ[f] >= level - tol;
             if (s.panel[f]) {
@@ -103,54 +262,12 @@ Selection select(const Polyhedron& p, const Adjacency& adj, const std::vector<do
             s.strut[e] = s.panel[adj.edgeFaces[e][0]] || s.panel[adj.edgeFaces[e][1]];
         }
     }
-    std::int64_t nv = 0, ne = 0, nf = 0;
     s.lowest = INFINITY;
     for (std::size_t v = 0; v < p.vertexCount(); ++v) {
         if (s.hub[v]) {
-            ++nv;
             s.lowest = std::min(s.lowest, p.positions[v].z);
         }
     }
-    for (auto k : s.strut) {
-        ne += k;
-    }
-    for (auto k : s.panel) {
-        nf += k;
-    }
-    const bool whole = nf == static_cast<std::int64_t>(p.faceCount());
-    if (nf == 0) {
-        return s;
-    }
-    bool clean = whole || nv - ne + nf == 1;
-    for (std::size_t e = 0; e < s.strut.size() && clean; ++e) {
-        const int panels = s.panel[adj.edgeFaces[e][0]] + s.panel[adj.edgeFaces[e][1]];
-        clean = !s.strut[e] || panels > 0;
-    }
-    if (gd) {
-        std::vector<int> struts(p.vertexCount(), 0);
-        for (std::size_t e = 0; e < s.strut.size(); ++e) {
-            if (s.strut[e]) {
-                ++struts[adj.edgeVertices[e][0]];
-                ++struts[adj.edgeVertices[e][1]];
-            }
-        }
-        for (std::size_t v = 0; v < p.vertexCount() && clean; ++v) {
-            clean = !s.hub[v] || struts[v] >= minStruts;
-        }
-    } else if (nf > 1) {
-        std::vector<int> joined(p.faceCount(), 0);
-        for (std::size_t e = 0; e < s.strut.size(); ++e) {
-            const auto [f0, f1] = adj.edgeFaces[e];
-            if (s.panel[f0] && s.panel[f1]) {
-                ++joined[f0];
-                ++joined[f1];
-            }
-        }
-        for (std::size_t f = 0; f < p.faceCount() && clean; ++f) {
-            clean = !s.panel[f] || joined[f] >= 2;
-        }
-    }
-    s.clean = clean;
     return s;
 }
 
@@ -234,35 +351,41 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
     // The whole sphere, then the nearest clean cut: the guides' rule (four struts at every
     // hub) when it lands within 1/16 of the height asked for; otherwise, as Class II and III
     // lattices run askew to every horizontal ring, a zigzag base whose valleys have three.
-    Selection chosen = select(s, adj, panelZ, distinct.back(), tol, 4);
+    double chosenLevel = distinct.back();
+    int chosenRule = 4;
     d.baseRule = 4;
     if (options.cut) {
         const double want = *options.cut;
+        // The highest of the levels nearest the request, among the clean ones.
         auto nearest = [&](int minStruts) {
-            std::optional<Selection> best;
+            const std::vector<LevelResult> results =
+                s.kind == PolyhedronKind::Geodesic ? sweepGeodesic(s, adj, distinct, tol, minStruts)
+                                                   : sweepGoldberg(s, adj, panelZ, distinct, tol);
+            std::optional<double> best;
             double bestGap = INFINITY;
-            for (double level : distinct) {
-                Selection sel = select(s, adj, panelZ, level, tol, minStruts);
-                const double gap = std::abs((r - sel.lowest) / (2 * r) - want);
-                if (sel.clean && gap < bestGap - 1e-12) {
+            for (std::size_t li = 0; li < distinct.size(); ++li) {
+                const double gap = std::abs((r - results[li].lowest) / (2 * r) - want);
+                if (results[li].clean && gap < bestGap - 1e-12) {
                     bestGap = gap;
-                    best = std::move(sel);
+                    best = distinct[li];
                 }
             }
-            return std::pair{std::move(best), bestGap};
+            return std::pair{best, bestGap};
         };
-        auto [strict, strictGap] = nearest(4);
+        const auto [strict, strictGap] = nearest(4);
         if (strict) {
-            chosen = std::move(*strict);
+            chosenLevel = *strict;
         }
         if (s.kind == PolyhedronKind::Geodesic && strictGap > 1.0 / 16) {
-            auto [zigzag, zigzagGap] = nearest(3);
+            const auto [zigzag, zigzagGap] = nearest(3);
             if (zigzag && zigzagGap < strictGap) {
-                chosen = std::move(*zigzag);
+                chosenLevel = *zigzag;
+                chosenRule = 3;
                 d.baseRule = 3;
             }
         }
     }
+    Selection chosen = select(s, adj, panelZ, chosenLevel, tol, chosenRule);
     d.hubKept = std::move(chosen.hub);
     d.strutKept = std::move(chosen.strut);
     d.panelKept = std::move(chosen.panel);
