@@ -93,6 +93,10 @@ add_executable(geodome_bench_core bench/bench_core.cpp)
 target_link_libraries(geodome_bench_core PRIVATE geodome::core geodome::emit fmt::fmt
   geodome::options)
 
+add_executable(geodome_bench_cutlist bench/bench_cutlist.cpp)
+target_link_libraries(geodome_bench_cutlist PRIVATE geodome::core geodome::fab fmt::fmt
+  geodome::options)
+
 if(GEODOME_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -66,7 +66,7 @@ std::vector<std::size_t> groupRows(const RowTable& rows, const std::vector<doubl
     for (std::size_t c = 0; c < width; ++c) {
         const double tol = tolerance[std::min(c, tolerance.size() - 1)];
         next.clear();
-        for (const auto [b, e] : ranges) {
+        for (const auto& [b, e] : ranges) {
             if (e - b == 1) {
                 next.push_back({b, e});
                 continue;
