@@ -215,6 +215,14 @@ TEST_CASE("a build writes a manifest of every file with its SHA-256") {
     CHECK(m["options"]["cut"] == "5/8");
     CHECK(m["options"]["clearance"] == "0.3mm"); // a default, recorded too
     CHECK(m["options"]["tabs"] == false);
+    // It follows its published schema (python3-jsonschema reads it).
+    const fs::path log = scratch() / "build-schema.log";
+    const std::string cmd = std::string("/usr/bin/python3 ") + GEODOME_SOURCE_DIR +
+                            "/tests/validate_schema.py " + GEODOME_SOURCE_DIR +
+                            "/schema/build.schema.json " + (d / "geodome.json").string() + " > " +
+                            log.string() + " 2>&1";
+    CHECK(std::system(cmd.c_str()) == 0);
+    CHECK(slurp(log) == "1 valid\n");
     // The same input, the same bytes.
     const fs::path again = scratch() / "manifest-again";
     fs::remove_all(again);

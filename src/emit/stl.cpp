@@ -1,6 +1,7 @@
 #include "stl.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -26,6 +27,9 @@ std::optional<TriangleSoup> parseBinary(std::string_view b) {
         for (int c = 0; c < 3; ++c) {
             float xyz[3];
             std::memcpy(xyz, at + 12 * c, 12);
+            if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2])) {
+                return std::nullopt; // a corner at NaN or infinity is no mesh
+            }
             out[t][static_cast<std::size_t>(c)] = {xyz[0], xyz[1], xyz[2]};
         }
     }
@@ -45,7 +49,8 @@ std::optional<TriangleSoup> parseAscii(std::string_view b) {
     while (in >> word) {
         if (word == "vertex") {
             Vec3 v;
-            if (!(in >> v.x >> v.y >> v.z) || corner > 2) {
+            if (!(in >> v.x >> v.y >> v.z) || corner > 2 || !std::isfinite(v.x) ||
+                !std::isfinite(v.y) || !std::isfinite(v.z)) {
                 return std::nullopt;
             }
             tri[static_cast<std::size_t>(corner++)] = v;

@@ -79,7 +79,15 @@ double parseLength(std::string_view text, Unit units, std::string_view what) {
                     std::string(what) + " has an unknown unit '" + std::string(suffix) +
                         "' (use mm, cm, m, in or ft): got '" + shown + "'");
     }
-    return value * millimetresPer(*u) / millimetresPer(units);
+    if (*u == units) {
+        return value; // no conversion to round (or to overflow: 1e308cm in cm)
+    }
+    const double converted = value * millimetresPer(*u) / millimetresPer(units);
+    if (!std::isfinite(converted)) {
+        throw Error(ErrorCode::InvalidInput,
+                    std::string(what) + " is far too large: got '" + shown + "'");
+    }
+    return converted;
 }
 
 std::string formatLength(double value, Unit units) {

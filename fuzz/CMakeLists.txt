@@ -1,0 +1,18 @@
+# Fuzz targets: every parser of text that a user or a file supplies, each with a property
+# (fuzz_*.cpp say which). Under GEODOME_FUZZ (clang) each is a libFuzzer program that
+# tools/fuzz runs for a bounded time; otherwise each is built with standalone_main.cpp, and
+# ctest replays its corpus, the seeds and every crash kept as a regression, in every build.
+set(GEODOME_FUZZ_TARGETS length fraction sheet parts_csv stl manifest)
+add_custom_target(fuzz_all)
+foreach(t ${GEODOME_FUZZ_TARGETS})
+  if(GEODOME_FUZZ)
+    add_executable(fuzz_${t} fuzz_${t}.cpp)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_${t} fuzz_${t}.cpp standalone_main.cpp)
+    add_test(NAME fuzz_${t} COMMAND fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+  endif()
+  target_include_directories(fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fuzz_${t} PRIVATE geodome::cli geodome::options)
+  add_dependencies(fuzz_all fuzz_${t})
+endforeach()
