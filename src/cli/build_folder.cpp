@@ -4,10 +4,7 @@
 #include "interrupt.hpp"
 #include "output_file.hpp"
 
-#include <fstream>
 #include <set>
-#include <sstream>
-#include <sys/stat.h>
 
 namespace geodome::cli {
 namespace fs = std::filesystem;
@@ -15,37 +12,21 @@ namespace {
 
 constexpr const char* kManifestName = "geodome.json";
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// What lstat says of p: 'n' none, 'f' a plain file, 'l' a link, 'd' a folder, 'o' other.
-char entryKind(const fs::path& p) {
-    struct stat st;
-    if (::lstat(p.c_str(), &st) != 0) {
-        return 'n';
-    }
-    return S_ISLNK(st.st_mode) ? 'l' : S_ISREG(st.st_mode) ? 'f' : S_ISDIR(st.st_mode) ? 'd' : 'o';
-}
-
 } // namespace
 
 std::optional<Manifest> readManifest(const fs::path& dir) {
     const fs::path p = dir / kManifestName;
-    switch (entryKind(p)) {
-    case 'n':
+    switch (entryAt(p)) {
+    case Entry::None:
         return std::nullopt;
-    case 'f':
+    case Entry::File:
         break;
     default:
         throw Error(ErrorCode::InvalidInput,
                     p.string() + " is not a plain file; geodome reads only plain files there");
     }
     try {
-        return parseManifest(slurp(p));
+        return parseManifest(readFile(p));
     } catch (const Error& e) {
         throw Error(ErrorCode::InvalidInput, dir.string() + "/" + e.what());
     }
@@ -63,13 +44,13 @@ RebuildPlan planRebuild(const fs::path& dir, const std::vector<ProjectFile>& fil
     std::set<std::string> writing;
     for (const ProjectFile& f : files) {
         writing.insert(f.name);
-        const char kind = entryKind(dir / f.name);
-        if (kind == 'd' || kind == 'o') {
+        const Entry kind = entryAt(dir / f.name);
+        if (kind == Entry::Folder || kind == Entry::Other) {
             throw OutputError("cannot write " + (dir / f.name).string() +
                               ": it is there and not a file");
         }
         const bool listed = plan.previous && plan.previous->find(f.name);
-        if (kind != 'n' && !listed && !force) {
+        if (kind != Entry::None && !listed && !force) {
             throw Error(ErrorCode::InvalidInput,
                         (dir / f.name).string() +
                             " is not from an earlier geodome build of this folder; geodome will "
@@ -88,17 +69,17 @@ RebuildPlan planRebuild(const fs::path& dir, const std::vector<ProjectFile>& fil
     }();
     for (const ManifestFile& old : plan.previous->files) {
         const fs::path p = dir / old.name;
-        const char kind = entryKind(p);
-        if (kind == 'n') {
+        const Entry kind = entryAt(p);
+        if (kind == Entry::None) {
             continue;
         }
-        if (kind != 'f') {
+        if (kind != Entry::File) {
             if (!writing.count(old.name)) {
                 continue; // a link or folder in its place now: the maker's, left alone
             }
             throw OutputError("cannot write " + p.string() + ": it is there and not a file");
         }
-        const std::string now = sha256Hex(slurp(p));
+        const std::string now = sha256Hex(readFile(p));
         // Unchanged, or already what this build writes (a build that stopped halfway).
         const bool ours = now == old.sha256 || newBytes.count(old.name + '\0' + now);
         if (!ours && !force) {

@@ -11,10 +11,8 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <fstream>
 #include <map>
 #include <sstream>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -28,13 +26,6 @@ using Clock = std::chrono::steady_clock;
 bool isExecutable(const fs::path& p) {
     std::error_code ec;
     return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 // The first line of openscad's output that reports a problem.
@@ -103,7 +94,7 @@ pid_t spawn(const std::string& openscad, const fs::path& scad, const fs::path& t
 
 // Why a finished render is not acceptable, or "" if it is; stl gets the STL's bytes.
 std::string judge(int status, const Running& r, std::string& stl) {
-    const std::string log = slurp(r.log);
+    const std::string log = readFile(r.log);
     const std::string problem = firstProblem(log);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         return problem.empty() ? fmt::format("openscad exited with status {}",
@@ -113,7 +104,7 @@ std::string judge(int status, const Running& r, std::string& stl) {
     if (!problem.empty()) {
         return problem;
     }
-    stl = slurp(r.tmp);
+    stl = readFile(r.tmp);
     const auto soup = parseStl(stl);
     if (!soup) {
         return "openscad wrote no readable STL";
@@ -129,15 +120,6 @@ std::string judge(int status, const Running& r, std::string& stl) {
         return "the STL has its faces turned inside out";
     }
     return {};
-}
-
-// What lstat says of dir/name: 'n' none, 'f' a plain file, 'l' a link, 'o' anything else.
-char entryKind(const fs::path& dir, const std::string& name) {
-    struct stat st;
-    if (::lstat((dir / name).c_str(), &st) != 0) {
-        return 'n';
-    }
-    return S_ISLNK(st.st_mode) ? 'l' : S_ISREG(st.st_mode) ? 'f' : 'o';
 }
 
 } // namespace
@@ -169,28 +151,30 @@ void checkPartFiles(const fs::path& dir, const std::vector<ProjectPart>& parts) 
                     fmt::format("parts.csv row {}: {} in {} {}", i + 2, name, dir.string(), why));
     };
     for (std::size_t i = 0; i < parts.size(); ++i) {
-        switch (entryKind(dir, parts[i].scad)) {
-        case 'n':
+        switch (entryAt(dir / parts[i].scad)) {
+        case Entry::None:
             refuse(i, parts[i].scad, "is missing (is it a geodome build folder?)");
             break;
-        case 'l':
+        case Entry::File:
+            break;
+        case Entry::Link:
             refuse(i, parts[i].scad, "is a symbolic link; geodome reads only plain files there");
             break;
-        case 'o':
+        default:
             refuse(i, parts[i].scad, "is not a plain file");
+        }
+        switch (entryAt(dir / parts[i].stl)) {
+        case Entry::None:
+        case Entry::File:
+            break;
+        case Entry::Link:
+            refuse(i, parts[i].stl, "is a symbolic link; geodome writes only plain files there");
             break;
         default:
-            break;
-        }
-        const char stl = entryKind(dir, parts[i].stl);
-        if (stl == 'l') {
-            refuse(i, parts[i].stl, "is a symbolic link; geodome writes only plain files there");
-        }
-        if (stl == 'o') {
             refuse(i, parts[i].stl, "is not a plain file");
         }
     }
-    if (entryKind(dir, "print-list.csv") == 'l' || entryKind(dir, "print-list.csv") == 'o') {
+    if (const Entry e = entryAt(dir / "print-list.csv"); e != Entry::None && e != Entry::File) {
         throw Error(ErrorCode::InvalidInput, "print-list.csv in " + dir.string() +
                                                  " is not a plain file; geodome will not "
                                                  "write through it");

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
@@ -21,6 +22,24 @@ mode_t currentUmask() {
 }
 
 } // namespace
+
+Entry entryAt(const std::filesystem::path& path) {
+    struct stat st;
+    if (::lstat(path.c_str(), &st) != 0) {
+        return Entry::None;
+    }
+    return S_ISLNK(st.st_mode)   ? Entry::Link
+           : S_ISREG(st.st_mode) ? Entry::File
+           : S_ISDIR(st.st_mode) ? Entry::Folder
+                                 : Entry::Other;
+}
+
+std::string readFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
 
 void writeFileAtomically(const std::filesystem::path& path,
                          const std::function<void(std::ostream&)>& fill) {

@@ -2,6 +2,7 @@
 #include "args.hpp"
 #include "build_folder.hpp"
 #include "emit/scad_project.hpp"
+#include "output_file.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -18,7 +19,7 @@ struct RenderCommandArgs {
 
 void runRender(const RenderCommandArgs& a) {
     const std::filesystem::path dir(a.dir);
-    if (std::filesystem::is_symlink(dir / "parts.csv")) {
+    if (entryAt(dir / "parts.csv") == Entry::Link) {
         throw Error(ErrorCode::InvalidInput, (dir / "parts.csv").string() +
                                                  " is a symbolic link; geodome reads only plain "
                                                  "files in a build folder");
