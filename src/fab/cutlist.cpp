@@ -44,59 +44,67 @@ struct RowTable {
 // a time keeps near-equal values of a later component from interleaving. Returns each
 // row's group, numbered in ascending order of the rows' keys.
 //
-// perm holds the rows group after group, and ranges delimit the groups in order. Each
-// component sorts only the groups of two or more rows that are not in order already, as
-// contiguous (value, row) pairs: n log n per component at worst, about n once the groups
-// are small. Ties are ordered by row, which changes no group: a chain split sees only the
-// sorted values.
-std::vector<std::size_t> groupRows(const RowTable& rows, const std::vector<double>& tolerance) {
-    const std::size_t n = rows.size();
-    std::vector<std::size_t> perm(n);
-    std::iota(perm.begin(), perm.end(), 0);
-    std::vector<std::pair<std::size_t, std::size_t>> ranges, next;
-    if (n > 0) {
-        ranges.push_back({0, n});
+// The splits are made depth first: a group is sorted by one component, cut into chains,
+// and each chain is finished, through every later component, before the next; the groups
+// come out in the same order as splitting every group by one component at a time, and a
+// small group is done while its rows are in cache. A group is sorted (as contiguous
+// (value, row) pairs) only if it is not in order already; ties are ordered by row, which
+// changes no group, since a chain split sees only the sorted values.
+class RowGrouper {
+  public:
+    RowGrouper(const RowTable& rows, const std::vector<double>& tolerance)
+        : rows_(rows), tolerance_(tolerance), perm_(rows.size()), group_(rows.size()) {
+        std::iota(perm_.begin(), perm_.end(), 0);
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            width_ = std::max(width_, rows.length(i));
+        }
+        if (!perm_.empty()) {
+            split(0, perm_.size(), 0);
+        }
     }
-    std::size_t width = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        width = std::max(width, rows.length(i));
-    }
-    std::vector<std::pair<double, std::size_t>> keys;
-    const auto byValue = [](const auto& x, const auto& y) { return x.first < y.first; };
-    for (std::size_t c = 0; c < width; ++c) {
-        const double tol = tolerance[std::min(c, tolerance.size() - 1)];
-        next.clear();
-        for (const auto& [b, e] : ranges) {
-            if (e - b == 1) {
-                next.push_back({b, e});
-                continue;
-            }
-            keys.clear();
+    std::vector<std::size_t> groups() && { return std::move(group_); }
+
+  private:
+    void split(std::size_t b, std::size_t e, std::size_t c) {
+        if (e - b == 1 || c == width_) {
             for (std::size_t k = b; k < e; ++k) {
-                keys.push_back({rows.at(perm[k], c), perm[k]});
+                group_[perm_[k]] = groups_;
             }
-            if (!std::is_sorted(keys.begin(), keys.end(), byValue)) {
-                std::sort(keys.begin(), keys.end());
-            }
-            std::size_t from = b;
-            for (std::size_t k = 0; k < keys.size(); ++k) {
-                perm[b + k] = keys[k].second;
-                if (k > 0 && keys[k].first - keys[k - 1].first > tol) {
-                    next.push_back({from, b + k});
-                    from = b + k;
-                }
-            }
-            next.push_back({from, e});
+            ++groups_;
+            return;
         }
-        std::swap(ranges, next);
-    }
-    std::vector<std::size_t> out(n);
-    for (std::size_t gi = 0; gi < ranges.size(); ++gi) {
-        for (std::size_t k = ranges[gi].first; k < ranges[gi].second; ++k) {
-            out[perm[k]] = gi;
+        const double tol = tolerance_[std::min(c, tolerance_.size() - 1)];
+        keys_.clear();
+        for (std::size_t k = b; k < e; ++k) {
+            keys_.push_back({rows_.at(perm_[k], c), perm_[k]});
+        }
+        const auto byValue = [](const auto& x, const auto& y) { return x.first < y.first; };
+        if (!std::is_sorted(keys_.begin(), keys_.end(), byValue)) {
+            std::sort(keys_.begin(), keys_.end());
+        }
+        std::vector<std::size_t> cuts{b};
+        for (std::size_t k = 0; k < keys_.size(); ++k) {
+            perm_[b + k] = keys_[k].second;
+            if (k > 0 && keys_[k].first - keys_[k - 1].first > tol) {
+                cuts.push_back(b + k);
+            }
+        }
+        cuts.push_back(e);
+        for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+            split(cuts[i], cuts[i + 1], c + 1);
         }
     }
-    return out;
+
+    const RowTable& rows_;
+    const std::vector<double>& tolerance_;
+    std::vector<std::size_t> perm_;  // the rows, group after group
+    std::vector<std::size_t> group_; // per row
+    std::size_t width_ = 0, groups_ = 0;
+    std::vector<std::pair<double, std::size_t>> keys_; // scratch, one split at a time
+};
+
+std::vector<std::size_t> groupRows(const RowTable& rows, const std::vector<double>& tolerance) {
+    return RowGrouper(rows, tolerance).groups();
 }
 
 // A cyclic sequence of fixed-size tokens, rotated to start at token `start`, appended to out.
