@@ -1,12 +1,15 @@
 // The geodome program as a user runs it: real process, real files.
 #include "cli_harness.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <doctest/doctest.h>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -266,4 +269,78 @@ TEST_CASE("messages a maker can act on") {
     const Run jobs = runGeodome("render " + out.string() + " -j 0");
     CHECK(jobs.code == 2);
     CHECK(jobs.err.find("-j must be a whole number from 1 to 64") != std::string::npos);
+}
+
+TEST_CASE("export with dome options writes the dome as built, its parts named by type") {
+    // The published 3V 5/8 dome (../shared/reference/class-I-published.md): 165 struts,
+    // 0.34862 x 30, 0.40355 x 55, 0.41241 x 80; 15 4-way, 6 5-way and 40 6-way hubs.
+    const Run r = runGeodome("export gd 3 0 --cut 5/8 --radius 2 --format json");
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& vertices = j["vertices"];
+    REQUIRE(vertices.size() == 61);
+    CHECK(j["faces"].size() == 105);
+    REQUIRE(j["edges"].size() == 165);
+    REQUIRE(j["strutTypes"].size() == 165);
+    REQUIRE(j["hubTypes"].size() == 61);
+    REQUIRE(j["panelTypes"].size() == 105);
+    std::map<std::string, std::vector<double>> factors;
+    std::vector<int> valence(61, 0);
+    for (std::size_t e = 0; e < 165; ++e) {
+        const std::size_t a = j["edges"][e][0], b = j["edges"][e][1];
+        REQUIRE(a < b);
+        REQUIRE(b < 61);
+        ++valence[a];
+        ++valence[b];
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+            const double d = vertices[a][k].get<double>() - vertices[b][k].get<double>();
+            d2 += d * d;
+        }
+        factors[j["strutTypes"][e]].push_back(std::sqrt(d2) / 2);
+    }
+    const std::map<std::string, std::pair<double, std::size_t>> published = {
+        {"A", {0.34862, 30}}, {"B", {0.40355, 55}}, {"C", {0.41241, 80}}};
+    REQUIRE(factors.size() == 3);
+    for (const auto& [type, fs] : factors) {
+        INFO("strut " << type);
+        CHECK(fs.size() == published.at(type).second);
+        for (double f : fs) {
+            CHECK(f == doctest::Approx(published.at(type).first).epsilon(2e-5));
+        }
+    }
+    std::map<int, int> byValence;
+    for (int v : valence) {
+        ++byValence[v];
+    }
+    CHECK(byValence == std::map<int, int>{{4, 15}, {5, 6}, {6, 40}});
+    // A hub type is one valence; a panel's corners are the dome's hubs.
+    std::map<std::string, std::set<int>> hubValences;
+    for (std::size_t v = 0; v < 61; ++v) {
+        hubValences[j["hubTypes"][v]].insert(valence[v]);
+    }
+    for (const auto& [type, vs] : hubValences) {
+        CHECK_MESSAGE(vs.size() == 1, type);
+    }
+    for (const auto& f : j["faces"]) {
+        CHECK(f.size() == 3);
+        for (const auto& v : f) {
+            CHECK(v.get<std::size_t>() < 61);
+        }
+    }
+    // OFF counts the struts as its edges; OBJ has the same hubs.
+    CHECK(runGeodome("export gd 3 0 --cut 5/8 --format off").out.rfind("OFF\n61 105 165\n", 0) ==
+          0);
+    const std::string obj = runGeodome("export gd 3 0 --cut 5/8 --format obj").out;
+    std::size_t objVertices = 0;
+    for (auto at = obj.find("\nv "); at != std::string::npos; at = obj.find("\nv ", at + 1)) {
+        ++objVertices;
+    }
+    CHECK(objVertices == 61);
+    // Without a dome option it is the sphere, as before: no parts, no types.
+    const auto sphere = nlohmann::json::parse(runGeodome("export gd 3 0 --format json").out);
+    CHECK(sphere["vertices"].size() == 92);
+    CHECK(!sphere.contains("edges"));
+    // A bad dome option is refused like any other.
+    checkRejected("export gd 3 0 --cut 2 --format off", 2, "--cut must be a fraction");
 }

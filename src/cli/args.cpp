@@ -138,15 +138,34 @@ Polyhedron PolyhedronArgs::build(Unit units) const {
     return buildGoldberg(static_cast<int>(mi), static_cast<int>(ni), {r, d});
 }
 
-void FabricationArgs::addTo(CLI::App* cmd) {
-    cmd->add_option("--units", units,
-                    "output units: mm, cm, m, in, ft (default: the radius's unit, else m)");
-    cmd->add_option("--up", up, "on top: vertex (GD: 5-valent hub; GP: pentagon), face or edge")
-        ->capture_default_str();
+void DomeArgs::addTo(CLI::App* cmd) {
+    upOption =
+        cmd->add_option("--up", up, "on top: vertex (GD: 5-valent hub; GP: pentagon), face or edge")
+            ->capture_default_str();
     cmd->add_option("--cut", cut,
                     "keep this fraction of the sphere's height (5/8, 0.6), cut at the nearest "
                     "ring of hubs with a clean base");
     cmd->add_flag("--flat-base", flatBase, "GD: move the base hubs onto one level plane");
+}
+
+DomeOptions DomeArgs::options() const {
+    DomeOptions o;
+    o.up = parseUp(up);
+    if (!cut.empty()) {
+        o.cut = parseFraction(cut);
+    }
+    o.flatBase = flatBase;
+    return o;
+}
+
+bool DomeArgs::given() const {
+    return !cut.empty() || flatBase || (upOption && upOption->count() > 0);
+}
+
+void FabricationArgs::addTo(CLI::App* cmd) {
+    cmd->add_option("--units", units,
+                    "output units: mm, cm, m, in, ft (default: the radius's unit, else m)");
+    shape.addTo(cmd);
     cmd->add_option("--hub-offset", hubOffset, "length taken off each strut end")
         ->capture_default_str();
     cmd->add_option("--overlap", overlap, "length added at each strut end (flattened conduit)")
@@ -168,16 +187,6 @@ Unit FabricationArgs::outputUnits(const PolyhedronArgs& poly) const {
                     "--units must be mm, cm, m, in or ft: got '" + units + "'");
     }
     return *u;
-}
-
-DomeOptions FabricationArgs::dome() const {
-    DomeOptions o;
-    o.up = parseUp(up);
-    if (!cut.empty()) {
-        o.cut = parseFraction(cut);
-    }
-    o.flatBase = flatBase;
-    return o;
 }
 
 FabricationOptions FabricationArgs::fabrication(Unit u) const {

@@ -54,15 +54,26 @@ struct PolyhedronArgs {
     Polyhedron build() const { return build(radiusUnit().value_or(Unit::Metre)); }
 };
 
+/// How the polyhedron stands and is cut: --up, --cut, --flat-base.
+struct DomeArgs {
+    std::string up = "vertex", cut;
+    bool flatBase = false;
+    CLI::Option* upOption = nullptr;
+
+    void addTo(CLI::App* cmd);
+    DomeOptions options() const;
+    /// Whether any was given: export writes the dome as built then, else the sphere.
+    bool given() const;
+};
+
 /// What the cut list takes beyond the polyhedron.
 struct FabricationArgs {
-    std::string units, up = "vertex", cut, hubOffset = "0", overlap = "0", panelThickness = "0",
-                       stock, kerf = "0";
-    bool flatBase = false;
+    DomeArgs shape;
+    std::string units, hubOffset = "0", overlap = "0", panelThickness = "0", stock, kerf = "0";
 
     void addTo(CLI::App* cmd);
     Unit outputUnits(const PolyhedronArgs& poly) const;
-    DomeOptions dome() const;
+    DomeOptions dome() const { return shape.options(); }
     FabricationOptions fabrication(Unit u) const;
 };
 

@@ -11,8 +11,21 @@ namespace {
 
 struct ExportArgs {
     PolyhedronArgs poly;
+    DomeArgs dome;
     std::string format, out;
 };
+
+// The sphere as it is, or with a dome option the dome as built, with its parts' types.
+void write(std::ostream& out, const ExportArgs& a, const Polyhedron& p, MeshFormat format) {
+    if (!a.dome.given()) {
+        writeMesh(out, p, format);
+        return;
+    }
+    const Dome dome = makeDome(p, a.dome.options());
+    FabricationOptions fo;
+    fo.units = a.poly.radiusUnit().value_or(Unit::Metre);
+    writeMesh(out, builtDome(dome, makeCutList(dome, fo)), format);
+}
 
 void runExport(const ExportArgs& a) {
     const auto format = parseMeshFormat(a.format);
@@ -23,22 +36,25 @@ void runExport(const ExportArgs& a) {
     const Polyhedron p = a.poly.build();
     if (a.out.empty() || a.out == "-") {
         std::ios::sync_with_stdio(false);
-        writeMesh(std::cout, p, *format);
+        write(std::cout, a, p, *format);
         std::cout.flush();
         if (!std::cout) {
             throw OutputError("cannot write to standard output");
         }
         return;
     }
-    writeFileAtomically(a.out, [&](std::ostream& out) { writeMesh(out, p, *format); });
+    writeFileAtomically(a.out, [&](std::ostream& out) { write(out, a, p, *format); });
 }
 
 } // namespace
 
 Command addExportCommand(CLI::App& app) {
     auto a = std::make_shared<ExportArgs>();
-    CLI::App* cmd = app.add_subcommand("export", "write the polyhedron as OFF, OBJ or JSON mesh");
+    CLI::App* cmd = app.add_subcommand(
+        "export", "write the polyhedron, or with dome options the dome as built, as an OFF, OBJ "
+                  "or JSON mesh");
     a->poly.addTo(cmd);
+    a->dome.addTo(cmd);
     cmd->add_option("--format,-f", a->format, "off, obj or json")->required();
     cmd->add_option("-o,--output", a->out, "output file (default: standard output)");
     return {cmd, [a] { runExport(*a); }};

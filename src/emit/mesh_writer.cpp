@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdint>
+#include <functional>
 
 namespace geodome {
 namespace {
@@ -49,10 +50,10 @@ std::string_view kindName(const Polyhedron& p) {
     return p.kind == PolyhedronKind::Geodesic ? "GD" : "GP";
 }
 
-void writeOff(ChunkedWriter& w, const Polyhedron& p) {
+void writeOff(ChunkedWriter& w, const Polyhedron& p, std::size_t edges) {
     w << "OFF\n"
       << std::uint64_t{p.vertexCount()} << " " << std::uint64_t{p.faceCount()} << " "
-      << std::uint64_t{p.edgeCount()} << "\n";
+      << std::uint64_t{edges} << "\n";
     for (const Vec3& v : p.positions) {
         w << v.x << " " << v.y << " " << v.z << "\n";
     }
@@ -81,7 +82,9 @@ void writeObj(ChunkedWriter& w, const Polyhedron& p) {
     }
 }
 
-void writeJson(ChunkedWriter& w, const Polyhedron& p) {
+// The sphere's fields, then (for a dome) more, then the closing brace.
+void writeJson(ChunkedWriter& w, const Polyhedron& p,
+               const std::function<void(ChunkedWriter&)>& more = {}) {
     w << "{\"kind\":\"" << kindName(p) << "\",\"m\":" << std::uint64_t(p.m)
       << ",\"n\":" << std::uint64_t(p.n) << ",\"radius\":" << p.radius;
     if (p.kind == PolyhedronKind::Goldberg) {
@@ -102,7 +105,19 @@ void writeJson(ChunkedWriter& w, const Polyhedron& p) {
         }
         w << "]";
     }
-    w << "]}\n";
+    w << "]";
+    if (more) {
+        more(w);
+    }
+    w << "}\n";
+}
+
+void writeNames(ChunkedWriter& w, std::string_view key, const std::vector<std::string>& names) {
+    w << ",\"" << key << "\":[";
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        w << (i ? ",\"" : "\"") << names[i] << "\"";
+    }
+    w << "]";
 }
 
 } // namespace
@@ -133,13 +148,38 @@ void writeMesh(std::ostream& out, const Polyhedron& p, MeshFormat format) {
     ChunkedWriter w(out);
     switch (format) {
     case MeshFormat::Off:
-        writeOff(w, p);
+        writeOff(w, p, p.edgeCount());
         break;
     case MeshFormat::Obj:
         writeObj(w, p);
         break;
     case MeshFormat::Json:
         writeJson(w, p);
+        break;
+    }
+}
+
+void writeMesh(std::ostream& out, const BuiltDome& dome, MeshFormat format) {
+    ChunkedWriter w(out);
+    switch (format) {
+    case MeshFormat::Off:
+        writeOff(w, dome.mesh, dome.edges.size());
+        break;
+    case MeshFormat::Obj:
+        writeObj(w, dome.mesh);
+        break;
+    case MeshFormat::Json:
+        writeJson(w, dome.mesh, [&](ChunkedWriter& j) {
+            j << ",\"edges\":[";
+            for (std::size_t e = 0; e < dome.edges.size(); ++e) {
+                j << (e ? ",[" : "[") << std::uint64_t{dome.edges[e][0]} << ","
+                  << std::uint64_t{dome.edges[e][1]} << "]";
+            }
+            j << "]";
+            writeNames(j, "strutTypes", dome.strutTypes);
+            writeNames(j, "hubTypes", dome.hubTypes);
+            writeNames(j, "panelTypes", dome.panelTypes);
+        });
         break;
     }
 }

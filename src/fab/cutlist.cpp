@@ -567,4 +567,33 @@ CutList makeCutList(const Dome& dome, const FabricationOptions& options) {
     return cl;
 }
 
+BuiltDome builtDome(const Dome& dome, const CutList& cl) {
+    const Polyhedron& p = dome.sphere;
+    BuiltDome b;
+    b.mesh.kind = p.kind;
+    b.mesh.m = p.m;
+    b.mesh.n = p.n;
+    b.mesh.radius = p.radius;
+    b.mesh.dual = p.dual;
+    std::vector<std::uint32_t> index(p.vertexCount(), 0);
+    for (std::uint32_t v : dome.hubs) {
+        index[v] = static_cast<std::uint32_t>(b.mesh.positions.size());
+        b.mesh.positions.push_back(p.positions[v]);
+        b.hubTypes.push_back(cl.hubs[static_cast<std::size_t>(cl.hubTypeOfVertex[v])].name);
+    }
+    for (std::uint32_t f : dome.panels) {
+        for (std::uint32_t v : p.face(f)) {
+            b.mesh.faceVertices.push_back(index[v]);
+        }
+        b.mesh.faceStart.push_back(static_cast<std::uint32_t>(b.mesh.faceVertices.size()));
+        b.panelTypes.push_back(cl.panels[static_cast<std::size_t>(cl.panelTypeOfFace[f])].name);
+    }
+    for (std::uint32_t e : dome.struts) {
+        const auto [a, c] = dome.adjacency.edgeVertices[e];
+        b.edges.push_back({index[a], index[c]}); // ascending ids keep their order
+        b.strutTypes.push_back(cl.struts[static_cast<std::size_t>(cl.strutTypeOfEdge[e])].name);
+    }
+    return b;
+}
+
 } // namespace geodome

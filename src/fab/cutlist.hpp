@@ -124,4 +124,16 @@ PanelPlacement panelPlacement(const Dome& dome, const CutList& cutList, std::uin
 /// "A".."Z", "AA", "AB", ...
 std::string strutLetter(std::size_t index);
 
+/// The dome as built, for other tools (a solver, Blender, a CNC script): its kept hubs as
+/// vertices, numbered in ascending sphere id; its panels as faces, corners renumbered,
+/// counter-clockwise from outside; its struts as edges; each with its type's name.
+struct BuiltDome {
+    Polyhedron mesh; // positions and faces; kind, m, n, radius and dual as the sphere's
+    std::vector<std::array<std::uint32_t, 2>> edges; // per strut, lower index first
+    std::vector<std::string> strutTypes;             // per edge: "A", ...
+    std::vector<std::string> hubTypes;               // per vertex: "H1", ...
+    std::vector<std::string> panelTypes;             // per face: "P1", ...
+};
+BuiltDome builtDome(const Dome& dome, const CutList& cutList);
+
 } // namespace geodome
