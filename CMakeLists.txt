@@ -24,7 +24,11 @@ add_library(geodome::options ALIAS geodome_options)
 target_compile_options(geodome_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
   -Woverloaded-virtual -Wnull-dereference -Wformat=2 -Wimplicit-fallthrough
-  -ffp-contract=off)
+  -ffp-contract=off
+  # GCC 12 sees a null dereference in CLI11's own detail::split (StringTools.hpp:50)
+  # wherever it is inlined, a false positive in a system header: targets that use CLI11 set
+  # GEODOME_USES_CLI11 to turn that one warning off.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<BOOL:$<TARGET_PROPERTY:GEODOME_USES_CLI11>>>:-Wno-null-dereference>)
 if(GEODOME_WERROR)
   target_compile_options(geodome_options INTERFACE -Werror)
 endif()
@@ -85,18 +89,20 @@ set(GEODOME_CLI_SOURCES src/cli/args.cpp src/cli/build.cpp src/cli/build_folder.
   src/cli/manifest.cpp src/cli/openscad_runner.cpp src/cli/output_file.cpp src/cli/render.cpp)
 add_library(geodome_cli STATIC ${GEODOME_CLI_SOURCES})
 add_library(geodome::cli ALIAS geodome_cli)
+# CLI11 is header-only and slow to parse (about 6 s a file here, at any -O), and most
+# command files include it: the library compiles as one unity file, so it is parsed once.
+# (A precompiled header was slower: loading it cost as much.) Names in anonymous
+# namespaces must therefore differ across src/cli files.
+set_target_properties(geodome_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0
+  GEODOME_USES_CLI11 ON)
 target_link_libraries(geodome_cli PUBLIC geodome::core geodome::fab geodome::emit fmt::fmt
   CLI11::CLI11 PRIVATE OpenSSL::Crypto geodome::options)
 target_compile_definitions(geodome_cli PRIVATE GEODOME_VERSION="${PROJECT_VERSION}")
-# GCC 12 sees a null dereference in CLI11's own detail::split (StringTools.hpp:50) wherever
-# it is inlined; a false positive in a system header's code, so off where CLI11 is used (a
-# source property, which comes after the target's warning flags).
-set_source_files_properties(${GEODOME_CLI_SOURCES} src/cli/main.cpp PROPERTIES
-  COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
 
 add_executable(geodome src/cli/main.cpp)
 target_link_libraries(geodome PRIVATE geodome::cli geodome::options)
 target_compile_definitions(geodome PRIVATE GEODOME_VERSION="${PROJECT_VERSION}")
+set_target_properties(geodome PROPERTIES GEODOME_USES_CLI11 ON)
 
 add_executable(geodome_bench_core bench/bench_core.cpp)
 target_link_libraries(geodome_bench_core PRIVATE geodome::core geodome::emit fmt::fmt

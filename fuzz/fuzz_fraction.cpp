@@ -1,6 +1,7 @@
 // The --cut parser: any text parses to a finite fraction or throws geodome::Error; the
 // shortest form of a parsed fraction parses back to the same double.
-#include "cli/args.hpp"
+#include "cli/parse.hpp"
+#include "core/error.hpp"
 #include "fuzz.hpp"
 
 #include <charconv>

@@ -1,6 +1,7 @@
 // The --sheet parser: any text parses to two lengths or throws geodome::Error; "WxH" in mm
 // with 17 digits parses back to the same pair.
-#include "cli/args.hpp"
+#include "cli/parse.hpp"
+#include "core/error.hpp"
 #include "fuzz.hpp"
 
 #include <charconv>

@@ -1,11 +1,11 @@
-// What several commands parse from argv: the polyhedron, the dome and fabrication options,
-// and the small text formats makers type (fractions, sheet sizes). Each parser throws
-// geodome::Error(InvalidInput) with one line naming the option and what was typed.
+// What several commands parse from argv: the polyhedron, the dome and fabrication options
+// (the text parsers they use are in parse.hpp).
 #pragma once
 
 #include "core/core.hpp"
 #include "fab/fab.hpp"
 #include "openscad_runner.hpp"
+#include "parse.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -28,16 +28,6 @@ struct Command {
     CLI::App* app = nullptr;
     std::function<void()> run;
 };
-
-/// A whole number >= 0 as the user typed it; the range check is checkIndices'.
-std::int64_t parseIndex(const std::string& name, const std::string& text);
-
-/// A fraction as makers write it: 5/8, 0.6, 1/2 (any finite number; the range is the
-/// dome's to check).
-double parseFraction(const std::string& text);
-
-/// "600x400", "24x12in": a sheet in mm unless a unit follows, converted to `units`.
-std::pair<double, double> parseSheet(const std::string& text, Unit units);
 
 /// What every subcommand that makes a polyhedron takes.
 struct PolyhedronArgs {
