@@ -175,7 +175,16 @@ StrutEnds strutEnds(const Polyhedron& p, std::uint32_t a, std::uint32_t b) {
             degrees(std::asin(std::min(1.0, std::abs(dot(u, normalized(pb))))))};
 }
 
-void typeStruts(const Dome& d, CutList& out) {
+// Each face's outward unit normal, computed once: struts and panels ask for each many times.
+std::vector<Vec3> faceNormals(const Polyhedron& p) {
+    std::vector<Vec3> n(p.faceCount());
+    for (std::size_t f = 0; f < p.faceCount(); ++f) {
+        n[f] = faceNormal(p, f);
+    }
+    return n;
+}
+
+void typeStruts(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
     const Polyhedron& p = d.sphere;
     const Adjacency& adj = d.adjacency;
     const double tolLength = 1e-9 * p.radius;
@@ -205,8 +214,8 @@ void typeStruts(const Dome& d, CutList& out) {
         }
         t.edges.push_back(e);
         if (d.panelsOn(e) == 2) {
-            const double dihedral = 180.0 - angleBetween(faceNormal(p, adj.edgeFaces[e][0]),
-                                                         faceNormal(p, adj.edgeFaces[e][1]));
+            const double dihedral =
+                180.0 - angleBetween(normal[adj.edgeFaces[e][0]], normal[adj.edgeFaces[e][1]]);
             t.dihedralMin = std::min(t.dihedralMin.value_or(dihedral), dihedral);
             t.dihedralMax = std::max(t.dihedralMax.value_or(dihedral), dihedral);
         }
@@ -362,15 +371,14 @@ void typeHubs(const Dome& d, CutList& out) {
 
 using PanelFrame = PanelPlacement;
 
-PanelFrame panelFrame(const Polyhedron& p, std::uint32_t f, std::size_t first) {
+PanelFrame panelFrame(const Polyhedron& p, std::uint32_t f, std::size_t first, Vec3 n) {
     const auto c = p.face(f);
     const Vec3 o = p.positions[c[first]], next = p.positions[c[(first + 1) % c.size()]];
-    const Vec3 n = faceNormal(p, f);
     const Vec3 x = normalized((next - o) - dot(next - o, n) * n);
     return {o, x, cross(n, x), n};
 }
 
-void typePanels(const Dome& d, CutList& out) {
+void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
     const Polyhedron& p = d.sphere;
     const Adjacency& adj = d.adjacency;
     const double tolLength = 1e-9 * p.radius;
@@ -389,7 +397,7 @@ void typePanels(const Dome& d, CutList& out) {
     for (std::uint32_t f : d.panels) {
         const auto c = p.face(f);
         const std::size_t k = c.size();
-        const Vec3 n = faceNormal(p, f);
+        const Vec3 n = normal[f];
         std::vector<Corner> cs;
         tokens.clear();
         for (std::size_t i = 0; i < k; ++i) {
@@ -400,7 +408,7 @@ void typePanels(const Dome& d, CutList& out) {
             if (d.panelsOn(e) == 2) {
                 const auto faces = adj.edgeFaces[e];
                 const std::uint32_t other = faces[0] == f ? faces[1] : faces[0];
-                bevel = angleBetween(n, faceNormal(p, other)) / 2;
+                bevel = angleBetween(n, normal[other]) / 2;
             }
             cs.push_back({norm(b - a), angleBetween(b - a, z - a), bevel, e});
             tokens.insert(tokens.end(),
@@ -425,7 +433,7 @@ void typePanels(const Dome& d, CutList& out) {
         out.panelFirstCorner[f] = static_cast<std::uint32_t>(firsts[i]);
         const auto c = p.face(f);
         const std::size_t k = c.size();
-        const PanelFrame fr = panelFrame(p, f, firsts[i]);
+        const PanelFrame fr = panelFrame(p, f, firsts[i], normal[f]);
         std::vector<std::array<double, 2>> outline;
         double area2 = 0, flat = 0;
         for (std::size_t j = 0; j < k; ++j) {
@@ -543,7 +551,8 @@ CuttingPlan planCuts(const CutList& cl) {
 } // namespace
 
 PanelPlacement panelPlacement(const Dome& dome, const CutList& cutList, std::uint32_t face) {
-    return panelFrame(dome.sphere, face, cutList.panelFirstCorner[face]);
+    return panelFrame(dome.sphere, face, cutList.panelFirstCorner[face],
+                      faceNormal(dome.sphere, face));
 }
 
 std::string strutLetter(std::size_t index) {
@@ -558,9 +567,10 @@ CutList makeCutList(const Dome& dome, const FabricationOptions& options) {
     checkOptions(options);
     CutList cl;
     cl.options = options;
-    typeStruts(dome, cl);
+    const std::vector<Vec3> normal = faceNormals(dome.sphere);
+    typeStruts(dome, normal, cl);
     typeHubs(dome, cl);
-    typePanels(dome, cl);
+    typePanels(dome, normal, cl);
     if (options.stock) {
         cl.plan = planCuts(cl);
     }
