@@ -4,7 +4,6 @@
 #include "interrupt.hpp"
 #include "output_file.hpp"
 
-#include <set>
 
 namespace geodome::cli {
 namespace fs = std::filesystem;
@@ -41,9 +40,10 @@ RebuildPlan planRebuild(const fs::path& dir, const std::vector<ProjectFile>& fil
             throw;
         }
     }
-    std::set<std::string> writing;
     for (const ProjectFile& f : files) {
-        writing.insert(f.name);
+        plan.sha256[f.name] = sha256Hex(f.text);
+    }
+    for (const ProjectFile& f : files) {
         const Entry kind = entryAt(dir / f.name);
         if (kind == Entry::Folder || kind == Entry::Other) {
             throw OutputError("cannot write " + (dir / f.name).string() +
@@ -60,13 +60,6 @@ RebuildPlan planRebuild(const fs::path& dir, const std::vector<ProjectFile>& fil
     if (!plan.previous) {
         return plan;
     }
-    const std::set<std::string> newBytes = [&] {
-        std::set<std::string> s;
-        for (const ProjectFile& f : files) {
-            s.insert(f.name + '\0' + sha256Hex(f.text));
-        }
-        return s;
-    }();
     for (const ManifestFile& old : plan.previous->files) {
         const fs::path p = dir / old.name;
         const Entry kind = entryAt(p);
@@ -74,20 +67,22 @@ RebuildPlan planRebuild(const fs::path& dir, const std::vector<ProjectFile>& fil
             continue;
         }
         if (kind != Entry::File) {
-            if (!writing.count(old.name)) {
+            if (!plan.sha256.count(old.name)) {
                 continue; // a link or folder in its place now: the maker's, left alone
             }
             throw OutputError("cannot write " + p.string() + ": it is there and not a file");
         }
         const std::string now = sha256Hex(readFile(p));
         // Unchanged, or already what this build writes (a build that stopped halfway).
-        const bool ours = now == old.sha256 || newBytes.count(old.name + '\0' + now);
+        const auto writes = plan.sha256.find(old.name);
+        const bool ours =
+            now == old.sha256 || (writes != plan.sha256.end() && writes->second == now);
         if (!ours && !force) {
             throw Error(ErrorCode::InvalidInput,
                         p.string() + " was changed since geodome wrote it; move your edits "
                                      "elsewhere, or rebuild with --force to replace them");
         }
-        if (!writing.count(old.name)) {
+        if (writes == plan.sha256.end()) {
             plan.stale.push_back(old.name);
         }
     }
@@ -99,7 +94,7 @@ void writeBuild(const fs::path& dir, const std::vector<ProjectFile>& files, cons
     const InterruptGuard guard; // a signal now waits until the folder is whole again
     for (const ProjectFile& f : files) {
         writeFileAtomically(dir / f.name, [&](std::ostream& out) { out << f.text; });
-        manifest.record(f.name, f.text);
+        manifest.recordHash(f.name, plan.sha256.at(f.name));
     }
     for (const std::string& name : plan.stale) {
         std::error_code ec;

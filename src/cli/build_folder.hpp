@@ -12,6 +12,7 @@
 #include "manifest.hpp"
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,7 +26,8 @@ std::optional<Manifest> readManifest(const std::filesystem::path& dir);
 /// What a build will do to a folder, found before anything is written.
 struct RebuildPlan {
     std::optional<Manifest> previous;
-    std::vector<std::string> stale; // the previous build's files this one does not write
+    std::vector<std::string> stale;            // the previous build's files this one does not write
+    std::map<std::string, std::string> sha256; // of each file this build writes
 };
 
 /// Checks that writing files into dir loses nothing (see the top of this file). Throws

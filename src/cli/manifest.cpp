@@ -30,14 +30,14 @@ const ManifestFile* Manifest::find(std::string_view name) const {
     return it != files.end() && it->name == name ? &*it : nullptr;
 }
 
-void Manifest::record(const std::string& name, std::string_view bytes) {
+void Manifest::recordHash(const std::string& name, const std::string& sha256) {
     const auto it =
         std::lower_bound(files.begin(), files.end(), name,
                          [](const ManifestFile& f, const std::string& n) { return f.name < n; });
     if (it != files.end() && it->name == name) {
-        it->sha256 = sha256Hex(bytes);
+        it->sha256 = sha256;
     } else {
-        files.insert(it, {name, sha256Hex(bytes)});
+        files.insert(it, {name, sha256});
     }
 }
 

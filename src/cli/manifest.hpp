@@ -11,6 +11,9 @@
 
 namespace geodome::cli {
 
+/// The SHA-256 of bytes, as 64 lowercase hex digits.
+std::string sha256Hex(std::string_view bytes);
+
 struct ManifestFile {
     std::string name;   // a plain file name in the folder (fileNameProblem)
     std::string sha256; // 64 lowercase hex digits
@@ -25,11 +28,11 @@ struct Manifest {
 
     const ManifestFile* find(std::string_view name) const;
     /// Adds name, or updates its hash, keeping files sorted.
-    void record(const std::string& name, std::string_view bytes);
+    void record(const std::string& name, std::string_view bytes) {
+        recordHash(name, sha256Hex(bytes));
+    }
+    void recordHash(const std::string& name, const std::string& sha256);
 };
-
-/// The SHA-256 of bytes, as 64 lowercase hex digits.
-std::string sha256Hex(std::string_view bytes);
 
 /// Two-space indented JSON with a final newline; the same manifest gives the same bytes.
 std::string manifestText(const Manifest& m);

@@ -52,7 +52,6 @@ Mat3 rotationToTop(Vec3 d) {
 
 struct Selection {
     std::vector<std::uint8_t> hub, strut, panel;
-    bool clean = false;
     double lowest = 0;
 };
 
