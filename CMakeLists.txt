@@ -61,7 +61,8 @@ target_link_libraries(geodome_core PRIVATE geodome::options)
 add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/frame_mesh.cpp
   src/fab/layout.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp)
 add_library(geodome::fab ALIAS geodome_fab)
-target_link_libraries(geodome_fab PUBLIC geodome::core PRIVATE geodome::options)
+find_package(Threads REQUIRED)
+target_link_libraries(geodome_fab PUBLIC geodome::core Threads::Threads PRIVATE geodome::options)
 
 # templates/ built into the program (emit/templates.hpp reads them).
 file(GLOB GEODOME_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.scad

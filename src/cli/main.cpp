@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <malloc.h>
 #include <new>
 #include <string>
 #include <vector>
@@ -64,8 +65,23 @@ int run(int argc, char** argv) {
 } // namespace
 } // namespace geodome::cli
 
+namespace {
+
+// A large dome allocates and frees arrays of hundreds of megabytes, one stage after another.
+// glibc would map each with mmap and unmap it when freed, so that every stage paid again for
+// the kernel to hand out and zero fresh pages (a third of `cutlist gp 100 100`'s time).
+// Keep freed memory in the heap instead, to be reused: the program is short-lived.
+void keepFreedMemory() {
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_TOP_PAD, 64 << 20);
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
     using namespace geodome::cli;
+    keepFreedMemory();
     auto fail = [](int code, const std::string& what) {
         std::fflush(stdout);
         std::fprintf(stderr, "geodome: error: %s\n", what.c_str());

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <map>
 #include <numeric>
 #include <string>
@@ -37,6 +38,10 @@ struct RowTable {
         return c < length(i) ? values[start[i] + c] : -INFINITY;
     }
     void endRow() { start.push_back(values.size()); }
+    void reserve(std::size_t rows, std::size_t valuesPerRow) {
+        start.reserve(rows + 1);
+        values.reserve(rows * valuesPerRow);
+    }
 };
 
 // Rows grouped component by component: rows share a group when each component agrees with
@@ -55,6 +60,7 @@ class RowGrouper {
     RowGrouper(const RowTable& rows, const std::vector<double>& tolerance)
         : rows_(rows), tolerance_(tolerance), perm_(rows.size()), group_(rows.size()) {
         std::iota(perm_.begin(), perm_.end(), 0);
+        keys_.reserve(rows.size());
         for (std::size_t i = 0; i < rows.size(); ++i) {
             width_ = std::max(width_, rows.length(i));
         }
@@ -74,6 +80,18 @@ class RowGrouper {
             return;
         }
         const double tol = tolerance_[std::min(c, tolerance_.size() - 1)];
+        // A component on which the whole group agrees (a hub's valence, mostly) cuts nothing:
+        // go on to the next one without sorting.
+        double lo = INFINITY, hi = -INFINITY;
+        for (std::size_t k = b; k < e; ++k) {
+            const double x = rows_.at(perm_[k], c);
+            lo = std::min(lo, x);
+            hi = std::max(hi, x);
+        }
+        if (hi - lo <= tol) {
+            split(b, e, c + 1);
+            return;
+        }
         keys_.clear();
         for (std::size_t k = b; k < e; ++k) {
             keys_.push_back({rows_.at(perm_[k], c), perm_[k]});
@@ -189,6 +207,7 @@ void typeStruts(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
     const Adjacency& adj = d.adjacency;
     const double tolLength = 1e-9 * p.radius;
     RowTable rows;
+    rows.reserve(d.struts.size(), 3);
     for (std::uint32_t e : d.struts) {
         const auto [a, b] = adj.edgeVertices[e];
         const StrutEnds s = strutEnds(p, a, b);
@@ -278,8 +297,9 @@ struct HubGeometry {
     std::vector<double> azimuth, elevation; // per kept strut in hubShape order
 };
 
-HubGeometry hubGeometry(const Polyhedron& p, const Adjacency& adj, std::uint32_t v,
-                        const std::vector<std::uint32_t>& ringIndex, std::size_t first) {
+// Fills g (reused from hub to hub, to allocate once).
+void hubGeometry(const Polyhedron& p, const Adjacency& adj, std::uint32_t v,
+                 const std::vector<std::uint32_t>& ringIndex, std::size_t first, HubGeometry& g) {
     const Vec3 hub = p.positions[v];
     const Vec3 z = normalized(hub);
     auto dir = [&](std::uint32_t i) {
@@ -288,7 +308,8 @@ HubGeometry hubGeometry(const Polyhedron& p, const Adjacency& adj, std::uint32_t
     const Vec3 u0 = dir(ringIndex[first]);
     const Vec3 x = normalized(u0 - dot(u0, z) * z);
     const Vec3 y = cross(z, x);
-    HubGeometry g;
+    g.azimuth.clear();
+    g.elevation.clear();
     for (std::size_t j = 0; j < ringIndex.size(); ++j) {
         const Vec3 u = dir(ringIndex[(first + j) % ringIndex.size()]);
         double az = j == 0 ? 0.0 : degrees(std::atan2(dot(u, y), dot(u, x)));
@@ -298,7 +319,6 @@ HubGeometry hubGeometry(const Polyhedron& p, const Adjacency& adj, std::uint32_t
         g.azimuth.push_back(az);
         g.elevation.push_back(degrees(std::asin(std::clamp(-dot(u, z), -1.0, 1.0))));
     }
-    return g;
 }
 
 void typeHubs(const Dome& d, CutList& out) {
@@ -310,6 +330,10 @@ void typeHubs(const Dome& d, CutList& out) {
     std::vector<double> tokens;
     std::vector<HubShape> shapes;
     std::vector<std::size_t> firsts;
+    HubGeometry g0;
+    rows.reserve(d.hubs.size(), 2 + 3 * 6); // valence 6 at most but for a few
+    shapes.reserve(d.hubs.size());
+    firsts.reserve(d.hubs.size());
     for (std::uint32_t v : d.hubs) {
         HubShape h = hubShape(d, v);
         const std::size_t k = h.ringIndex.size();
@@ -317,7 +341,7 @@ void typeHubs(const Dome& d, CutList& out) {
             return static_cast<double>(out.strutTypeOfEdge[adj.ringEdge(v, h.ringIndex[j])]);
         };
         // Tokens (strut type, elevation, azimuth step to the next strut), from strut 0.
-        const HubGeometry g0 = hubGeometry(p, adj, v, h.ringIndex, 0);
+        hubGeometry(p, adj, v, h.ringIndex, 0, g0);
         tokens.clear();
         for (std::size_t j = 0; j < k; ++j) {
             const double step = j + 1 < k ? g0.azimuth[j + 1] - g0.azimuth[j]
@@ -342,7 +366,8 @@ void typeHubs(const Dome& d, CutList& out) {
         out.hubFirstStrut[v] = shapes[i].ringIndex[firsts[i]];
         if (t.vertices.empty()) {
             const HubShape& h = shapes[i];
-            const HubGeometry g = hubGeometry(p, adj, v, h.ringIndex, firsts[i]);
+            HubGeometry g;
+            hubGeometry(p, adj, v, h.ringIndex, firsts[i], g);
             t.valence = h.ringIndex.size();
             t.base = h.base;
             const Vec3 hub = p.positions[v];
@@ -390,15 +415,19 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
         double length, angle, bevel;
         std::uint32_t edge;
     };
-    std::vector<std::vector<Corner>> corners;
+    std::vector<Corner> corners; // panel i's are corners[cornerStart[i], cornerStart[i + 1])
+    std::vector<std::size_t> cornerStart{0};
     RowTable rows;
     std::vector<double> tokens;
     std::vector<std::size_t> firsts;
+    rows.reserve(d.panels.size(), 1 + 3 * 6);
+    corners.reserve(d.panels.size() * 6);
+    cornerStart.reserve(d.panels.size() + 1);
+    firsts.reserve(d.panels.size());
     for (std::uint32_t f : d.panels) {
         const auto c = p.face(f);
         const std::size_t k = c.size();
         const Vec3 n = normal[f];
-        std::vector<Corner> cs;
         tokens.clear();
         for (std::size_t i = 0; i < k; ++i) {
             const Vec3 a = p.positions[c[i]], b = p.positions[c[(i + 1) % k]],
@@ -410,15 +439,15 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
                 const std::uint32_t other = faces[0] == f ? faces[1] : faces[0];
                 bevel = angleBetween(n, normal[other]) / 2;
             }
-            cs.push_back({norm(b - a), angleBetween(b - a, z - a), bevel, e});
+            corners.push_back({norm(b - a), angleBetween(b - a, z - a), bevel, e});
             tokens.insert(tokens.end(),
-                          {cs.back().length, cs.back().angle, bevelled ? bevel : 0.0});
+                          {corners.back().length, corners.back().angle, bevelled ? bevel : 0.0});
         }
         const std::size_t first = smallestRotation(tokens, 3, 1e-7);
         rows.values.push_back(static_cast<double>(k));
         appendRotated(tokens, 3, first, rows.values);
         rows.endRow();
-        corners.push_back(std::move(cs));
+        cornerStart.push_back(corners.size());
         firsts.push_back(first);
     }
     const auto group = groupRows(rows, {0.5, tolLength, kAngleTol, kAngleTol});
@@ -426,6 +455,7 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
         d.panels.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     out.panels.assign(types, {});
     out.panelArea = 0;
+    std::vector<std::array<double, 2>> outline;
     for (std::size_t i = 0; i < d.panels.size(); ++i) {
         const std::uint32_t f = d.panels[i];
         PanelType& t = out.panels[group[i]];
@@ -434,7 +464,7 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
         const auto c = p.face(f);
         const std::size_t k = c.size();
         const PanelFrame fr = panelFrame(p, f, firsts[i], normal[f]);
-        std::vector<std::array<double, 2>> outline;
+        outline.clear();
         double area2 = 0, flat = 0;
         for (std::size_t j = 0; j < k; ++j) {
             const Vec3 q = p.positions[c[(firsts[i] + j) % k]] - fr.origin;
@@ -456,7 +486,7 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
         t.outline = outline;
         t.flatness = flat;
         for (std::size_t j = 0; j < k; ++j) {
-            const Corner& cj = corners[i][(firsts[i] + j) % k];
+            const Corner& cj = corners[cornerStart[i] + (firsts[i] + j) % k];
             std::optional<double> dihedral;
             if (d.panelsOn(cj.edge) == 2) {
                 dihedral = 180.0 - 2 * cj.bevel;
@@ -569,8 +599,17 @@ CutList makeCutList(const Dome& dome, const FabricationOptions& options) {
     cl.options = options;
     const std::vector<Vec3> normal = faceNormals(dome.sphere);
     typeStruts(dome, normal, cl);
-    typeHubs(dome, cl);
-    typePanels(dome, normal, cl);
+    // Hubs and panels both name their struts' types, and write only their own fields: on a
+    // large dome the panels are typed on a second thread while the hubs are typed on this
+    // one. The result is the same as one after the other.
+    if (dome.panels.size() > 20000) {
+        auto panels = std::async(std::launch::async, [&] { typePanels(dome, normal, cl); });
+        typeHubs(dome, cl);
+        panels.get(); // rethrows what the panels' thread threw
+    } else {
+        typeHubs(dome, cl);
+        typePanels(dome, normal, cl);
+    }
     if (options.stock) {
         cl.plan = planCuts(cl);
     }
