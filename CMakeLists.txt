@@ -59,7 +59,8 @@ target_link_libraries(geodome_core PRIVATE geodome::options)
 
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
 add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/frame_mesh.cpp
-  src/fab/layout.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp)
+  src/fab/layout.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp
+  src/fab/detail/shelter.cpp)
 add_library(geodome::fab ALIAS geodome_fab)
 find_package(Threads REQUIRED)
 target_link_libraries(geodome_fab PUBLIC geodome::core Threads::Threads PRIVATE geodome::options)

@@ -166,6 +166,8 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
         "gp 3 0 --dual centroid",
         "gd 5 2 --cut 0.5 --up face --flat-base --units ft",
         "gd 2 2 --cut 3/8 --up edge --hub-offset 0.01 --overlap 0.02",
+        "gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m",
+        "gp 2 1 --cut 1/2 --riser 0.2 --riser-bracing none",
     };
     std::string files;
     int i = 0;
@@ -183,7 +185,7 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
     const int status = std::system(cmd.c_str());
     INFO(slurp(scratch() / "schema.log"));
     CHECK(status == 0);
-    CHECK(slurp(scratch() / "schema.log") == "6 valid\n");
+    CHECK(slurp(scratch() / "schema.log") == "8 valid\n");
 }
 
 TEST_CASE("info prints the cut list as tables, inches to 1/16, and writes CSV") {

@@ -146,20 +146,57 @@ void DomeArgs::addTo(CLI::App* cmd) {
                     "keep this fraction of the sphere's height (5/8, 0.6), cut at the nearest "
                     "ring of hubs with a clean base");
     cmd->add_flag("--flat-base", flatBase, "GD: move the base hubs onto one level plane");
+    cmd->add_option("--riser", riser,
+                    "a riser wall this high under the base: a vertical strut down from each "
+                    "base hub to a level ground ring (needs --cut)");
+    bracingOption = cmd->add_option("--riser-bracing", riserBracing,
+                                    "diagonal (a brace across each bay) or none")
+                        ->capture_default_str();
+    cmd->add_option("--door", door,
+                    "GD: raise the highest hub over the base until it stands this high above "
+                    "the ground, and open the panel under it as a door (needs --cut)");
+    cmd->add_option("--door-azimuth", doorAzimuth,
+                    "degrees from +x, counter-clockwise from above: the door nearest it");
 }
 
-DomeOptions DomeArgs::options() const {
+DomeOptions DomeArgs::options(Unit units) const {
     DomeOptions o;
     o.up = parseUp(up);
     if (!cut.empty()) {
         o.cut = parseFraction(cut);
     }
     o.flatBase = flatBase;
+    o.units = units;
+    if (!riser.empty()) {
+        o.riser = parseLength(riser, units, "--riser");
+    }
+    if (riserBracing != "diagonal" && riserBracing != "none") {
+        throw Error(ErrorCode::InvalidInput,
+                    "--riser-bracing must be diagonal or none: got '" + riserBracing + "'");
+    }
+    o.riserBracing = riserBracing == "diagonal";
+    if (bracingOption && bracingOption->count() > 0 && riser.empty()) {
+        throw Error(ErrorCode::InvalidInput, "--riser-bracing needs a --riser");
+    }
+    if (!door.empty()) {
+        o.door = parseLength(door, units, "--door");
+    }
+    if (!doorAzimuth.empty()) {
+        double deg = 0;
+        const auto* end = doorAzimuth.data() + doorAzimuth.size();
+        const auto [ptr, ec] = std::from_chars(doorAzimuth.data(), end, deg);
+        if (ec != std::errc() || ptr != end || !std::isfinite(deg)) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--door-azimuth must be an angle in degrees: got '" + doorAzimuth + "'");
+        }
+        o.doorAzimuth = std::fmod(std::fmod(deg, 360.0) + 360.0, 360.0);
+    }
     return o;
 }
 
 bool DomeArgs::given() const {
-    return !cut.empty() || flatBase || (upOption && upOption->count() > 0);
+    return !cut.empty() || flatBase || (upOption && upOption->count() > 0) || !riser.empty() ||
+           !door.empty();
 }
 
 void FabricationArgs::addTo(CLI::App* cmd) {

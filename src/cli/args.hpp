@@ -44,14 +44,17 @@ struct PolyhedronArgs {
     Polyhedron build() const { return build(radiusUnit().value_or(Unit::Metre)); }
 };
 
-/// How the polyhedron stands and is cut: --up, --cut, --flat-base.
+/// How the polyhedron stands and is cut: --up, --cut, --flat-base; the walk-in parts:
+/// --riser, --riser-bracing, --door, --door-azimuth.
 struct DomeArgs {
-    std::string up = "vertex", cut;
+    std::string up = "vertex", cut, riser, riserBracing = "diagonal", door, doorAzimuth;
     bool flatBase = false;
     CLI::Option* upOption = nullptr;
+    CLI::Option* bracingOption = nullptr;
 
     void addTo(CLI::App* cmd);
-    DomeOptions options() const;
+    /// Lengths in `units` (a bare number is in them).
+    DomeOptions options(Unit units) const;
     /// Whether any was given: export writes the dome as built then, else the sphere.
     bool given() const;
 };
@@ -63,7 +66,7 @@ struct FabricationArgs {
 
     void addTo(CLI::App* cmd);
     Unit outputUnits(const PolyhedronArgs& poly) const;
-    DomeOptions dome() const { return shape.options(); }
+    DomeOptions dome(Unit u) const { return shape.options(u); }
     FabricationOptions fabrication(Unit u) const;
 };
 

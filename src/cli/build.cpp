@@ -185,7 +185,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     }
 
     const Polyhedron p = b.poly.build(units);
-    const Dome dome = makeDome(p, b.fab.dome());
+    const Dome dome = makeDome(p, b.fab.dome(units));
     if (!so.plateHubs) {
         if (fo.hubOffset > 0) {
             throw Error(ErrorCode::InvalidInput, "--hub-offset does not apply to socket hubs, "
@@ -240,8 +240,23 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                   "(set --sheet)";
     }
 
+    // The anchor plan, for a dome with a ground ring, on the sheet as the rest.
+    if (!dome.groundHubs.empty()) {
+        try {
+            svgs.push_back(footingSvg(view, sheet));
+        } catch (const Error& e) {
+            if (!b.sheet.empty()) {
+                throw;
+            }
+            svgNote += "; no footing.svg: the anchor plan does not fit the default 600x400 mm "
+                       "sheet at 1:100 (set --sheet)";
+        }
+    }
     std::vector<ProjectFile> files = project.files;
     files.push_back({"cutlist.json", cutJson});
+    if (!dome.groundHubs.empty()) {
+        files.push_back({"footing.csv", footingCsv(view)});
+    }
     for (SvgFile& f : svgs) {
         files.push_back({std::move(f.name), std::move(f.text)});
     }

@@ -4,7 +4,6 @@
 #include "interrupt.hpp"
 #include "output_file.hpp"
 
-
 namespace geodome::cli {
 namespace fs = std::filesystem;
 namespace {

@@ -16,7 +16,7 @@ struct CutlistArgs {
 void runCutlist(const CutlistArgs& a) {
     const Unit units = a.fab.outputUnits(a.poly);
     const Polyhedron p = a.poly.build(units);
-    const Dome dome = makeDome(p, a.fab.dome());
+    const Dome dome = makeDome(p, a.fab.dome(units));
     const CutList cl = makeCutList(dome, a.fab.fabrication(units));
     writeText(a.out, cutListJson({dome, cl, units}).dump(2) + "\n");
 }

@@ -21,9 +21,9 @@ void write(std::ostream& out, const ExportArgs& a, const Polyhedron& p, MeshForm
         writeMesh(out, p, format);
         return;
     }
-    const Dome dome = makeDome(p, a.dome.options());
     FabricationOptions fo;
     fo.units = a.poly.radiusUnit().value_or(Unit::Metre);
+    const Dome dome = makeDome(p, a.dome.options(fo.units));
     writeMesh(out, builtDome(dome, makeCutList(dome, fo)), format);
 }
 

@@ -57,15 +57,20 @@ void writeCsvFiles(const std::string& dir, const CutListView& view) {
     const std::filesystem::path d = makeFolder(dir);
     // Make all three before writing any, so a failure leaves none half-done.
     const std::string struts = strutsCsv(view), hubs = hubsCsv(view), panels = panelsCsv(view);
+    const bool grounded = !view.dome.groundHubs.empty();
+    const std::string footing = grounded ? footingCsv(view) : "";
     writeText((d / "struts.csv").string(), struts);
     writeText((d / "hubs.csv").string(), hubs);
     writeText((d / "panels.csv").string(), panels);
+    if (grounded) {
+        writeText((d / "footing.csv").string(), footing);
+    }
 }
 
 void runInfo(const InfoArgs& a) {
     const Unit units = a.fab.outputUnits(a.poly);
     const Polyhedron p = a.poly.build(units);
-    const Dome dome = makeDome(p, a.fab.dome());
+    const Dome dome = makeDome(p, a.fab.dome(units));
     const CutList cl = makeCutList(dome, a.fab.fabrication(units));
     const CutListView view{dome, cl, units};
     if (!a.csvDir.empty()) {
@@ -84,7 +89,9 @@ Command addInfoCommand(CLI::App& app) {
                 "as tables");
     a->poly.addTo(cmd);
     a->fab.addTo(cmd);
-    cmd->add_option("--csv", a->csvDir, "also write struts.csv, hubs.csv, panels.csv here");
+    cmd->add_option(
+        "--csv", a->csvDir,
+        "also write struts.csv, hubs.csv, panels.csv (and for a dome, footing.csv) here");
     return {cmd, [a] { runInfo(*a); }};
 }
 

@@ -1,7 +1,9 @@
 // Vertex rings and edges of a closed oriented polygon mesh, in time linear in its corners.
 #include "polyhedron.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace geodome {
 
@@ -94,6 +96,57 @@ Adjacency computeAdjacency(const Polyhedron& p) {
         throw std::logic_error("computeAdjacency: the mesh is not a topological sphere");
     }
     return adj;
+}
+
+void addDiagonals(Adjacency& adj, const Polyhedron& p,
+                  const std::vector<std::array<std::uint32_t, 3>>& diagonals) {
+    if (diagonals.empty()) {
+        return;
+    }
+    const std::size_t nv = p.vertexCount();
+    // Per vertex, the diagonals that start there, by the ring slot they go after.
+    struct Insert {
+        std::uint32_t after, other, edge;
+    };
+    std::vector<std::vector<Insert>> inserts(nv);
+    for (const auto& [f, a, b] : diagonals) {
+        const auto corners = p.face(f);
+        const bool ok = std::find(corners.begin(), corners.end(), a) != corners.end() &&
+                        std::find(corners.begin(), corners.end(), b) != corners.end() && a != b;
+        if (!ok) {
+            throw std::logic_error("addDiagonals: not two corners of the face");
+        }
+        const auto e = static_cast<std::uint32_t>(adj.edgeVertices.size());
+        adj.edgeVertices.push_back({std::min(a, b), std::max(a, b)});
+        adj.edgeFaces.push_back({f, f});
+        for (const auto& [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
+            for (std::uint32_t i = adj.ringStart[v]; i < adj.ringStart[v + 1]; ++i) {
+                if (adj.ringFaces[i] == f) { // f lies between ring slots i and i + 1
+                    inserts[v].push_back({i, w, e});
+                }
+            }
+        }
+    }
+    Adjacency out;
+    out.edgeVertices = std::move(adj.edgeVertices);
+    out.edgeFaces = std::move(adj.edgeFaces);
+    out.ringStart.assign(nv + 1, 0);
+    for (std::size_t v = 0; v < nv; ++v) {
+        for (std::uint32_t i = adj.ringStart[v]; i < adj.ringStart[v + 1]; ++i) {
+            out.ringVertices.push_back(adj.ringVertices[i]);
+            out.ringFaces.push_back(adj.ringFaces[i]);
+            out.ringEdges.push_back(adj.ringEdges[i]);
+            for (const Insert& in : inserts[v]) {
+                if (in.after == i) { // the diagonal, then the face on until the next slot
+                    out.ringVertices.push_back(in.other);
+                    out.ringFaces.push_back(adj.ringFaces[i]);
+                    out.ringEdges.push_back(in.edge);
+                }
+            }
+        }
+        out.ringStart[v + 1] = static_cast<std::uint32_t>(out.ringVertices.size());
+    }
+    adj = std::move(out);
 }
 
 } // namespace geodome

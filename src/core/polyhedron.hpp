@@ -98,4 +98,11 @@ struct Adjacency {
 /// Throws std::logic_error if the mesh is not one (an internal invariant for our meshes).
 Adjacency computeAdjacency(const Polyhedron& p);
 
+/// Adds edges that cross a face from corner to corner (a braced panel's diagonal), each
+/// given as {face, a, b}. Each goes into a's and b's rings inside the face, so the rings
+/// stay counter-clockwise; its edgeFaces are {face, face}. Ids follow the existing edges in
+/// the order given. Throws std::logic_error if a or b is not a corner of the face.
+void addDiagonals(Adjacency& adj, const Polyhedron& p,
+                  const std::vector<std::array<std::uint32_t, 3>>& diagonals);
+
 } // namespace geodome

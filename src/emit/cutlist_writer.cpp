@@ -144,6 +144,42 @@ Json cutListJson(const CutListView& v) {
     } else {
         j["cut"] = nullptr;
     }
+    j["riser"] = nullptr;
+    if (v.dome.riser) {
+        const RiserReport& r = *v.dome.riser;
+        j["riser"] = {{"height", r.height},
+                      {"groundHeight", r.groundHeight},
+                      {"verticalMin", r.verticalMin},
+                      {"verticalMax", r.verticalMax},
+                      {"bays", r.bays},
+                      {"bracing", r.braced ? "diagonal" : "none"}};
+    }
+    j["door"] = nullptr;
+    if (v.dome.door) {
+        const DoorReport& r = *v.dome.door;
+        const auto hubType = [&](std::uint32_t h) {
+            return cl.hubs[static_cast<std::size_t>(cl.hubTypeOfVertex[h])].name;
+        };
+        j["door"] = {{"height", r.height},
+                     {"raisedFrom", r.raisedFrom},
+                     {"maxHeight", r.maxHeight},
+                     {"azimuth", r.azimuth},
+                     {"hub", hubType(r.hub)},
+                     {"width", r.width},
+                     {"between", {hubType(r.left), hubType(r.right)}}};
+    }
+    Json anchors = Json::array();
+    for (const Anchor& a : anchorPlan(v.dome, cl)) {
+        anchors.push_back({{"number", a.number},
+                           {"hub", a.hubType},
+                           {"x", a.x},
+                           {"y", a.y},
+                           {"height", a.height},
+                           {"distance", a.distance},
+                           {"azimuth", a.azimuth},
+                           {"toNext", a.toNext}});
+    }
+    j["anchors"] = std::move(anchors);
     j["options"] = {{"hubOffset", cl.options.hubOffset},
                     {"overlap", cl.options.overlap},
                     {"panelThickness", cl.options.panelThickness},
@@ -157,6 +193,8 @@ Json cutListJson(const CutListView& v) {
     for (const StrutType& s : cl.struts) {
         struts.push_back(
             {{"type", s.name},
+             {"role", strutRoleName(s.role)},
+             {"door", s.door},
              {"count", s.count},
              {"length", s.length},
              {"chordFactor", s.chordFactor},
@@ -180,6 +218,8 @@ Json cutListJson(const CutListView& v) {
                         {"valence", h.valence},
                         {"count", h.count},
                         {"base", h.base},
+                        {"ground", h.ground},
+                        {"door", h.door},
                         {"struts", std::move(hs)},
                         {"neighbourAngles", h.neighbourAngles}});
     }
@@ -195,6 +235,8 @@ Json cutListJson(const CutListView& v) {
                              {"dihedral", optionalNumber(e.dihedral)}});
         }
         Json pj = {{"type", t.name},
+                   {"wall", t.wall},
+                   {"door", t.door},
                    {"sides", t.sides},
                    {"count", t.count},
                    {"area", t.area},
@@ -256,16 +298,40 @@ std::string cutListTables(const CutListView& v) {
     } else {
         s += "whole sphere\n";
     }
+    if (v.dome.riser) {
+        const RiserReport& r = *v.dome.riser;
+        s += fmt::format("riser: {} under the lowest base hub, {} bays, verticals {} to {}; {}\n",
+                         lenU(r.height), r.bays, lenU(r.verticalMin), lenU(r.verticalMax),
+                         r.braced ? "a diagonal brace in each bay"
+                                  : "no bracing: the bays are quadrilaterals and the wall can "
+                                    "rack unless its panels or the ground hold it square");
+    }
+    if (v.dome.door) {
+        const DoorReport& r = *v.dome.door;
+        s += fmt::format("door: hub {} at azimuth {:.2f} deg raised from {} to {} above the ground "
+                         "(at most {}); opening {} wide between hub centres at the ground\n",
+                         cl.hubs[static_cast<std::size_t>(cl.hubTypeOfVertex[r.hub])].name,
+                         r.azimuth, lenU(r.raisedFrom), lenU(r.height), lenU(r.maxHeight),
+                         lenU(r.width));
+    }
     s += fmt::format("{} struts, {} hubs, {} panels\n\n", v.dome.struts.size(), v.dome.hubs.size(),
                      v.dome.panels.size());
 
-    s += fmt::format("STRUTS ({})\n{:<5}{:>6}{:>14}{:>10}{:>14}{:>16}{:>16}{:>16}\n", u, "type",
-                     "count", "chord", "factor", "cut", "bend deg", "axial deg", "dihedral deg");
+    // Riser and door parts are marked in a last column.
+    const bool marks = v.dome.riser || v.dome.door;
+    s += fmt::format("STRUTS ({})\n{:<5}{:>6}{:>14}{:>10}{:>14}{:>16}{:>16}{:>16}{}\n", u, "type",
+                     "count", "chord", "factor", "cut", "bend deg", "axial deg", "dihedral deg",
+                     marks ? "  where" : "");
     for (const StrutType& t : cl.struts) {
-        s += fmt::format("{:<5}{:>6}{:>14}{:>10.5f}{:>14}{:>16}{:>16}{:>16}\n", t.name, t.count,
-                         len(t.length), t.chordFactor, len(t.cutLength),
-                         fmt::format("{:.2f} {:.2f}", t.bend[0], t.bend[1]),
-                         fmt::format("{:.2f} {:.2f}", t.axial[0], t.axial[1]), dihedralText(t));
+        std::string where;
+        if (marks) {
+            where = t.role == StrutRole::Dome ? "" : std::string("  ") + strutRoleName(t.role);
+            where += t.door ? "  door" : "";
+        }
+        s += fmt::format(
+            "{:<5}{:>6}{:>14}{:>10.5f}{:>14}{:>16}{:>16}{:>16}{}\n", t.name, t.count, len(t.length),
+            t.chordFactor, len(t.cutLength), fmt::format("{:.2f} {:.2f}", t.bend[0], t.bend[1]),
+            fmt::format("{:.2f} {:.2f}", t.axial[0], t.axial[1]), dihedralText(t), where);
     }
 
     s += "\nHUBS (struts counter-clockwise from outside: type azimuth/elevation in degrees)\n";
@@ -276,8 +342,9 @@ std::string cutListTables(const CutListView& v) {
             st += fmt::format("{}{} {:.2f}/{:.2f}", st.empty() ? "" : ", ",
                               cl.struts[x.strutType].name, x.azimuth, x.elevation);
         }
-        s += fmt::format("{:<5}{:>8}{:>6}{:>6}  {}\n", h.name, h.valence, h.count,
-                         h.base ? "yes" : "", st);
+        s += fmt::format("{:<5}{:>8}{:>6}{:>6}  {}{}{}\n", h.name, h.valence, h.count,
+                         h.base ? "yes" : "", st, h.ground ? "  (ground, axis level)" : "",
+                         h.door ? "  door" : "");
     }
 
     s += fmt::format("\nPANELS ({}; edges: strut length{}, corner angles in degrees)\n", u,
@@ -294,8 +361,9 @@ std::string cutListTables(const CutListView& v) {
             }
             a += fmt::format("{}{:.2f}", a.empty() ? "" : " ", t.cornerAngles[i]);
         }
-        s += fmt::format("{:<5}{:>6}{:>6}{:>16}  {} / {}\n", t.name, t.sides, t.count,
-                         humanArea(t.area, v.units), e, a);
+        s += fmt::format("{:<5}{:>6}{:>6}{:>16}  {} / {}{}{}\n", t.name, t.sides, t.count,
+                         humanArea(t.area, v.units), e, a, t.wall ? "  wall" : "",
+                         t.door ? "  door" : "");
     }
     s += fmt::format("total panel area {} {}^2\n", humanArea(cl.panelArea, v.units), u);
 
@@ -316,42 +384,56 @@ std::string cutListTables(const CutListView& v) {
 std::string strutsCsv(const CutListView& v) {
     std::string s =
         "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
-        "dihedral_max,units\n";
+        "dihedral_max,units,role,door\n";
     for (const StrutType& t : v.cutList.struts) {
-        s += fmt::format(
-            "{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n", t.name, t.count,
-            t.length, t.chordFactor, t.cutLength, t.bend[0], t.bend[1], t.axial[0], t.axial[1],
-            t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
-            t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "", unitName(v.units));
+        s += fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{}\n",
+                         t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0],
+                         t.bend[1], t.axial[0], t.axial[1],
+                         t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
+                         t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "",
+                         unitName(v.units), strutRoleName(t.role), t.door ? "yes" : "no");
     }
     return s;
 }
 
 std::string hubsCsv(const CutListView& v) {
-    std::string s = "type,valence,count,base,strut_index,strut,azimuth,elevation,angle_to_next\n";
+    std::string s = "type,valence,count,base,strut_index,strut,azimuth,elevation,angle_to_next,"
+                    "ground,door\n";
     for (const HubType& h : v.cutList.hubs) {
         for (std::size_t i = 0; i < h.struts.size(); ++i) {
             const HubStrut& x = h.struts[i];
             s += fmt::format(
-                "{},{},{},{},{},{},{:.4f},{:.4f},{}\n", h.name, h.valence, h.count,
+                "{},{},{},{},{},{},{:.4f},{:.4f},{},{},{}\n", h.name, h.valence, h.count,
                 h.base ? "yes" : "no", i, v.cutList.struts[x.strutType].name, x.azimuth,
                 x.elevation,
-                i < h.neighbourAngles.size() ? fmt::format("{:.4f}", h.neighbourAngles[i]) : "");
+                i < h.neighbourAngles.size() ? fmt::format("{:.4f}", h.neighbourAngles[i]) : "",
+                h.ground ? "yes" : "no", h.door ? "yes" : "no");
         }
     }
     return s;
 }
 
 std::string panelsCsv(const CutListView& v) {
-    std::string s = "type,sides,count,area,edge_index,strut,length,corner_angle,bevel,x,y,units\n";
+    std::string s =
+        "type,sides,count,area,edge_index,strut,length,corner_angle,bevel,x,y,units,wall,door\n";
     for (const PanelType& t : v.cutList.panels) {
         for (std::size_t i = 0; i < t.edges.size(); ++i) {
-            s += fmt::format("{},{},{},{:.6f},{},{},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{}\n",
+            s += fmt::format("{},{},{},{:.6f},{},{},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{},{},{}\n",
                              t.name, t.sides, t.count, t.area, i,
                              v.cutList.struts[t.edges[i].strutType].name, t.edges[i].length,
                              t.cornerAngles[i], t.edges[i].bevel, t.outline[i][0], t.outline[i][1],
-                             unitName(v.units));
+                             unitName(v.units), t.wall ? "yes" : "no", t.door ? "yes" : "no");
         }
+    }
+    return s;
+}
+
+std::string footingCsv(const CutListView& v) {
+    std::string s = "number,hub_type,x,y,height,distance,azimuth,to_next,units\n";
+    for (const Anchor& a : anchorPlan(v.dome, v.cutList)) {
+        s +=
+            fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.6f},{}\n", a.number, a.hubType,
+                        a.x, a.y, a.height, a.distance, a.azimuth, a.toNext, unitName(v.units));
     }
     return s;
 }

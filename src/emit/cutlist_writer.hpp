@@ -25,6 +25,8 @@ std::string cutListTables(const CutListView& v);
 std::string strutsCsv(const CutListView& v);
 std::string hubsCsv(const CutListView& v);
 std::string panelsCsv(const CutListView& v);
+/// footing.csv: per ground hub (anchorPlan), the tape-measure numbers for its anchor.
+std::string footingCsv(const CutListView& v);
 
 /// A length for people: fixed decimals by unit, or feet and inches to 1/16 for in and ft.
 std::string humanLength(double value, Unit units);

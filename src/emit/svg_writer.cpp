@@ -1,5 +1,6 @@
 #include "svg_writer.hpp"
 
+#include "core/error.hpp"
 #include "templates.hpp"
 
 #include <algorithm>
@@ -314,6 +315,23 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
                                 {"COLOR", "#000000"},
                                 {"TEXT", cl.hubs[t].name}});
     }
+    std::string door;
+    if (d.door && shown[d.door->left] && shown[d.door->right]) {
+        const Vec2 a = at[d.door->left], b = at[d.door->right];
+        door = fillTemplate(templateText("svg_schematic_door.in"), {{"X1", X(a.x)},
+                                                                    {"Y1", Y(a.y)},
+                                                                    {"X2", X(b.x)},
+                                                                    {"Y2", Y(b.y)},
+                                                                    {"WIDTH", num(2 * stroke)},
+                                                                    {"DASH", "3,2"}});
+        const Vec2 m = 0.5 * (a + b);
+        labels += fillTemplate(templateText("svg_schematic_label.in"),
+                               {{"X", X(m.x * 1.06)},
+                                {"Y", Y(m.y * 1.06)},
+                                {"SIZE", num(std::clamp(5 * stroke, 1.5, 6.0))},
+                                {"COLOR", "#d00000"},
+                                {"TEXT", "DOOR"}});
+    }
     const double line = std::clamp(H / 40, 3.0, 8.0);
     double y = pad;
     const double lx = W - legendW;
@@ -331,25 +349,144 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
     };
     entry("#ffffff", domeTitle(v));
     entry("#ffffff", fmt::format("{} struts, {} hubs", d.struts.size(), d.hubs.size()));
+    if (d.riser) {
+        entry("#ffffff", fmt::format("riser wall {} {}: the outer ring",
+                                     humanLength(d.riser->height, v.units), unitName(v.units)));
+    }
+    if (d.door) {
+        entry("#d00000", fmt::format("door: dashed, {} {} wide",
+                                     humanLength(d.door->width, v.units), unitName(v.units)));
+    }
     for (std::size_t t = 0; t < cl.struts.size(); ++t) {
         const StrutType& s = cl.struts[t];
         entry(kColours[t % 12], fmt::format("{} x {}: {} {}", s.name, s.count,
                                             humanLength(s.length, v.units), unitName(v.units)));
     }
     for (const HubType& h : cl.hubs) {
-        entry("#ffffff",
-              fmt::format("{} x {}: {}-way{}", h.name, h.count, h.valence, h.base ? ", base" : ""));
+        entry("#ffffff", fmt::format("{} x {}: {}-way{}{}", h.name, h.count, h.valence,
+                                     h.ground ? ", ground"
+                                     : h.base ? ", base"
+                                              : "",
+                                     h.door ? ", door" : ""));
     }
     return {"schematic.svg",
             document("svg_schematic.svg.in", W, H, domeTitle(v) + " seen from above",
                      "struts coloured and lettered by type, hubs labelled by type; an azimuthal "
                      "equidistant map: distance from the centre is the angle from the top",
-                     {{"STRUTS", struts},
+                     {{"STRUTS", struts + door},
                       {"HUBS", hubs},
                       {"LABELS", labels},
                       {"LEGEND", legend},
                       {"HUB_STROKE", num(stroke / 2)},
                       {"LEGEND_SIZE", num(0.55 * line)}})};
+}
+
+SvgFile footingSvg(const CutListView& v, const SheetOptions& o) {
+    const Dome& d = v.dome;
+    const std::vector<Anchor> anchors = anchorPlan(d, v.cutList);
+    if (anchors.empty()) {
+        throw Error(ErrorCode::InvalidInput,
+                    "an anchor plan needs a dome with a --cut: a whole sphere has no ground ring");
+    }
+    const double unitMm = millimetresPer(v.units);
+    const double W = o.width * unitMm, H = o.height * unitMm, margin = o.margin * unitMm;
+    const double foot = 24, label = 12; // mm: the title and scale bar; the numbers outside
+    const double roomW = W - 2 * margin - 2 * label, roomH = H - 2 * margin - foot - 2 * label;
+    double reach = 0;
+    for (const Anchor& a : anchors) {
+        reach = std::max(reach, a.distance);
+    }
+    int scale = 0; // the largest of the site-plan scales that fits
+    for (int s : {10, 20, 25, 50, 100}) {
+        if (2 * reach * unitMm / s <= std::min(roomW, roomH)) {
+            scale = s;
+            break;
+        }
+    }
+    if (scale == 0) {
+        throw Error(ErrorCode::InvalidInput,
+                    "the anchor plan does not fit the sheet at 1:100 (its ground ring is " +
+                        formatLength(2 * reach, v.units) + " across); use a larger --sheet");
+    }
+    const double k = unitMm / scale; // sheet mm per dome unit
+    const double cx = W / 2, cy = margin + label + roomH / 2;
+    auto X = [&](double x) { return num(cx + x * k); };
+    auto Y = [&](double y) { return num(cy - y * k); };
+    const double stroke = 0.35;
+    auto line = [&](double x1, double y1, double x2, double y2) { // sheet mm
+        return fillTemplate(templateText("svg_line.in"),
+                            {{"X1", num(x1)}, {"Y1", num(y1)}, {"X2", num(x2)}, {"Y2", num(y2)}});
+    };
+    auto words = [&](double x, double y, double size, const char* colour, const std::string& t) {
+        return fillTemplate(
+            templateText("svg_schematic_label.in"),
+            {{"X", num(x)}, {"Y", num(y)}, {"SIZE", num(size)}, {"COLOR", colour}, {"TEXT", t}});
+    };
+
+    std::string ring, centre, door, marks, labels, bar;
+    for (std::size_t i = 0; i < anchors.size(); ++i) {
+        const Anchor& a = anchors[i];
+        const Anchor& b = anchors[(i + 1) % anchors.size()];
+        // The ring between consecutive anchors, but not across the door.
+        if (!(d.door && a.vertex == d.door->left && b.vertex == d.door->right)) {
+            ring += fmt::format("{}M{},{} L{},{}", ring.empty() ? "" : " ", X(a.x), Y(a.y), X(b.x),
+                                Y(b.y));
+        }
+        marks += fillTemplate(templateText("svg_footing_anchor.in"),
+                              {{"NUMBER", std::to_string(a.number)},
+                               {"TYPE", a.hubType},
+                               {"RX", fmt::format("{:.9g}", a.x)},
+                               {"RY", fmt::format("{:.9g}", a.y)},
+                               {"X", X(a.x)},
+                               {"Y", Y(a.y)},
+                               {"R", num(1.5)}});
+        const double ux = a.distance > 0 ? a.x / a.distance : 0,
+                     uy = a.distance > 0 ? a.y / a.distance : 0;
+        labels += words(cx + a.x * k + 6 * ux, cy - a.y * k - 6 * uy, 3.5, "#000000",
+                        std::to_string(a.number));
+    }
+    centre += line(cx - 4, cy, cx + 4, cy) + line(cx, cy - 4, cx, cy + 4);
+    labels += words(cx, cy + 6, 3, "#000000", "centre");
+    if (d.door) {
+        const Vec3 l = d.sphere.positions[d.door->left], r = d.sphere.positions[d.door->right];
+        door += line(cx + l.x * k, cy - l.y * k, cx + r.x * k, cy - r.y * k);
+        const double mx = (l.x + r.x) / 2, my = (l.y + r.y) / 2, m = std::hypot(mx, my);
+        labels += words(cx + mx * k - 40 * mx / m, cy - my * k + 40 * my / m, 3.5, "#d00000",
+                        "door " + humanLength(d.door->width, v.units) + " " +
+                            std::string(unitName(v.units)) + " between hub centres");
+    }
+    // A scale bar of a round length, about a quarter of the drawing's width.
+    const double target = roomW / 4 * scale; // real mm
+    double barMm = std::pow(10.0, std::floor(std::log10(target)));
+    for (double f : {5.0, 2.0}) {
+        if (barMm * f <= target) {
+            barMm *= f;
+            break;
+        }
+    }
+    const double bx = margin, by = H - margin - 6, len = barMm / scale;
+    bar += line(bx, by, bx + len, by) + line(bx, by - 2, bx, by + 2) +
+           line(bx + len, by - 2, bx + len, by + 2);
+    labels += words(bx + len / 2, by - 4, 3, "#000000", formatLength(barMm / unitMm, v.units));
+    const std::string scaleText = fmt::format("1:{}", scale);
+    const std::string title =
+        fmt::format("{} anchor plan, {} anchors, scale {} on a {:.0f} x {:.0f} mm sheet",
+                    domeTitle(v), anchors.size(), scaleText, W, H);
+    labels += words(W / 2, H - margin - 16, 4, "#000000", title);
+    return {"footing.svg",
+            document("svg_footing.svg.in", W, H, title,
+                     "the ground hubs seen from above, numbered counter-clockwise from azimuth 0 "
+                     "as in footing.csv; the ring joins them; the cross is the dome's centre",
+                     {{"RING", ring},
+                      {"CENTRE", centre},
+                      {"DOOR", door},
+                      {"ANCHORS", marks},
+                      {"LABELS", labels},
+                      {"SCALEBAR", bar},
+                      {"SCALE", scaleText},
+                      {"STROKE", num(stroke)},
+                      {"DOOR_STROKE", num(2 * stroke)},
+                      {"DASH", "3,2"}})};
 }
 
 } // namespace geodome

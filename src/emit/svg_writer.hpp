@@ -31,4 +31,10 @@ std::vector<SvgFile> netSvg(const CutListView& view, const Net& net, const NetOp
 /// hub labelled, with a legend of counts. Sized to the sheet.
 SvgFile schematicSvg(const CutListView& view, const SheetOptions& sheet);
 
+/// footing.svg: the anchor plan, the ground hubs seen from above at the largest of 1:10,
+/// 1:20, 1:25, 1:50 and 1:100 that fits the sheet, numbered as footing.csv, with the ring,
+/// the centre, the door and a scale bar. Throws Error(InvalidInput) for a whole sphere or a
+/// sheet too small at 1:100.
+SvgFile footingSvg(const CutListView& view, const SheetOptions& sheet);
+
 } // namespace geodome

@@ -186,11 +186,10 @@ struct StrutEnds {
     double bendA, bendB; // at edgeVertices[0], [1]
 };
 
-StrutEnds strutEnds(const Polyhedron& p, std::uint32_t a, std::uint32_t b) {
-    const Vec3 pa = p.positions[a], pb = p.positions[b];
-    const Vec3 u = normalized(pb - pa);
-    return {degrees(std::asin(std::min(1.0, std::abs(dot(u, normalized(pa)))))),
-            degrees(std::asin(std::min(1.0, std::abs(dot(u, normalized(pb))))))};
+StrutEnds strutEnds(const Dome& d, std::uint32_t a, std::uint32_t b) {
+    const Vec3 u = normalized(d.sphere.positions[b] - d.sphere.positions[a]);
+    return {degrees(std::asin(std::min(1.0, std::abs(dot(u, d.hubAxis(a)))))),
+            degrees(std::asin(std::min(1.0, std::abs(dot(u, d.hubAxis(b))))))};
 }
 
 // Each face's outward unit normal, computed once: struts and panels ask for each many times.
@@ -202,21 +201,36 @@ std::vector<Vec3> faceNormals(const Polyhedron& p) {
     return n;
 }
 
+StrutRole strutRole(const Dome& d, std::uint32_t e) {
+    if (d.isBrace(e)) {
+        return StrutRole::Brace;
+    }
+    if (d.wallFoot.empty()) {
+        return StrutRole::Dome;
+    }
+    const auto [a, b] = d.adjacency.edgeVertices[e];
+    const int feet = d.wallFoot[a] + d.wallFoot[b];
+    return feet == 2 ? StrutRole::Ground : feet == 1 ? StrutRole::Vertical : StrutRole::Dome;
+}
+
 void typeStruts(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
     const Polyhedron& p = d.sphere;
     const Adjacency& adj = d.adjacency;
     const double tolLength = 1e-9 * p.radius;
     RowTable rows;
-    rows.reserve(d.struts.size(), 3);
+    rows.reserve(d.struts.size(), 4);
     for (std::uint32_t e : d.struts) {
         const auto [a, b] = adj.edgeVertices[e];
-        const StrutEnds s = strutEnds(p, a, b);
+        const StrutEnds s = strutEnds(d, a, b);
+        // A wall strut, or one the door changed, is a type of its own.
         rows.values.insert(rows.values.end(),
-                           {norm(p.positions[b] - p.positions[a]), std::min(s.bendA, s.bendB),
+                           {2.0 * static_cast<double>(strutRole(d, e)) +
+                                (d.doorChanged(d.doorStrut, e) ? 1.0 : 0.0),
+                            norm(p.positions[b] - p.positions[a]), std::min(s.bendA, s.bendB),
                             std::max(s.bendA, s.bendB)});
         rows.endRow();
     }
-    const auto group = groupRows(rows, {tolLength, kAngleTol});
+    const auto group = groupRows(rows, {0.5, tolLength, kAngleTol});
     const std::size_t types =
         d.struts.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     out.struts.assign(types, {});
@@ -226,13 +240,15 @@ void typeStruts(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
         StrutType& t = out.struts[group[i]];
         out.strutTypeOfEdge[e] = static_cast<std::int32_t>(group[i]);
         if (t.edges.empty()) {
-            const double* r = rows.row(i);
+            const double* r = rows.row(i) + 1;
             t.length = r[0];
             t.bend = {r[1], r[2]};
             t.axial = {90.0 - r[1], 90.0 - r[2]};
+            t.door = d.doorChanged(d.doorStrut, e);
+            t.role = strutRole(d, e);
         }
         t.edges.push_back(e);
-        if (d.panelsOn(e) == 2) {
+        if (d.panelsOn(e) == 2 && !d.isBrace(e)) {
             const double dihedral =
                 180.0 - angleBetween(normal[adj.edgeFaces[e][0]], normal[adj.edgeFaces[e][1]]);
             t.dihedralMin = std::min(t.dihedralMin.value_or(dihedral), dihedral);
@@ -274,7 +290,7 @@ HubShape hubShape(const Dome& d, std::uint32_t v) {
     if (h.base) {
         for (std::uint32_t i = 0; i < k; ++i) {
             const std::uint32_t before = adj.ringFaces[begin + (i + k - 1) % k];
-            if (!d.panelKept[before] && d.hubKept[adj.ringVertices[begin + i]]) {
+            if (!d.panelKept[before] && d.strutKept[adj.ringEdges[begin + i]]) {
                 start = i;
                 break;
             }
@@ -282,11 +298,11 @@ HubShape hubShape(const Dome& d, std::uint32_t v) {
     }
     for (std::uint32_t j = 0; j < k; ++j) {
         const std::uint32_t i = (start + j) % k;
-        if (d.hubKept[adj.ringVertices[begin + i]]) {
+        if (d.strutKept[adj.ringEdges[begin + i]]) {
             h.ringIndex.push_back(i);
         }
         if (h.base && j > 0 && !d.panelKept[adj.ringFaces[begin + i]] &&
-            d.hubKept[adj.ringVertices[begin + i]]) {
+            d.strutKept[adj.ringEdges[begin + i]]) {
             break; // the other base strut closes the fan
         }
     }
@@ -298,10 +314,12 @@ struct HubGeometry {
 };
 
 // Fills g (reused from hub to hub, to allocate once).
-void hubGeometry(const Polyhedron& p, const Adjacency& adj, std::uint32_t v,
-                 const std::vector<std::uint32_t>& ringIndex, std::size_t first, HubGeometry& g) {
+void hubGeometry(const Dome& d, std::uint32_t v, const std::vector<std::uint32_t>& ringIndex,
+                 std::size_t first, HubGeometry& g) {
+    const Polyhedron& p = d.sphere;
+    const Adjacency& adj = d.adjacency;
     const Vec3 hub = p.positions[v];
-    const Vec3 z = normalized(hub);
+    const Vec3 z = d.hubAxis(v);
     auto dir = [&](std::uint32_t i) {
         return normalized(p.positions[adj.ringVertices[adj.ringStart[v] + i]] - hub);
     };
@@ -331,7 +349,7 @@ void typeHubs(const Dome& d, CutList& out) {
     std::vector<HubShape> shapes;
     std::vector<std::size_t> firsts;
     HubGeometry g0;
-    rows.reserve(d.hubs.size(), 2 + 3 * 6); // valence 6 at most but for a few
+    rows.reserve(d.hubs.size(), 3 + 3 * 6); // valence 6 at most but for a few
     shapes.reserve(d.hubs.size());
     firsts.reserve(d.hubs.size());
     for (std::uint32_t v : d.hubs) {
@@ -341,7 +359,7 @@ void typeHubs(const Dome& d, CutList& out) {
             return static_cast<double>(out.strutTypeOfEdge[adj.ringEdge(v, h.ringIndex[j])]);
         };
         // Tokens (strut type, elevation, azimuth step to the next strut), from strut 0.
-        hubGeometry(p, adj, v, h.ringIndex, 0, g0);
+        hubGeometry(d, v, h.ringIndex, 0, g0);
         tokens.clear();
         for (std::size_t j = 0; j < k; ++j) {
             const double step = j + 1 < k ? g0.azimuth[j + 1] - g0.azimuth[j]
@@ -349,13 +367,14 @@ void typeHubs(const Dome& d, CutList& out) {
             tokens.insert(tokens.end(), {strutType(j), g0.elevation[j], step});
         }
         const std::size_t first = h.base ? 0 : smallestRotation(tokens, 3, kAngleTol);
-        rows.values.insert(rows.values.end(), {static_cast<double>(k), h.base ? 1.0 : 0.0});
+        rows.values.insert(rows.values.end(), {d.doorChanged(d.doorHub, v) ? 1.0 : 0.0,
+                                               static_cast<double>(k), h.base ? 1.0 : 0.0});
         appendRotated(tokens, 3, first, rows.values);
         rows.endRow();
         shapes.push_back(std::move(h));
         firsts.push_back(first);
     }
-    const auto group = groupRows(rows, {0.5, 0.5, 0.5, kAngleTol, kAngleTol});
+    const auto group = groupRows(rows, {0.5, 0.5, 0.5, 0.5, kAngleTol, kAngleTol});
     const std::size_t types =
         d.hubs.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     out.hubs.assign(types, {});
@@ -367,9 +386,11 @@ void typeHubs(const Dome& d, CutList& out) {
         if (t.vertices.empty()) {
             const HubShape& h = shapes[i];
             HubGeometry g;
-            hubGeometry(p, adj, v, h.ringIndex, firsts[i], g);
+            hubGeometry(d, v, h.ringIndex, firsts[i], g);
             t.valence = h.ringIndex.size();
             t.base = h.base;
+            t.door = d.doorChanged(d.doorHub, v);
+            t.ground = !d.wallFoot.empty() && d.wallFoot[v];
             const Vec3 hub = p.positions[v];
             std::vector<Vec3> dirs;
             for (std::size_t j = 0; j < t.valence; ++j) {
@@ -420,7 +441,7 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
     RowTable rows;
     std::vector<double> tokens;
     std::vector<std::size_t> firsts;
-    rows.reserve(d.panels.size(), 1 + 3 * 6);
+    rows.reserve(d.panels.size(), 2 + 3 * 6);
     corners.reserve(d.panels.size() * 6);
     cornerStart.reserve(d.panels.size() + 1);
     firsts.reserve(d.panels.size());
@@ -444,13 +465,14 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
                           {corners.back().length, corners.back().angle, bevelled ? bevel : 0.0});
         }
         const std::size_t first = smallestRotation(tokens, 3, 1e-7);
-        rows.values.push_back(static_cast<double>(k));
+        rows.values.insert(rows.values.end(),
+                           {d.doorChanged(d.doorPanel, f) ? 1.0 : 0.0, static_cast<double>(k)});
         appendRotated(tokens, 3, first, rows.values);
         rows.endRow();
         cornerStart.push_back(corners.size());
         firsts.push_back(first);
     }
-    const auto group = groupRows(rows, {0.5, tolLength, kAngleTol, kAngleTol});
+    const auto group = groupRows(rows, {0.5, 0.5, tolLength, kAngleTol, kAngleTol});
     const std::size_t types =
         d.panels.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     out.panels.assign(types, {});
@@ -482,6 +504,10 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
             continue;
         }
         t.sides = k;
+        t.door = d.doorChanged(d.doorPanel, f);
+        t.wall = !d.wallFoot.empty() && std::any_of(c.begin(), c.end(), [&](std::uint32_t v) {
+            return d.wallFoot[v] != 0;
+        });
         t.area = area2 / 2;
         t.outline = outline;
         t.flatness = flat;
@@ -614,6 +640,49 @@ CutList makeCutList(const Dome& dome, const FabricationOptions& options) {
         cl.plan = planCuts(cl);
     }
     return cl;
+}
+
+const char* strutRoleName(StrutRole r) {
+    switch (r) {
+    case StrutRole::Dome:
+        return "dome";
+    case StrutRole::Vertical:
+        return "vertical";
+    case StrutRole::Ground:
+        return "ground";
+    case StrutRole::Brace:
+        return "brace";
+    }
+    return "dome";
+}
+
+std::vector<Anchor> anchorPlan(const Dome& dome, const CutList& cl) {
+    const Polyhedron& p = dome.sphere;
+    std::vector<Anchor> out;
+    double lowest = INFINITY;
+    for (std::uint32_t v : dome.groundHubs) {
+        lowest = std::min(lowest, p.positions[v].z);
+    }
+    const std::size_t k = dome.groundHubs.size();
+    for (std::size_t i = 0; i < k; ++i) {
+        const std::uint32_t v = dome.groundHubs[i];
+        const Vec3 q = p.positions[v];
+        Anchor a;
+        a.number = i + 1;
+        a.vertex = v;
+        a.hubType = cl.hubs[static_cast<std::size_t>(cl.hubTypeOfVertex[v])].name;
+        a.x = q.x;
+        a.y = q.y;
+        a.height = q.z - lowest;
+        a.distance = std::hypot(q.x, q.y);
+        a.azimuth = degrees(std::atan2(q.y, q.x));
+        if (a.azimuth < 0) {
+            a.azimuth += 360.0;
+        }
+        a.toNext = norm(p.positions[dome.groundHubs[(i + 1) % k]] - q);
+        out.push_back(std::move(a));
+    }
+    return out;
 }
 
 BuiltDome builtDome(const Dome& dome, const CutList& cl) {

@@ -22,8 +22,19 @@ struct FabricationOptions {
     Unit units = Unit::Metre;    // the unit of these lengths and the radius, for messages
 };
 
+/// Where a strut is: in the dome's shell, or in the riser wall.
+enum class StrutRole : std::uint8_t {
+    Dome,
+    Vertical, // from a base hub down to the ground ring
+    Ground,   // along the ground ring
+    Brace,    // a bay's diagonal
+};
+const char* strutRoleName(StrutRole r); // "dome", "vertical", "ground", "brace"
+
 struct StrutType {
     std::string name; // A, B, ... in ascending length
+    StrutRole role = StrutRole::Dome;
+    bool door = false; // at the raised door hub
     std::size_t count = 0;
     double length = 0;      // chord, hub centre to hub centre
     double chordFactor = 0; // length / radius
@@ -49,7 +60,9 @@ struct HubType {
     std::string name; // H1, H2, ...
     std::size_t valence = 0;
     std::size_t count = 0;
-    bool base = false; // a base hub: its struts are a fan, not a full ring
+    bool base = false;   // a base hub: its struts are a fan, not a full ring
+    bool door = false;   // changed by the door
+    bool ground = false; // at the foot of the riser wall (its axis is level)
     /// Counter-clockwise seen from outside, from the marked first strut (for a base hub,
     /// from one base strut round to the other).
     std::vector<HubStrut> struts;
@@ -66,7 +79,9 @@ struct PanelEdge {
 };
 
 struct PanelType {
-    std::string name; // P1, P2, ...
+    std::string name;  // P1, P2, ...
+    bool wall = false; // a riser bay
+    bool door = false; // at the raised door hub
     std::size_t sides = 0;
     std::size_t count = 0;
     double area = 0;
@@ -135,5 +150,18 @@ struct BuiltDome {
     std::vector<std::string> panelTypes;             // per face: "P1", ...
 };
 BuiltDome builtDome(const Dome& dome, const CutList& cutList);
+
+/// A hub on the ground, for laying out the anchors: Dome::groundHubs in order.
+struct Anchor {
+    std::size_t number = 0; // 1, 2, ... counter-clockwise seen from above, from azimuth 0
+    std::uint32_t vertex = 0;
+    std::string hubType;
+    double x = 0, y = 0;
+    double height = 0;   // above the lowest ground hub
+    double distance = 0; // from the vertical axis
+    double azimuth = 0;  // degrees in [0, 360), counter-clockwise from +x seen from above
+    double toNext = 0;   // straight to the next anchor
+};
+std::vector<Anchor> anchorPlan(const Dome& dome, const CutList& cutList);
 
 } // namespace geodome

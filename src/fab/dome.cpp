@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/icosahedron_net.hpp"
 #include "core/measure.hpp"
+#include "detail/shelter.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -313,6 +314,7 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
         throw Error(ErrorCode::InvalidInput,
                     "--flat-base needs a --cut: a whole sphere has no base");
     }
+    detail::checkShelterOptions(p, options);
 
     Dome d;
     d.up = options.up;
@@ -440,6 +442,7 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
         c.minBaseStruts = s.kind == PolyhedronKind::Geodesic ? d.baseRule : 2;
         d.cut = c;
     }
+    detail::finishShelter(d, options);
     return d;
 }
 

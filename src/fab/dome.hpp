@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/polyhedron.hpp"
+#include "units.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -24,6 +25,34 @@ struct DomeOptions {
     std::optional<double> cut;
     /// GD only: move the base hubs along their meridians onto the plane of the lowest one.
     bool flatBase = false;
+    /// A riser wall this high below the lowest base hub (needs a cut): a vertical strut down
+    /// from each base hub to a level ground ring, and a panel per bay.
+    std::optional<double> riser;
+    bool riserBracing = true; // a diagonal strut in each bay
+    /// GD only (needs a cut): raise the highest hub over a base strut along its meridian
+    /// until it stands this high above the ground, and open the panel below it as a door.
+    std::optional<double> door;
+    std::optional<double> doorAzimuth; // degrees: among the highest, the one nearest
+    Unit units = Unit::Metre;          // the lengths' unit, for messages
+};
+
+struct RiserReport {
+    double height = 0;       // from the lowest base hub down to the ground ring
+    double groundHeight = 0; // z of the ground ring
+    double verticalMin = 0, verticalMax = 0;
+    std::size_t bays = 0;
+    bool braced = true;
+};
+
+struct DoorReport {
+    std::uint32_t hub = 0;             // the raised hub (a vertex of Dome::sphere)
+    double height = 0;                 // above the ground, as asked
+    double raisedFrom = 0;             // where the hub stood above the ground
+    double azimuth = 0;                // degrees, counter-clockwise from +x seen from above
+    double maxHeight = 0;              // the highest the hub goes before a panel folds
+    std::uint32_t panel = 0;           // the entrance panel, removed (a face of Dome::sphere)
+    std::uint32_t left = 0, right = 0; // the ground hubs either side of the opening
+    double width = 0;                  // between them, centre to centre
 };
 
 struct CutReport {
@@ -50,10 +79,31 @@ struct Dome {
     std::vector<std::uint32_t> hubs, struts, panels;
     std::optional<CutReport> cut; // none for a whole sphere
     int baseRule = 4;             // GD: the fewest struts any kept hub has (4, or 3 zigzag)
+    std::optional<RiserReport> riser;
+    std::optional<DoorReport> door;
+    /// With a riser: per vertex, 1 for the ground ring's hubs (their axis is horizontal).
+    std::vector<std::uint8_t> wallFoot;
+    /// With a door: per vertex, edge and face, 1 where the door changed the part.
+    std::vector<std::uint8_t> doorHub, doorStrut, doorPanel;
+    /// The hubs that stand on the ground, in increasing azimuth: the riser's ground ring, or
+    /// the base ring; empty for a whole sphere.
+    std::vector<std::uint32_t> groundHubs;
 
-    /// Kept panels on edge e: 0, 1 (a base strut) or 2.
+    /// Kept panels on edge e: 0, 1 (a base strut) or 2. A brace lies across one panel: 2.
     int panelsOn(std::uint32_t e) const {
         return panelKept[adjacency.edgeFaces[e][0]] + panelKept[adjacency.edgeFaces[e][1]];
+    }
+    /// A strut across a panel (a riser bay's diagonal), not between two.
+    bool isBrace(std::uint32_t e) const {
+        return adjacency.edgeFaces[e][0] == adjacency.edgeFaces[e][1];
+    }
+    /// The hub's axis: outward from the centre, but level for the foot of a riser wall.
+    Vec3 hubAxis(std::uint32_t v) const {
+        const Vec3 q = sphere.positions[v];
+        return !wallFoot.empty() && wallFoot[v] ? normalized(Vec3{q.x, q.y, 0}) : normalized(q);
+    }
+    bool doorChanged(const std::vector<std::uint8_t>& flags, std::uint32_t i) const {
+        return !flags.empty() && flags[i] != 0;
     }
 };
 

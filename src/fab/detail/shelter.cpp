@@ -1,0 +1,419 @@
+// Riser wall and raised-hub door. The riser puts a vertical strut under each base hub down
+// to a level ground ring and a planar trapezoid panel in each bay; the mesh is rebuilt as
+// the kept cap, the bays and one (unkept) floor polygon, so that it is closed and every
+// ring stays ordered. A bay's brace crosses its panel (Adjacency's diagonals). The door is
+// the perturbed-vertex method: one hub over the base rises along its meridian, on the
+// sphere, and the panel between it and the base (with the bay below it) is left open.
+#include "shelter.hpp"
+
+#include "core/error.hpp"
+#include "core/measure.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace geodome::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+// Degrees in [0, 360), counter-clockwise from +x seen from above.
+double azimuthOf(Vec3 q) {
+    double a = std::atan2(q.y, q.x) * 180.0 / kPi;
+    if (a < 0) {
+        a += 360.0;
+    }
+    return a >= 360.0 ? a - 360.0 : a;
+}
+
+double circularGap(double a, double b) {
+    const double g = std::abs(a - b);
+    return std::min(g, 360.0 - g);
+}
+
+std::uint32_t edgeJoining(const Adjacency& adj, std::uint32_t a, std::uint32_t b) {
+    for (std::uint32_t i = adj.ringStart[a]; i < adj.ringStart[a + 1]; ++i) {
+        if (adj.ringVertices[i] == b) {
+            return adj.ringEdges[i];
+        }
+    }
+    return kNone;
+}
+
+// The base hubs in increasing azimuth, each joined to the next by a base strut.
+std::vector<std::uint32_t> baseRing(const Dome& d) {
+    std::vector<std::uint32_t> ring;
+    for (std::uint32_t v : d.hubs) {
+        if (d.baseHub[v]) {
+            ring.push_back(v);
+        }
+    }
+    std::vector<double> az(d.sphere.vertexCount(), 0);
+    for (std::uint32_t v : ring) {
+        az[v] = azimuthOf(d.sphere.positions[v]);
+    }
+    std::sort(ring.begin(), ring.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return az[a] != az[b] ? az[a] < az[b] : a < b;
+    });
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const std::uint32_t e = edgeJoining(d.adjacency, ring[i], ring[(i + 1) % ring.size()]);
+        if (e == kNone || !d.strutKept[e] || d.panelsOn(e) != 1) {
+            throw Error(ErrorCode::InvalidInput,
+                        "this cut's base doubles back on itself, so it has no ring of ground hubs "
+                        "in azimuth order for a riser, a door or an anchor plan; try another "
+                        "--cut or --up");
+        }
+    }
+    return ring;
+}
+
+// Whether every edge of the kept faces around v is convex: the far corners of the face
+// across it lie on or below the plane of each face.
+bool convexAround(const Polyhedron& p, const Adjacency& adj, const std::vector<std::uint8_t>& kept,
+                  std::uint32_t v, double tol) {
+    for (std::uint32_t g : adj.ringOfFaces(v)) {
+        if (!kept[g]) {
+            continue;
+        }
+        const Vec3 n = faceNormal(p, g);
+        const auto c = p.face(g);
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            const std::uint32_t a = c[i], b = c[(i + 1) % c.size()];
+            const std::uint32_t e = edgeJoining(adj, a, b);
+            const std::uint32_t h =
+                adj.edgeFaces[e][0] == g ? adj.edgeFaces[e][1] : adj.edgeFaces[e][0];
+            if (!kept[h]) {
+                continue;
+            }
+            for (std::uint32_t w : p.face(h)) {
+                if (w != a && w != b && dot(n, p.positions[w] - p.positions[a]) > tol) {
+                    return false;
+                }
+            }
+        }
+    }
+    return true;
+}
+
+struct DoorChoice {
+    std::uint32_t hub = 0, panel = 0, threshold = 0;
+};
+
+// Kept hubs off the base that share a panel with a base strut; the highest (the smallest
+// azimuth of ties, or the nearest to --door-azimuth); its panel over a base strut (of two,
+// the one whose strut's midpoint is nearest the hub in azimuth).
+DoorChoice chooseDoor(const Dome& d, const DomeOptions& o) {
+    const Polyhedron& s = d.sphere;
+    const double tol = 1e-9 * s.radius;
+    std::vector<DoorChoice> cands;
+    for (std::uint32_t e : d.struts) {
+        if (d.panelsOn(e) != 1) {
+            continue;
+        }
+        const auto [a, b] = d.adjacency.edgeVertices[e];
+        const auto faces = d.adjacency.edgeFaces[e];
+        const std::uint32_t f = d.panelKept[faces[0]] ? faces[0] : faces[1];
+        for (std::uint32_t w : s.face(f)) {
+            if (w != a && w != b && d.hubKept[w] && !d.baseHub[w]) {
+                cands.push_back({w, f, e});
+            }
+        }
+    }
+    if (cands.empty()) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--door: this dome has no hub above its base to raise into a door");
+    }
+    double top = -INFINITY;
+    for (const DoorChoice& c : cands) {
+        top = std::max(top, s.positions[c.hub].z);
+    }
+    const double want = o.doorAzimuth.value_or(0.0);
+    std::optional<DoorChoice> best;
+    double bestKey = INFINITY;
+    for (const DoorChoice& c : cands) {
+        const double az = azimuthOf(s.positions[c.hub]);
+        const double key = o.doorAzimuth ? circularGap(az, want) : az;
+        if (s.positions[c.hub].z >= top - tol && key < bestKey - 1e-9) {
+            bestKey = key;
+            best = c;
+        }
+    }
+    const double hubAz = azimuthOf(s.positions[best->hub]);
+    double bestGap = INFINITY;
+    for (const DoorChoice& c : cands) {
+        if (c.hub != best->hub) {
+            continue;
+        }
+        const auto [a, b] = d.adjacency.edgeVertices[c.threshold];
+        const double gap = circularGap(azimuthOf(s.positions[a] + s.positions[b]), hubAz);
+        if (gap < bestGap - 1e-9) {
+            bestGap = gap;
+            best = c;
+        }
+    }
+    return *best;
+}
+
+// Moves the door hub up its meridian, on its sphere, to groundZ + height; fills the report.
+void raiseDoorHub(Dome& d, const DoorChoice& c, double groundZ, double height, const DomeOptions& o,
+                  DoorReport& report) {
+    Polyhedron& s = d.sphere;
+    const double tol = 1e-9 * s.radius;
+    const Vec3 q0 = s.positions[c.hub];
+    const double radius = norm(q0), rho0 = std::hypot(q0.x, q0.y);
+    auto place = [&](double z) {
+        const double rho = std::sqrt(std::max(0.0, radius * radius - z * z));
+        s.positions[c.hub] = {q0.x / rho0 * rho, q0.y / rho0 * rho, z};
+    };
+    std::vector<std::uint8_t> kept = d.panelKept;
+    kept[c.panel] = 0;
+    auto convexAt = [&](double z) {
+        place(z);
+        return convexAround(s, d.adjacency, kept, c.hub, tol);
+    };
+    // The highest the hub goes before an edge around it folds: scan up, then bisect.
+    const double top = radius * (1 - 1e-9);
+    double good = q0.z, zmax = top;
+    constexpr int kSteps = 512;
+    for (int i = 1; i <= kSteps; ++i) {
+        const double z = q0.z + (top - q0.z) * i / kSteps;
+        if (!convexAt(z)) {
+            double bad = z;
+            for (int j = 0; j < 60; ++j) {
+                const double mid = (good + bad) / 2;
+                (convexAt(mid) ? good : bad) = mid;
+            }
+            zmax = good;
+            break;
+        }
+        good = z;
+    }
+    const double target = groundZ + height;
+    report.raisedFrom = q0.z - groundZ;
+    report.maxHeight = zmax - groundZ;
+    report.azimuth = azimuthOf(q0);
+    report.height = height;
+    if (target <= q0.z + tol) {
+        place(q0.z);
+        throw Error(ErrorCode::InvalidInput,
+                    "--door " + formatLength(height, o.units) +
+                        " is not above where the door hub already stands, " +
+                        formatLength(report.raisedFrom, o.units) + " above the ground");
+    }
+    if (target > zmax) {
+        place(q0.z);
+        throw Error(ErrorCode::InvalidInput,
+                    "--door " + formatLength(height, o.units) +
+                        " would fold a panel at the door hub: this dome allows a door up to " +
+                        formatLength(report.maxHeight, o.units));
+    }
+    place(target);
+}
+
+// Struts where a kept panel is, hubs where a kept strut is, base where a strut has one.
+void keepByPanels(Dome& d) {
+    const Adjacency& adj = d.adjacency;
+    const std::size_t nv = d.sphere.vertexCount(), ne = adj.edgeVertices.size();
+    d.strutKept.assign(ne, 0);
+    d.hubKept.assign(nv, 0);
+    d.baseHub.assign(nv, 0);
+    d.hubs.clear();
+    d.struts.clear();
+    d.panels.clear();
+    for (std::uint32_t e = 0; e < ne; ++e) {
+        if (d.panelsOn(e) >= 1) {
+            d.strutKept[e] = 1;
+            d.struts.push_back(e);
+            for (std::uint32_t v : adj.edgeVertices[e]) {
+                d.hubKept[v] = 1;
+                if (d.panelsOn(e) == 1) {
+                    d.baseHub[v] = 1;
+                }
+            }
+        }
+    }
+    for (std::uint32_t v = 0; v < nv; ++v) {
+        if (d.hubKept[v]) {
+            d.hubs.push_back(v);
+        }
+    }
+    for (std::uint32_t f = 0; f < d.panelKept.size(); ++f) {
+        if (d.panelKept[f]) {
+            d.panels.push_back(f);
+        }
+    }
+}
+
+} // namespace
+
+void checkShelterOptions(const Polyhedron& p, const DomeOptions& o) {
+    auto positive = [&](const std::optional<double>& h, const char* what) {
+        if (h && !(*h > 0 && std::isfinite(*h))) {
+            throw Error(ErrorCode::InvalidInput, std::string(what) + " must be a height > 0: got " +
+                                                     formatLength(*h, o.units));
+        }
+    };
+    positive(o.riser, "--riser");
+    positive(o.door, "--door");
+    if (o.riser && !o.cut) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--riser needs a --cut: a riser wall stands under the base of a dome");
+    }
+    if (o.door && !o.cut) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--door needs a --cut: a door opens from the base of a dome");
+    }
+    if (o.door && p.kind == PolyhedronKind::Goldberg) {
+        throw Error(ErrorCode::InvalidInput, "--door raises a hub, which would bend GP panels out "
+                                             "of flat; it is for GD domes");
+    }
+    if (o.doorAzimuth && !o.door) {
+        throw Error(ErrorCode::InvalidInput, "--door-azimuth needs a --door");
+    }
+    if (o.doorAzimuth && !std::isfinite(*o.doorAzimuth)) {
+        throw Error(ErrorCode::InvalidInput, "--door-azimuth must be an angle in degrees");
+    }
+}
+
+void finishShelter(Dome& d, const DomeOptions& o) {
+    if (!d.cut || d.cut->baseHubs == 0) {
+        if (o.riser || o.door) {
+            throw Error(ErrorCode::InvalidInput,
+                        "the nearest clean cut keeps the whole sphere: there is no base for a "
+                        "riser or a door; ask for a smaller --cut");
+        }
+        return;
+    }
+    const std::vector<std::uint32_t> ring = baseRing(d);
+    d.groundHubs = ring;
+    if (!o.riser && !o.door) {
+        return;
+    }
+    const double groundZ = d.cut->baseHeight - o.riser.value_or(0.0);
+    const std::size_t k = ring.size();
+
+    std::optional<DoorChoice> door;
+    std::size_t doorBay = kNone; // bay i lies under ring[i] .. ring[i + 1]
+    if (o.door) {
+        door = chooseDoor(d, o);
+        d.door = DoorReport{};
+        raiseDoorHub(d, *door, groundZ, *o.door, o, *d.door);
+        const auto ends = d.adjacency.edgeVertices[door->threshold];
+        for (std::size_t i = 0; i < k; ++i) {
+            const std::uint32_t a = ring[i], b = ring[(i + 1) % k];
+            if ((a == ends[0] && b == ends[1]) || (a == ends[1] && b == ends[0])) {
+                doorBay = i;
+            }
+        }
+    }
+
+    std::uint32_t doorHub = door ? door->hub : 0, doorPanel = door ? door->panel : 0;
+    std::vector<std::uint32_t> ground = ring; // the hubs on the ground, per base hub
+    if (o.riser) {
+        const Polyhedron& s = d.sphere;
+        Polyhedron q;
+        q.kind = s.kind;
+        q.m = s.m;
+        q.n = s.n;
+        q.radius = s.radius;
+        q.dual = s.dual;
+        std::vector<std::uint32_t> newId(s.vertexCount(), kNone);
+        for (std::uint32_t v : d.hubs) {
+            newId[v] = static_cast<std::uint32_t>(q.positions.size());
+            q.positions.push_back(s.positions[v]);
+        }
+        const auto firstGround = static_cast<std::uint32_t>(q.positions.size());
+        for (std::size_t i = 0; i < k; ++i) {
+            const Vec3 b = s.positions[ring[i]];
+            q.positions.push_back({b.x, b.y, groundZ});
+            ground[i] = firstGround + static_cast<std::uint32_t>(i);
+        }
+        std::vector<std::uint8_t> kept;
+        auto addFace = [&](std::initializer_list<std::uint32_t> corners, bool keep) {
+            q.faceVertices.insert(q.faceVertices.end(), corners);
+            q.faceStart.push_back(static_cast<std::uint32_t>(q.faceVertices.size()));
+            kept.push_back(keep ? 1 : 0);
+            return static_cast<std::uint32_t>(kept.size() - 1);
+        };
+        for (std::uint32_t f : d.panels) {
+            for (std::uint32_t v : s.face(f)) {
+                q.faceVertices.push_back(newId[v]);
+            }
+            q.faceStart.push_back(static_cast<std::uint32_t>(q.faceVertices.size()));
+            kept.push_back(!door || f != door->panel);
+            if (door && f == door->panel) {
+                doorPanel = static_cast<std::uint32_t>(kept.size() - 1);
+            }
+        }
+        // Bay i, counter-clockwise seen from outside: base hub i, down, along, up.
+        std::vector<std::array<std::uint32_t, 3>> braces;
+        for (std::size_t i = 0; i < k; ++i) {
+            const std::size_t j = (i + 1) % k;
+            const std::uint32_t bay =
+                addFace({newId[ring[i]], ground[i], ground[j], newId[ring[j]]}, i != doorBay);
+            if (o.riserBracing) {
+                braces.push_back({bay, newId[ring[i]], ground[j]});
+            }
+        }
+        q.faceVertices.insert(q.faceVertices.end(), ground.rbegin(), ground.rend()); // floor
+        q.faceStart.push_back(static_cast<std::uint32_t>(q.faceVertices.size()));
+        kept.push_back(0);
+
+        d.adjacency = computeAdjacency(q);
+        addDiagonals(d.adjacency, q, braces);
+        if (door) {
+            doorHub = newId[door->hub];
+        }
+        d.sphere = std::move(q);
+        d.panelKept = std::move(kept);
+        d.wallFoot.assign(d.sphere.vertexCount(), 0);
+        for (std::uint32_t g : ground) {
+            d.wallFoot[g] = 1;
+        }
+        RiserReport rr;
+        rr.height = *o.riser;
+        rr.groundHeight = groundZ;
+        rr.bays = k;
+        rr.braced = o.riserBracing;
+        rr.verticalMin = INFINITY;
+        rr.verticalMax = -INFINITY;
+        for (std::size_t i = 0; i < k; ++i) {
+            const double h = d.sphere.positions[newId[ring[i]]].z - groundZ;
+            rr.verticalMin = std::min(rr.verticalMin, h);
+            rr.verticalMax = std::max(rr.verticalMax, h);
+        }
+        d.riser = rr;
+    } else if (door) {
+        d.panelKept[door->panel] = 0;
+    }
+    keepByPanels(d);
+    d.groundHubs = ground;
+
+    if (door) {
+        const Adjacency& adj = d.adjacency;
+        d.doorHub.assign(d.sphere.vertexCount(), 0);
+        d.doorStrut.assign(adj.edgeVertices.size(), 0);
+        d.doorPanel.assign(d.sphere.faceCount(), 0);
+        d.doorHub[doorHub] = 1;
+        for (std::uint32_t i = adj.ringStart[doorHub]; i < adj.ringStart[doorHub + 1]; ++i) {
+            d.doorHub[adj.ringVertices[i]] = d.hubKept[adj.ringVertices[i]];
+            d.doorStrut[adj.ringEdges[i]] = d.strutKept[adj.ringEdges[i]];
+            d.doorPanel[adj.ringFaces[i]] = d.panelKept[adj.ringFaces[i]];
+        }
+        DoorReport& r = *d.door;
+        r.hub = doorHub;
+        r.panel = doorPanel;
+        r.left = ground[doorBay];
+        r.right = ground[(doorBay + 1) % k];
+        d.doorHub[r.left] = d.doorHub[r.right] = 1; // they lose a strut (and a panel)
+        r.width = norm(d.sphere.positions[r.right] - d.sphere.positions[r.left]);
+    }
+}
+
+} // namespace geodome::detail
