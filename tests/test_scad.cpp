@@ -233,6 +233,26 @@ TEST_CASE("a panel renders as a closed solid of the panel's outline and thicknes
     CHECK(c.volume > 0.9 * panel["area"].get<double>() * mm * mm * 3);
 }
 
+// openscad 2021.01 writes a mesh's facets in an order that changes from run to run; the
+// renderer puts them in one order, so that the same input gives the same bytes.
+TEST_CASE("rendering the same folder again gives byte-identical STLs") {
+    const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m");
+    std::map<std::string, std::string> before;
+    for (const auto& f : fs::directory_iterator(p.dir)) {
+        if (f.path().extension() == ".stl") {
+            before[f.path().filename().string()] = slurp(f.path());
+        }
+    }
+    REQUIRE(before.size() > 3);
+    const Run r = runGeodome("render " + p.dir.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    for (const auto& [name, bytes] : before) {
+        INFO(name);
+        CHECK(slurp(p.dir / name) == bytes);
+    }
+}
+
 TEST_CASE("-D overrides reach the render: a larger strut diameter makes larger sockets") {
     const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m");
     const std::string hub = p.cut["hubs"][0]["type"];

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <sys/wait.h>
@@ -118,6 +119,13 @@ std::string judge(int status, const Running& r, std::string& stl) {
     }
     if (!(c.volume > 0)) {
         return "the STL has its faces turned inside out";
+    }
+    if (auto canonical = canonicalBinaryStl(stl)) {
+        stl = std::move(*canonical);
+        std::ofstream f(r.tmp, std::ios::binary | std::ios::trunc);
+        if (!(f << stl) || !f.flush()) {
+            return "cannot rewrite the STL in order";
+        }
     }
     return {};
 }

@@ -74,6 +74,39 @@ std::optional<TriangleSoup> parseStl(std::string_view bytes) {
     return parseAscii(bytes);
 }
 
+std::optional<std::string> canonicalBinaryStl(std::string_view bytes) {
+    if (!parseBinary(bytes)) {
+        return std::nullopt;
+    }
+    using Facet = std::array<char, 50>;
+    const std::size_t n = (bytes.size() - 84) / 50;
+    std::vector<Facet> facets(n);
+    for (std::size_t t = 0; t < n; ++t) {
+        const char* at = bytes.data() + 84 + t * 50;
+        Facet& f = facets[t];
+        std::memcpy(f.data(), at, 12); // the normal
+        std::size_t first = 0;
+        for (std::size_t c = 1; c < 3; ++c) {
+            if (std::memcmp(at + 12 + 12 * c, at + 12 + 12 * first, 12) < 0) {
+                first = c;
+            }
+        }
+        for (std::size_t c = 0; c < 3; ++c) {
+            std::memcpy(f.data() + 12 + 12 * c, at + 12 + 12 * ((first + c) % 3), 12);
+        }
+        f[48] = f[49] = 0;
+    }
+    std::sort(facets.begin(), facets.end(), [](const Facet& a, const Facet& b) {
+        return std::memcmp(a.data(), b.data(), a.size()) < 0;
+    });
+    std::string out(bytes.substr(0, 84));
+    out.reserve(bytes.size());
+    for (const Facet& f : facets) {
+        out.append(f.data(), f.size());
+    }
+    return out;
+}
+
 MeshCheck checkMesh(const TriangleSoup& soup) {
     MeshCheck c;
     std::map<std::tuple<double, double, double>, std::uint32_t> ids;

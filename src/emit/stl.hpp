@@ -19,6 +19,12 @@ using TriangleSoup = std::vector<std::array<Vec3, 3>>;
 /// Parses binary or ASCII STL; nullopt if it is neither.
 std::optional<TriangleSoup> parseStl(std::string_view bytes);
 
+/// A binary STL with its facets in one order: each facet's corners turned (keeping their
+/// order round the facet) to start at the least, facets sorted, attribute bytes zeroed.
+/// openscad 2021.01 writes the same mesh's facets in an order that changes from run to run;
+/// this makes the same input give the same bytes. nullopt if it is not binary STL.
+std::optional<std::string> canonicalBinaryStl(std::string_view bytes);
+
 struct MeshCheck {
     std::size_t vertices = 0, edges = 0, triangles = 0; // after welding equal positions
     std::size_t openEdges = 0; // edges not in exactly two triangles, in opposite directions
