@@ -58,12 +58,14 @@ target_include_directories(geodome_core PUBLIC src)
 target_link_libraries(geodome_core PRIVATE geodome::options)
 
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
-add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/frame_mesh.cpp
+add_library(geodome_fab src/fab/analysis.cpp src/fab/cutlist.cpp src/fab/dome.cpp src/fab/frame_mesh.cpp
   src/fab/layout.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp
   src/fab/detail/shelter.cpp)
 add_library(geodome::fab ALIAS geodome_fab)
 find_package(Threads REQUIRED)
-target_link_libraries(geodome_fab PUBLIC geodome::core Threads::Threads PRIVATE geodome::options)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(geodome_fab PUBLIC geodome::core Threads::Threads PRIVATE geodome::options
+  Eigen3::Eigen)
 
 # templates/ built into the program (emit/templates.hpp reads them).
 file(GLOB GEODOME_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.scad
@@ -76,7 +78,7 @@ add_custom_command(OUTPUT ${GEODOME_EMBEDDED}
   COMMENT "Embedding templates/")
 
 # Emitters: text formats built from the core's and the fabrication layer's data.
-add_library(geodome_emit src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp src/emit/file_names.cpp
+add_library(geodome_emit src/emit/analysis_writer.cpp src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp src/emit/file_names.cpp
   src/emit/scad_project.cpp src/emit/stl.cpp src/emit/svg_writer.cpp src/emit/templates.cpp
   ${GEODOME_EMBEDDED})
 target_include_directories(geodome_emit PUBLIC src)
@@ -86,7 +88,7 @@ target_link_libraries(geodome_emit PUBLIC geodome::core geodome::fab nlohmann_js
 
 # The command line: one file per command (src/cli/), in a library the fuzz targets link too.
 find_package(OpenSSL REQUIRED) # SHA-256 for the build manifest
-set(GEODOME_CLI_SOURCES src/cli/args.cpp src/cli/build.cpp src/cli/build_folder.cpp
+set(GEODOME_CLI_SOURCES src/cli/analyze.cpp src/cli/args.cpp src/cli/build.cpp src/cli/build_folder.cpp
   src/cli/cutlist.cpp src/cli/export.cpp src/cli/info.cpp src/cli/interrupt.cpp
   src/cli/manifest.cpp src/cli/openscad_runner.cpp src/cli/output_file.cpp src/cli/render.cpp)
 add_library(geodome_cli STATIC ${GEODOME_CLI_SOURCES})

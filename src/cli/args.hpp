@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace geodome::cli {
 
@@ -80,6 +81,25 @@ struct RenderArgs {
     RenderOptions options() const;
 };
 
+/// --section, --material, --load (repeatable), --joints, --safety: a structural analysis.
+struct AnalysisArgs {
+    std::string section, material, joints = "pinned", safety = "1";
+    std::vector<std::string> loads;
+
+    void addTo(CLI::App* cmd, bool required);
+    bool given() const { return !loads.empty(); }
+    AnalysisOptions options() const;
+    std::vector<LoadCase> cases() const;
+};
+
+/// The analysis of a dome as built: one result per --load case. Throws Mechanism.
+struct Analysis {
+    StructuralModel model;
+    AnalysisOptions options;
+    std::vector<CaseResult> cases;
+};
+Analysis analyze(const Dome& dome, const CutList& cutList, const AnalysisArgs& a);
+
 /// Creates dir (and its parents) if needed; throws OutputError if it is not a writable folder.
 std::filesystem::path makeFolder(const std::string& dir);
 
@@ -91,5 +111,6 @@ Command addInfoCommand(CLI::App& app);
 Command addCutlistCommand(CLI::App& app);
 Command addBuildCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
+Command addAnalyzeCommand(CLI::App& app);
 
 } // namespace geodome::cli

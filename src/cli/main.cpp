@@ -20,16 +20,24 @@
 namespace geodome::cli {
 namespace {
 
-enum Exit { kOk = 0, kInternal = 1, kBadInput = 2, kTooLarge = 3, kOutput = 4, kTool = 5 };
+enum Exit {
+    kOk = 0,
+    kInternal = 1,
+    kBadInput = 2,
+    kTooLarge = 3,
+    kOutput = 4,
+    kTool = 5,
+    kMechanism = 6
+};
 
 int run(int argc, char** argv) {
     CLI::App app{"geodome: geodesic domes and Goldberg polyhedra, GD(m,n) and GP(m,n), for "
                  "makers"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "geodome " GEODOME_VERSION);
-    const std::vector<Command> commands{addExportCommand(app), addInfoCommand(app),
+    const std::vector<Command> commands{addExportCommand(app),  addInfoCommand(app),
                                         addCutlistCommand(app), addBuildCommand(app),
-                                        addRenderCommand(app)};
+                                        addRenderCommand(app),  addAnalyzeCommand(app)};
     std::string names;
     for (const Command& c : commands) {
         names += (names.empty() ? "" : ", ") + c.app->get_name();
@@ -93,6 +101,8 @@ int main(int argc, char** argv) {
         return fail(kBadInput, std::string(e.what()) + " (see geodome --help)");
     } catch (const geodome::Error& e) {
         return fail(e.code() == geodome::ErrorCode::TooLarge ? kTooLarge : kBadInput, e.what());
+    } catch (const geodome::Mechanism& e) {
+        return fail(kMechanism, e.what());
     } catch (const OutputError& e) {
         return fail(kOutput, e.what());
     } catch (const ToolError& e) {

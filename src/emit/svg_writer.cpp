@@ -489,4 +489,94 @@ SvgFile footingSvg(const CutListView& v, const SheetOptions& o) {
                       {"DASH", "3,2"}})};
 }
 
+SvgFile forcesSvg(const AnalysisView& v, const SheetOptions& o) {
+    const StructuralModel& m = v.model;
+    const AnalysisSummary sum = summarize(v);
+    const CaseResult& c = v.cases[sum.worstCase];
+    const double W = o.width * millimetresPer(v.dome.units),
+                 H = o.height * millimetresPer(v.dome.units);
+    const double legendW = std::min(0.3 * W, 90.0), pad = 0.04 * std::min(W, H);
+    // The schematic's map: distance from the centre is the angle from the top.
+    std::vector<Vec2> at(m.nodes.size());
+    double reach = 0;
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+        const Vec3 q = m.nodes[i];
+        const double polar = std::acos(std::clamp(q.z / norm(q), -1.0, 1.0)),
+                     r = std::hypot(q.x, q.y);
+        at[i] = r > 0 ? Vec2{polar * q.x / r, polar * q.y / r} : Vec2{};
+        reach = std::max(reach, norm(at[i]));
+    }
+    const double scale = std::min((W - legendW - 2 * pad) / 2, (H - 2 * pad) / 2) / reach;
+    const double cx = pad + (W - legendW - 2 * pad) / 2, cy = H / 2;
+    auto X = [&](double x) { return num(cx + x * scale); };
+    auto Y = [&](double y) { return num(cy - y * scale); };
+    double biggest = 0;
+    for (double f : c.forces) {
+        biggest = std::max(biggest, std::abs(f));
+    }
+    const double stroke = std::clamp(0.004 * std::min(W, H), 0.3, 2.0);
+    std::string struts, marks, labels, legend;
+    for (std::size_t e = 0; e < m.members.size(); ++e) {
+        const auto [a, b] = m.members[e];
+        const double f = c.forces[e];
+        const double share = biggest > 0 ? std::abs(f) / biggest : 0;
+        struts += fillTemplate(templateText("svg_schematic_strut.in"),
+                               {{"TYPE", m.memberTypes[e]},
+                                {"X1", X(at[a].x)},
+                                {"Y1", Y(at[a].y)},
+                                {"X2", X(at[b].x)},
+                                {"Y2", Y(at[b].y)},
+                                {"COLOR", share < 1e-9 ? "#999999"
+                                          : f < 0      ? "#1f4fd8"
+                                                       : "#d82020"},
+                                {"WIDTH", num(stroke * (0.4 + 3.6 * share))}});
+    }
+    {
+        const auto [a, b] = m.members[sum.worstMember];
+        const Vec2 mid = 0.5 * (at[a] + at[b]);
+        marks += fillTemplate(
+            templateText("svg_schematic_hub.in"),
+            {{"TYPE", "worst"}, {"X", X(mid.x)}, {"Y", Y(mid.y)}, {"R", num(6 * stroke)}});
+        labels += fillTemplate(templateText("svg_schematic_label.in"),
+                               {{"X", X(mid.x)},
+                                {"Y", num(cy - mid.y * scale - 10 * stroke)},
+                                {"SIZE", num(std::clamp(5 * stroke, 1.5, 6.0))},
+                                {"COLOR", "#000000"},
+                                {"TEXT", "worst: " + m.memberTypes[sum.worstMember]}});
+    }
+    const double line = std::clamp(H / 40, 3.0, 8.0);
+    double y = pad;
+    const double lx = W - legendW;
+    auto entry = [&](const std::string& colour, const std::string& words) {
+        legend +=
+            fillTemplate(templateText("svg_schematic_swatch.in"), {{"X", num(lx)},
+                                                                   {"Y", num(y)},
+                                                                   {"W", num(line)},
+                                                                   {"H", num(0.7 * line)},
+                                                                   {"COLOR", colour},
+                                                                   {"TX", num(lx + 1.4 * line)},
+                                                                   {"TY", num(y + 0.35 * line)},
+                                                                   {"TEXT", words}});
+        y += line;
+    };
+    entry("#ffffff", domeTitle(v.dome));
+    entry("#ffffff", "case " + c.name);
+    entry("#1f4fd8", "compression");
+    entry("#d82020", "tension");
+    entry("#ffffff", fmt::format("width by force, largest {:.3g} N", biggest));
+    entry("#ffffff", sum.verdict.substr(0, sum.verdict.find(" (")));
+    entry("#ffffff", sum.verdict.substr(std::min(sum.verdict.size(), sum.verdict.find(" (") + 1)));
+    return {"forces.svg",
+            document("svg_schematic.svg.in", W, H, domeTitle(v.dome) + " strut forces",
+                     "each strut coloured by its axial force under " + c.name +
+                         " (blue compression, red tension), width by magnitude; the worst strut "
+                         "circled",
+                     {{"STRUTS", struts},
+                      {"HUBS", marks},
+                      {"LABELS", labels},
+                      {"LEGEND", legend},
+                      {"HUB_STROKE", num(stroke / 2)},
+                      {"LEGEND_SIZE", num(0.55 * line)}})};
+}
+
 } // namespace geodome

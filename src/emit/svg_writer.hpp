@@ -4,6 +4,7 @@
 // black. All SVG text comes from templates/svg_*; this fills in data.
 #pragma once
 
+#include "analysis_writer.hpp"
 #include "cutlist_writer.hpp"
 #include "fab/fab.hpp"
 
@@ -36,5 +37,10 @@ SvgFile schematicSvg(const CutListView& view, const SheetOptions& sheet);
 /// the centre, the door and a scale bar. Throws Error(InvalidInput) for a whole sphere or a
 /// sheet too small at 1:100.
 SvgFile footingSvg(const CutListView& view, const SheetOptions& sheet);
+
+/// forces.svg: the dome seen from above as the schematic, each strut coloured by its axial
+/// force in the case with the worst strut (blue compression, red tension, width by
+/// magnitude), the worst strut marked, with a legend and the verdict.
+SvgFile forcesSvg(const AnalysisView& view, const SheetOptions& sheet);
 
 } // namespace geodome

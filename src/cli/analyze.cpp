@@ -1,0 +1,127 @@
+// geodome analyze: will the dome as built stand under its loads?
+#include "args.hpp"
+#include "emit/analysis_writer.hpp"
+#include "emit/svg_writer.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+
+namespace geodome::cli {
+
+void AnalysisArgs::addTo(CLI::App* cmd, bool required) {
+    auto* s = cmd->add_option("--section", section,
+                              "strut section: tube:OD,WALL, rod:D, rect:W,H (bare numbers in mm), "
+                              "emt-1/2, emt-3/4, emt-1, 2x2, 2x3, 2x4");
+    auto* m = cmd->add_option("--material", material,
+                              "steel, aluminium, wood, pvc, or E=..,G=..,fy=..,density=..");
+    auto* l = cmd->add_option("--load", loads,
+                              "a load case, parts joined by +: self, snow=P, wind=Q@AZ, point=F "
+                              "(repeat for more cases)");
+    if (required) {
+        s->required();
+        m->required();
+        l->required();
+    }
+    cmd->add_option("--joints", joints,
+                    "pinned (a space truss, the default) or rigid (a space frame of beams)")
+        ->capture_default_str();
+    cmd->add_option("--safety", safety, "factor the utilizations are multiplied by")
+        ->capture_default_str();
+}
+
+AnalysisOptions AnalysisArgs::options() const {
+    if (section.empty() || material.empty()) {
+        throw Error(ErrorCode::InvalidInput, "--load needs a --section and a --material");
+    }
+    AnalysisOptions o;
+    o.section = parseSection(section);
+    o.material = parseMaterial(material);
+    if (joints != "pinned" && joints != "rigid") {
+        throw Error(ErrorCode::InvalidInput,
+                    "--joints must be pinned or rigid: got '" + joints + "'");
+    }
+    o.joints = joints == "rigid" ? Joints::Rigid : Joints::Pinned;
+    double f = 0;
+    const auto* end = safety.data() + safety.size();
+    const auto [ptr, ec] = std::from_chars(safety.data(), end, f);
+    if (ec != std::errc() || ptr != end || !(f >= 1) || !std::isfinite(f)) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--safety must be a number >= 1: got '" + safety + "'");
+    }
+    o.safety = f;
+    return o;
+}
+
+std::vector<LoadCase> AnalysisArgs::cases() const {
+    std::vector<LoadCase> out;
+    for (const std::string& l : loads) {
+        out.push_back(parseLoadCase(l));
+    }
+    return out;
+}
+
+Analysis analyze(const Dome& dome, const CutList& cl, const AnalysisArgs& a) {
+    Analysis r{structuralModel(dome, cl), a.options(), {}};
+    for (const LoadCase& c : a.cases()) {
+        r.cases.push_back(solveCase(r.model, r.options, c));
+    }
+    return r;
+}
+
+namespace {
+
+struct AnalyzeArgs {
+    PolyhedronArgs poly;
+    FabricationArgs fab;
+    AnalysisArgs analysis;
+    std::string json, svg, sheet;
+};
+
+void runAnalyze(const AnalyzeArgs& a) {
+    const Unit units = a.fab.outputUnits(a.poly);
+    // Read every option before the work, so a typo costs no time.
+    const AnalysisOptions checked = a.analysis.options();
+    (void)checked;
+    const std::vector<LoadCase> cases = a.analysis.cases();
+    const auto [sw, sh] = parseSheet(a.sheet.empty() ? "600x400" : a.sheet, units);
+    const Polyhedron p = a.poly.build(units);
+    const Dome dome = makeDome(p, a.fab.dome(units));
+    const CutList cl = makeCutList(dome, a.fab.fabrication(units));
+    const Analysis r = analyze(dome, cl, a.analysis);
+    const CutListView dv{dome, cl, units};
+    const AnalysisView view{dv, r.model, r.options, r.cases};
+    // Both files are made before either is written.
+    const std::string json = a.json.empty() ? "" : analysisJson(view).dump(2) + "\n";
+    SheetOptions sheet;
+    sheet.width = sw;
+    sheet.height = sh;
+    sheet.units = units;
+    const std::string svg = a.svg.empty() ? "" : forcesSvg(view, sheet).text;
+    if (!a.json.empty()) {
+        writeText(a.json, json);
+    }
+    if (!a.svg.empty()) {
+        writeText(a.svg, svg);
+    }
+    fmt::print("{}", analysisReport(view));
+}
+
+} // namespace
+
+Command addAnalyzeCommand(CLI::App& app) {
+    auto a = std::make_shared<AnalyzeArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "analyze", "check that the dome as built stands: strut forces, utilization, deflection "
+                   "and reactions under each load case");
+    a->poly.addTo(cmd);
+    a->fab.addTo(cmd);
+    a->analysis.addTo(cmd, true);
+    cmd->add_option("--json", a->json, "also write the analysis as JSON (geodome.analysis/1)");
+    cmd->add_option("--svg", a->svg, "also write the force map as SVG");
+    cmd->add_option("--sheet", a->sheet, "the force map's page, WxH (default 600x400 mm)");
+    return {cmd, [a] { runAnalyze(*a); }};
+}
+
+} // namespace geodome::cli

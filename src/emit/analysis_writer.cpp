@@ -1,0 +1,244 @@
+#include "analysis_writer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+
+namespace geodome {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json xyz(Vec3 v) {
+    return Json::array({v.x, v.y, v.z});
+}
+
+// Per strut type over all cases: the largest tension and compression and utilization.
+struct TypeSummary {
+    double tension = 0, compression = 0, utilization = 0;
+    std::string mode;
+};
+
+std::map<std::string, TypeSummary> strutSummary(const AnalysisView& v) {
+    std::map<std::string, TypeSummary> out;
+    for (const std::string& t : v.model.memberTypes) {
+        out[t];
+    }
+    for (const CaseResult& c : v.cases) {
+        for (std::size_t e = 0; e < c.forces.size(); ++e) {
+            TypeSummary& s = out[v.model.memberTypes[e]];
+            s.tension = std::max(s.tension, c.forces[e]);
+            s.compression = std::max(s.compression, -c.forces[e]);
+            if (c.utilization[e] > s.utilization) {
+                s.utilization = c.utilization[e];
+                s.mode = c.modes[e];
+            }
+        }
+    }
+    return out;
+}
+
+// Per hub type: the largest axial force in a strut at a hub of that type (a socket's load).
+std::map<std::string, double> hubSummary(const AnalysisView& v) {
+    std::map<std::string, double> out;
+    for (const std::string& t : v.model.nodeTypes) {
+        out[t];
+    }
+    for (const CaseResult& c : v.cases) {
+        for (std::size_t e = 0; e < c.forces.size(); ++e) {
+            for (std::uint32_t node : v.model.members[e]) {
+                double& f = out[v.model.nodeTypes[node]];
+                f = std::max(f, std::abs(c.forces[e]));
+            }
+        }
+    }
+    return out;
+}
+
+// Type names in cut-list order (A, B, ..., Z, AA; H1, H2, ..., H10).
+template <class Map> std::vector<std::string> ordered(const Map& m) {
+    std::vector<std::string> k;
+    for (const auto& [name, value] : m) {
+        k.push_back(name);
+    }
+    std::sort(k.begin(), k.end(), [](const std::string& a, const std::string& b) {
+        return a.size() != b.size() ? a.size() < b.size() : a < b;
+    });
+    return k;
+}
+
+} // namespace
+
+AnalysisSummary summarize(const AnalysisView& v) {
+    AnalysisSummary s;
+    s.worstUtilization = -1;
+    for (std::size_t c = 0; c < v.cases.size(); ++c) {
+        const CaseResult& r = v.cases[c];
+        for (std::size_t e = 0; e < r.utilization.size(); ++e) {
+            if (r.utilization[e] > s.worstUtilization) {
+                s.worstUtilization = r.utilization[e];
+                s.worstCase = c;
+                s.worstMember = e;
+            }
+        }
+        for (std::size_t n = 0; n < r.displacements.size(); ++n) {
+            if (norm(r.displacements[n]) > s.deflection) {
+                s.deflection = norm(r.displacements[n]);
+                s.deflectionCase = c;
+                s.deflectionNode = n;
+            }
+        }
+    }
+    const CaseResult& r = v.cases[s.worstCase];
+    const auto [a, b] = v.model.members[s.worstMember];
+    s.verdict = fmt::format("{}: worst utilization {:.2f} (strut {} at hubs {}-{}, {}{})",
+                            s.worstUtilization <= 1.0 ? "OK" : "FAILS", s.worstUtilization,
+                            v.model.memberTypes[s.worstMember], a, b, r.modes[s.worstMember],
+                            v.cases.size() > 1 ? ", under " + r.name : "");
+    return s;
+}
+
+std::string analysisReport(const AnalysisView& v) {
+    const Section& sec = v.options.section;
+    const Material& mat = v.options.material;
+    const bool rigid = v.options.joints == Joints::Rigid;
+    std::string s;
+    s += fmt::format("analysis: {}, {} hubs, {} struts, {} supports (the ground hubs, held in x, "
+                     "y and z{})\n",
+                     rigid ? "space frame (rigid joints)" : "space truss (pinned joints)",
+                     v.model.nodes.size(), v.model.members.size(), v.model.supports.size(),
+                     rigid ? " and bolted against turning" : "");
+    std::string dims;
+    for (double d : sec.dims) {
+        dims += fmt::format("{}{:.4g} mm", dims.empty() ? "" : " x ", d * 1000);
+    }
+    s += fmt::format("section {} ({} {}): A = {:.4g} mm^2, I = {:.4g} mm^4 (least), J = {:.4g} "
+                     "mm^4\n",
+                     sec.text, sec.shape, dims, sec.area * 1e6, sec.minI() * 1e12, sec.J * 1e12);
+    s += fmt::format("material {}: E = {:.4g} GPa, G = {:.4g} GPa, fy = {:.4g} MPa, density {:.4g} "
+                     "kg/m^3; safety factor {:.4g}\n",
+                     mat.name, mat.E / 1e9, mat.G / 1e9, mat.fy / 1e6, mat.density,
+                     v.options.safety);
+    bool wind = false;
+    for (const CaseResult& c : v.cases) {
+        wind = wind || c.name.find("wind") != std::string::npos;
+    }
+    if (wind) {
+        s += "wind: a simplified pressure model (Q on each windward panel, along its normal), "
+             "not a building-code wind analysis\n";
+    }
+    for (const CaseResult& c : v.cases) {
+        s += fmt::format("\ncase {}: loads sum to ({:.4g}, {:.4g}, {:.4g}) N; the reactions "
+                         "balance them to {:.1e}\n",
+                         c.name, c.loadSum.x, c.loadSum.y, c.loadSum.z, c.equilibrium);
+    }
+    const auto struts = strutSummary(v);
+    s += fmt::format("\nSTRUT TYPES (over all cases; N, tension positive)\n{:<5}{:>14}{:>14}{:>"
+                     "13}  {}\n",
+                     "type", "tension", "compression", "utilization", "governs");
+    for (const std::string& t : ordered(struts)) {
+        const TypeSummary& x = struts.at(t);
+        s += fmt::format("{:<5}{:>14.1f}{:>14.1f}{:>13.3f}  {}\n", t, x.tension, x.compression,
+                         x.utilization, x.mode);
+    }
+    const auto hubs = hubSummary(v);
+    s += fmt::format("\nHUB TYPES (the largest strut force at a hub: what a socket must hold)\n");
+    for (const std::string& t : ordered(hubs)) {
+        s += fmt::format("{:<5}{:>14.1f} N\n", t, hubs.at(t));
+    }
+    const AnalysisSummary sum = summarize(v);
+    s += fmt::format("\nlargest deflection {:.3f} mm at hub {}{}\n", sum.deflection * 1000,
+                     sum.deflectionNode,
+                     v.cases.size() > 1 ? " under " + v.cases[sum.deflectionCase].name : "");
+    s += sum.verdict + "\n";
+    return s;
+}
+
+Json analysisJson(const AnalysisView& v) {
+    const StructuralModel& m = v.model;
+    const Section& sec = v.options.section;
+    const Material& mat = v.options.material;
+    Json j;
+    j["schema"] = "geodome.analysis/1";
+    j["units"] = {{"length", "m"}, {"force", "N"}, {"stress", "Pa"}, {"density", "kg/m3"}};
+    j["joints"] = v.options.joints == Joints::Rigid ? "rigid" : "pinned";
+    j["safety"] = v.options.safety;
+    j["section"] = {{"name", sec.text}, {"shape", sec.shape}, {"dims", sec.dims},
+                    {"area", sec.area}, {"I", sec.minI()},    {"Iy", sec.Iy},
+                    {"Iz", sec.Iz},     {"J", sec.J}};
+    j["material"] = {
+        {"name", mat.name}, {"E", mat.E}, {"G", mat.G}, {"fy", mat.fy}, {"density", mat.density}};
+    Json nodes = Json::array(), members = Json::array(), panels = Json::array();
+    for (const Vec3& q : m.nodes) {
+        nodes.push_back(xyz(q));
+    }
+    for (const auto& [a, b] : m.members) {
+        members.push_back({a, b});
+    }
+    for (const auto& p : m.panels) {
+        panels.push_back(p);
+    }
+    j["nodes"] = std::move(nodes);
+    j["members"] = std::move(members);
+    j["strutTypes"] = m.memberTypes;
+    j["hubTypes"] = m.nodeTypes;
+    j["panels"] = std::move(panels);
+    j["supports"] = m.supports;
+    Json cases = Json::array();
+    for (const CaseResult& c : v.cases) {
+        Json loads = Json::array(), disp = Json::array(), reactions = Json::array();
+        for (const Vec3& f : c.loads) {
+            loads.push_back(xyz(f));
+        }
+        for (const Vec3& u : c.displacements) {
+            disp.push_back(xyz(u));
+        }
+        for (const Vec3& r : c.reactions) {
+            reactions.push_back(xyz(r));
+        }
+        cases.push_back({{"name", c.name},
+                         {"loads", std::move(loads)},
+                         {"forces", c.forces},
+                         {"moments", c.moments},
+                         {"displacements", std::move(disp)},
+                         {"reactions", std::move(reactions)},
+                         {"utilization", c.utilization},
+                         {"governs", c.modes},
+                         {"loadSum", xyz(c.loadSum)},
+                         {"reactionSum", xyz(c.reactionSum)},
+                         {"equilibrium", c.equilibrium}});
+    }
+    j["cases"] = std::move(cases);
+    Json st = Json::array(), ht = Json::array();
+    const auto struts = strutSummary(v);
+    for (const std::string& t : ordered(struts)) {
+        const TypeSummary& x = struts.at(t);
+        st.push_back({{"type", t},
+                      {"maxTension", x.tension},
+                      {"maxCompression", x.compression},
+                      {"utilization", x.utilization},
+                      {"governs", x.mode}});
+    }
+    const auto hubs = hubSummary(v);
+    for (const std::string& t : ordered(hubs)) {
+        ht.push_back({{"type", t}, {"maxStrutForce", hubs.at(t)}});
+    }
+    j["strutTypeSummary"] = std::move(st);
+    j["hubTypeSummary"] = std::move(ht);
+    const AnalysisSummary s = summarize(v);
+    j["worst"] = {{"case", v.cases[s.worstCase].name},
+                  {"member", s.worstMember},
+                  {"hubs", m.members[s.worstMember]},
+                  {"type", m.memberTypes[s.worstMember]},
+                  {"utilization", s.worstUtilization},
+                  {"governs", v.cases[s.worstCase].modes[s.worstMember]}};
+    j["maxDisplacement"] = {{"case", v.cases[s.deflectionCase].name},
+                            {"node", s.deflectionNode},
+                            {"value", s.deflection}};
+    j["ok"] = s.worstUtilization <= 1.0;
+    j["verdict"] = s.verdict;
+    return j;
+}
+
+} // namespace geodome

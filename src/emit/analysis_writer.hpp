@@ -1,0 +1,33 @@
+// The structural analysis as a report for people, as JSON (schema geodome.analysis/1,
+// schema/analysis.schema.json, SI units) and, in svg_writer.hpp, as a force map.
+#pragma once
+
+#include "cutlist_writer.hpp"
+
+#include <string>
+#include <vector>
+
+namespace geodome {
+
+struct AnalysisView {
+    const CutListView& dome;
+    const StructuralModel& model;
+    const AnalysisOptions& options;
+    const std::vector<CaseResult>& cases;
+};
+
+/// Over every case: the worst member and the largest deflection.
+struct AnalysisSummary {
+    std::size_t worstCase = 0, worstMember = 0;
+    double worstUtilization = 0;
+    std::size_t deflectionCase = 0, deflectionNode = 0;
+    double deflection = 0;
+    /// "OK: worst utilization 0.41 (strut C at hubs 12-31, compression, buckling)"
+    std::string verdict;
+};
+AnalysisSummary summarize(const AnalysisView& v);
+
+std::string analysisReport(const AnalysisView& v);
+nlohmann::ordered_json analysisJson(const AnalysisView& v);
+
+} // namespace geodome

@@ -1,0 +1,597 @@
+#include "analysis.hpp"
+
+#include "core/error.hpp"
+#include "core/measure.hpp"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseQR>
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <utility>
+
+namespace geodome {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Error bad(const std::string& what) {
+    return Error(ErrorCode::InvalidInput, what);
+}
+
+// A number followed by one of the suffixes (or none: `bare`); SI value, or nullopt.
+std::optional<double> quantity(std::string_view text,
+                               const std::vector<std::pair<std::string_view, double>>& units,
+                               double bare) {
+    double v = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+    if (ec != std::errc() || !std::isfinite(v)) {
+        return std::nullopt;
+    }
+    const std::string_view suffix(ptr, static_cast<std::size_t>(end - ptr));
+    if (suffix.empty()) {
+        return v * bare;
+    }
+    for (const auto& [name, factor] : units) {
+        if (suffix == name) {
+            return v * factor;
+        }
+    }
+    return std::nullopt;
+}
+
+const std::vector<std::pair<std::string_view, double>> kLengths{
+    {"mm", 1e-3}, {"cm", 1e-2}, {"m", 1.0}, {"in", 0.0254}, {"ft", 0.3048}};
+const std::vector<std::pair<std::string_view, double>> kPressures{
+    {"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}, {"psf", 47.880258980335840}};
+const std::vector<std::pair<std::string_view, double>> kForces{
+    {"N", 1.0}, {"kN", 1e3}, {"lbf", 4.4482216152605}};
+
+std::vector<std::string_view> split(std::string_view s, char by) {
+    std::vector<std::string_view> out;
+    std::size_t at = 0;
+    while (true) {
+        const std::size_t next = s.find(by, at);
+        out.push_back(s.substr(at, next == std::string_view::npos ? next : next - at));
+        if (next == std::string_view::npos) {
+            return out;
+        }
+        at = next + 1;
+    }
+}
+
+Section tube(double od, double wall) {
+    Section s;
+    s.shape = "tube";
+    s.dims = {od, wall};
+    const double id = od - 2 * wall;
+    s.area = kPi / 4 * (od * od - id * id);
+    s.Iy = s.Iz = kPi / 64 * (std::pow(od, 4) - std::pow(id, 4));
+    s.J = 2 * s.Iy;
+    s.Wy = s.Wz = s.Iy / (od / 2);
+    return s;
+}
+
+Section rod(double d) {
+    Section s;
+    s.shape = "rod";
+    s.dims = {d};
+    s.area = kPi / 4 * d * d;
+    s.Iy = s.Iz = kPi / 64 * std::pow(d, 4);
+    s.J = 2 * s.Iy;
+    s.Wy = s.Wz = s.Iy / (d / 2);
+    return s;
+}
+
+// W across the strut (local y), H along the dome's radius (local z).
+Section rect(double w, double h) {
+    Section s;
+    s.shape = "rect";
+    s.dims = {w, h};
+    s.area = w * h;
+    s.Iy = w * h * h * h / 12;
+    s.Iz = h * w * w * w / 12;
+    const double a = std::max(w, h), b = std::min(w, h); // Saint-Venant torsion constant
+    s.J = a * b * b * b * (1.0 / 3 - 0.21 * (b / a) * (1 - std::pow(b / a, 4) / 12));
+    s.Wy = s.Iy / (h / 2);
+    s.Wz = s.Iz / (w / 2);
+    return s;
+}
+
+// Triangle-free normal and area of a planar (or nearly) polygon: Newell's method.
+std::pair<Vec3, double> normalAndArea(const StructuralModel& m,
+                                      const std::vector<std::uint32_t>& f) {
+    Vec3 n{};
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        const Vec3 a = m.nodes[f[i]], b = m.nodes[f[(i + 1) % f.size()]];
+        n = n + cross(a, b);
+    }
+    const double twice = norm(n);
+    return {twice > 0 ? n / twice : n, twice / 2};
+}
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+// A member's local axes (rows): x along a -> b, z toward the dome's radius at its middle.
+std::array<Vec3, 3> memberAxes(Vec3 a, Vec3 b) {
+    const Vec3 x = normalized(b - a);
+    Vec3 r = a + b;
+    if (norm(r - dot(r, x) * x) < 1e-9 * norm(b - a)) {
+        r = std::abs(x.z) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
+    }
+    const Vec3 z = normalized(r - dot(r, x) * x);
+    return {x, cross(z, x), z};
+}
+
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+
+Mat12 beamLocal(const Section& s, const Material& mat, double L) {
+    Mat12 k = Mat12::Zero();
+    const double E = mat.E, ea = E * s.area / L, gj = mat.G * s.J / L;
+    const double z12 = 12 * E * s.Iz / (L * L * L), z6 = 6 * E * s.Iz / (L * L),
+                 z4 = 4 * E * s.Iz / L, z2 = 2 * E * s.Iz / L;
+    const double y12 = 12 * E * s.Iy / (L * L * L), y6 = 6 * E * s.Iy / (L * L),
+                 y4 = 4 * E * s.Iy / L, y2 = 2 * E * s.Iy / L;
+    auto set = [&](int i, int j, double v) { k(i, j) = k(j, i) = v; };
+    set(0, 0, ea), set(0, 6, -ea), set(6, 6, ea);
+    set(3, 3, gj), set(3, 9, -gj), set(9, 9, gj);
+    // v, theta_z (bending in x-y, Iz)
+    set(1, 1, z12), set(1, 5, z6), set(1, 7, -z12), set(1, 11, z6);
+    set(5, 5, z4), set(5, 7, -z6), set(5, 11, z2);
+    set(7, 7, z12), set(7, 11, -z6), set(11, 11, z4);
+    // w, theta_y (bending in x-z, Iy)
+    set(2, 2, y12), set(2, 4, -y6), set(2, 8, -y12), set(2, 10, -y6);
+    set(4, 4, y4), set(4, 8, y6), set(4, 10, y2);
+    set(8, 8, y12), set(8, 10, y6), set(10, 10, y4);
+    return k;
+}
+
+Mat12 rotation12(const std::array<Vec3, 3>& ax) {
+    Mat12 t = Mat12::Zero();
+    for (int b = 0; b < 4; ++b) {
+        for (int r = 0; r < 3; ++r) {
+            const Vec3 a = ax[static_cast<std::size_t>(r)];
+            t(3 * b + r, 3 * b + 0) = a.x;
+            t(3 * b + r, 3 * b + 1) = a.y;
+            t(3 * b + r, 3 * b + 2) = a.z;
+        }
+    }
+    return t;
+}
+
+} // namespace
+
+Section parseSection(std::string_view text) {
+    const std::string t(text);
+    Section s;
+    if (t == "emt-1/2") { // ANSI C80.3 trade size 1/2: OD 0.706 in, wall 0.042 in
+        s = tube(0.706 * 0.0254, 0.042 * 0.0254);
+    } else if (t == "emt-3/4") { // OD 0.922 in, wall 0.049 in
+        s = tube(0.922 * 0.0254, 0.049 * 0.0254);
+    } else if (t == "emt-1") { // OD 1.163 in, wall 0.057 in
+        s = tube(1.163 * 0.0254, 0.057 * 0.0254);
+    } else if (t == "2x2") { // dressed 1.5 x 1.5 in
+        s = rect(1.5 * 0.0254, 1.5 * 0.0254);
+    } else if (t == "2x3") { // 1.5 x 2.5 in, the depth along the radius
+        s = rect(1.5 * 0.0254, 2.5 * 0.0254);
+    } else if (t == "2x4") { // 1.5 x 3.5 in
+        s = rect(1.5 * 0.0254, 3.5 * 0.0254);
+    } else {
+        const std::size_t colon = t.find(':');
+        const std::string shape = t.substr(0, colon);
+        std::vector<double> v;
+        if (colon != std::string::npos) {
+            for (std::string_view part : split(std::string_view(t).substr(colon + 1), ',')) {
+                const auto q = quantity(part, kLengths, 1e-3);
+                if (!q || !(*q > 0)) {
+                    throw bad("--section " + t + ": '" + std::string(part) +
+                              "' is not a length > 0 (like 25mm or 1in; a bare number is mm)");
+                }
+                v.push_back(*q);
+            }
+        }
+        if (shape == "tube" && v.size() == 2) {
+            if (v[1] * 2 >= v[0]) {
+                throw bad("--section " + t +
+                          ": the wall is as thick as the tube's radius or "
+                          "more; use rod:D for a solid bar");
+            }
+            s = tube(v[0], v[1]);
+        } else if (shape == "rod" && v.size() == 1) {
+            s = rod(v[0]);
+        } else if (shape == "rect" && v.size() == 2) {
+            s = rect(v[0], v[1]);
+        } else {
+            throw bad("--section must be tube:OD,WALL, rod:D, rect:W,H, emt-1/2, emt-3/4, emt-1, "
+                      "2x2, 2x3 or 2x4: got '" +
+                      t + "'");
+        }
+    }
+    s.text = t;
+    return s;
+}
+
+Material parseMaterial(std::string_view text) {
+    const std::string t(text);
+    // Typical values, for a first check (state them to the user): structural steel (EMT is
+    // mild steel), 6061-T6 aluminium, softwood along the grain, rigid PVC.
+    static const std::map<std::string, Material> presets{
+        {"steel", {"steel", 200e9, 79.3e9, 250e6, 7850}},
+        {"aluminium", {"aluminium", 68.9e9, 26e9, 240e6, 2700}},
+        {"wood", {"wood", 11e9, 0.69e9, 20e6, 450}},
+        {"pvc", {"pvc", 3.0e9, 1.1e9, 45e6, 1400}},
+    };
+    if (const auto it = presets.find(t); it != presets.end()) {
+        return it->second;
+    }
+    if (t == "aluminum") {
+        return presets.at("aluminium");
+    }
+    Material m{"custom", 0, 0, 0, 0};
+    std::map<std::string, double*> fields{
+        {"E", &m.E}, {"G", &m.G}, {"fy", &m.fy}, {"density", &m.density}};
+    std::map<std::string, bool> seen;
+    for (std::string_view part : split(t, ',')) {
+        const std::size_t eq = part.find('=');
+        const std::string key(part.substr(0, eq));
+        const auto f = fields.find(key);
+        if (eq == std::string_view::npos || f == fields.end() || seen[key]) {
+            throw bad("--material must be steel, aluminium, wood, pvc or "
+                      "E=..,G=..,fy=..,density=..: got '" +
+                      t + "'");
+        }
+        seen[key] = true;
+        const std::string_view value = part.substr(eq + 1);
+        const auto q = key == "density" ? quantity(value, {{"kg/m3", 1.0}}, 1.0)
+                                        : quantity(value, kPressures, 1.0);
+        if (!q || !(*q > 0)) {
+            throw bad("--material " + key + " must be a number > 0" +
+                      (key == "density" ? " in kg/m3" : " in Pa, kPa, MPa or GPa") + ": got '" +
+                      std::string(value) + "'");
+        }
+        *f->second = *q;
+    }
+    if (seen.size() != 4) {
+        throw bad("--material " + t + ": give all of E, G, fy and density");
+    }
+    return m;
+}
+
+LoadCase parseLoadCase(std::string_view text) {
+    LoadCase c;
+    c.name = std::string(text);
+    auto need = [&](bool ok, const std::string& why) {
+        if (!ok) {
+            throw bad("--load " + c.name + ": " + why);
+        }
+    };
+    for (std::string_view part : split(text, '+')) {
+        const std::size_t eq = part.find('=');
+        const std::string_view key = part.substr(0, eq),
+                               value = eq == std::string_view::npos ? "" : part.substr(eq + 1);
+        LoadPart p;
+        if (part == "self") {
+            p.kind = LoadPart::Self;
+        } else if (key == "snow") {
+            p.kind = LoadPart::Snow;
+            const auto q = quantity(value, kPressures, 1.0);
+            need(q && *q >= 0, "snow=P takes a pressure >= 0 in Pa, kPa or psf");
+            p.value = *q;
+        } else if (key == "wind") {
+            p.kind = LoadPart::Wind;
+            const std::size_t at = value.find('@');
+            need(at != std::string_view::npos, "wind=Q@AZ needs an azimuth: wind=0.5kPa@270");
+            const auto q = quantity(value.substr(0, at), kPressures, 1.0);
+            need(q && *q >= 0, "wind=Q@AZ takes a pressure >= 0 in Pa, kPa or psf");
+            const auto az = quantity(value.substr(at + 1), {}, 1.0);
+            need(az.has_value(), "wind=Q@AZ takes the azimuth the wind comes from, in degrees");
+            p.value = *q;
+            p.azimuth = *az;
+        } else if (key == "point") {
+            p.kind = LoadPart::Point;
+            const auto q = quantity(value, kForces, 1.0);
+            need(q && *q >= 0, "point=F takes a force >= 0 in N, kN or lbf");
+            p.value = *q;
+        } else {
+            need(false, "each part is self, snow=P, wind=Q@AZ or point=F, joined by +");
+        }
+        c.parts.push_back(p);
+    }
+    return c;
+}
+
+StructuralModel structuralModel(const Dome& dome, const CutList& cl) {
+    if (dome.groundHubs.empty()) {
+        throw bad("a whole sphere has no support: give a --cut, so the dome stands on its "
+                  "ground hubs");
+    }
+    const BuiltDome b = builtDome(dome, cl);
+    const double metres = millimetresPer(cl.options.units) / 1000;
+    StructuralModel m;
+    for (const Vec3& q : b.mesh.positions) {
+        m.nodes.push_back(metres * q);
+    }
+    m.members = b.edges;
+    m.memberTypes = b.strutTypes;
+    m.nodeTypes = b.hubTypes;
+    for (std::size_t f = 0; f < b.mesh.faceCount(); ++f) {
+        const auto c = b.mesh.face(f);
+        m.panels.emplace_back(c.begin(), c.end());
+    }
+    for (std::uint32_t v : dome.groundHubs) {
+        const auto it = std::lower_bound(dome.hubs.begin(), dome.hubs.end(), v);
+        m.supports.push_back(static_cast<std::uint32_t>(it - dome.hubs.begin()));
+    }
+    std::sort(m.supports.begin(), m.supports.end());
+    return m;
+}
+
+std::vector<Vec3> caseLoads(const StructuralModel& m, const AnalysisOptions& o, const LoadCase& c) {
+    std::vector<Vec3> f(m.nodes.size());
+    for (const LoadPart& p : c.parts) {
+        switch (p.kind) {
+        case LoadPart::Self:
+            for (const auto& [a, b] : m.members) {
+                const double w =
+                    o.material.density * o.section.area * norm(m.nodes[b] - m.nodes[a]) * kGravity;
+                f[a].z -= w / 2;
+                f[b].z -= w / 2;
+            }
+            break;
+        case LoadPart::Snow:
+        case LoadPart::Wind: {
+            const double az = p.azimuth * kPi / 180;
+            const Vec3 s{std::cos(az), std::sin(az), 0};
+            for (const auto& panel : m.panels) {
+                const auto [n, area] = normalAndArea(m, panel);
+                Vec3 force{};
+                if (p.kind == LoadPart::Snow && n.z > 0) {
+                    force = {0, 0, -p.value * area * n.z};
+                } else if (p.kind == LoadPart::Wind && dot(n, s) > 0) {
+                    force = (-p.value * area * dot(n, s)) * n;
+                }
+                for (std::uint32_t v : panel) {
+                    f[v] = f[v] + force / static_cast<double>(panel.size());
+                }
+            }
+            break;
+        }
+        case LoadPart::Point: {
+            std::uint32_t top = 0;
+            for (std::uint32_t v = 1; v < m.nodes.size(); ++v) {
+                if (m.nodes[v].z > m.nodes[top].z) {
+                    top = v;
+                }
+            }
+            f[top].z -= p.value;
+            break;
+        }
+        }
+    }
+    return f;
+}
+
+CaseResult solveCase(const StructuralModel& m, const AnalysisOptions& o, const LoadCase& c) {
+    const bool rigid = o.joints == Joints::Rigid;
+    const int per = rigid ? 6 : 3; // degrees of freedom per node
+    const std::size_t n = m.nodes.size();
+    CaseResult r;
+    r.name = c.name;
+    r.loads = caseLoads(m, o, c);
+
+    // Free degrees of freedom get equation numbers; supports hold their translations (and,
+    // with rigid joints, their rotations: a frame's feet are bolted down).
+    std::vector<std::int64_t> eq(n * static_cast<std::size_t>(per), -1);
+    std::vector<std::uint8_t> held(n, 0);
+    for (std::uint32_t s : m.supports) {
+        held[s] = 1;
+    }
+    std::int64_t free = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+        for (int d = 0; d < per; ++d) {
+            if (!held[v]) {
+                eq[v * static_cast<std::size_t>(per) + static_cast<std::size_t>(d)] = free++;
+            }
+        }
+    }
+    // Element matrices in global axes, kept to recover member forces.
+    std::vector<Mat12> local(m.members.size()), toLocal(m.members.size());
+    Triplets trips;
+    trips.reserve(m.members.size() * static_cast<std::size_t>(per * per * 4));
+    for (std::size_t e = 0; e < m.members.size(); ++e) {
+        const auto [a, b] = m.members[e];
+        const double L = norm(m.nodes[b] - m.nodes[a]);
+        const auto ax = memberAxes(m.nodes[a], m.nodes[b]);
+        Mat12 kl;
+        if (rigid) {
+            kl = beamLocal(o.section, o.material, L);
+        } else {
+            kl = Mat12::Zero();
+            const double ea = o.material.E * o.section.area / L;
+            kl(0, 0) = kl(6, 6) = ea;
+            kl(0, 6) = kl(6, 0) = -ea;
+        }
+        local[e] = kl;
+        toLocal[e] = rotation12(ax);
+        const Mat12 kg = toLocal[e].transpose() * kl * toLocal[e];
+        // Global rows: node a's 6 then node b's 6; a truss uses the 3 translations of each.
+        auto dof = [&](int i) -> std::int64_t {
+            const int node = i / 6, d = i % 6;
+            if (d >= per) {
+                return -1;
+            }
+            const std::uint32_t v = node == 0 ? a : b;
+            return eq[v * static_cast<std::size_t>(per) + static_cast<std::size_t>(d)];
+        };
+        for (int i = 0; i < 12; ++i) {
+            const std::int64_t gi = dof(i);
+            if (gi < 0) {
+                continue;
+            }
+            for (int j = 0; j < 12; ++j) {
+                const std::int64_t gj = dof(j);
+                if (gj >= 0 && kg(i, j) != 0) {
+                    trips.emplace_back(static_cast<int>(gi), static_cast<int>(gj), kg(i, j));
+                }
+            }
+        }
+    }
+    SparseMatrix K(static_cast<Eigen::Index>(free), static_cast<Eigen::Index>(free));
+    K.setFromTriplets(trips.begin(), trips.end());
+    Eigen::VectorXd F = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(free));
+    for (std::size_t v = 0; v < n; ++v) {
+        const Vec3 f = r.loads[v];
+        const double xyz[3] = {f.x, f.y, f.z};
+        for (int d = 0; d < 3; ++d) {
+            const std::int64_t g =
+                eq[v * static_cast<std::size_t>(per) + static_cast<std::size_t>(d)];
+            if (g >= 0) {
+                F(static_cast<Eigen::Index>(g)) = xyz[d];
+            }
+        }
+    }
+
+    Eigen::VectorXd U = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(free));
+    if (free > 0) {
+        Eigen::SimplicialLDLT<SparseMatrix> ldlt(K);
+        // A free motion shows as a pivot that is zero to rounding: count them and name the
+        // hubs whose degrees of freedom they are.
+        const Eigen::VectorXd D =
+            ldlt.info() == Eigen::Success ? ldlt.vectorD() : Eigen::VectorXd();
+        double biggest = 0;
+        for (Eigen::Index i = 0; i < D.size(); ++i) {
+            biggest = std::max(biggest, std::abs(D(i)));
+        }
+        std::vector<std::uint32_t> nodeOf(static_cast<std::size_t>(free));
+        for (std::size_t k = 0; k < eq.size(); ++k) {
+            if (eq[k] >= 0) {
+                nodeOf[static_cast<std::size_t>(eq[k])] =
+                    static_cast<std::uint32_t>(k / static_cast<std::size_t>(per));
+            }
+        }
+        std::vector<std::uint32_t> moving;
+        std::size_t motions = 0;
+        if (ldlt.info() == Eigen::Success) {
+            const auto& perm = ldlt.permutationP().indices();
+            std::vector<Eigen::Index> original(static_cast<std::size_t>(free));
+            for (Eigen::Index j = 0; j < perm.size(); ++j) {
+                original[static_cast<std::size_t>(perm(j))] = j;
+            }
+            for (Eigen::Index i = 0; i < D.size(); ++i) {
+                if (!(std::abs(D(i)) > 1e-9 * biggest)) {
+                    ++motions;
+                    moving.push_back(
+                        nodeOf[static_cast<std::size_t>(original[static_cast<std::size_t>(i)])]);
+                }
+            }
+        } else {
+            // The factorization broke down: a rank-revealing QR counts the free motions,
+            // and the columns it finds dependent name the hubs.
+            K.makeCompressed();
+            Eigen::SparseQR<SparseMatrix, Eigen::COLAMDOrdering<int>> qr(K);
+            qr.setPivotThreshold(1e-9 * K.coeffs().cwiseAbs().maxCoeff());
+            const auto rank = qr.rank();
+            motions = static_cast<std::size_t>(std::max<Eigen::Index>(1, free - rank));
+            const auto& cols = qr.colsPermutation().indices();
+            for (Eigen::Index i = rank; i < cols.size(); ++i) {
+                moving.push_back(nodeOf[static_cast<std::size_t>(cols(i))]);
+            }
+        }
+        if (motions > 0) {
+            std::sort(moving.begin(), moving.end());
+            moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
+            std::string hubs;
+            for (std::size_t i = 0; i < std::min<std::size_t>(moving.size(), 5); ++i) {
+                hubs += (i ? ", " : "") + std::to_string(moving[i]);
+            }
+            throw Mechanism(
+                "the frame is a mechanism with " + std::string(rigid ? "rigid" : "pinned") +
+                " joints: " + std::to_string(motions) + " free motion" + (motions == 1 ? "" : "s") +
+                (hubs.empty() ? "" : " (hubs " + hubs + " move)") + "; " +
+                (rigid ? "its supports do not hold it"
+                       : "use --joints rigid, or --riser-bracing diagonal for a riser wall"));
+        }
+        U = ldlt.solve(F);
+    }
+
+    auto nodeDofs = [&](std::uint32_t v) {
+        Eigen::Matrix<double, 6, 1> u = Eigen::Matrix<double, 6, 1>::Zero();
+        for (int d = 0; d < per; ++d) {
+            const std::int64_t g =
+                eq[v * static_cast<std::size_t>(per) + static_cast<std::size_t>(d)];
+            if (g >= 0) {
+                u(d) = U(static_cast<Eigen::Index>(g));
+            }
+        }
+        return u;
+    };
+    r.displacements.resize(n);
+    for (std::uint32_t v = 0; v < n; ++v) {
+        const auto u = nodeDofs(v);
+        r.displacements[v] = {u(0), u(1), u(2)};
+    }
+    // Member end forces; what each member does to its nodes gives the reactions.
+    std::vector<Vec3> internal(n);
+    const double A = o.section.area, fy = o.material.fy;
+    for (std::size_t e = 0; e < m.members.size(); ++e) {
+        const auto [a, b] = m.members[e];
+        Eigen::Matrix<double, 12, 1> ue;
+        ue << nodeDofs(a), nodeDofs(b);
+        const Eigen::Matrix<double, 12, 1> fl = local[e] * (toLocal[e] * ue);
+        const Eigen::Matrix<double, 12, 1> fg = toLocal[e].transpose() * fl;
+        internal[a] = internal[a] + Vec3{fg(0), fg(1), fg(2)};
+        internal[b] = internal[b] + Vec3{fg(6), fg(7), fg(8)};
+        const double N = fl(6), L = norm(m.nodes[b] - m.nodes[a]);
+        r.forces.push_back(N);
+        double bend = 0, moment = 0;
+        if (rigid) {
+            for (int end : {0, 6}) {
+                bend = std::max(bend, std::abs(fl(end + 4)) / o.section.Wy +
+                                          std::abs(fl(end + 5)) / o.section.Wz);
+                moment = std::max(moment, std::hypot(fl(end + 4), fl(end + 5)));
+            }
+        }
+        r.moments.push_back(moment);
+        double u = 0;
+        std::string mode;
+        if (N >= 0) {
+            u = N / (A * fy);
+            mode = "tension";
+        } else {
+            const double ncr = kPi * kPi * o.material.E * o.section.minI() / (L * L);
+            const double yield = -N / (A * fy), buckling = -N / ncr;
+            u = std::max(yield, buckling);
+            mode = buckling >= yield ? "compression, buckling" : "compression, yield";
+        }
+        if (rigid) {
+            const double combined = (std::abs(N) / A + bend) / fy;
+            if (combined > u) {
+                u = combined;
+                mode = N >= 0 ? "tension and bending" : "compression and bending";
+            }
+        }
+        r.utilization.push_back(u * o.safety);
+        r.modes.push_back(mode);
+    }
+    for (std::uint32_t s : m.supports) {
+        r.reactions.push_back(internal[s] - r.loads[s]);
+    }
+    for (const Vec3& f : r.loads) {
+        r.loadSum = r.loadSum + f;
+    }
+    for (const Vec3& q : r.reactions) {
+        r.reactionSum = r.reactionSum + q;
+    }
+    double scale = 0;
+    for (const Vec3& f : r.loads) {
+        scale += norm(f);
+    }
+    r.equilibrium = scale > 0 ? norm(r.loadSum + r.reactionSum) / scale : 0.0;
+    return r;
+}
+
+} // namespace geodome
