@@ -2,6 +2,7 @@
 // --stl its rendered parts.
 #include "args.hpp"
 #include "build_folder.hpp"
+#include "emit/analysis_writer.hpp"
 #include "emit/cutlist_writer.hpp"
 #include "emit/scad_project.hpp"
 #include "emit/svg_writer.hpp"
@@ -29,6 +30,7 @@ struct BuildArgs {
     int frameSides = 16;
     double nodeSize = 1.25;
     RenderArgs render;
+    AnalysisArgs analysis;
 
     void addTo(CLI::App* cmd) {
         poly.addTo(cmd, false); // not with --from
@@ -39,6 +41,7 @@ struct BuildArgs {
                       "replace files edited since geodome wrote them, and files geodome did not "
                       "write");
         fab.addTo(cmd);
+        analysis.addTo(cmd, false);
         cmd->add_option("--strut-diameter", strutDiameter, "outer diameter of the struts")
             ->capture_default_str();
         cmd->add_option("--clearance", clearance, "added to each socket's radius")
@@ -252,8 +255,24 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                        "sheet at 1:100 (set --sheet)";
         }
     }
+    // With --load, the structural check too (a mechanism stops the build before a file).
+    std::vector<ProjectFile> analysisFiles;
+    std::string analysisNote;
+    if (b.analysis.given()) {
+        const Analysis a = analyze(dome, cl, b.analysis);
+        const AnalysisView av{view, a.model, a.options, a.cases};
+        analysisFiles.push_back({"analysis.json", analysisJson(av).dump(2) + "\n"});
+        analysisFiles.push_back({"forces.svg", forcesSvg(av, sheet).text});
+        analysisNote = "\n" + summarize(av).verdict;
+    } else if (!b.analysis.section.empty() || !b.analysis.material.empty()) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--section and --material are for the structural check: add a --load");
+    }
     std::vector<ProjectFile> files = project.files;
     files.push_back({"cutlist.json", cutJson});
+    for (ProjectFile& f : analysisFiles) {
+        files.push_back(std::move(f));
+    }
     if (!dome.groundHubs.empty()) {
         files.push_back({"footing.csv", footingCsv(view)});
     }
@@ -274,6 +293,9 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                "struts end {} {} from hub centres{}\n",
                files.size() + 1, dir.string(), hubs, panels, cl.struts.size(),
                humanLength(fo.hubOffset, units), unitName(units), svgNote);
+    if (!analysisNote.empty()) {
+        fmt::print("analysis.json, forces.svg: {}\n", analysisNote.substr(1));
+    }
     std::fflush(stdout);
     if (plan.stale.size() > 0) {
         fmt::print("removed {} file(s) of the previous build that this one does not make\n",

@@ -376,12 +376,17 @@ std::vector<Vec3> caseLoads(const StructuralModel& m, const AnalysisOptions& o, 
 }
 
 CaseResult solveCase(const StructuralModel& m, const AnalysisOptions& o, const LoadCase& c) {
+    return solveLoads(m, o, c.name, caseLoads(m, o, c));
+}
+
+CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const std::string& name,
+                      std::vector<Vec3> loads) {
     const bool rigid = o.joints == Joints::Rigid;
     const int per = rigid ? 6 : 3; // degrees of freedom per node
     const std::size_t n = m.nodes.size();
     CaseResult r;
-    r.name = c.name;
-    r.loads = caseLoads(m, o, c);
+    r.name = name;
+    r.loads = std::move(loads);
 
     // Free degrees of freedom get equation numbers; supports hold their translations (and,
     // with rigid joints, their rotations: a frame's feet are bolted down).
@@ -530,9 +535,11 @@ CaseResult solveCase(const StructuralModel& m, const AnalysisOptions& o, const L
         return u;
     };
     r.displacements.resize(n);
+    r.rotations.resize(n);
     for (std::uint32_t v = 0; v < n; ++v) {
         const auto u = nodeDofs(v);
         r.displacements[v] = {u(0), u(1), u(2)};
+        r.rotations[v] = {u(3), u(4), u(5)};
     }
     // Member end forces; what each member does to its nodes gives the reactions.
     std::vector<Vec3> internal(n);

@@ -69,6 +69,7 @@ struct CaseResult {
     std::string name;
     std::vector<Vec3> loads;         // per node, N
     std::vector<Vec3> displacements; // per node, m
+    std::vector<Vec3> rotations;     // per node, radians (rigid joints; zero for a truss)
     std::vector<Vec3> reactions;     // per support, N: with the loads there, they balance
     std::vector<double> forces;      // per member, N, tension positive
     std::vector<double> moments;     // per member, the largest end moment, N m (rigid)
@@ -94,5 +95,8 @@ struct AnalysisOptions {
 std::vector<Vec3> caseLoads(const StructuralModel& m, const AnalysisOptions& o, const LoadCase& c);
 /// Solves one case. Throws Mechanism when the frame can move without straining.
 CaseResult solveCase(const StructuralModel& m, const AnalysisOptions& o, const LoadCase& c);
+/// The same for given nodal loads (N, per node).
+CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const std::string& name,
+                      std::vector<Vec3> loads);
 
 } // namespace geodome

@@ -1,0 +1,388 @@
+// The structural check against closed forms (a tripod, a cantilever, a tetrahedron), against
+// a real engine (CalculiX on the 3V 5/8 dome), and against the symmetry and equilibrium any
+// answer must have.
+#include "cli_harness.hpp"
+#include "core/core.hpp"
+#include "fab/fab.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <doctest/doctest.h>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace geodome;
+using namespace geodome::test;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+AnalysisOptions steelRod(double d, Joints joints = Joints::Pinned) {
+    AnalysisOptions o;
+    o.section = parseSection("rod:" + std::to_string(d * 1000) + "mm");
+    o.material = parseMaterial("steel");
+    o.joints = joints;
+    return o;
+}
+
+StructuralModel model(std::vector<Vec3> nodes, std::vector<std::array<std::uint32_t, 2>> members,
+                      std::vector<std::uint32_t> supports) {
+    StructuralModel m;
+    m.nodes = std::move(nodes);
+    m.members = std::move(members);
+    m.memberTypes.assign(m.members.size(), "A");
+    m.nodeTypes.assign(m.nodes.size(), "H1");
+    m.supports = std::move(supports);
+    return m;
+}
+
+} // namespace
+
+TEST_CASE("a tripod under a vertical load: each leg carries F L / (3 h)") {
+    const double h = 1.7, a = 0.9, F = 1234.5;
+    std::vector<Vec3> nodes{{0, 0, h}};
+    for (int i = 0; i < 3; ++i) {
+        nodes.push_back({a * std::cos(2 * kPi * i / 3), a * std::sin(2 * kPi * i / 3), 0});
+    }
+    const StructuralModel m = model(nodes, {{0, 1}, {0, 2}, {0, 3}}, {1, 2, 3});
+    const CaseResult r = solveCase(m, steelRod(0.01), parseLoadCase("point=1234.5N"));
+    const double L = std::hypot(a, h);
+    for (double f : r.forces) {
+        CHECK(f == doctest::Approx(-F * L / (3 * h)).epsilon(1e-12)); // compression
+    }
+    // Each foot takes a third of the load up, and the legs' thrust outward.
+    for (const Vec3& q : r.reactions) {
+        CHECK(q.z == doctest::Approx(F / 3).epsilon(1e-12));
+        CHECK(std::hypot(q.x, q.y) == doctest::Approx(F / 3 * a / h).epsilon(1e-12));
+    }
+    CHECK(r.equilibrium < 1e-12);
+    // The apex sinks by the legs' shortening over the cosine: delta = N L / (E A) / (h / L).
+    const AnalysisOptions o = steelRod(0.01);
+    const double shorten = F * L / (3 * h) * L / (o.material.E * o.section.area);
+    CHECK(-r.displacements[0].z == doctest::Approx(shorten * L / h).epsilon(1e-9));
+}
+
+TEST_CASE("a rigid-jointed cantilever: tip deflection F L^3 / (3 E I), rotation F L^2 / (2 E I)") {
+    const double L = 1.3, F = 250;
+    const AnalysisOptions o = steelRod(0.02, Joints::Rigid);
+    const double EI = o.material.E * o.section.Iy;
+    const StructuralModel m = model({{1, 0, 0}, {1 + L, 0, 0}}, {{0, 1}}, {0});
+    const CaseResult r = solveLoads(m, o, "tip", {{0, 0, 0}, {0, 0, -F}});
+    CHECK(-r.displacements[1].z == doctest::Approx(F * L * L * L / (3 * EI)).epsilon(1e-9));
+    CHECK(std::abs(r.rotations[1].y) == doctest::Approx(F * L * L / (2 * EI)).epsilon(1e-9));
+    CHECK(std::abs(r.displacements[1].x) < 1e-15);
+    // And sideways, in the other bending plane.
+    const CaseResult s = solveLoads(m, o, "side", {{0, 0, 0}, {0, F, 0}});
+    CHECK(s.displacements[1].y == doctest::Approx(F * L * L * L / (3 * EI)).epsilon(1e-9));
+    CHECK(std::abs(s.rotations[1].z) == doctest::Approx(F * L * L / (2 * EI)).epsilon(1e-9));
+    CHECK(r.moments[0] == doctest::Approx(F * L).epsilon(1e-9));
+    // Without the rigid joint it is a mechanism.
+    CHECK_THROWS_AS(solveLoads(m, steelRod(0.02), "tip", {{0, 0, 0}, {0, 0, -F}}), Mechanism);
+}
+
+TEST_CASE("a regular tetrahedron on its base: legs F / sqrt(6) in compression, base unloaded") {
+    const double s = 2.0, F = 900;
+    const double R = s / std::sqrt(3.0), h = s * std::sqrt(2.0 / 3);
+    std::vector<Vec3> nodes{{0, 0, h}};
+    for (int i = 0; i < 3; ++i) {
+        nodes.push_back({R * std::cos(2 * kPi * i / 3), R * std::sin(2 * kPi * i / 3), 0});
+    }
+    const StructuralModel m =
+        model(nodes, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {2, 3}, {1, 3}}, {1, 2, 3});
+    const CaseResult r = solveCase(m, steelRod(0.015), parseLoadCase("point=900"));
+    for (int e = 0; e < 3; ++e) {
+        CHECK(r.forces[static_cast<std::size_t>(e)] ==
+              doctest::Approx(-F / std::sqrt(6.0)).epsilon(1e-12));
+    }
+    for (int e = 3; e < 6; ++e) {
+        CHECK(std::abs(r.forces[static_cast<std::size_t>(e)]) < 1e-9);
+    }
+    // Utilization: a compressed leg is the larger of yield and Euler buckling.
+    const AnalysisOptions o = steelRod(0.015);
+    const double N = F / std::sqrt(6.0);
+    const double ncr = kPi * kPi * o.material.E * o.section.Iy / (s * s);
+    CHECK(r.utilization[0] ==
+          doctest::Approx(std::max(N / (o.section.area * o.material.fy), N / ncr)).epsilon(1e-12));
+}
+
+TEST_CASE("sections and materials: the stated values") {
+    // ANSI C80.3 EMT 3/4: OD 0.922 in, wall 0.049 in.
+    const Section emt = parseSection("emt-3/4");
+    const double od = 0.922 * 0.0254, id = od - 2 * 0.049 * 0.0254;
+    CHECK(emt.area == doctest::Approx(kPi / 4 * (od * od - id * id)).epsilon(1e-12));
+    CHECK(emt.Iy == doctest::Approx(kPi / 64 * (std::pow(od, 4) - std::pow(id, 4))).epsilon(1e-12));
+    const Section tube = parseSection("tube:1in,2mm");
+    CHECK(tube.dims[0] == doctest::Approx(0.0254));
+    CHECK(tube.dims[1] == doctest::Approx(0.002));
+    const Section board = parseSection("2x4"); // 1.5 x 3.5 in, the depth along the radius
+    CHECK(board.Iy == doctest::Approx(0.0381 * std::pow(0.0889, 3) / 12).epsilon(1e-12));
+    CHECK(board.Iz == doctest::Approx(0.0889 * std::pow(0.0381, 3) / 12).epsilon(1e-12));
+    const Material custom = parseMaterial("E=70GPa,G=26GPa,fy=200MPa,density=2700");
+    CHECK(custom.E == 70e9);
+    CHECK(custom.fy == 200e6);
+    CHECK(parseLoadCase("snow=20psf").parts[0].value == doctest::Approx(957.6052).epsilon(1e-6));
+    CHECK(parseLoadCase("point=100lbf").parts[0].value == doctest::Approx(444.82216).epsilon(1e-6));
+}
+
+TEST_CASE("equilibrium on every dome of the test set, and snow's 5-fold symmetry") {
+    struct Dome_ {
+        const char* kind;
+        int m, n;
+        double cut;
+        double riser;
+        bool braced;
+        double door;
+        Joints joints;
+    };
+    const std::vector<Dome_> domes{
+        {"gd", 2, 0, 0.5, 0, true, 0, Joints::Pinned},
+        {"gd", 3, 0, 5.0 / 8, 0, true, 0, Joints::Pinned},
+        {"gd", 2, 1, 0.5, 0, true, 0, Joints::Pinned},
+        {"gd", 2, 2, 0.5, 0, true, 0, Joints::Pinned},
+        {"gd", 4, 0, 0.5, 0, true, 0, Joints::Rigid},
+        {"gd", 3, 0, 5.0 / 8, 0.5, true, 2.0, Joints::Pinned},
+        {"gd", 3, 0, 5.0 / 8, 0.5, false, 0, Joints::Rigid},
+        {"gp", 2, 1, 0.5, 0, true, 0, Joints::Rigid},
+        {"gp", 3, 0, 0.5, 0.3, true, 0, Joints::Rigid},
+    };
+    for (const Dome_& c : domes) {
+        INFO(c.kind << "(" << c.m << "," << c.n << ") riser " << c.riser << " door " << c.door);
+        const Polyhedron p = std::string(c.kind) == "gd" ? buildGeodesic(c.m, c.n, {2.5})
+                                                         : buildGoldberg(c.m, c.n, {2.5});
+        DomeOptions o;
+        o.cut = c.cut;
+        if (c.riser > 0) {
+            o.riser = c.riser;
+        }
+        o.riserBracing = c.braced;
+        if (c.door > 0) {
+            o.door = c.door;
+        }
+        const Dome d = makeDome(p, o);
+        const CutList cl = makeCutList(d, {});
+        const StructuralModel m = structuralModel(d, cl);
+        AnalysisOptions ao;
+        ao.section = parseSection("emt-3/4");
+        ao.material = parseMaterial("steel");
+        ao.joints = c.joints;
+        for (const char* load : {"self", "snow=1kPa", "wind=0.8kPa@30", "point=2kN",
+                                 "self+snow=1kPa+wind=0.5kPa@200"}) {
+            const CaseResult r = solveCase(m, ao, parseLoadCase(load));
+            INFO(load);
+            CHECK(r.equilibrium < 1e-9);
+            CHECK(norm(r.loadSum) > 0);
+        }
+        // Under snow a vertex-up dome without a door is 5-fold symmetric: a strut turned
+        // by 72 degrees about the vertical lands on a strut that carries the same force.
+        if (c.door == 0) {
+            const CaseResult r = solveCase(m, ao, parseLoadCase("snow=1kPa"));
+            std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> byEnds;
+            for (std::size_t e = 0; e < m.members.size(); ++e) {
+                byEnds[{m.members[e][0], m.members[e][1]}] = e;
+            }
+            const double turn = 2 * kPi / 5, cs = std::cos(turn), sn = std::sin(turn);
+            auto image = [&](std::uint32_t v) {
+                const Vec3 q = m.nodes[v], t{cs * q.x - sn * q.y, sn * q.x + cs * q.y, q.z};
+                std::uint32_t best = 0;
+                for (std::uint32_t w = 1; w < m.nodes.size(); ++w) {
+                    if (norm(m.nodes[w] - t) < norm(m.nodes[best] - t)) {
+                        best = w;
+                    }
+                }
+                CHECK(norm(m.nodes[best] - t) < 1e-9);
+                return best;
+            };
+            double biggest = 0, worst = 0;
+            for (double f : r.forces) {
+                biggest = std::max(biggest, std::abs(f));
+            }
+            for (std::size_t e = 0; e < m.members.size(); ++e) {
+                std::uint32_t a = image(m.members[e][0]), b = image(m.members[e][1]);
+                if (a > b) {
+                    std::swap(a, b);
+                }
+                REQUIRE(byEnds.count({a, b}) == 1);
+                worst = std::max(worst, std::abs(r.forces[byEnds[{a, b}]] - r.forces[e]));
+            }
+            CHECK(worst < 1e-9 * biggest);
+        }
+    }
+}
+
+TEST_CASE("CalculiX agrees: the 3V 5/8 dome as a T3D2 truss under self-weight and snow") {
+    const fs::path dir = scratch() / "ccx";
+    fs::create_directories(dir);
+    const Run r = runGeodome("analyze gd 3 0 --cut 5/8 --radius 2.5m --section emt-3/4 "
+                             "--material steel --load self+snow=1kPa --json " +
+                             (dir / "analysis.json").string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const auto a = nlohmann::json::parse(slurp(dir / "analysis.json"));
+    const auto& nodes = a["nodes"];
+    const auto& members = a["members"];
+    const auto& c = a["cases"][0];
+    const double area = a["section"]["area"];
+    // The deck: coordinates rounded to 1e-9 m (ccx reads 20 characters a number, and a
+    // direction component of 1e-14 stops it), Poisson's ratio 0 for a pure axial member.
+    std::ostringstream inp;
+    inp.precision(12);
+    inp << "*NODE\n";
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        inp << i + 1;
+        for (int k = 0; k < 3; ++k) {
+            inp << ", " << std::round(nodes[i][k].get<double>() * 1e9) / 1e9;
+        }
+        inp << "\n";
+    }
+    inp << "*ELEMENT, TYPE=T3D2, ELSET=EALL\n";
+    for (std::size_t e = 0; e < members.size(); ++e) {
+        inp << e + 1 << ", " << members[e][0].get<int>() + 1 << ", " << members[e][1].get<int>() + 1
+            << "\n";
+    }
+    inp << "*MATERIAL, NAME=M\n*ELASTIC\n"
+        << a["material"]["E"].get<double>() << ", 0\n*SOLID SECTION, ELSET=EALL, MATERIAL=M\n"
+        << area << "\n*BOUNDARY\n";
+    std::vector<bool> held(nodes.size(), false);
+    for (const auto& s : a["supports"]) {
+        held[s.get<std::size_t>()] = true;
+        inp << s.get<int>() + 1 << ", 1, 3\n";
+    }
+    inp << "*STEP\n*STATIC\n*CLOAD\n";
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        for (int k = 0; k < 3; ++k) {
+            const double f = c["loads"][i][k];
+            if (!held[i] && f != 0) {
+                inp << i + 1 << ", " << k + 1 << ", " << f << "\n";
+            }
+        }
+    }
+    inp << "*EL PRINT, ELSET=EALL\nS\n*END STEP\n";
+    std::ofstream(dir / "dome.inp") << inp.str();
+    const std::string cmd = "cd " + dir.string() + " && ccx dome > ccx.log 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    // Its stresses are the expanded solid's, in global axes at each integration point: the
+    // axial stress is u^T S u along the member, the force that times the area.
+    std::map<std::size_t, std::vector<double>> axial;
+    std::ifstream dat(dir / "dome.dat");
+    for (std::string line; std::getline(dat, line);) {
+        std::istringstream in(line);
+        std::size_t e = 0, point = 0;
+        double s[6];
+        if (!(in >> e >> point >> s[0] >> s[1] >> s[2] >> s[3] >> s[4] >> s[5])) {
+            continue;
+        }
+        const auto& m = members[e - 1];
+        Vec3 u{};
+        for (int k = 0; k < 3; ++k) {
+            const double d = nodes[m[1].get<std::size_t>()][k].get<double>() -
+                             nodes[m[0].get<std::size_t>()][k].get<double>();
+            (k == 0 ? u.x : k == 1 ? u.y : u.z) = d;
+        }
+        u = normalized(u);
+        axial[e - 1].push_back(u.x * u.x * s[0] + u.y * u.y * s[1] + u.z * u.z * s[2] +
+                               2 * (u.x * u.y * s[3] + u.x * u.z * s[4] + u.y * u.z * s[5]));
+    }
+    REQUIRE(axial.size() == members.size());
+    double biggest = 0, worst = 0;
+    for (const auto& f : c["forces"]) {
+        biggest = std::max(biggest, std::abs(f.get<double>()));
+    }
+    for (const auto& [e, stresses] : axial) {
+        double mean = 0;
+        for (double x : stresses) {
+            mean += x / static_cast<double>(stresses.size());
+        }
+        worst = std::max(worst, std::abs(mean * area - c["forces"][e].get<double>()));
+    }
+    INFO("largest difference " << worst << " N of " << biggest << " N");
+    CHECK(worst < 1e-6 * biggest);
+}
+
+TEST_CASE("mechanisms: a GP dome and an unbraced riser need rigid joints") {
+    const std::string opts = " --radius 2.5m --section emt-3/4 --material steel --load self";
+    for (const char* dome :
+         {"gp 2 1 --cut 1/2", "gd 3 0 --cut 5/8 --riser 0.5 --riser-bracing none"}) {
+        INFO(dome);
+        const Run pinned = runGeodome(std::string("analyze ") + dome + opts);
+        CHECK(pinned.code == 6);
+        CHECK(lines(pinned.err) == 1);
+        CHECK(pinned.err.find("mechanism") != std::string::npos);
+        CHECK(pinned.err.find("free motion") != std::string::npos);
+        CHECK(pinned.err.find("hubs ") != std::string::npos);
+        CHECK(pinned.err.find("--joints rigid") != std::string::npos);
+        const Run rigid = runGeodome(std::string("analyze ") + dome + opts + " --joints rigid");
+        INFO(rigid.err);
+        CHECK(rigid.code == 0);
+        CHECK(rigid.out.find("OK: worst utilization") != std::string::npos);
+    }
+}
+
+TEST_CASE("analyze: bad input is one line and exit 2, and no file") {
+    const fs::path out = scratch() / "rejected-analysis.json";
+    const std::string dome = "analyze gd 3 0 --cut 5/8 --radius 2.5m ";
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {"--section pipe:1 --material steel --load self", "--section must be"},
+        {"--section emt-3/4 --material gold --load self", "--material must be"},
+        {"--section tube:20mm,10mm --material steel --load self", "wall is as thick"},
+        {"--section emt-3/4 --material steel --load snow=-1kPa", "pressure >= 0"},
+        {"--section emt-3/4 --material steel --load point=-5N", "force >= 0"},
+        {"--section emt-3/4 --material steel --load wind=1kPa@north", "in degrees"},
+        {"--section emt-3/4 --material steel --load rain=1", "each part is"},
+        {"--section emt-3/4 --material steel --load self --joints welded", "pinned or rigid"},
+        {"--section emt-3/4 --material steel --load self --safety 0.5", "--safety"},
+        {"--section emt-3/4 --material E=1GPa --load self", "give all of E, G, fy"},
+    };
+    for (const auto& [args, says] : cases) {
+        INFO(args);
+        const Run r = runGeodome(dome + args + " --json " + out.string());
+        INFO(r.err);
+        CHECK(r.code == 2);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find(says) != std::string::npos);
+        CHECK(r.out.empty());
+        CHECK(!fs::exists(out));
+    }
+    const Run sphere = runGeodome("analyze gd 3 0 --section emt-3/4 --material steel --load self");
+    CHECK(sphere.code == 2);
+    CHECK(sphere.err.find("no support") != std::string::npos);
+}
+
+TEST_CASE("the JSON validates against schema/analysis.schema.json; build writes it too") {
+    const fs::path dir = scratch() / "analysis-build";
+    const Run b = runGeodome("build gd 3 0 --cut 5/8 --radius 2.5m --strut-diameter 23.42mm "
+                             "--section emt-3/4 --material steel --load self+snow=1kPa "
+                             "--load wind=0.6kPa@90 -o " +
+                             dir.string());
+    INFO(b.err);
+    REQUIRE(b.code == 0);
+    REQUIRE(fs::exists(dir / "analysis.json"));
+    REQUIRE(fs::exists(dir / "forces.svg"));
+    const auto a = nlohmann::json::parse(slurp(dir / "analysis.json"));
+    CHECK(a["cases"].size() == 2);
+    CHECK(a["members"].size() == 165);
+    CHECK(a["nodes"].size() == 61);
+    CHECK(a["supports"].size() == 15);
+    const std::string svg = slurp(dir / "forces.svg");
+    CHECK(svg.find("#1f4fd8") != std::string::npos); // compression
+    CHECK(svg.find("#d82020") != std::string::npos); // tension
+    const fs::path rigid = scratch() / "rigid.json";
+    REQUIRE(runGeodome("analyze gp 2 1 --cut 1/2 --section 2x2 --material wood --joints rigid "
+                       "--load self+point=200N --json " +
+                       rigid.string())
+                .code == 0);
+    const std::string cmd =
+        std::string("/usr/bin/python3 ") + GEODOME_SOURCE_DIR + "/tests/validate_schema.py " +
+        GEODOME_SOURCE_DIR + "/schema/analysis.schema.json " + (dir / "analysis.json").string() +
+        " " + rigid.string() + " > " + (scratch() / "schema.log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    INFO(slurp(scratch() / "schema.log"));
+    CHECK(status == 0);
+    CHECK(slurp(scratch() / "schema.log") == "2 valid\n");
+}
