@@ -116,6 +116,10 @@ add_executable(geodome_bench_cutlist bench/bench_cutlist.cpp)
 target_link_libraries(geodome_bench_cutlist PRIVATE geodome::core geodome::fab fmt::fmt
   geodome::options)
 
+add_executable(geodome_bench_analysis bench/bench_analysis.cpp)
+target_link_libraries(geodome_bench_analysis PRIVATE geodome::core geodome::fab fmt::fmt
+  geodome::options)
+
 if(GEODOME_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

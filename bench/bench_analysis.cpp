@@ -1,0 +1,135 @@
+// Benchmark of the structural check beside CalculiX: the hemisphere of GD(M,0) at radius 3 m
+// as a pinned truss, 100 N down at every hub, solved by geodome (Eigen's sparse LDLT) and by
+// ccx 2.20 (SPOOLES) on the same deck. Each runs in a child process, so that its peak memory
+// (max RSS, from wait4) is its own. A program that prints figures, not a test.
+//
+//   build/geodome_bench_analysis              # M = 16 and 50
+//   build/geodome_bench_analysis 16 50 100    # M = 100: ccx needs about 135 s and 10 GiB
+#include "core/core.hpp"
+#include "fab/fab.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/core.h>
+#include <fstream>
+#include <string>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+using namespace geodome;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Measure {
+    double seconds = 0;
+    double mib = 0;
+    bool ok = false;
+};
+
+// Runs f in a child; its wall time and peak resident memory.
+template <class F> Measure inChild(F f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::_exit(f() ? 0 : 1);
+    }
+    int status = 0;
+    rusage use{};
+    ::wait4(pid, &status, 0, &use);
+    Measure m;
+    m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    m.mib = static_cast<double>(use.ru_maxrss) / 1024.0;
+    m.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    return m;
+}
+
+StructuralModel hemisphere(int m) {
+    DomeOptions o;
+    o.cut = 0.5;
+    const Dome d = makeDome(buildGeodesic(m, 0, {3.0}), o);
+    FabricationOptions fo;
+    fo.units = Unit::Metre;
+    return structuralModel(d, makeCutList(d, fo));
+}
+
+AnalysisOptions steelTube() {
+    AnalysisOptions o;
+    o.section = parseSection("tube:25mm,2mm");
+    o.material = parseMaterial("steel");
+    return o;
+}
+
+void writeDeck(const StructuralModel& m, const AnalysisOptions& o, const fs::path& inp) {
+    std::ofstream out(inp);
+    out.precision(12);
+    out << "*NODE\n";
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+        const Vec3 q = m.nodes[i];
+        out << i + 1 << ", " << std::round(q.x * 1e9) / 1e9 << ", " << std::round(q.y * 1e9) / 1e9
+            << ", " << std::round(q.z * 1e9) / 1e9 << "\n";
+    }
+    out << "*ELEMENT, TYPE=T3D2, ELSET=EALL\n";
+    for (std::size_t e = 0; e < m.members.size(); ++e) {
+        out << e + 1 << ", " << m.members[e][0] + 1 << ", " << m.members[e][1] + 1 << "\n";
+    }
+    out << "*MATERIAL, NAME=M\n*ELASTIC\n" << o.material.E << ", 0\n";
+    out << "*SOLID SECTION, ELSET=EALL, MATERIAL=M\n" << o.section.area << "\n*BOUNDARY\n";
+    std::vector<bool> held(m.nodes.size(), false);
+    for (std::uint32_t s : m.supports) {
+        held[s] = true;
+        out << s + 1 << ", 1, 3\n";
+    }
+    out << "*STEP\n*STATIC\n*CLOAD\n";
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+        if (!held[i]) {
+            out << i + 1 << ", 3, -100\n";
+        }
+    }
+    out << "*EL PRINT, ELSET=EALL\nS\n*END STEP\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::vector<int> sizes;
+    for (int i = 1; i < argc; ++i) {
+        sizes.push_back(std::atoi(argv[i]));
+    }
+    if (sizes.empty()) {
+        sizes = {16, 50};
+    }
+    const bool haveCcx = std::system("command -v ccx > /dev/null 2>&1") == 0;
+    const fs::path dir =
+        fs::temp_directory_path() / ("geodome-bench-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    fmt::print("hemisphere of GD(M,0), radius 3 m, pinned truss, 100 N per hub\n");
+    fmt::print("{:>5} {:>8} {:>8}  {:>10} {:>10}  {:>10} {:>10}  {:>7}\n", "M", "hubs", "struts",
+               "geodome s", "MiB", "ccx s", "MiB", "speedup");
+    const AnalysisOptions o = steelTube();
+    for (int m : sizes) {
+        const StructuralModel model = hemisphere(m);
+        const Measure ours = inChild([&] {
+            std::vector<Vec3> loads(model.nodes.size(), Vec3{0, 0, -100});
+            const CaseResult r = solveLoads(model, o, "100N", loads);
+            return r.equilibrium < 1e-9;
+        });
+        Measure theirs;
+        if (haveCcx) {
+            writeDeck(model, o, dir / "dome.inp");
+            const std::string cmd = "cd " + dir.string() + " && ccx dome > ccx.log 2>&1";
+            theirs = inChild([&] { return std::system(cmd.c_str()) == 0; });
+        }
+        fmt::print("{:>5} {:>8} {:>8}  {:>10.3f} {:>10.1f}  {:>10} {:>10}  {:>7}\n", m,
+                   model.nodes.size(), model.members.size(), ours.seconds, ours.mib,
+                   theirs.ok ? fmt::format("{:.2f}", theirs.seconds) : "-",
+                   theirs.ok ? fmt::format("{:.0f}", theirs.mib) : "-",
+                   theirs.ok ? fmt::format("{:.0f}x", theirs.seconds / ours.seconds) : "-");
+    }
+    fs::remove_all(dir);
+    return 0;
+}
