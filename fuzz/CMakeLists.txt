@@ -2,7 +2,7 @@
 # (fuzz_*.cpp say which). Under GEODOME_FUZZ (clang) each is a libFuzzer program that
 # tools/fuzz runs for a bounded time; otherwise each is built with standalone_main.cpp, and
 # ctest replays its corpus, the seeds and every crash kept as a regression, in every build.
-set(GEODOME_FUZZ_TARGETS length fraction sheet parts_csv stl manifest)
+set(GEODOME_FUZZ_TARGETS length fraction sheet parts_csv stl manifest analysis_args)
 add_custom_target(fuzz_all)
 if(NOT GEODOME_FUZZ)
   add_library(geodome_fuzz_replay OBJECT standalone_main.cpp)

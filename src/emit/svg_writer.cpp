@@ -564,8 +564,11 @@ SvgFile forcesSvg(const AnalysisView& v, const SheetOptions& o) {
     entry("#1f4fd8", "compression");
     entry("#d82020", "tension");
     entry("#ffffff", fmt::format("width by force, largest {:.3g} N", biggest));
+    const auto [wa, wb] = m.members[sum.worstMember];
     entry("#ffffff", sum.verdict.substr(0, sum.verdict.find(" (")));
-    entry("#ffffff", sum.verdict.substr(std::min(sum.verdict.size(), sum.verdict.find(" (") + 1)));
+    entry("#ffffff",
+          fmt::format("worst: strut {}, hubs {}-{}", m.memberTypes[sum.worstMember], wa, wb));
+    entry("#ffffff", c.modes[sum.worstMember]);
     return {"forces.svg",
             document("svg_schematic.svg.in", W, H, domeTitle(v.dome) + " strut forces",
                      "each strut coloured by its axial force under " + c.name +

@@ -32,15 +32,16 @@ std::optional<double> quantity(std::string_view text,
         return std::nullopt;
     }
     const std::string_view suffix(ptr, static_cast<std::size_t>(end - ptr));
-    if (suffix.empty()) {
-        return v * bare;
-    }
-    for (const auto& [name, factor] : units) {
-        if (suffix == name) {
-            return v * factor;
+    double factor = bare;
+    if (!suffix.empty()) {
+        const auto it = std::find_if(units.begin(), units.end(),
+                                     [&](const auto& u) { return u.first == suffix; });
+        if (it == units.end()) {
+            return std::nullopt;
         }
+        factor = it->second;
     }
-    return std::nullopt;
+    return std::isfinite(v * factor) ? std::optional<double>(v * factor) : std::nullopt;
 }
 
 const std::vector<std::pair<std::string_view, double>> kLengths{
@@ -187,9 +188,10 @@ Section parseSection(std::string_view text) {
         if (colon != std::string::npos) {
             for (std::string_view part : split(std::string_view(t).substr(colon + 1), ',')) {
                 const auto q = quantity(part, kLengths, 1e-3);
-                if (!q || !(*q > 0)) {
+                if (!q || !(*q >= 1e-6 && *q <= 100)) {
                     throw bad("--section " + t + ": '" + std::string(part) +
-                              "' is not a length > 0 (like 25mm or 1in; a bare number is mm)");
+                              "' is not a length from 1 um to 100 m (like 25mm or 1in; a bare "
+                              "number is mm)");
                 }
                 v.push_back(*q);
             }
