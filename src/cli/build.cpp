@@ -111,19 +111,30 @@ Manifest describe(const CLI::App& cmd, const BuildArgs& b) {
         }
         const bool flag = o->get_items_expected_max() == 0;
         const std::string key = o->get_positional() ? o->get_name() : o->get_lnames().front();
+        // A repeatable option (--load) keeps every value, in order.
+        const bool many = o->get_expected_max() > 1;
         if (flag) {
             m.options[key] = o->count() > 0;
+        } else if (many) {
+            m.options[key] = o->results();
         } else {
             m.options[key] = o->count() > 0 ? o->results().front() : o->get_default_str();
         }
         if (o->count() == 0) {
             continue;
         }
-        if (!o->get_positional()) {
+        if (flag) {
             m.arguments.push_back("--" + o->get_lnames().front());
+            continue;
         }
-        if (!flag) {
-            m.arguments.push_back(o->results().front());
+        for (const std::string& value : o->results()) {
+            if (!o->get_positional()) {
+                m.arguments.push_back("--" + o->get_lnames().front());
+            }
+            m.arguments.push_back(value);
+            if (!many) {
+                break;
+            }
         }
     }
     m.command = "geodome build";
