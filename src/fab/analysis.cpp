@@ -410,7 +410,7 @@ CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const 
     Triplets trips;
     trips.reserve(m.members.size() * static_cast<std::size_t>(per * per * 4));
     for (std::size_t e = 0; e < m.members.size(); ++e) {
-        const auto [a, b] = m.members[e];
+        const std::uint32_t a = m.members[e][0], b = m.members[e][1];
         const double L = norm(m.nodes[b] - m.nodes[a]);
         const auto ax = memberAxes(m.nodes[a], m.nodes[b]);
         Mat12 kl;
