@@ -89,6 +89,7 @@ target_link_libraries(geodome_emit PUBLIC geodome::core geodome::fab nlohmann_js
 # The command line: one file per command (src/cli/), in a library the fuzz targets link too.
 find_package(OpenSSL REQUIRED) # SHA-256 for the build manifest
 set(GEODOME_CLI_SOURCES src/cli/analyze.cpp src/cli/args.cpp src/cli/build.cpp src/cli/build_folder.cpp
+  src/cli/docs.cpp
   src/cli/cutlist.cpp src/cli/export.cpp src/cli/info.cpp src/cli/interrupt.cpp
   src/cli/manifest.cpp src/cli/openscad_runner.cpp src/cli/output_file.cpp src/cli/render.cpp)
 add_library(geodome_cli STATIC ${GEODOME_CLI_SOURCES})
@@ -103,10 +104,63 @@ target_link_libraries(geodome_cli PUBLIC geodome::core geodome::fab geodome::emi
   CLI11::CLI11 PRIVATE OpenSSL::Crypto geodome::options)
 target_compile_definitions(geodome_cli PRIVATE GEODOME_VERSION="${PROJECT_VERSION}")
 
+# The commit the program is built from, for --version: read when CMake configures, and
+# CMake configures again whenever a commit moves HEAD (.git/logs/HEAD changes).
+set(GEODOME_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE GEODOME_COMMIT
+    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_failed)
+  if(git_failed OR GEODOME_COMMIT STREQUAL "")
+    set(GEODOME_COMMIT "unknown")
+  endif()
+  if(EXISTS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+      ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
+  endif()
+endif()
+
 add_executable(geodome src/cli/main.cpp)
 target_link_libraries(geodome PRIVATE geodome::cli geodome::options)
-target_compile_definitions(geodome PRIVATE GEODOME_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(geodome PRIVATE GEODOME_VERSION="${PROJECT_VERSION}"
+  GEODOME_COMMIT="${GEODOME_COMMIT}")
 set_target_properties(geodome PROPERTIES GEODOME_USES_CLI11 ON)
+
+# The man page and the bash completion, written by the program from its own definitions.
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/geodome.1 ${PROJECT_BINARY_DIR}/geodome.bash
+  COMMAND geodome --help-man > ${PROJECT_BINARY_DIR}/geodome.1
+  COMMAND geodome --help-bash-completion > ${PROJECT_BINARY_DIR}/geodome.bash
+  DEPENDS geodome VERBATIM)
+add_custom_target(geodome_docs ALL DEPENDS ${PROJECT_BINARY_DIR}/geodome.1
+  ${PROJECT_BINARY_DIR}/geodome.bash)
+
+# cmake --install build [--prefix P]: the program, the OpenSCAD library where OpenSCAD
+# looks for libraries, the JSON Schemas, the man page, the completion and the examples.
+include(GNUInstallDirs)
+install(TARGETS geodome RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES templates/geodome.scad DESTINATION ${CMAKE_INSTALL_DATADIR}/openscad/libraries/geodome)
+install(DIRECTORY schema/ DESTINATION ${CMAKE_INSTALL_DATADIR}/geodome/schema
+  FILES_MATCHING PATTERN "*.json")
+install(FILES ${PROJECT_BINARY_DIR}/geodome.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${PROJECT_BINARY_DIR}/geodome.bash DESTINATION
+  ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME geodome)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+
+# cpack -G DEB: a Debian package whose dependencies dpkg-shlibdeps finds from the binary.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME geodome)
+set(CPACK_PACKAGE_VENDOR "the geodome developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "geodesic domes and Goldberg polyhedra for makers: cut lists, hubs, panels, nets")
+set(CPACK_PACKAGE_CONTACT "geodome developers <geodome@users.noreply.example>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "openscad")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "calculix-ccx")
+include(CPack)
 
 add_executable(geodome_bench_core bench/bench_core.cpp)
 target_link_libraries(geodome_bench_core PRIVATE geodome::core geodome::emit fmt::fmt

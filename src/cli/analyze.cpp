@@ -13,9 +13,11 @@ namespace geodome::cli {
 void AnalysisArgs::addTo(CLI::App* cmd, bool required) {
     auto* s = cmd->add_option("--section", section,
                               "strut section: tube:OD,WALL, rod:D, rect:W,H (bare numbers in mm), "
-                              "emt-1/2, emt-3/4, emt-1, 2x2, 2x3, 2x4");
+                              "emt-1/2, emt-3/4, emt-1, 2x2, 2x3, 2x4")
+                  ->option_text("emt-1/2|emt-3/4|emt-1|2x2|2x3|2x4|tube:OD,WALL|rod:D|rect:W,H");
     auto* m = cmd->add_option("--material", material,
-                              "steel, aluminium, wood, pvc, or E=..,G=..,fy=..,density=..");
+                              "steel, aluminium, wood, pvc, or E=..,G=..,fy=..,density=..")
+                  ->option_text("steel|aluminium|wood|pvc|E=..,G=..,fy=..,density=..");
     auto* l = cmd->add_option("--load", loads,
                               "a load case, parts joined by +: self, snow=P, wind=Q@AZ, point=F "
                               "(repeat for more cases)");
@@ -26,6 +28,7 @@ void AnalysisArgs::addTo(CLI::App* cmd, bool required) {
     }
     cmd->add_option("--joints", joints,
                     "pinned (a space truss, the default) or rigid (a space frame of beams)")
+        ->option_text("pinned|rigid")
         ->capture_default_str();
     cmd->add_option("--safety", safety, "factor the utilizations are multiplied by")
         ->capture_default_str();

@@ -102,7 +102,8 @@ std::pair<double, double> parseSheet(const std::string& text, Unit units) {
 
 void PolyhedronArgs::addTo(CLI::App* cmd, bool required) {
     CLI::Option* k =
-        cmd->add_option("kind", kind, "gd (geodesic polyhedron) or gp (Goldberg polyhedron)");
+        cmd->add_option("kind", kind, "gd (geodesic polyhedron) or gp (Goldberg polyhedron)")
+            ->option_text("gd|gp");
     CLI::Option* a = cmd->add_option("m", m, "first index, a whole number >= 0");
     CLI::Option* b =
         cmd->add_option("n", n, "second index, a whole number >= 0 (n > m mirrors GD(n,m))");
@@ -118,6 +119,7 @@ void PolyhedronArgs::addTo(CLI::App* cmd, bool required) {
     cmd->add_option("--dual", dual,
                     "GP only: planar (flat faces, polar reciprocal) or centroid "
                     "(vertices on the sphere)")
+        ->option_text("planar|centroid")
         ->capture_default_str();
 }
 
@@ -141,6 +143,7 @@ Polyhedron PolyhedronArgs::build(Unit units) const {
 void DomeArgs::addTo(CLI::App* cmd) {
     upOption =
         cmd->add_option("--up", up, "on top: vertex (GD: 5-valent hub; GP: pentagon), face or edge")
+            ->option_text("vertex|face|edge")
             ->capture_default_str();
     cmd->add_option("--cut", cut,
                     "keep this fraction of the sphere's height (5/8, 0.6), cut at the nearest "
@@ -151,6 +154,7 @@ void DomeArgs::addTo(CLI::App* cmd) {
                     "base hub to a level ground ring (needs --cut)");
     bracingOption = cmd->add_option("--riser-bracing", riserBracing,
                                     "diagonal (a brace across each bay) or none")
+                        ->option_text("diagonal|none")
                         ->capture_default_str();
     cmd->add_option("--door", door,
                     "GD: raise the highest hub over the base until it stands this high above "
@@ -201,7 +205,8 @@ bool DomeArgs::given() const {
 
 void FabricationArgs::addTo(CLI::App* cmd) {
     cmd->add_option("--units", units,
-                    "output units: mm, cm, m, in, ft (default: the radius's unit, else m)");
+                    "output units: mm, cm, m, in, ft (default: the radius's unit, else m)")
+        ->option_text("mm|cm|m|in|ft");
     shape.addTo(cmd);
     cmd->add_option("--hub-offset", hubOffset, "length taken off each strut end")
         ->capture_default_str();

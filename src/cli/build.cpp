@@ -52,12 +52,15 @@ struct BuildArgs {
         cmd->add_option("--bolt-hole", boltHole,
                         "diameter of a bolt hole across each socket; 0 for none")
             ->capture_default_str();
-        cmd->add_option("--core", core, "hub core: sphere or cylinder")->capture_default_str();
+        cmd->add_option("--core", core, "hub core: sphere or cylinder")
+            ->option_text("sphere|cylinder")
+            ->capture_default_str();
         cmd->add_flag("--labels", labels,
                       "engrave hub and strut names on the hubs (slower to render)");
         cmd->add_option("--hub-style", hubStyle,
                         "socket (printed sockets) or plate (bolted plates, "
                         "flattened conduit)")
+            ->option_text("socket|plate")
             ->capture_default_str();
         cmd->add_option("--frame-sides", frameSides, "sides of each strut in the fused frame")
             ->capture_default_str();

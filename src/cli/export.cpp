@@ -55,7 +55,9 @@ Command addExportCommand(CLI::App& app) {
                   "or JSON mesh");
     a->poly.addTo(cmd);
     a->dome.addTo(cmd);
-    cmd->add_option("--format,-f", a->format, "off, obj or json")->required();
+    cmd->add_option("--format,-f", a->format, "off, obj or json")
+        ->option_text("off|obj|json")
+        ->required();
     cmd->add_option("-o,--output", a->out, "output file (default: standard output)");
     return {cmd, [a] { runExport(*a); }};
 }

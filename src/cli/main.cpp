@@ -7,6 +7,7 @@
 // stopped by signal N (130 SIGINT, 143 SIGTERM, 129 SIGHUP) after removing its temporaries.
 // Every error is one line on stderr.
 #include "args.hpp"
+#include "docs.hpp"
 #include "interrupt.hpp"
 #include "output_file.hpp"
 
@@ -34,7 +35,7 @@ int run(int argc, char** argv) {
     CLI::App app{"geodome: geodesic domes and Goldberg polyhedra, GD(m,n) and GP(m,n), for "
                  "makers"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "geodome " GEODOME_VERSION);
+    app.set_version_flag("--version", "geodome " GEODOME_VERSION " (commit " GEODOME_COMMIT ")");
     const std::vector<Command> commands{addExportCommand(app),  addInfoCommand(app),
                                         addCutlistCommand(app), addBuildCommand(app),
                                         addRenderCommand(app),  addAnalyzeCommand(app)};
@@ -43,6 +44,13 @@ int run(int argc, char** argv) {
         names += (names.empty() ? "" : ", ") + c.app->get_name();
     }
     const std::string first = argc > 1 ? argv[1] : "";
+    // What the build makes the man page and the completion from (not in --help).
+    if (first == "--help-man" || first == "--help-bash-completion") {
+        const std::string text =
+            first == "--help-man" ? manPage(app, GEODOME_VERSION) : bashCompletion(app);
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        return std::fflush(stdout) == 0 ? kOk : kOutput;
+    }
     const bool known = std::any_of(commands.begin(), commands.end(),
                                    [&](const Command& c) { return c.app->get_name() == first; });
     if (first.empty()) {
