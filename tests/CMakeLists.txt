@@ -38,3 +38,9 @@ add_dependencies(test_shelter geodome)
 geodome_test(test_analysis test_analysis.cpp)
 target_link_libraries(test_analysis PRIVATE geodome::fab)
 add_dependencies(test_analysis geodome)
+add_test(NAME test_examples COMMAND ${PROJECT_SOURCE_DIR}/tests/test_examples.sh
+  $<TARGET_FILE:geodome> ${PROJECT_SOURCE_DIR}/examples)
+add_test(NAME test_install COMMAND ${PROJECT_SOURCE_DIR}/tests/test_install.sh
+  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# cpack and cmake --install of this same build must not run beside each other.
+set_tests_properties(test_install PROPERTIES RUN_SERIAL ON)

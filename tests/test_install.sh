@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Installs the build into a temporary prefix and uses it from a folder outside the source
+# tree: the program, its man page, its bash completion, the OpenSCAD library and schemas.
+# Then packages the build as a .deb and reads its dependencies. With GEODOME_TEST_DPKG=1
+# (CI, as root) it also installs the .deb with dpkg, runs /usr/bin/geodome and removes it.
+# Usage: tests/test_install.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build="$(cd "$1" && pwd)"
+src="$(cd "$2" && pwd)"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "test_install: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+prefix="$tmp/prefix"
+cd "$tmp" # nowhere near the source tree
+"$prefix/bin/geodome" --version | grep -Eq '^geodome [0-9]+\.[0-9]+\.[0-9]+ \(commit ([0-9a-f]{12}|unknown)\)$' ||
+  fail "--version does not name the version and commit: $("$prefix/bin/geodome" --version)"
+"$prefix/bin/geodome" build gd 2 0 --cut 1/2 -o dome >/dev/null || fail "the installed program cannot build"
+[ -s dome/cutlist.json ] || fail "no cut list from the installed program"
+cmp -s "$prefix/share/openscad/libraries/geodome/geodome.scad" "$src/templates/geodome.scad" ||
+  fail "the OpenSCAD library is not installed where OpenSCAD looks"
+for s in cutlist build analysis; do
+  [ -s "$prefix/share/geodome/schema/$s.schema.json" ] || fail "no $s schema installed"
+done
+[ -s "$prefix/share/doc/geodome/examples/shelter/example.sh" ] || fail "no examples installed"
+man="$prefix/share/man/man1/geodome.1"
+MANPAGER=cat MANWIDTH=100 man -l "$man" >man.txt 2>man.err || fail "man -l fails: $(cat man.err)"
+for text in "EXIT STATUS" "geodome build KIND M N" "--riser-bracing" "footing.svg" "analyze"; do
+  grep -qF -- "$text" man.txt || fail "the man page lacks '$text'"
+done
+completion="$prefix/share/bash-completion/completions/geodome"
+got="$(bash -c 'source "$1"; COMP_WORDS=(geodome bu); COMP_CWORD=1; _geodome; echo "${COMPREPLY[*]}"' _ "$completion")"
+[ "$got" = build ] || fail "geodome bu completes to '$got', not build"
+got="$(bash -c 'source "$1"; COMP_WORDS=(geodome build gd 3 0 --up ""); COMP_CWORD=6; _geodome; echo "${COMPREPLY[*]}"' _ "$completion")"
+[ "$got" = "vertex face edge" ] || fail "--up completes to '$got'"
+
+# The .deb: its files, and dependencies found from the binary.
+cpack --config "$build/CPackConfig.cmake" -B "$tmp/deb" >cpack.log 2>&1 || fail "cpack: $(tail -5 cpack.log)"
+deb="$(ls "$tmp"/deb/*.deb)"
+dpkg-deb --info "$deb" >info.txt
+grep -q '^ Depends:.*libfmt' info.txt || fail "the .deb does not depend on libfmt: $(cat info.txt)"
+grep -q '^ Recommends: openscad' info.txt || fail "the .deb does not recommend openscad"
+dpkg-deb --contents "$deb" >contents.txt
+for f in ./usr/bin/geodome ./usr/share/man/man1/geodome.1 ./usr/share/bash-completion/completions/geodome \
+  ./usr/share/openscad/libraries/geodome/geodome.scad; do
+  grep -qF " $f" contents.txt || fail "the .deb lacks $f"
+done
+if [ "${GEODOME_TEST_DPKG:-0}" = 1 ]; then
+  dpkg -i "$deb" >/dev/null || fail "dpkg -i fails"
+  /usr/bin/geodome --version >/dev/null || fail "the packaged geodome does not run"
+  /usr/bin/geodome info gd 3 0 --cut 5/8 | grep -q "165 struts, 61 hubs, 105 panels" ||
+    fail "the packaged geodome gives another 3V 5/8 dome"
+  man -w geodome >/dev/null || fail "man geodome is not found after dpkg -i"
+  dpkg -r geodome >/dev/null || fail "dpkg -r fails"
+fi
+echo "test_install: installed, ran, man page, completion and .deb all good"
