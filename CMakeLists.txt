@@ -69,22 +69,31 @@ target_link_libraries(geodome_fab PUBLIC geodome::core Threads::Threads PRIVATE 
 
 # templates/ built into the program (emit/templates.hpp reads them).
 file(GLOB GEODOME_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.scad
-  ${PROJECT_SOURCE_DIR}/templates/*.in ${PROJECT_SOURCE_DIR}/templates/*.svg)
+  ${PROJECT_SOURCE_DIR}/templates/*.in ${PROJECT_SOURCE_DIR}/templates/*.svg
+  ${PROJECT_SOURCE_DIR}/templates/*.js ${PROJECT_SOURCE_DIR}/templates/*.css)
+# three.js for the report page's 3D view: Debian's libjs-three, built into the program.
+find_file(GEODOME_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+find_file(GEODOME_ORBIT_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls
+  NO_DEFAULT_PATH REQUIRED)
 set(GEODOME_EMBEDDED ${PROJECT_BINARY_DIR}/embedded_templates.cpp)
 add_custom_command(OUTPUT ${GEODOME_EMBEDDED}
   COMMAND ${CMAKE_COMMAND} -DOUT=${GEODOME_EMBEDDED} -DDIR=${PROJECT_SOURCE_DIR}/templates
+    "-DEXTRA=${GEODOME_THREE_JS}|${GEODOME_ORBIT_JS}"
     -P ${PROJECT_SOURCE_DIR}/cmake/embed_templates.cmake
   DEPENDS ${GEODOME_TEMPLATES} ${PROJECT_SOURCE_DIR}/cmake/embed_templates.cmake
-  COMMENT "Embedding templates/")
+    ${GEODOME_THREE_JS} ${GEODOME_ORBIT_JS}
+  COMMENT "Embedding templates/ and three.js" VERBATIM)
 
 # Emitters: text formats built from the core's and the fabrication layer's data.
-add_library(geodome_emit src/emit/analysis_writer.cpp src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp src/emit/file_names.cpp
+add_library(geodome_emit src/emit/analysis_writer.cpp src/emit/gltf_writer.cpp src/emit/report_writer.cpp
+  src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp src/emit/file_names.cpp
   src/emit/scad_project.cpp src/emit/stl.cpp src/emit/svg_writer.cpp src/emit/templates.cpp
   ${GEODOME_EMBEDDED})
 target_include_directories(geodome_emit PUBLIC src)
 add_library(geodome::emit ALIAS geodome_emit)
+find_package(TinyGLTF REQUIRED)
 target_link_libraries(geodome_emit PUBLIC geodome::core geodome::fab nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt geodome::options)
+  PRIVATE fmt::fmt geodome::options TinyGLTF::TinyGLTF)
 
 # The command line: one file per command (src/cli/), in a library the fuzz targets link too.
 find_package(OpenSSL REQUIRED) # SHA-256 for the build manifest

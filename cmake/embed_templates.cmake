@@ -1,8 +1,14 @@
 # Writes OUT, a C++ source holding the text of every template in DIR, so the program needs
 # no install path to find templates/. The text's source of truth stays in templates/.
 #   cmake -DOUT=embedded_templates.cpp -DDIR=templates -P embed_templates.cmake
-file(GLOB FILES "${DIR}/*.scad" "${DIR}/*.in" "${DIR}/*.svg")
+file(GLOB FILES "${DIR}/*.scad" "${DIR}/*.in" "${DIR}/*.svg" "${DIR}/*.js" "${DIR}/*.css")
 list(SORT FILES)
+# EXTRA: more files, separated by |, embedded under their own names (three.js from Debian's
+# libjs-three, for the report page).
+if(EXTRA)
+  string(REPLACE "|" ";" extra "${EXTRA}")
+  list(APPEND FILES ${extra})
+endif()
 set(body "")
 foreach(f IN LISTS FILES)
   file(READ "${f}" text)

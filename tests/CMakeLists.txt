@@ -44,3 +44,5 @@ add_test(NAME test_install COMMAND ${PROJECT_SOURCE_DIR}/tests/test_install.sh
   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 # cpack and cmake --install of this same build must not run beside each other.
 set_tests_properties(test_install PROPERTIES RUN_SERIAL ON)
+add_test(NAME test_report COMMAND ${PROJECT_SOURCE_DIR}/tests/test_report.sh
+  $<TARGET_FILE:geodome> ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,8 @@
 #include "build_folder.hpp"
 #include "emit/analysis_writer.hpp"
 #include "emit/cutlist_writer.hpp"
+#include "emit/gltf_writer.hpp"
+#include "emit/report_writer.hpp"
 #include "emit/scad_project.hpp"
 #include "emit/svg_writer.hpp"
 #include "openscad_runner.hpp"
@@ -14,6 +16,7 @@
 #include <fmt/core.h>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace geodome::cli {
 namespace {
@@ -272,21 +275,37 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     // With --load, the structural check too (a mechanism stops the build before a file).
     std::vector<ProjectFile> analysisFiles;
     std::string analysisNote;
+    std::optional<Analysis> analysis;
+    std::optional<AnalysisView> analysisView;
     if (b.analysis.given()) {
-        const Analysis a = analyze(dome, cl, b.analysis);
-        const AnalysisView av{view, a.model, a.options, a.cases};
-        analysisFiles.push_back({"analysis.json", analysisJson(av).dump(2) + "\n"});
-        analysisFiles.push_back({"forces.svg", forcesSvg(av, sheet).text});
-        analysisNote = "\n" + summarize(av).verdict;
+        analysis = analyze(dome, cl, b.analysis);
+        analysisView.emplace(
+            AnalysisView{view, analysis->model, analysis->options, analysis->cases});
+        analysisFiles.push_back({"analysis.json", analysisJson(*analysisView).dump(2) + "\n"});
+        analysisFiles.push_back({"forces.svg", forcesSvg(*analysisView, sheet).text});
+        analysisNote = "\n" + summarize(*analysisView).verdict;
     } else if (!b.analysis.section.empty() || !b.analysis.material.empty()) {
         throw Error(ErrorCode::InvalidInput,
                     "--section and --material are for the structural check: add a --load");
     }
     std::vector<ProjectFile> files = project.files;
     files.push_back({"cutlist.json", cutJson});
+    // The report page, its scripts and the glTF, over every other file.
+    ReportView report{view, project.parts, {}, b.stl, analysisView ? &*analysisView : nullptr};
+    for (const SvgFile& f : svgs) {
+        report.drawings.push_back(f.name);
+    }
     for (ProjectFile& f : analysisFiles) {
+        if (f.name.ends_with(".svg")) {
+            report.drawings.push_back(f.name);
+        }
         files.push_back(std::move(f));
     }
+    files.push_back({"index.html", reportHtml(report)});
+    for (auto& [name, text] : reportScripts()) {
+        files.push_back({name, std::move(text)});
+    }
+    files.push_back({"dome.glb", domeGlb(view, so.strutDiameter)});
     if (!dome.groundHubs.empty()) {
         files.push_back({"footing.csv", footingCsv(view)});
     }

@@ -1,6 +1,7 @@
 #include "svg_writer.hpp"
 
 #include "core/error.hpp"
+#include "report_palette.hpp"
 #include "templates.hpp"
 
 #include <algorithm>
@@ -245,9 +246,7 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
 }
 
 SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
-    static const char* kColours[] = {"#e6194b", "#3cb44b", "#4363d8", "#f58231",
-                                     "#911eb4", "#42d4f4", "#f032e6", "#9a6324",
-                                     "#808000", "#000075", "#469990", "#800000"};
+    const auto& kColours = reportPalette();
     const Dome& d = v.dome;
     const Polyhedron& p = d.sphere;
     const CutList& cl = v.cutList;

@@ -1,0 +1,316 @@
+#include "report_writer.hpp"
+
+#include "report_palette.hpp"
+#include "templates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace geodome {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using Json = nlohmann::ordered_json;
+
+std::string escape(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        switch (c) {
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out += c;
+        }
+    }
+    return out;
+}
+
+std::string table(const std::string& id, const std::string& caption,
+                  const std::vector<std::string>& head, const std::vector<std::string>& rows) {
+    std::string s = fmt::format("<table id=\"{}\"><caption>{}</caption><thead><tr>", id, caption);
+    for (const std::string& h : head) {
+        s += "<th>" + h + "</th>";
+    }
+    s += "</tr></thead><tbody>\n";
+    for (const std::string& r : rows) {
+        s += r + "\n";
+    }
+    return s + "</tbody></table>\n";
+}
+
+// The dome's volume and its outer surface: the kept panels, closed by the floor.
+double enclosedVolume(const Dome& d) {
+    const Polyhedron& p = d.sphere;
+    double v = 0;
+    Vec3 floor{};
+    for (std::uint32_t g : d.groundHubs) {
+        floor = floor + p.positions[g];
+    }
+    if (!d.groundHubs.empty()) {
+        floor = floor / static_cast<double>(d.groundHubs.size());
+    }
+    for (std::uint32_t f : d.panels) {
+        const auto c = p.face(f);
+        for (std::size_t i = 1; i + 1 < c.size(); ++i) {
+            const Vec3 a = p.positions[c[0]] - floor, b = p.positions[c[i]] - floor,
+                       e = p.positions[c[i + 1]] - floor;
+            v += dot(a, cross(b, e)) / 6;
+        }
+    }
+    return std::abs(v);
+}
+
+} // namespace
+
+std::string reportHtml(const ReportView& r) {
+    const CutListView& v = r.dome;
+    const Dome& d = v.dome;
+    const CutList& cl = v.cutList;
+    const Polyhedron& p = d.sphere;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    const std::string kind = p.kind == PolyhedronKind::Geodesic ? "GD" : "GP";
+    const std::string title = fmt::format("{}({},{}) {}, radius {} {}", kind, p.m, p.n,
+                                          d.cut ? "dome" : "sphere", len(p.radius), u);
+
+    // The dome in one paragraph.
+    double top = -INFINITY, bottom = INFINITY;
+    for (std::uint32_t h : d.hubs) {
+        top = std::max(top, p.positions[h].z);
+        bottom = std::min(bottom, p.positions[h].z);
+    }
+    double floorRadius = 0;
+    for (std::uint32_t g : d.groundHubs) {
+        floorRadius += std::hypot(p.positions[g].x, p.positions[g].y);
+    }
+    floorRadius = d.groundHubs.empty() ? 0 : floorRadius / static_cast<double>(d.groundHubs.size());
+    std::string summary = fmt::format(
+        "A {} polyhedron {}({},{}), class {}, T = {}, radius {} {}, {}: {} struts of {} types, {} "
+        "hubs of {} types, {} panels of {} types. Height {} {}",
+        p.kind == PolyhedronKind::Geodesic ? "geodesic" : "Goldberg", kind, p.m, p.n,
+        polyhedronClass(p.m, p.n), p.triangulationNumber(), len(p.radius), u,
+        d.cut ? fmt::format("{:.4f} of the sphere's height kept", d.cut->kept) : "the whole sphere",
+        d.struts.size(), cl.struts.size(), d.hubs.size(), cl.hubs.size(), d.panels.size(),
+        cl.panels.size(), len(top - bottom), u);
+    if (!d.groundHubs.empty()) {
+        summary += fmt::format(", floor diameter {} {} and area {} {}^2, volume {} {}^3",
+                               len(2 * floorRadius), u,
+                               fmt::format("{:.4g}", kPi * floorRadius * floorRadius), u,
+                               fmt::format("{:.4g}", enclosedVolume(d)), u);
+    }
+    summary += fmt::format(", surface {:.4g} {}^2.", cl.panelArea, u);
+    if (d.riser) {
+        summary += fmt::format(" A riser wall {} {} high, {}.", len(d.riser->height), u,
+                               d.riser->braced ? "braced" : "not braced");
+    }
+    if (d.door) {
+        summary += fmt::format(" A door {} {} high, {} {} wide at the ground.", len(d.door->height),
+                               u, len(d.door->width), u);
+    }
+
+    // Tables; every count cell is marked so a reader (and the test) can add them up.
+    std::vector<std::string> rows;
+    for (std::size_t t = 0; t < cl.struts.size(); ++t) {
+        const StrutType& s = cl.struts[t];
+        rows.push_back(fmt::format(
+            "<tr data-kind=\"strut\" data-type=\"{}\"><td><span class=\"swatch\" "
+            "style=\"background:{}\"></span>{}</td><td class=\"count\">{}</td><td>{}</td><td>{}"
+            "</td><td>{:.2f} / {:.2f}</td><td>{}</td></tr>",
+            s.name, reportColour(t), s.name, s.count, len(s.length), len(s.cutLength), s.bend[0],
+            s.bend[1], s.role == StrutRole::Dome ? (s.door ? "door" : "") : strutRoleName(s.role)));
+    }
+    std::string tables =
+        table("struts", fmt::format("Struts ({})", u),
+              {"type", "count", "length", "cut length", "bends (deg)", "where"}, rows);
+    rows.clear();
+    for (const HubType& h : cl.hubs) {
+        std::string angles;
+        for (const HubStrut& x : h.struts) {
+            angles += fmt::format("{}{} {:.1f}/{:.1f}", angles.empty() ? "" : ", ",
+                                  cl.struts[x.strutType].name, x.azimuth, x.elevation);
+        }
+        rows.push_back(fmt::format("<tr data-kind=\"hub\" data-type=\"{}\"><td>{}</td><td "
+                                   "class=\"count\">{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                                   h.name, h.name, h.count, h.valence,
+                                   h.ground ? "ground"
+                                   : h.base ? "base"
+                                            : (h.door ? "door" : ""),
+                                   angles));
+    }
+    tables += table("hubs", "Hubs (socket azimuth/elevation, degrees)",
+                    {"type", "count", "struts", "where", "sockets"}, rows);
+    rows.clear();
+    for (const PanelType& t : cl.panels) {
+        std::string edges;
+        for (const PanelEdge& e : t.edges) {
+            edges +=
+                (edges.empty() ? "" : ", ") + cl.struts[e.strutType].name + " " + len(e.length);
+        }
+        rows.push_back(
+            fmt::format("<tr data-kind=\"panel\" data-type=\"{}\"><td>{}</td><td "
+                        "class=\"count\">{}</td><td>{}</td><td>{:.4g}</td><td>{}</td></tr>",
+                        t.name, t.name, t.count, t.sides, t.area, edges));
+    }
+    tables += table("panels", fmt::format("Panels ({}, {}^2)", u, u),
+                    {"type", "count", "sides", "area", "edges"}, rows);
+    if (cl.plan) {
+        rows.clear();
+        std::map<std::vector<std::size_t>, std::size_t> patterns;
+        for (const StockPiece& s : cl.plan->pieces) {
+            ++patterns[s.cuts];
+        }
+        for (const auto& [cuts, n] : patterns) {
+            std::string names;
+            for (std::size_t c : cuts) {
+                names += (names.empty() ? "" : " ") + cl.struts[c].name;
+            }
+            rows.push_back(
+                fmt::format("<tr><td class=\"pieces\">{}</td><td>{}</td></tr>", n, names));
+        }
+        tables += table("plan",
+                        fmt::format("Cutting plan: {} pieces of {} {}", cl.plan->pieces.size(),
+                                    len(cl.plan->stock), u),
+                        {"pieces", "cuts"}, rows);
+    }
+    rows.clear();
+    for (const ProjectPart& part : r.parts) {
+        const std::string file = r.stl ? part.stl : part.scad;
+        rows.push_back(fmt::format("<tr><td>{}</td><td>{}</td><td class=\"parts\">{}</td><td><a "
+                                   "href=\"{}\">{}</a></td></tr>",
+                                   part.kind, escape(part.name), part.count, escape(file),
+                                   escape(file)));
+    }
+    tables += table("print", r.stl ? "Print list" : "Print list (render with --stl for STL)",
+                    {"kind", "part", "count", "file"}, rows);
+    if (!d.groundHubs.empty()) {
+        rows.clear();
+        for (const Anchor& a : anchorPlan(d, cl)) {
+            rows.push_back(fmt::format(
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2f}</td><td>{}"
+                "</td></tr>",
+                a.number, a.hubType, len(a.x), len(a.y), len(a.distance), a.azimuth,
+                len(a.toNext)));
+        }
+        tables += table("anchors", fmt::format("Anchor plan ({}): footing.csv", u),
+                        {"anchor", "hub", "x", "y", "from centre", "azimuth", "to next"}, rows);
+    }
+
+    std::string images;
+    for (const std::string& f : r.drawings) {
+        images += fmt::format("<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{0}\" "
+                              "loading=\"lazy\"></a><figcaption>{0}</figcaption></figure>\n",
+                              escape(f));
+    }
+    std::string analysis;
+    if (r.analysis) {
+        const AnalysisSummary s = summarize(*r.analysis);
+        analysis = fmt::format("<h2>Will it stand?</h2><p id=\"verdict\" class=\"{}\">{}</p>",
+                               s.worstUtilization <= 1 ? "ok" : "fails", escape(s.verdict));
+        analysis += fmt::format(
+            "<p>{} with {} of {}; cases: ",
+            r.analysis->options.joints == Joints::Rigid ? "Rigid joints" : "Pinned joints",
+            escape(r.analysis->options.section.text), escape(r.analysis->options.material.name));
+        for (std::size_t i = 0; i < r.analysis->cases.size(); ++i) {
+            analysis += (i ? ", " : "") + escape(r.analysis->cases[i].name);
+        }
+        analysis += ". The force map is <a href=\"forces.svg\">forces.svg</a>, the numbers <a "
+                    "href=\"analysis.json\">analysis.json</a>.</p>";
+    }
+
+    // The data island for the 3D view: positions in the dome's units, z up.
+    Json data;
+    data["units"] = u;
+    data["title"] = title;
+    Json hubs = Json::array(), struts = Json::array(), panels = Json::array();
+    std::vector<std::int64_t> index(p.vertexCount(), -1);
+    for (std::uint32_t h : d.hubs) {
+        index[h] = static_cast<std::int64_t>(hubs.size());
+        const Vec3 q = p.positions[h];
+        hubs.push_back({q.x, q.y, q.z, cl.hubTypeOfVertex[h]});
+    }
+    for (std::uint32_t e : d.struts) {
+        const auto [a, b] = d.adjacency.edgeVertices[e];
+        struts.push_back({index[a], index[b], cl.strutTypeOfEdge[e]});
+    }
+    for (std::uint32_t f : d.panels) {
+        Json corners = Json::array();
+        for (std::uint32_t c : p.face(f)) {
+            corners.push_back(index[c]);
+        }
+        panels.push_back({{"type", cl.panelTypeOfFace[f]}, {"corners", std::move(corners)}});
+    }
+    data["hubs"] = std::move(hubs);
+    data["struts"] = std::move(struts);
+    data["panels"] = std::move(panels);
+    Json st = Json::array(), ht = Json::array(), pt = Json::array();
+    for (std::size_t t = 0; t < cl.struts.size(); ++t) {
+        st.push_back({{"name", cl.struts[t].name},
+                      {"count", cl.struts[t].count},
+                      {"length", cl.struts[t].length},
+                      {"role", strutRoleName(cl.struts[t].role)},
+                      {"colour", reportColour(t)}});
+    }
+    for (const HubType& h : cl.hubs) {
+        Json angles = Json::array();
+        for (const HubStrut& x : h.struts) {
+            angles.push_back({cl.struts[x.strutType].name, x.azimuth, x.elevation});
+        }
+        ht.push_back({{"name", h.name},
+                      {"count", h.count},
+                      {"valence", h.valence},
+                      {"sockets", std::move(angles)}});
+    }
+    for (const PanelType& t : cl.panels) {
+        pt.push_back({{"name", t.name}, {"count", t.count}, {"sides", t.sides}, {"area", t.area}});
+    }
+    data["strutTypes"] = std::move(st);
+    data["hubTypes"] = std::move(ht);
+    data["panelTypes"] = std::move(pt);
+    data["totals"] = {
+        {"struts", d.struts.size()}, {"hubs", d.hubs.size()}, {"panels", d.panels.size()}};
+    data["groundHubs"] = Json::array();
+    for (std::uint32_t g : d.groundHubs) {
+        data["groundHubs"].push_back(index[g]);
+    }
+    if (d.door) {
+        data["door"] = {{"hub", index[d.door->hub]},
+                        {"left", index[d.door->left]},
+                        {"right", index[d.door->right]}};
+    }
+    if (r.analysis) {
+        const AnalysisSummary s = summarize(*r.analysis);
+        data["forces"] = r.analysis->cases[s.worstCase].forces;
+    }
+    std::string island = data.dump();
+    // A "</" inside the JSON would end the script element early.
+    for (std::size_t at = island.find("</"); at != std::string::npos; at = island.find("</", at)) {
+        island.replace(at, 2, "<\\/");
+    }
+    return fillTemplate(templateText("report.html.in"),
+                        {{"TITLE", escape(title)},
+                         {"SUMMARY", escape(summary)},
+                         {"TABLES", tables},
+                         {"DRAWINGS", images},
+                         {"ANALYSIS", analysis},
+                         {"CSS", std::string(templateText("report.css"))},
+                         {"DATA", island}});
+}
+
+std::vector<std::pair<std::string, std::string>> reportScripts() {
+    return {{"three.min.js", std::string(templateText("three.min.js"))},
+            {"OrbitControls.js", std::string(templateText("OrbitControls.js"))},
+            {"report.js", std::string(templateText("report.js"))}};
+}
+
+} // namespace geodome

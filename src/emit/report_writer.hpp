@@ -1,0 +1,28 @@
+// index.html: the build folder's report page, opened from the folder (file://) with no
+// network: a 3D view (three.js, from Debian's libjs-three, carried in the folder), the dome
+// in a paragraph, its tables, drawings and analysis. The data is inline, a JSON island.
+#pragma once
+
+#include "analysis_writer.hpp"
+#include "scad_project.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace geodome {
+
+struct ReportView {
+    const CutListView& dome;
+    const std::vector<ProjectPart>& parts;
+    std::vector<std::string> drawings; // SVG files in the folder, shown as images
+    bool stl = false;                  // the parts are rendered: link the STL, not the .scad
+    const AnalysisView* analysis = nullptr;
+};
+
+std::string reportHtml(const ReportView& view);
+
+/// The scripts the page loads from its folder: three.min.js, OrbitControls.js, report.js.
+std::vector<std::pair<std::string, std::string>> reportScripts();
+
+} // namespace geodome

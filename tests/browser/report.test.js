@@ -1,0 +1,179 @@
+// The report page in a real browser: Debian's chromium, headless, through puppeteer-core,
+// with WebGL on SwiftShader; and dome.glb through the Khronos glTF validator.
+//   node report.test.js FOLDER...      each a geodome build folder
+// Each folder is first copied elsewhere, so the page must work moved. Exits 1 on a failure.
+"use strict";
+const fs = require("fs");
+const os = require("os");
+const path = require("path");
+const puppeteer = require("puppeteer-core");
+const validator = require("gltf-validator");
+
+let failures = 0;
+function check(ok, what) {
+  if (!ok) {
+    failures++;
+    console.log("FAIL: " + what);
+  }
+}
+
+async function checkGlb(dir, cut) {
+  const bytes = fs.readFileSync(path.join(dir, "dome.glb"));
+  const report = await validator.validateBytes(new Uint8Array(bytes));
+  check(report.issues.numErrors === 0,
+        "dome.glb has " + report.issues.numErrors + " validator errors: " +
+        JSON.stringify(report.issues.messages.slice(0, 3)));
+  // The JSON chunk: nodes per mesh name against the cut list's counts.
+  const length = bytes.readUInt32LE(12);
+  const gltf = JSON.parse(bytes.subarray(20, 20 + length).toString("utf8"));
+  const instances = {};
+  gltf.nodes.forEach(function (n) {
+    const name = gltf.meshes[n.mesh].name;
+    instances[name] = (instances[name] || 0) + 1;
+  });
+  [["strut", cut.struts], ["hub", cut.hubs], ["panel", cut.panels]].forEach(function (kind) {
+    kind[1].forEach(function (t) {
+      check(instances[kind[0] + " " + t.type] === t.count,
+            "dome.glb has " + instances[kind[0] + " " + t.type] + " instances of " + kind[0] + " " +
+            t.type + ", the cut list " + t.count);
+    });
+  });
+  return report.issues.numWarnings;
+}
+
+async function checkPage(browser, dir, cut) {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1200, height: 900 });
+  const errors = [], failed = [];
+  page.on("console", function (m) { if (m.type() === "error") errors.push(m.text()); });
+  page.on("pageerror", function (e) { errors.push(String(e)); });
+  page.on("requestfailed", function (r) { failed.push(r.url()); });
+  const started = Date.now();
+  await page.goto("file://" + path.join(dir, "index.html"), { waitUntil: "load" });
+  await page.waitForFunction("window.geodomeReady === true", { timeout: 20000 });
+  const loadMs = Date.now() - started;
+  check(errors.length === 0, "console errors: " + errors.join(" | "));
+  check(failed.length === 0, "failed requests: " + failed.join(" "));
+
+  // The canvas shows at least two strut colours (chromaticity, as lighting scales them).
+  await page.click("#show-panels");
+  const colours = await page.evaluate(function () {
+    const c = document.getElementById("dome");
+    const copy = document.createElement("canvas");
+    copy.width = c.width; copy.height = c.height;
+    const g = copy.getContext("2d");
+    g.drawImage(c, 0, 0);
+    const px = g.getImageData(0, 0, copy.width, copy.height).data;
+    const palette = window.geodome.data.strutTypes.map(function (t) {
+      const v = parseInt(t.colour.slice(1), 16);
+      return [(v >> 16) & 255, (v >> 8) & 255, v & 255];
+    });
+    const norm = function (r, g, b) { const s = r + g + b + 1e-9; return [r / s, g / s, b / s]; };
+    const hits = palette.map(function () { return 0; });
+    for (let i = 0; i < px.length; i += 4) {
+      const n = norm(px[i], px[i + 1], px[i + 2]);
+      if (Math.max(px[i], px[i + 1], px[i + 2]) - Math.min(px[i], px[i + 1], px[i + 2]) < 40) continue;
+      palette.forEach(function (p, t) {
+        const q = norm(p[0], p[1], p[2]);
+        if (Math.abs(n[0] - q[0]) + Math.abs(n[1] - q[1]) + Math.abs(n[2] - q[2]) < 0.06) hits[t]++;
+      });
+    }
+    return hits;
+  });
+  const shown = colours.filter(function (n) { return n > 50; }).length;
+  check(shown >= Math.min(2, cut.struts.length),
+        "the 3D view shows " + shown + " strut colours (pixels per type: " + colours.join(",") + ")");
+
+  // Click the strut nearest the eye: the page names its type and length, as the cut list.
+  await page.click("#show-hubs");
+  const target = await page.evaluate(function () {
+    // Of the struts whose middle is on the canvas and in the window, the nearest the eye.
+    const r = document.getElementById("dome").getBoundingClientRect();
+    const bottom = Math.min(r.bottom, window.innerHeight) - 5, right = Math.min(r.right, window.innerWidth) - 5;
+    let best = null;
+    window.geodome.data.struts.forEach(function (s, i) {
+      const p = window.geodome.screen("strut", i);
+      const inside = p.x > r.left + 5 && p.x < right && p.y > r.top + 5 && p.y < bottom;
+      if (inside && (!best || p.depth < best.depth)) best = { x: p.x, y: p.y, depth: p.depth, index: i };
+    });
+    return best;
+  });
+  await page.mouse.click(target.x, target.y);
+  if (process.env.DEBUG) console.log(JSON.stringify(target));
+  const picked = await page.evaluate(function () {
+    const info = document.getElementById("info");
+    return { text: info.textContent, kind: info.dataset.kind, type: Number(info.dataset.type) };
+  });
+  check(picked.kind === "strut", "clicking a strut shows '" + picked.text + "'");
+  if (picked.kind === "strut") {
+    const t = cut.struts[picked.type];
+    check(picked.text.indexOf("strut " + t.type + ":") === 0, "the clicked strut's type: " + picked.text);
+    check(picked.text.indexOf(t.length.toFixed(4)) > 0, "the clicked strut's length " +
+          t.length.toFixed(4) + ": " + picked.text);
+  }
+  // A type's row lights its parts.
+  await page.click("#struts tbody tr");
+  const lit = await page.evaluate(function () { return document.getElementById("info").textContent; });
+  check(lit.indexOf(cut.struts[0].count + " parts of strut type " + cut.struts[0].type) === 0,
+        "clicking strut type " + cut.struts[0].type + " lights its parts: " + lit);
+
+  // The tables add up to the cut list's totals.
+  const sums = await page.evaluate(function () {
+    const sum = function (id) {
+      let s = 0;
+      document.querySelectorAll("#" + id + " td.count").forEach(function (td) { s += Number(td.textContent); });
+      return s;
+    };
+    return { struts: sum("struts"), hubs: sum("hubs"), panels: sum("panels") };
+  });
+  ["struts", "hubs", "panels"].forEach(function (k) {
+    check(sums[k] === cut.counts[k], "the " + k + " table adds up to " + sums[k] + ", the cut list " + cut.counts[k]);
+  });
+
+  // Every link and source is a relative path to a file in the folder.
+  const links = await page.evaluate(function () {
+    return Array.from(document.querySelectorAll("a[href], img[src], script[src]")).map(function (e) {
+      return e.getAttribute("href") || e.getAttribute("src");
+    });
+  });
+  links.forEach(function (l) {
+    check(!/^(\/|[a-z]+:)/i.test(l), "an absolute link: " + l);
+    check(fs.existsSync(path.join(dir, decodeURIComponent(l))), "a link to a missing file: " + l);
+  });
+  await page.close();
+  let weight = 0;
+  ["index.html", "report.js", "three.min.js", "OrbitControls.js"].forEach(function (f) {
+    weight += fs.statSync(path.join(dir, f)).size;
+  });
+  return { loadMs: loadMs, weight: weight, links: links.length };
+}
+
+(async function main() {
+  const folders = process.argv.slice(2);
+  const browser = await puppeteer.launch({
+    executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+    headless: true,
+    args: ["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
+           "--disable-dev-shm-usage"],
+  });
+  try {
+    for (const original of folders) {
+      // Moved elsewhere: nothing may point back to where it was built.
+      const dir = fs.mkdtempSync(path.join(os.tmpdir(), "geodome-report-"));
+      fs.cpSync(original, dir, { recursive: true });
+      const cut = JSON.parse(fs.readFileSync(path.join(dir, "cutlist.json"), "utf8"));
+      const warnings = await checkGlb(dir, cut);
+      const m = await checkPage(browser, dir, cut);
+      console.log(path.basename(original) + ": page " + m.weight + " bytes with its scripts, ready in " +
+                  m.loadMs + " ms, " + m.links + " links; dome.glb valid, " + warnings + " warnings");
+      fs.rmSync(dir, { recursive: true, force: true });
+    }
+  } finally {
+    await browser.close();
+  }
+  console.log(failures === 0 ? "report: all checks passed" : "report: " + failures + " failed");
+  process.exit(failures === 0 ? 0 : 1);
+})().catch(function (e) {
+  console.log("FAIL: " + (e && e.stack ? e.stack : e));
+  process.exit(1);
+});
