@@ -45,8 +45,10 @@
     parts.push(mesh);
   });
   const hubGeometry = new THREE.SphereBufferGeometry(radius * 1.8, 12, 8);
+  // Hubs coloured by type (light, so that the struts stand out), as in dome.glb.
+  const hubColour = function (t) { return new THREE.Color(data.hubTypes[t].colour); };
   data.hubs.forEach(function (h, i) {
-    const mesh = new THREE.Mesh(hubGeometry, new THREE.MeshLambertMaterial({ color: 0xdddddd }));
+    const mesh = new THREE.Mesh(hubGeometry, new THREE.MeshLambertMaterial({ color: hubColour(h[3]) }));
     mesh.position.copy(at[i]);
     mesh.userData = { kind: "hub", index: i, type: h[3] };
     groups.hubs.add(mesh);

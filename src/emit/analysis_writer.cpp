@@ -14,31 +14,6 @@ Json xyz(Vec3 v) {
     return Json::array({v.x, v.y, v.z});
 }
 
-// Per strut type over all cases: the largest tension and compression and utilization.
-struct TypeSummary {
-    double tension = 0, compression = 0, utilization = 0;
-    std::string mode;
-};
-
-std::map<std::string, TypeSummary> strutSummary(const AnalysisView& v) {
-    std::map<std::string, TypeSummary> out;
-    for (const std::string& t : v.model.memberTypes) {
-        out[t];
-    }
-    for (const CaseResult& c : v.cases) {
-        for (std::size_t e = 0; e < c.forces.size(); ++e) {
-            TypeSummary& s = out[v.model.memberTypes[e]];
-            s.tension = std::max(s.tension, c.forces[e]);
-            s.compression = std::max(s.compression, -c.forces[e]);
-            if (c.utilization[e] > s.utilization) {
-                s.utilization = c.utilization[e];
-                s.mode = c.modes[e];
-            }
-        }
-    }
-    return out;
-}
-
 // Per hub type: the largest axial force in a strut at a hub of that type (a socket's load).
 std::map<std::string, double> hubSummary(const AnalysisView& v) {
     std::map<std::string, double> out;
@@ -69,6 +44,26 @@ template <class Map> std::vector<std::string> ordered(const Map& m) {
 }
 
 } // namespace
+
+// Per strut type over all cases: the largest tension and compression and utilization.
+std::map<std::string, StrutTypeResult> strutTypeResults(const AnalysisView& v) {
+    std::map<std::string, StrutTypeResult> out;
+    for (const std::string& t : v.model.memberTypes) {
+        out[t];
+    }
+    for (const CaseResult& c : v.cases) {
+        for (std::size_t e = 0; e < c.forces.size(); ++e) {
+            StrutTypeResult& s = out[v.model.memberTypes[e]];
+            s.tension = std::max(s.tension, c.forces[e]);
+            s.compression = std::max(s.compression, -c.forces[e]);
+            if (c.utilization[e] > s.utilization) {
+                s.utilization = c.utilization[e];
+                s.mode = c.modes[e];
+            }
+        }
+    }
+    return out;
+}
 
 AnalysisSummary summarize(const AnalysisView& v) {
     AnalysisSummary s;
@@ -133,12 +128,12 @@ std::string analysisReport(const AnalysisView& v) {
                          "balance them to {:.1e}\n",
                          c.name, c.loadSum.x, c.loadSum.y, c.loadSum.z, c.equilibrium);
     }
-    const auto struts = strutSummary(v);
+    const auto struts = strutTypeResults(v);
     s += fmt::format("\nSTRUT TYPES (over all cases; N, tension positive)\n{:<5}{:>14}{:>14}{:>"
                      "13}  {}\n",
                      "type", "tension", "compression", "utilization", "governs");
     for (const std::string& t : ordered(struts)) {
-        const TypeSummary& x = struts.at(t);
+        const StrutTypeResult& x = struts.at(t);
         s += fmt::format("{:<5}{:>14.1f}{:>14.1f}{:>13.3f}  {}\n", t, x.tension, x.compression,
                          x.utilization, x.mode);
     }
@@ -211,9 +206,9 @@ Json analysisJson(const AnalysisView& v) {
     }
     j["cases"] = std::move(cases);
     Json st = Json::array(), ht = Json::array();
-    const auto struts = strutSummary(v);
+    const auto struts = strutTypeResults(v);
     for (const std::string& t : ordered(struts)) {
-        const TypeSummary& x = struts.at(t);
+        const StrutTypeResult& x = struts.at(t);
         st.push_back({{"type", t},
                       {"maxTension", x.tension},
                       {"maxCompression", x.compression},

@@ -4,6 +4,7 @@
 
 #include "cutlist_writer.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,14 @@ struct AnalysisSummary {
     std::string verdict;
 };
 AnalysisSummary summarize(const AnalysisView& v);
+
+/// Per strut type, over every case: the largest tension and compression (N), and the
+/// largest utilization with what governs it.
+struct StrutTypeResult {
+    double tension = 0, compression = 0, utilization = 0;
+    std::string mode;
+};
+std::map<std::string, StrutTypeResult> strutTypeResults(const AnalysisView& v);
 
 std::string analysisReport(const AnalysisView& v);
 nlohmann::ordered_json analysisJson(const AnalysisView& v);

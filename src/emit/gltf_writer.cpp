@@ -223,7 +223,7 @@ std::string domeGlb(const CutListView& v, double strutDiameter) {
                                    cylinder(r, f.metres * cl.struts[t].length, 12), mat));
     }
     for (std::size_t t = 0; t < cl.hubs.size(); ++t) {
-        const int mat = b.material("hub " + cl.hubs[t].name, "#f0f0f0", 1.0);
+        const int mat = b.material("hub " + cl.hubs[t].name, hubColour(t), 1.0);
         hubMesh.push_back(b.mesh("hub " + cl.hubs[t].name, sphere(1.6 * r, 8, 12), mat));
     }
     for (std::size_t t = 0; t < cl.panels.size(); ++t) {

@@ -226,6 +226,22 @@ std::string reportHtml(const ReportView& r) {
         }
         analysis += ". The force map is <a href=\"forces.svg\">forces.svg</a>, the numbers <a "
                     "href=\"analysis.json\">analysis.json</a>.</p>";
+        std::vector<std::string> forceRows;
+        const auto results = strutTypeResults(*r.analysis);
+        for (const StrutType& t : cl.struts) {
+            const auto it = results.find(t.name);
+            if (it == results.end()) {
+                continue;
+            }
+            const StrutTypeResult& x = it->second;
+            forceRows.push_back(fmt::format("<tr><td>{}</td><td>{:.1f}</td><td>{:.1f}</td><td "
+                                            "class=\"{}\">{:.3f}</td><td>{}</td></tr>",
+                                            t.name, x.tension, x.compression,
+                                            x.utilization <= 1 ? "ok" : "fails", x.utilization,
+                                            escape(x.mode)));
+        }
+        analysis += table("forces", "Strut forces over every case (N, tension positive)",
+                          {"type", "tension", "compression", "utilization", "governs"}, forceRows);
     }
 
     // The data island for the 3D view: positions in the dome's units, z up.
@@ -267,6 +283,7 @@ std::string reportHtml(const ReportView& r) {
             angles.push_back({cl.struts[x.strutType].name, x.azimuth, x.elevation});
         }
         ht.push_back({{"name", h.name},
+                      {"colour", hubColour(ht.size())},
                       {"count", h.count},
                       {"valence", h.valence},
                       {"sockets", std::move(angles)}});

@@ -124,11 +124,23 @@ async function checkPage(browser, dir, cut) {
       document.querySelectorAll("#" + id + " td.count").forEach(function (td) { s += Number(td.textContent); });
       return s;
     };
-    return { struts: sum("struts"), hubs: sum("hubs"), panels: sum("panels") };
+    const printed = function (kind) {
+      let s = 0;
+      document.querySelectorAll("#print tbody tr").forEach(function (tr) {
+        if (tr.cells[0].textContent === kind) s += Number(tr.querySelector("td.parts").textContent);
+      });
+      return s;
+    };
+    const anchors = document.querySelectorAll("#anchors tbody tr").length;
+    return { struts: sum("struts"), hubs: sum("hubs"), panels: sum("panels"),
+             printedHubs: printed("hub"), printedPanels: printed("panel"), anchors: anchors };
   });
   ["struts", "hubs", "panels"].forEach(function (k) {
     check(sums[k] === cut.counts[k], "the " + k + " table adds up to " + sums[k] + ", the cut list " + cut.counts[k]);
   });
+  check(sums.printedHubs === cut.counts.hubs, "the print list has " + sums.printedHubs + " hubs, the cut list " + cut.counts.hubs);
+  check(sums.printedPanels === cut.counts.panels, "the print list has " + sums.printedPanels + " panels, the cut list " + cut.counts.panels);
+  check(sums.anchors === cut.anchors.length, "the anchor table has " + sums.anchors + " rows, the cut list " + cut.anchors.length);
 
   // Every link and source is a relative path to a file in the folder.
   const links = await page.evaluate(function () {
