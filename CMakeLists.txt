@@ -5,6 +5,7 @@ option(GEODOME_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF
 option(GEODOME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GEODOME_BUILD_TESTS "Build the tests" ON)
 option(GEODOME_FUZZ "Build the fuzz targets for libFuzzer (clang), with ASan and UBSan" OFF)
+option(GEODOME_BUILD_BENCH "Build the benchmarks (bench/)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -41,8 +42,11 @@ if(GEODOME_FUZZ)
   target_link_options(geodome_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(GEODOME_SANITIZE)
+  # At -O1, as the sanitizers' documentation suggests: the tests run several times faster
+  # than at -O0, and every check still fires.
   target_compile_options(geodome_options INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    $<$<CONFIG:Debug>:-O1>)
   target_link_options(geodome_options INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -171,17 +175,19 @@ set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "openscad")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "calculix-ccx")
 include(CPack)
 
-add_executable(geodome_bench_core bench/bench_core.cpp)
-target_link_libraries(geodome_bench_core PRIVATE geodome::core geodome::emit fmt::fmt
-  geodome::options)
+if(GEODOME_BUILD_BENCH)
+  add_executable(geodome_bench_core bench/bench_core.cpp)
+  target_link_libraries(geodome_bench_core PRIVATE geodome::core geodome::emit fmt::fmt
+    geodome::options)
 
-add_executable(geodome_bench_cutlist bench/bench_cutlist.cpp)
-target_link_libraries(geodome_bench_cutlist PRIVATE geodome::core geodome::fab fmt::fmt
-  geodome::options)
+  add_executable(geodome_bench_cutlist bench/bench_cutlist.cpp)
+  target_link_libraries(geodome_bench_cutlist PRIVATE geodome::core geodome::fab fmt::fmt
+    geodome::options)
 
-add_executable(geodome_bench_analysis bench/bench_analysis.cpp)
-target_link_libraries(geodome_bench_analysis PRIVATE geodome::core geodome::fab fmt::fmt
-  geodome::options)
+  add_executable(geodome_bench_analysis bench/bench_analysis.cpp)
+  target_link_libraries(geodome_bench_analysis PRIVATE geodome::core geodome::fab fmt::fmt
+    geodome::options)
+endif()
 
 if(GEODOME_BUILD_TESTS)
   enable_testing()
