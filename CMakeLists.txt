@@ -43,10 +43,11 @@ if(GEODOME_FUZZ)
 endif()
 if(GEODOME_SANITIZE)
   # At -O1, as the sanitizers' documentation suggests: the tests run several times faster
-  # than at -O0, and every check still fires.
+  # than at -O0, and every check still fires. Line tables only (-g1): reports keep their
+  # file and line, and the build is much faster.
   target_compile_options(geodome_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    $<$<CONFIG:Debug>:-O1>)
+    "$<$<CONFIG:Debug>:-O1;-g1>")
   target_link_options(geodome_options INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -12,8 +12,10 @@
 #include <cmath>
 #include <doctest/doctest.h>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -387,10 +389,46 @@ TEST_CASE("the riser panels are on the panel sheets, planar, as quadrilaterals")
 TEST_CASE("the shelter's frame renders as one closed shell; its vertical sockets point down") {
     const fs::path dir = scratch() / "shelter-stl";
     const Run b = runGeodome("build gd 3 0 --cut 5/8 --radius 3000mm --riser 600mm --door 2000mm "
-                             "--strut-diameter 21.3mm --stl -o " +
+                             "--strut-diameter 21.3mm -o " +
                              dir.string());
     INFO(b.err);
     REQUIRE(b.code == 0);
+    // Render what is checked here, the frame and the hubs with a vertical socket, the way a
+    // maker renders part of a folder: parts.csv cut down, then `geodome render`.
+    const auto built = nlohmann::json::parse(slurp(dir / "cutlist.json"));
+    std::set<std::string> verticals, withVertical;
+    for (const auto& t : built["struts"]) {
+        if (t["role"] == "vertical") {
+            verticals.insert(t["type"].get<std::string>());
+        }
+    }
+    for (const auto& h : built["hubs"]) {
+        for (const auto& s : h["struts"]) {
+            if (verticals.count(s["strut"].get<std::string>())) {
+                withVertical.insert(h["type"].get<std::string>());
+            }
+        }
+    }
+    {
+        std::istringstream in(slurp(dir / "parts.csv"));
+        std::string kept, row;
+        std::getline(in, row);
+        kept = row + "\n";
+        while (std::getline(in, row)) {
+            std::vector<std::string> f;
+            std::stringstream ss(row);
+            for (std::string x; std::getline(ss, x, ',');) {
+                f.push_back(x);
+            }
+            if (f.size() >= 4 && (f[2] == "frame" || (f[2] == "hub" && withVertical.count(f[3])))) {
+                kept += row + "\n";
+            }
+        }
+        std::ofstream(dir / "parts.csv") << kept;
+    }
+    const Run render = runGeodome("render " + dir.string());
+    INFO(render.err);
+    REQUIRE(render.code == 0);
     const auto soup = parseStl(slurp(dir / "frame.stl"));
     REQUIRE(soup.has_value());
     const MeshCheck frame = checkMesh(*soup);

@@ -94,6 +94,23 @@ std::string document(const std::string& tpl, double w, double h, const std::stri
     return fillTemplate(templateText(tpl), parts);
 }
 
+// The legend beside a map: a swatch and its words a line, down from the top.
+struct Legend {
+    double x, y, line;
+    std::string& text;
+    void entry(const std::string& colour, const std::string& words) {
+        text += fillTemplate(templateText("svg_schematic_swatch.in"), {{"X", num(x)},
+                                                                       {"Y", num(y)},
+                                                                       {"W", num(line)},
+                                                                       {"H", num(0.7 * line)},
+                                                                       {"COLOR", colour},
+                                                                       {"TX", num(x + 1.4 * line)},
+                                                                       {"TY", num(y + 0.35 * line)},
+                                                                       {"TEXT", words}});
+        y += line;
+    }
+};
+
 std::string domeTitle(const CutListView& v) {
     const Polyhedron& p = v.dome.sphere;
     return fmt::format("{}({},{}) radius {} {}", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP",
@@ -332,19 +349,9 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
                                 {"TEXT", "DOOR"}});
     }
     const double line = std::clamp(H / 40, 3.0, 8.0);
-    double y = pad;
-    const double lx = W - legendW;
+    Legend key{W - legendW, pad, line, legend};
     auto entry = [&](const std::string& colour, const std::string& words) {
-        legend +=
-            fillTemplate(templateText("svg_schematic_swatch.in"), {{"X", num(lx)},
-                                                                   {"Y", num(y)},
-                                                                   {"W", num(line)},
-                                                                   {"H", num(0.7 * line)},
-                                                                   {"COLOR", colour},
-                                                                   {"TX", num(lx + 1.4 * line)},
-                                                                   {"TY", num(y + 0.35 * line)},
-                                                                   {"TEXT", words}});
-        y += line;
+        key.entry(colour, words);
     };
     entry("#ffffff", domeTitle(v));
     entry("#ffffff", fmt::format("{} struts, {} hubs", d.struts.size(), d.hubs.size()));
@@ -544,19 +551,9 @@ SvgFile forcesSvg(const AnalysisView& v, const SheetOptions& o) {
                                 {"TEXT", "worst: " + m.memberTypes[sum.worstMember]}});
     }
     const double line = std::clamp(H / 40, 3.0, 8.0);
-    double y = pad;
-    const double lx = W - legendW;
+    Legend key{W - legendW, pad, line, legend};
     auto entry = [&](const std::string& colour, const std::string& words) {
-        legend +=
-            fillTemplate(templateText("svg_schematic_swatch.in"), {{"X", num(lx)},
-                                                                   {"Y", num(y)},
-                                                                   {"W", num(line)},
-                                                                   {"H", num(0.7 * line)},
-                                                                   {"COLOR", colour},
-                                                                   {"TX", num(lx + 1.4 * line)},
-                                                                   {"TY", num(y + 0.35 * line)},
-                                                                   {"TEXT", words}});
-        y += line;
+        key.entry(colour, words);
     };
     entry("#ffffff", domeTitle(v.dome));
     entry("#ffffff", "case " + c.name);
