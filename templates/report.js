@@ -172,13 +172,6 @@
   // For the page's test: where a part is on the canvas, in CSS pixels.
   window.geodome = {
     data: data,
-    probe: function (x, y) {
-      const r = canvas.getBoundingClientRect();
-      const p = new THREE.Vector2(((x - r.left) / r.width) * 2 - 1, -((y - r.top) / r.height) * 2 + 1);
-      ray.setFromCamera(p, camera);
-      const hits = ray.intersectObjects(parts.filter(function (m) { return m.parent.visible; }));
-      return hits.map(function (h) { return [h.object.userData.kind, h.object.userData.index, h.distance]; }).slice(0, 3);
-    },
     show: function (name, on) { groups[name].visible = on; render(); },
     screen: function (kind, index) {
       const m = parts.find(function (x) { return x.userData.kind === kind && x.userData.index === index; });

@@ -65,9 +65,10 @@ std::vector<LoadCase> AnalysisArgs::cases() const {
     return out;
 }
 
-Analysis analyze(const Dome& dome, const CutList& cl, const AnalysisArgs& a) {
-    Analysis r{structuralModel(dome, cl), a.options(), {}};
-    for (const LoadCase& c : a.cases()) {
+Analysis analyze(const Dome& dome, const CutList& cl, const AnalysisOptions& options,
+                 const std::vector<LoadCase>& cases) {
+    Analysis r{structuralModel(dome, cl), options, {}};
+    for (const LoadCase& c : cases) {
         r.cases.push_back(solveCase(r.model, r.options, c));
     }
     return r;
@@ -85,14 +86,13 @@ struct AnalyzeArgs {
 void runAnalyze(const AnalyzeArgs& a) {
     const Unit units = a.fab.outputUnits(a.poly);
     // Read every option before the work, so a typo costs no time.
-    const AnalysisOptions checked = a.analysis.options();
-    (void)checked;
+    const AnalysisOptions options = a.analysis.options();
     const std::vector<LoadCase> cases = a.analysis.cases();
     const auto [sw, sh] = parseSheet(a.sheet.empty() ? "600x400" : a.sheet, units);
     const Polyhedron p = a.poly.build(units);
     const Dome dome = makeDome(p, a.fab.dome(units));
     const CutList cl = makeCutList(dome, a.fab.fabrication(units));
-    const Analysis r = analyze(dome, cl, a.analysis);
+    const Analysis r = analyze(dome, cl, options, cases);
     const CutListView dv{dome, cl, units};
     const AnalysisView view{dv, r.model, r.options, r.cases};
     // Both files are made before either is written.

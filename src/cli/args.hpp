@@ -92,13 +92,14 @@ struct AnalysisArgs {
     std::vector<LoadCase> cases() const;
 };
 
-/// The analysis of a dome as built: one result per --load case. Throws Mechanism.
+/// The analysis of a dome as built: one result per load case. Throws Mechanism.
 struct Analysis {
     StructuralModel model;
     AnalysisOptions options;
     std::vector<CaseResult> cases;
 };
-Analysis analyze(const Dome& dome, const CutList& cutList, const AnalysisArgs& a);
+Analysis analyze(const Dome& dome, const CutList& cutList, const AnalysisOptions& options,
+                 const std::vector<LoadCase>& cases);
 
 /// Creates dir (and its parents) if needed; throws OutputError if it is not a writable folder.
 std::filesystem::path makeFolder(const std::string& dir);

@@ -204,6 +204,17 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
         findOpenscad(ro.openscad); // fail before writing anything
     }
 
+    // The structural check's options, read before the work.
+    std::optional<AnalysisOptions> analysisOptions;
+    std::vector<LoadCase> loadCases;
+    if (b.analysis.given()) {
+        analysisOptions = b.analysis.options();
+        loadCases = b.analysis.cases();
+    } else if (!b.analysis.section.empty() || !b.analysis.material.empty()) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--section and --material are for the structural check: add a --load");
+    }
+
     const Polyhedron p = b.poly.build(units);
     const Dome dome = makeDome(p, b.fab.dome(units));
     if (!so.plateHubs) {
@@ -277,16 +288,13 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     std::string analysisNote;
     std::optional<Analysis> analysis;
     std::optional<AnalysisView> analysisView;
-    if (b.analysis.given()) {
-        analysis = analyze(dome, cl, b.analysis);
+    if (analysisOptions) {
+        analysis = analyze(dome, cl, *analysisOptions, loadCases);
         analysisView.emplace(
             AnalysisView{view, analysis->model, analysis->options, analysis->cases});
         analysisFiles.push_back({"analysis.json", analysisJson(*analysisView).dump(2) + "\n"});
         analysisFiles.push_back({"forces.svg", forcesSvg(*analysisView, sheet).text});
         analysisNote = "\n" + summarize(*analysisView).verdict;
-    } else if (!b.analysis.section.empty() || !b.analysis.material.empty()) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--section and --material are for the structural check: add a --load");
     }
     std::vector<ProjectFile> files = project.files;
     files.push_back({"cutlist.json", cutJson});

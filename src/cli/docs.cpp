@@ -71,7 +71,6 @@ std::string manPage(const CLI::App& app, const std::string& version) {
     s += ".SH NAME\ngeodome \\- geodesic domes and Goldberg polyhedra, GD(m,n) and GP(m,n), for "
          "makers\n";
     s += ".SH SYNOPSIS\n.B geodome\n\\fICOMMAND\\fR [\\fIARGUMENTS\\fR] [\\fIOPTIONS\\fR]\n";
-    (void)app.get_description();
     s += ".SH DESCRIPTION\ngeodome builds the geodesic polyhedron GD(m,n) of any class, or its "
          "dual, the Goldberg polyhedron GP(m,n), exactly, cuts a dome from it, and writes what "
          "a builder needs. Every output (cut list, tables, OpenSCAD parts, SVG sheets, nets, "

@@ -675,10 +675,7 @@ std::vector<Anchor> anchorPlan(const Dome& dome, const CutList& cl) {
         a.y = q.y;
         a.height = q.z - lowest;
         a.distance = std::hypot(q.x, q.y);
-        a.azimuth = degrees(std::atan2(q.y, q.x));
-        if (a.azimuth < 0) {
-            a.azimuth += 360.0;
-        }
+        a.azimuth = azimuthDegrees(q);
         a.toNext = norm(p.positions[dome.groundHubs[(i + 1) % k]] - q);
         out.push_back(std::move(a));
     }

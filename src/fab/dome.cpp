@@ -299,6 +299,14 @@ Vec3 upDirection(Up up) {
     return b;
 }
 
+double azimuthDegrees(Vec3 q) {
+    double a = std::atan2(q.y, q.x) * 180.0 / 3.14159265358979323846;
+    if (a < 0) {
+        a += 360.0;
+    }
+    return a >= 360.0 ? a - 360.0 : a;
+}
+
 Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
     if (options.cut && !(*options.cut > 0.0 && *options.cut <= 1.0)) {
         throw Error(ErrorCode::InvalidInput,

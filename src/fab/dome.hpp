@@ -114,4 +114,7 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options);
 /// The direction of the chosen icosahedron feature, in the core's frame.
 Vec3 upDirection(Up up);
 
+/// Degrees in [0, 360), counter-clockwise from +x seen from above.
+double azimuthDegrees(Vec3 q);
+
 } // namespace geodome

@@ -99,7 +99,6 @@ async function checkPage(browser, dir, cut) {
     return best;
   });
   await page.mouse.click(target.x, target.y);
-  if (process.env.DEBUG) console.log(JSON.stringify(target));
   const picked = await page.evaluate(function () {
     const info = document.getElementById("info");
     return { text: info.textContent, kind: info.dataset.kind, type: Number(info.dataset.type) };

@@ -20,17 +20,7 @@
 namespace geodome::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-
-// Degrees in [0, 360), counter-clockwise from +x seen from above.
-double azimuthOf(Vec3 q) {
-    double a = std::atan2(q.y, q.x) * 180.0 / kPi;
-    if (a < 0) {
-        a += 360.0;
-    }
-    return a >= 360.0 ? a - 360.0 : a;
-}
 
 double circularGap(double a, double b) {
     const double g = std::abs(a - b);
@@ -56,7 +46,7 @@ std::vector<std::uint32_t> baseRing(const Dome& d) {
     }
     std::vector<double> az(d.sphere.vertexCount(), 0);
     for (std::uint32_t v : ring) {
-        az[v] = azimuthOf(d.sphere.positions[v]);
+        az[v] = azimuthDegrees(d.sphere.positions[v]);
     }
     std::sort(ring.begin(), ring.end(), [&](std::uint32_t a, std::uint32_t b) {
         return az[a] != az[b] ? az[a] < az[b] : a < b;
@@ -137,21 +127,21 @@ DoorChoice chooseDoor(const Dome& d, const DomeOptions& o) {
     std::optional<DoorChoice> best;
     double bestKey = INFINITY;
     for (const DoorChoice& c : cands) {
-        const double az = azimuthOf(s.positions[c.hub]);
+        const double az = azimuthDegrees(s.positions[c.hub]);
         const double key = o.doorAzimuth ? circularGap(az, want) : az;
         if (s.positions[c.hub].z >= top - tol && key < bestKey - 1e-9) {
             bestKey = key;
             best = c;
         }
     }
-    const double hubAz = azimuthOf(s.positions[best->hub]);
+    const double hubAz = azimuthDegrees(s.positions[best->hub]);
     double bestGap = INFINITY;
     for (const DoorChoice& c : cands) {
         if (c.hub != best->hub) {
             continue;
         }
         const auto [a, b] = d.adjacency.edgeVertices[c.threshold];
-        const double gap = circularGap(azimuthOf(s.positions[a] + s.positions[b]), hubAz);
+        const double gap = circularGap(azimuthDegrees(s.positions[a] + s.positions[b]), hubAz);
         if (gap < bestGap - 1e-9) {
             bestGap = gap;
             best = c;
@@ -197,7 +187,7 @@ void raiseDoorHub(Dome& d, const DoorChoice& c, double groundZ, double height, c
     const double target = groundZ + height;
     report.raisedFrom = q0.z - groundZ;
     report.maxHeight = zmax - groundZ;
-    report.azimuth = azimuthOf(q0);
+    report.azimuth = azimuthDegrees(q0);
     report.height = height;
     if (target <= q0.z + tol) {
         place(q0.z);
