@@ -64,13 +64,15 @@ target_link_libraries(geodome_core PRIVATE geodome::options)
 
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
 add_library(geodome_fab src/fab/analysis.cpp src/fab/cutlist.cpp src/fab/dome.cpp src/fab/frame_mesh.cpp
-  src/fab/layout.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp
-  src/fab/detail/shelter.cpp)
+  src/fab/layout.cpp src/fab/net.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp
+  src/fab/detail/occupied.cpp src/fab/detail/shelter.cpp)
 add_library(geodome::fab ALIAS geodome_fab)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Boost.Geometry's rtree (header-only, Debian libboost-dev): the sheets' spatial index.
+find_package(Boost 1.74 REQUIRED)
 target_link_libraries(geodome_fab PUBLIC geodome::core Threads::Threads PRIVATE geodome::options
-  Eigen3::Eigen)
+  Eigen3::Eigen Boost::headers)
 
 # templates/ built into the program (emit/templates.hpp reads them).
 file(GLOB GEODOME_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.scad
@@ -183,6 +185,10 @@ if(GEODOME_BUILD_BENCH)
 
   add_executable(geodome_bench_cutlist bench/bench_cutlist.cpp)
   target_link_libraries(geodome_bench_cutlist PRIVATE geodome::core geodome::fab fmt::fmt
+    geodome::options)
+
+  add_executable(geodome_bench_layout bench/bench_layout.cpp)
+  target_link_libraries(geodome_bench_layout PRIVATE geodome::core geodome::fab fmt::fmt
     geodome::options)
 
   add_executable(geodome_bench_analysis bench/bench_analysis.cpp)

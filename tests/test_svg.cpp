@@ -386,6 +386,256 @@ void checkNet(const Build& b, double radiusMm) {
     }
 }
 
+// A face's true shape in its own plane, from the polyhedron: corner i of the face, in order.
+std::vector<Vec2> ownShape(const Polyhedron& p, std::uint32_t f) {
+    const auto c = p.face(f);
+    const Vec3 o = p.positions[c[0]], x = normalized(p.positions[c[1]] - o),
+               y = cross(faceNormal(p, f), x);
+    std::vector<Vec2> out;
+    for (std::uint32_t v : c) {
+        out.push_back({dot(p.positions[v] - o, x), dot(p.positions[v] - o, y)});
+    }
+    return out;
+}
+
+// Does convex polygon a (counter-clockwise) contain every point of b, within tol?
+bool containsAll(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double tol) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const Vec2 e0 = a[i], e1 = a[(i + 1) % a.size()];
+        const Vec2 t = (1 / norm(e1 - e0)) * (e1 - e0);
+        for (const Vec2& q : b) {
+            if (cross(t, q - e0) < -tol) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+// Separating axes in doubles: interiors overlap by more than tol?
+bool overlapApprox(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double tol) {
+    for (const auto* poly : {&a, &b}) {
+        for (std::size_t i = 0; i < poly->size(); ++i) {
+            const Vec2 e = (*poly)[(i + 1) % poly->size()] - (*poly)[i];
+            const Vec2 n = (1 / norm(e)) * Vec2{e.y, -e.x};
+            double aMin = INFINITY, aMax = -INFINITY, bMin = INFINITY, bMax = -INFINITY;
+            for (const Vec2& q : a) {
+                aMin = std::min(aMin, dot(q, n));
+                aMax = std::max(aMax, dot(q, n));
+            }
+            for (const Vec2& q : b) {
+                bMin = std::min(bMin, dot(q, n));
+                bMax = std::max(bMax, dot(q, n));
+            }
+            if (aMax <= bMin + tol || bMax <= aMin + tol) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+struct TabCount {
+    std::size_t pairs = 0, tabbed = 0, pieces = 0;
+};
+
+// Glue tabs, read back from the sheets and measured against the polyhedron: each glued
+// pair has exactly one, at least minTab high off its edge, lying along that edge; folded
+// onto the face across the seam it lies inside that face, and the tabs folded onto one face
+// do not overlap there. Pieces are labelled P1.. once each, P1 the largest.
+TabCount checkTabs(const Build& b, double radiusMm, double minTab) {
+    INFO(b.dir.filename().string());
+    const Dome d = sameDome(b.cut, radiusMm);
+    const Polyhedron& p = d.sphere;
+    std::map<std::uint32_t, std::vector<Vec2>> sheetFace; // face -> corners on its sheet (mm)
+    std::map<int, std::vector<std::uint32_t>> facesOfNumber;
+    struct Tab {
+        std::uint32_t host;
+        int number;
+        std::vector<Vec2> pts;
+    };
+    std::vector<Tab> tabs;
+    std::map<std::string, std::size_t> pieceFaces, labels;
+    std::map<std::uint32_t, std::int64_t> parentOf;
+    std::map<std::uint32_t, std::size_t> sheetOf;
+    std::map<std::uint32_t, std::string> pieceOfFace;
+    std::size_t sheet = 0;
+    for (const fs::path& f : filesLike(b.dir, "net-")) {
+        ++sheet;
+        Svg svg;
+        REQUIRE(svg.doc.load_file(f.c_str()));
+        const std::string h = svg.doc.child("svg").attribute("height").value();
+        const double H = std::stod(h.substr(0, h.size() - 2));
+        auto pts = [H](const std::string& path) {
+            std::vector<Vec2> out;
+            for (const Vec2& q : toMm(parsePoints(path))) {
+                out.push_back({q.x, H - q.y});
+            }
+            return out;
+        };
+        for (const auto& path : svg.doc.child("svg").child("defs").children("path")) {
+            const auto face = static_cast<std::uint32_t>(path.attribute("data-face").as_ullong());
+            sheetFace[face] = pts(path.attribute("d").value());
+            ++pieceFaces[path.attribute("data-piece").value()];
+            const std::string par = path.attribute("data-parent").value();
+            parentOf[face] = par.empty() ? -1 : std::stoll(par);
+            sheetOf[face] = sheet;
+            pieceOfFace[face] = path.attribute("data-piece").value();
+        }
+        for (const auto& path : layer(svg, "cut").children("path")) {
+            const int number = path.attribute("data-number").as_int();
+            if (!path.attribute("data-tab-face").empty()) {
+                tabs.push_back(
+                    {static_cast<std::uint32_t>(path.attribute("data-tab-face").as_ullong()),
+                     number, pts(path.attribute("d").value())});
+                facesOfNumber[number].push_back(tabs.back().host);
+            } else if (number > 0) {
+                facesOfNumber[number].push_back(
+                    static_cast<std::uint32_t>(path.attribute("data-face").as_ullong()));
+            }
+        }
+        for (const auto& t : layer(svg, "engrave").children("text")) {
+            const std::string words = t.text().get();
+            if (words.size() > 1 && words[0] == 'P') {
+                ++labels[words.substr(1)];
+            }
+        }
+    }
+    // No slit: two faces of a piece that meet along a side on the sheet are folded there.
+    std::map<
+        std::tuple<std::size_t, std::pair<long long, long long>, std::pair<long long, long long>>,
+        std::vector<std::uint32_t>>
+        sides; // (sheet, corner, corner) -> faces
+    auto key = [](Vec2 q) {
+        return std::pair{std::llround(q.x * 1e4), std::llround(q.y * 1e4)}; // 0.1 um
+    };
+    for (const auto& [face, pts] : sheetFace) {
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            auto a = key(pts[i]), bb = key(pts[(i + 1) % pts.size()]);
+            sides[{sheetOf[face], std::min(a, bb), std::max(a, bb)}].push_back(face);
+        }
+    }
+    std::size_t slits = 0;
+    for (const auto& [segment, faces] : sides) {
+        if (faces.size() == 2 && parentOf[faces[0]] != static_cast<std::int64_t>(faces[1]) &&
+            parentOf[faces[1]] != static_cast<std::int64_t>(faces[0])) {
+            ++slits;
+            MESSAGE("slit between faces " << faces[0] << " and " << faces[1]);
+        }
+    }
+    // Nor a wedge too narrow for a tab: at each corner point of a piece, the gap between two
+    // faces that meet there without a fold is at least 20 degrees.
+    std::map<std::tuple<std::size_t, std::string, std::pair<long long, long long>>,
+             std::vector<std::pair<double, double>>>
+        wedges; // (sheet, piece, point) -> (start, width) in degrees, counter-clockwise
+    for (const auto& [face, pts] : sheetFace) {
+        const std::size_t k = pts.size();
+        for (std::size_t i = 0; i < k; ++i) {
+            const Vec2 q = pts[i], next = pts[(i + 1) % k] - q, prev = pts[(i + k - 1) % k] - q;
+            const double start = std::atan2(next.y, next.x) * 180 / M_PI;
+            double width = (std::atan2(prev.y, prev.x) - std::atan2(next.y, next.x)) * 180 / M_PI;
+            width += width < 0 ? 360 : 0;
+            wedges[{sheetOf[face], pieceOfFace[face], key(q)}].push_back(
+                {start < 0 ? start + 360 : start, width});
+        }
+    }
+    double narrowest = 360;
+    for (auto& [at, list] : wedges) {
+        if (list.size() < 2) {
+            continue;
+        }
+        std::sort(list.begin(), list.end());
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const auto& [s0, w0] = list[i];
+            const double s1 = list[(i + 1) % list.size()].first + (i + 1 == list.size() ? 360 : 0);
+            const double gap = s1 - (s0 + w0);
+            CHECK(gap > -1e-6); // faces never overlap at a corner
+            if (gap > 1e-6) {
+                narrowest = std::min(narrowest, gap);
+            }
+        }
+    }
+    CHECK(slits == 0);
+    CHECK(narrowest >= 20);
+    TabCount out;
+    out.pieces = pieceFaces.size();
+    for (const auto& [piece, n] : pieceFaces) {
+        CHECK(labels[piece] == 1);
+        CHECK(n <= pieceFaces["1"]);
+    }
+    std::map<int, std::size_t> tabsOfNumber;
+    std::map<std::uint32_t, std::vector<std::vector<Vec2>>> under; // mate -> tabs, in its plane
+    double lowest = INFINITY;
+    for (const Tab& t : tabs) {
+        ++tabsOfNumber[t.number];
+        const auto& faces = facesOfNumber[t.number];
+        REQUIRE(faces.size() == 2);
+        const std::uint32_t mate = faces[0] == t.host ? faces[1] : faces[0];
+        // The host's side on the seam: corners i, i + 1 shared with the mate.
+        const auto hc = p.face(t.host), mc = p.face(mate);
+        std::size_t side = hc.size();
+        for (std::size_t i = 0; i < hc.size(); ++i) {
+            const bool a = std::find(mc.begin(), mc.end(), hc[i]) != mc.end(),
+                       bb = std::find(mc.begin(), mc.end(), hc[(i + 1) % hc.size()]) != mc.end();
+            if (a && bb) {
+                side = i;
+            }
+        }
+        REQUIRE(side < hc.size());
+        const std::vector<Vec2>& hs = sheetFace[t.host];
+        const Vec2 a = hs[side], bb = hs[(side + 1) % hs.size()];
+        const Vec2 u = (1 / norm(bb - a)) * (bb - a);
+        // Height: the outer corners' distance from the edge's line (outside is to the right).
+        double height = INFINITY;
+        for (const Vec2& q : t.pts) {
+            const double along = dot(q - a, u), off = -cross(u, q - a);
+            CHECK(along > -1e-6);
+            CHECK(along < norm(bb - a) + 1e-6);
+            CHECK(off > -1e-9);
+            if (off > 1e-3) {
+                height = std::min(height, off);
+            }
+        }
+        lowest = std::min(lowest, height);
+        CHECK(height >= minTab - 1e-6);
+        // Folded under the mate: the rigid motion taking the host's edge a -> b onto the
+        // mate's own corners at the same vertices.
+        const std::vector<Vec2> ms = ownShape(p, mate);
+        const auto at = [&](std::uint32_t v) {
+            return ms[static_cast<std::size_t>(std::find(mc.begin(), mc.end(), v) - mc.begin())];
+        };
+        const Vec2 ma = at(hc[side]), mb = at(hc[(side + 1) % hc.size()]);
+        const Vec2 mu = (1 / norm(mb - ma)) * (mb - ma), mn{-mu.y, mu.x}, n{-u.y, u.x};
+        std::vector<Vec2> folded;
+        for (const Vec2& q : t.pts) {
+            const double x = dot(q - a, u), y = dot(q - a, n);
+            folded.push_back(ma + x * mu + y * mn);
+        }
+        std::vector<Vec2> mateCcw(ms.begin(), ms.end());
+        CHECK(containsAll(mateCcw, folded, 1e-6));
+        under[mate].push_back(folded);
+    }
+    for (const auto& [mate, list] : under) {
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            for (std::size_t j = i + 1; j < list.size(); ++j) {
+                CHECK_FALSE(overlapApprox(list[i], list[j], 1e-6));
+            }
+        }
+    }
+    for (const auto& [number, faces] : facesOfNumber) {
+        INFO("edge " << number);
+        CHECK(faces.size() == 2);
+        ++out.pairs;
+        out.tabbed += tabsOfNumber[number] == 1 ? 1 : 0;
+        CHECK(tabsOfNumber[number] == 1);
+    }
+    MESSAGE(b.dir.filename().string()
+            << ": " << out.tabbed << " of " << out.pairs << " glued pairs tabbed, the lowest tab "
+            << lowest << " mm, " << out.pieces << " pieces, the narrowest gap " << narrowest
+            << " deg");
+    return out;
+}
+
 } // namespace
 
 TEST_CASE("panel sheets: true size, every panel once, labelled, nothing overlapping") {
@@ -404,6 +654,49 @@ TEST_CASE("nets: no overlaps, a tree per piece, numbered cut edges, and they fol
     checkNet(build("netgp", "gp 2 1 --radius 150mm --strut-diameter 4mm --tabs"), 150);
     checkNet(build("net52", "gd 5 2 --radius 300mm --strut-diameter 3mm --tabs"), 300);
     checkNet(build("net31", "gd 3 1 --cut 5/8 --radius 200mm --tabs --tab-height 4mm"), 200);
+}
+
+TEST_CASE("nets a paper modeller can glue: a tab of at least 4 mm on every seam") {
+    struct Case {
+        const char* name;
+        const char* args;
+        double radius;
+    };
+    for (const Case& c : {
+             Case{"paper52", "gd 5 2 --radius 120mm --strut-diameter 2mm --sheet 8.5x11in --tabs",
+                  120},
+             Case{"lamp21", "gp 2 1 --radius 150mm --strut-diameter 4mm --tabs", 150},
+             Case{"dome3v", "gd 3 0 --cut 5/8 --radius 250mm --sheet 210x297 --tabs --net on", 250},
+             Case{"class2", "gd 3 3 --radius 150mm --strut-diameter 3mm --sheet 8.5x11in --tabs",
+                  150},
+         }) {
+        const Build b = build(c.name, c.args);
+        checkNet(b, c.radius); // no overlaps on the sheet (exact), and it refolds
+        const TabCount t = checkTabs(b, c.radius, 4.0);
+        CHECK(t.pairs > 0);
+        CHECK(t.tabbed == t.pairs);
+    }
+}
+
+TEST_CASE("--net auto|on|off and --min-tab") {
+    const fs::path dir = scratch() / "netauto";
+    Run r = runGeodome("build gd 3 0 --cut 5/8 --radius 250mm --sheet 210x297 --tabs -o " +
+                       dir.string());
+    REQUIRE(r.code == 0);
+    CHECK(filesLike(dir, "net-").empty());
+    CHECK(r.out.find("no net: it would take 26 sheets") != std::string::npos);
+    r = runGeodome("build gd 2 0 --radius 150mm --net off -o " + (scratch() / "netoff").string());
+    REQUIRE(r.code == 0);
+    CHECK(filesLike(scratch() / "netoff", "net-").empty());
+    CHECK(!filesLike(scratch() / "netoff", "panels-").empty());
+    for (const char* bad : {"--net sometimes", "--tabs --min-tab 8mm", "--tabs --min-tab 0"}) {
+        r = runGeodome(std::string("build gd 2 0 --radius 150mm ") + bad + " -o " +
+                       (scratch() / "netbad").string());
+        INFO(bad << " -> " << r.err);
+        CHECK(r.code == 2);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+    CHECK(!fs::exists(scratch() / "netbad"));
 }
 
 TEST_CASE("the schematic draws every strut by type with a legend of counts") {

@@ -21,13 +21,15 @@
 namespace geodome::cli {
 namespace {
 
+constexpr std::size_t kAutoNetSheets = 20; // --net auto writes a net on at most this many
+
 // The OpenSCAD project's options.
 struct BuildArgs {
     PolyhedronArgs poly;
     FabricationArgs fab;
     std::string strutDiameter = "21.3mm", clearance = "0.3mm", socketDepth = "30mm", wall = "3mm",
                 boltHole = "0", core = "sphere", hubStyle = "socket", out, sheet, margin = "10mm",
-                gap = "3mm", tabHeight = "6mm";
+                gap = "3mm", tabHeight = "6mm", minTab = "4mm", net = "auto";
     std::string from; // a manifest to rebuild from
     bool labels = false, stl = false, tabs = false, force = false;
     int frameSides = 16;
@@ -78,6 +80,15 @@ struct BuildArgs {
         cmd->add_option("--gap", gap, "space between panels on a sheet")->capture_default_str();
         cmd->add_flag("--tabs", tabs, "glue tabs on the net");
         cmd->add_option("--tab-height", tabHeight, "a glue tab's height where there is room")
+            ->capture_default_str();
+        cmd->add_option("--min-tab", minTab,
+                        "no glue tab is lower: where one has no room, the net is cut apart "
+                        "there instead")
+            ->capture_default_str();
+        cmd->add_option("--net", net,
+                        "write the foldable net: on, off, or auto (only when it fits on at "
+                        "most 20 sheets)")
+            ->option_text("auto|on|off")
             ->capture_default_str();
         cmd->add_option("-o,--output", out, "the project folder to write");
         cmd->add_flag("--stl", stl,
@@ -194,10 +205,18 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     netOptions.sheet = sheet;
     netOptions.tabs = b.tabs;
     netOptions.tabHeight = parseLength(b.tabHeight, units, "--tab-height");
-    netOptions.minTabHeight =
-        std::min(netOptions.tabHeight, parseLength("1mm", units, "--tab-height"));
+    netOptions.minTabHeight = parseLength(b.minTab, units, "--min-tab");
     if (!(netOptions.tabHeight > 0)) {
         throw Error(ErrorCode::InvalidInput, "--tab-height must be a length > 0");
+    }
+    if (!(netOptions.minTabHeight > 0) || netOptions.minTabHeight > netOptions.tabHeight) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--min-tab must be a length > 0 and at most --tab-height (" +
+                        formatLength(netOptions.tabHeight, units) + "): got " +
+                        formatLength(netOptions.minTabHeight, units));
+    }
+    if (b.net != "auto" && b.net != "on" && b.net != "off") {
+        throw Error(ErrorCode::InvalidInput, "--net must be auto, on or off: got " + b.net);
     }
     const RenderOptions ro = b.render.options();
     if (b.stl) {
@@ -247,21 +266,39 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     // error; the default sheet is only skipped, with a note, for a dome too big to cut from it.
     checkSheetOptions(sheet);
     std::vector<SvgFile> svgs{schematicSvg(view, sheet)};
-    std::string svgNote;
+    std::string svgNote, sheetsSentence;
     try {
         const SheetLayout layout = layOutPanels(dome, cl, sheet);
         for (SvgFile& f : panelSheetsSvg(view, layout, sheet)) {
             svgs.push_back(std::move(f));
         }
-        const Net net = unfoldNet(dome, netOptions);
-        for (SvgFile& f : netSvg(view, net, netOptions)) {
-            svgs.push_back(std::move(f));
-        }
-        svgNote = fmt::format(
-            "; {} panel sheet(s), {:.0f}% of their area used; a net on {} sheet(s) in {} piece(s)",
-            layout.sheetCount, 100 * layout.usedFraction, net.sheetCount, net.pieces.size());
-        if (net.tabsLeftOut > 0) {
-            svgNote += fmt::format(" ({} glued pairs had no room for a tab)", net.tabsLeftOut);
+        svgNote = fmt::format("; {} panel sheet(s), {:.0f}% of their area used", layout.sheetCount,
+                              100 * layout.usedFraction);
+        if (b.net != "off") {
+            const Net net = unfoldNet(dome, netOptions);
+            if (b.net == "on" || net.sheetCount <= kAutoNetSheets) {
+                for (SvgFile& f : netSvg(view, net, netOptions)) {
+                    svgs.push_back(std::move(f));
+                }
+                svgNote += fmt::format("; a net on {} sheet(s) in {} piece(s)", net.sheetCount,
+                                       net.pieces.size());
+                sheetsSentence = fmt::format(
+                    "The net: {} pieces on {} sheets{}; glue them in number order, P1 first.",
+                    net.pieces.size(), net.sheetCount,
+                    netOptions.tabs
+                        ? fmt::format(", a tab on each of its {} glued pairs", net.gluedPairs)
+                        : "");
+                if (netOptions.tabs && net.tabsShort > 0) {
+                    svgNote +=
+                        fmt::format(" ({} glued pairs' edges are too short for a {} tab: "
+                                    "they get the tallest that fits)",
+                                    net.tabsShort, formatLength(netOptions.minTabHeight, units));
+                }
+            } else {
+                svgNote += fmt::format("; no net: it would take {} sheets in {} pieces, more "
+                                       "than the {} of --net auto (--net on writes it)",
+                                       net.sheetCount, net.pieces.size(), kAutoNetSheets);
+            }
         }
     } catch (const Error& e) {
         if (!b.sheet.empty()) {
@@ -299,7 +336,8 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     std::vector<ProjectFile> files = project.files;
     files.push_back({"cutlist.json", cutJson});
     // The report page, its scripts and the glTF, over every other file.
-    ReportView report{view, project.parts, {}, b.stl, analysisView ? &*analysisView : nullptr};
+    ReportView report{
+        view, project.parts, {}, b.stl, analysisView ? &*analysisView : nullptr, sheetsSentence};
     for (const SvgFile& f : svgs) {
         report.drawings.push_back(f.name);
     }

@@ -118,6 +118,9 @@ std::string reportHtml(const ReportView& r) {
         summary += fmt::format(" A door {} {} high, {} {} wide at the ground.", len(d.door->height),
                                u, len(d.door->width), u);
     }
+    if (!r.sheets.empty()) {
+        summary += " " + r.sheets;
+    }
 
     // Tables; every count cell is marked so a reader (and the test) can add them up.
     std::vector<std::string> rows;

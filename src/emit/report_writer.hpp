@@ -18,6 +18,7 @@ struct ReportView {
     std::vector<std::string> drawings; // SVG files in the folder, shown as images
     bool stl = false;                  // the parts are rendered: link the STL, not the .scad
     const AnalysisView* analysis = nullptr;
+    std::string sheets; // a sentence on the panel sheets and the net, as the build wrote them
 };
 
 std::string reportHtml(const ReportView& view);

@@ -187,7 +187,7 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
             defs[s] += fillTemplate(
                 templateText("svg_net_face.in"),
                 {{"FACE", std::to_string(f.face)},
-                 {"PIECE", std::to_string(pi + 1)},
+                 {"PIECE", std::to_string(piece.number)},
                  {"PARENT",
                   f.parent < 0
                       ? ""
@@ -198,8 +198,26 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
             score[s] += fillTemplate(templateText("svg_fold.in"),
                                      {{"A", std::to_string(piece.faces[f.a].face)},
                                       {"B", std::to_string(piece.faces[f.b].face)},
-                                      {"PIECE", std::to_string(pi + 1)},
+                                      {"PIECE", std::to_string(piece.number)},
                                       {"D", pg.path({f.p, f.q}, false)}});
+        }
+        // The piece's number in its first face, and the pieces it is glued onto.
+        {
+            const Polygon2& root = piece.faces.front().outline;
+            const double size = std::clamp(0.3 * inradius(root), 0.8 / mm, 8 / mm);
+            const Vec2 c = centroid(root), e = root[1] - root[0];
+            const Vec2 up = (1 / norm(e)) * Vec2{-e.y, e.x};
+            const bool below = !piece.joins.empty();
+            engrave[s] += text(pg, below ? c + (0.35 * size) * up : c, e, size,
+                               "P" + std::to_string(piece.number));
+            if (below) {
+                std::string onto = "on P" + std::to_string(piece.joins[0]);
+                for (std::size_t j = 1; j < std::min<std::size_t>(piece.joins.size(), 3); ++j) {
+                    onto += " P" + std::to_string(piece.joins[j]);
+                }
+                onto += piece.joins.size() > 3 ? " ..." : "";
+                engrave[s] += text(pg, c - (0.55 * size) * up, e, 0.5 * size, onto);
+            }
         }
         std::map<std::uint32_t, const NetTab*> tabOn;
         for (const NetTab& t : piece.tabs) {
@@ -215,22 +233,12 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
                 score[s] += fillTemplate(templateText("svg_fold.in"),
                                          {{"A", std::to_string(piece.faces[c.face].face)},
                                           {"B", "tab"},
-                                          {"PIECE", std::to_string(pi + 1)},
+                                          {"PIECE", std::to_string(piece.number)},
                                           {"D", pg.path({t[0], t[3]}, false)}});
-                // Where the tab covers only part of the edge, the rest of the edge is cut.
-                const double from = tab->second->from, to = tab->second->to;
-                for (const auto& [p0, p1] :
-                     {std::pair{a, a + from * (b - a)}, std::pair{a + to * (b - a), b}}) {
-                    if (norm(p1 - p0) > 0) {
-                        cut[s] += fillTemplate(templateText("svg_net_cut.in"),
-                                               {{"FACE", std::to_string(piece.faces[c.face].face)},
-                                                {"NUMBER", "0"},
-                                                {"D", pg.path({p0, p1}, false)}});
-                    }
-                }
                 cut[s] += fillTemplate(templateText("svg_net_tab.in"),
                                        {{"FACE", std::to_string(piece.faces[c.face].face)},
                                         {"NUMBER", std::to_string(c.number)},
+                                        {"HEIGHT", fmt::format("{:.3f}", tab->second->height * mm)},
                                         {"OUTLINE", pg.points(t)},
                                         {"D", pg.path(t, false)}});
             } else {
@@ -252,7 +260,8 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
             {fmt::format("net-{}.svg", s + 1),
              document("svg_sheet.svg.in", o.sheet.width * mm, o.sheet.height * mm,
                       fmt::format("{}: net sheet {} of {}", domeTitle(v), s + 1, net.sheetCount),
-                      "fold along the dashed blue lines, glue edges with equal numbers",
+                      "fold along the dashed blue lines, glue edges with equal numbers; glue "
+                      "the pieces in number order, P1 first, each onto the pieces it names",
                       {{"DEFS", defs[s]},
                        {"CUT", cut[s]},
                        {"SCORE", score[s]},

@@ -49,9 +49,9 @@ std::vector<std::size_t> panelSerials(const Dome& dome);
 
 struct NetOptions {
     SheetOptions sheet;      // kerf and gap unused
-    bool tabs = false;       // glue tabs on one side of each glued pair
-    double tabHeight = 6;    // a tab's height where there is room
-    double minTabHeight = 1; // below this a tab is left out
+    bool tabs = false;       // a glue tab on one side of each glued pair
+    double tabHeight = 6;    // a tab's height where there is room (the wish)
+    double minTabHeight = 4; // no tab is lower: where there is no room, the net changes
 };
 
 struct NetFace {
@@ -76,13 +76,18 @@ struct NetFold {
 struct NetTab {
     std::size_t face = 0; // the face it hangs from
     std::uint32_t edge = 0;
-    /// outline[0] -> outline[3] runs along the stretch of the face's edge it folds on, a
-    /// micron outside it so that it never shares a point with any face.
+    /// A trapezoid: outline[0] -> outline[3] runs along the face's edge it folds on, a
+    /// micron outside it so that it never shares a point with any face; its two slanted
+    /// sides are cut at no more than 45 degrees, and at no more than half the corner of the
+    /// face it is glued under, so that folded it stays on that face and clear of the tabs
+    /// beside it.
     Polygon2 outline;
-    double from = 0, to = 1; // the stretch, as fractions of the face's edge
+    double height = 0; // from the edge to the tab's outer side
 };
 
 struct NetPiece {
+    std::size_t number = 0;         // 1-based; the order to glue the pieces in
+    std::vector<std::size_t> joins; // numbers of the earlier pieces it is glued to
     std::vector<NetFace> faces;
     std::vector<NetFold> folds; // a spanning tree of faces
     std::vector<NetEdge> cuts;  // every face edge that is not a fold
@@ -91,13 +96,20 @@ struct NetPiece {
 };
 
 struct Net {
-    std::vector<NetPiece> pieces; // coordinates on their sheets
+    std::vector<NetPiece> pieces; // in glue order; coordinates on their sheets
     std::size_t sheetCount = 0;
-    std::size_t tabsLeftOut = 0; // glued pairs with no room for a tab on either side
+    std::size_t gluedPairs = 0; // cut edges with a face on both sides
+    /// Glued pairs whose edge is too short for a tab of minTabHeight on either side (the
+    /// tab's slants meet first): they get the tallest tab their edge allows.
+    std::size_t tabsShort = 0;
 };
 
 /// Unfolds the dome's panels: pieces grown breadth-first from the highest face, a face
-/// joining a piece only where it overlaps nothing and the piece still fits a sheet.
+/// joining a piece only where it overlaps nothing, the piece still fits a sheet and, with
+/// tabs, each edge it shares with a face already unfolded (in this piece or another) has
+/// room for a tab of at least minTabHeight on one side. A face no piece takes starts a
+/// piece of its own, where its tabs always fit. Pieces are numbered in glue order: the
+/// largest first, then each time the piece glued to most of those before it.
 Net unfoldNet(const Dome& dome, const NetOptions& options);
 
 /// A face's true shape in its own plane: corner 0 at the origin, edge 0 along +x.

@@ -1,0 +1,95 @@
+#include "occupied.hpp"
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/point.hpp>
+#include <boost/geometry/index/rtree.hpp>
+#include <cmath>
+#include <utility>
+
+namespace geodome::detail {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using Point = bg::model::point<double, 2, bg::cs::cartesian>;
+using Box = bg::model::box<Point>;
+using Entry = std::pair<Box, std::size_t>;
+
+struct Occupied::Index {
+    bgi::rtree<Entry, bgi::rstar<16>> tree;
+};
+
+namespace {
+
+Box toBox(const Box2& b) {
+    return {Point(b.min.x, b.min.y), Point(b.max.x, b.max.y)};
+}
+
+} // namespace
+
+Occupied::Occupied() : index_(std::make_unique<Index>()) {}
+Occupied::~Occupied() = default;
+Occupied::Occupied(Occupied&&) noexcept = default;
+Occupied& Occupied::operator=(Occupied&&) noexcept = default;
+
+std::size_t Occupied::add(const Polygon2& shape) {
+    index_->tree.insert({toBox(bounds(shape)), shapes_.size()});
+    shapes_.push_back(shape);
+    return shapes_.size() - 1;
+}
+
+void Occupied::remove(std::size_t id) {
+    index_->tree.remove(Entry{toBox(bounds(shapes_[id])), id});
+}
+
+bool Occupied::hits(const Polygon2& p, double tol, std::size_t skip) const {
+    const Box2 b = bounds(p);
+    for (auto it = index_->tree.qbegin(bgi::intersects(toBox(b))); it != index_->tree.qend();
+         ++it) {
+        const Box& o = it->first;
+        const Box2 ob{{o.min_corner().get<0>(), o.min_corner().get<1>()},
+                      {o.max_corner().get<0>(), o.max_corner().get<1>()}};
+        if (it->second != skip && b.overlaps(ob, tol) &&
+            convexOverlap(p, shapes_[it->second], tol)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+double Occupied::travel(const Polygon2& p, Vec2 d) const {
+    const Box2 b = bounds(p);
+    // The strip p sweeps along d, out to the index's own bounds.
+    const Box all = index_->tree.bounds();
+    if (index_->tree.empty()) {
+        return INFINITY;
+    }
+    Box2 swept = b;
+    if (d.x < 0) {
+        swept.min.x = std::min(b.min.x, all.min_corner().get<0>());
+    } else if (d.x > 0) {
+        swept.max.x = std::max(b.max.x, all.max_corner().get<0>());
+    }
+    if (d.y < 0) {
+        swept.min.y = std::min(b.min.y, all.min_corner().get<1>());
+    } else if (d.y > 0) {
+        swept.max.y = std::max(b.max.y, all.max_corner().get<1>());
+    }
+    double best = INFINITY;
+    for (auto it = index_->tree.qbegin(bgi::intersects(toBox(swept))); it != index_->tree.qend();
+         ++it) {
+        const Box& ob = it->first;
+        const Box2 o{{ob.min_corner().get<0>(), ob.min_corner().get<1>()},
+                     {ob.max_corner().get<0>(), ob.max_corner().get<1>()}};
+        const bool inPath = d.y != 0 ? (o.min.x < b.max.x && b.min.x < o.max.x &&
+                                        (d.y < 0 ? o.min.y < b.max.y : o.max.y > b.min.y))
+                                     : (o.min.y < b.max.y && b.min.y < o.max.y &&
+                                        (d.x < 0 ? o.min.x < b.max.x : o.max.x > b.min.x));
+        if (inPath) {
+            best = std::min(best, travelUntilContact(p, shapes_[it->second], d));
+        }
+    }
+    return best;
+}
+
+} // namespace geodome::detail
