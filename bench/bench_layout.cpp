@@ -1,0 +1,58 @@
+// Benchmark of the sheet layouts: panel sheets (layOutPanels) and the net with glue tabs
+// (unfoldNet), for whole GD(m,0) spheres from about 100 to 10,000 panels. The radius grows
+// with m so that every panel is about 0.3 m across and the count of sheets grows with the
+// panels, as for a real dome cut from 2440 x 1220 mm boards. A program that prints
+// figures, not a test: the last columns, microseconds per panel, should stay about flat
+// (n log n), since each placement asks the spatial index only about its neighbours.
+//
+//   build/geodome_bench_layout
+#include "core/core.hpp"
+#include "fab/fab.hpp"
+
+#include <chrono>
+#include <fmt/core.h>
+
+using namespace geodome;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+}
+
+} // namespace
+
+int main() {
+    fmt::print("polyhedron  panels   sheets  panels s   net sheets  pieces  net s    us/panel  "
+               "us/panel net\n");
+    for (int m : {2, 3, 5, 7, 10, 14, 18, 22}) {
+        GeodesicOptions g;
+        g.radius = 0.3 * m; // metres: chords of about 0.3 m
+        const Polyhedron p = buildGeodesic(m, 0, g);
+        const Dome d = makeDome(p, {});
+        const CutList cl = makeCutList(d, {});
+        SheetOptions s;
+        s.width = 2.44;
+        s.height = 1.22;
+        s.margin = 0.01;
+        s.gap = 0.003;
+        s.units = Unit::Metre;
+        NetOptions n;
+        n.sheet = s;
+        n.tabs = true;
+        n.tabHeight = 0.03;
+        n.minTabHeight = 0.02;
+        const auto t0 = Clock::now();
+        const SheetLayout layout = layOutPanels(d, cl, s);
+        const auto t1 = Clock::now();
+        const Net net = unfoldNet(d, n);
+        const auto t2 = Clock::now();
+        const auto panels = static_cast<double>(d.panels.size());
+        fmt::print(
+            "GD({},0){:>{}}{:>8}  {:>7}  {:>8.3f}  {:>11}  {:>6}  {:>6.3f}  {:>9.1f}  {:>12.1f}\n",
+            m, "", m < 10 ? 3 : 2, d.panels.size(), layout.sheetCount, seconds(t0, t1),
+            net.sheetCount, net.pieces.size(), seconds(t1, t2), 1e6 * seconds(t0, t1) / panels,
+            1e6 * seconds(t1, t2) / panels);
+    }
+}
