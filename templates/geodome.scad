@@ -35,6 +35,12 @@ labels = false;
 label_size = 6; // [3:0.5:15]
 label_depth = 0.8; // [0.2:0.1:3]
 
+/* [Printing] */
+// Print without support: teardrop bores, each socket hulled straight down to the bed, a
+// flat-bottomed core, and the hub written standing on z = 0 in its print orientation
+// (hub_print_matrix). false: the round shapes, in the hub's own frame.
+support_free = true;
+
 /* [Bolted plate hubs] */
 plate_thickness = 5; // [2:0.5:20]
 plate_bolt = 6.5; // [2:0.5:16]
@@ -100,8 +106,102 @@ module hub_core() {
         sphere(r = hub_offset, $fn = core_fn);
 }
 
+// Printing without support. A surface may lean out at most 45 degrees from vertical; the
+// shapes below keep 5 degrees in hand, so facets never cross the line.
+print_roof = 40;  // a bore's roof, from vertical
+core_cut = 35;    // the core's flat bottom, at this latitude below its equator
+// Outside up (the hub frame) or turned over about x: whichever puts the sockets' ends lower,
+// so that less has to be built up under them.
+function hub_flip(h) = let(dirs = hub_dirs(h)) sum_z(dirs, 0) > 0;
+function sum_z(dirs, i) = i >= len(dirs) ? 0 : dirs[i][2] + sum_z(dirs, i + 1);
+function flipped(d, flip) = flip ? [d[0], -d[1], -d[2]] : d;
+// The lowest point of a socket's tube along d, and of the core.
+function tube_low(d) = min(socket_start * d[2], (hub_offset + socket_depth) * d[2])
+    - socket_outer * sqrt(max(0, 1 - d[2] * d[2]));
+core_low = core == "cylinder" ? -socket_outer : -hub_offset * sin(core_cut);
+function hub_bed(h) = let(f = hub_flip(h))
+    min(concat([core_low], [for (d = hub_dirs(h)) tube_low(flipped(d, f))]));
+// From the hub frame (the cut list's) to the print frame: turned, then lifted onto z = 0.
+function hub_print_matrix(h) = let(f = hub_flip(h), s = f ? -1 : 1)
+    [[1, 0, 0, 0], [0, s, 0, 0], [0, 0, s, -hub_bed(h)], [0, 0, 0, 1]];
+
+// Everything below flattened onto the plane z: hull() with it builds a part straight down.
+module onto(z) multmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, z], [0, 0, 0, 1]]) children();
+// A circle with a roof: its upper side (toward local -x, where along() puts the up
+// direction) rises in two straight lines print_roof from vertical.
+module teardrop(r) hull() {
+    circle(r = r);
+    translate([-r / sin(print_roof), 0]) square(0.001, center = true);
+}
+
 module hub(name) {
     h = hub_type(name);
+    // geodome render reads this into print-list.csv: where each socket went
+    echo(print_matrix = support_free ? hub_print_matrix(h)
+                                     : [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
+    if (support_free) multmatrix(hub_print_matrix(h)) hub_support_free(h);
+    else hub_round(h);
+}
+
+// A hub that prints without support, built in its hub frame: turned over about x when the
+// print matrix turns it, so that its shapes are made for the print frame's up.
+module hub_support_free(h) {
+    f = hub_flip(h);
+    // The print frame's up, in the hub frame.
+    up = [0, 0, f ? -1 : 1];
+    bed = hub_bed(h);
+    dirs = hub_dirs(h);
+    // Below the bed, in the hub frame: onto the print bed, which is z = bed after the turn.
+    module down() multmatrix(f ? [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, -bed], [0, 0, 0, 1]]
+                               : [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, bed], [0, 0, 0, 1]]) children();
+    module core_part() {
+        if (core == "cylinder")
+            cylinder(r = hub_offset, h = 2 * socket_outer, center = true);
+        else
+            intersection() {
+                sphere(r = hub_offset, $fn = core_fn);
+                // the core's half toward the bed ends at core_cut below its equator
+                translate([0, 0, f ? -2 * hub_offset - 1 : -hub_offset * sin(core_cut)])
+                    cylinder(r = hub_offset + 1, h = 2 * hub_offset + 1 + hub_offset * sin(core_cut));
+            }
+    }
+    difference() {
+        union() {
+            hull() {
+                core_part();
+                // its shadow: the flat bottom's disk (flattening a CSG result would empty it)
+                down() cylinder(r = core == "cylinder" ? hub_offset : hub_offset * cos(core_cut), h = 1);
+            }
+            // Each socket's tube has the bore's roof too, a wall higher, so the roof keeps
+            // its wall; hulled with its shadow on the bed, its underside is walls straight down.
+            for (d = dirs) hull() {
+                along(d) tube_support_free(f);
+                down() along(d) tube_support_free(f);
+            }
+        }
+        for (d = dirs) along(d) {
+            // along() puts the hub frame's +z at local -x; the print frame's up is +-z.
+            translate([0, 0, hub_offset]) linear_extrude(socket_depth + 1)
+                rotate(f ? 180 : 0) teardrop(socket_radius);
+        }
+        if (bolt_hole > 0)
+            for (d = dirs) along(d) translate([0, 0, hub_offset + socket_depth / 2])
+                rotate([90, 0, 0]) linear_extrude(2 * socket_outer + 2, center = true)
+                    rotate(f ? 180 : 0) teardrop(bolt_hole / 2);
+        if (labels) {
+            top = core == "cylinder" ? socket_outer : hub_offset;
+            // on the core's top in print, readable from above
+            rotate([f ? 180 : 0, 0, 0]) translate([0, 0, top - label_depth]) linear_extrude(label_depth + 1)
+                text(h[0], size = label_size, halign = "center", valign = "center");
+        }
+    }
+}
+
+module tube_support_free(f) translate([0, 0, socket_start])
+    linear_extrude(hub_offset + socket_depth - socket_start) rotate(f ? 180 : 0) teardrop(socket_outer);
+
+module hub_round(h) {
+    name = h[0];
     dirs = hub_dirs(h);
     difference() {
         union() {

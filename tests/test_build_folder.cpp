@@ -153,7 +153,13 @@ TEST_CASE("a plain parts.csv still renders, and leaves no temporary behind") {
     const Run r = runGeodome("render " + (box / "dome").string());
     CHECK(r.code == 0);
     CHECK(fs::file_size(box / "dome" / "hub_H1.stl") > 84);
-    CHECK(slurp(box / "dome" / "print-list.csv") == "stl,kind,name,count\nhub_H1.stl,hub,H1,5\n");
+    // One row for the part (its volume from the STL, its PLA mass, its print matrix from
+    // openscad's echo) and the hubs' total.
+    const std::string list = slurp(box / "dome" / "print-list.csv");
+    CHECK(list.starts_with("stl,kind,name,count,volume_cm3,pla_g,print_time,print_s,filament_cm3,"
+                           "print_matrix\nhub_H1.stl,hub,H1,5,"));
+    CHECK(std::count(list.begin(), list.end(), '\n') == 3);
+    CHECK(list.find("\ntotal,,,5,") != std::string::npos);
     for (const auto& e : fs::directory_iterator(box / "dome")) {
         CHECK(e.path().filename().string().front() != '.');
     }

@@ -133,17 +133,160 @@ void checkHubs(const Project& p) {
     }
 }
 
+struct PrintRow {
+    std::string kind;
+    double volume = 0, grams = 0, seconds = -1, filament = -1; // cm^3, g, s, cm^3
+    std::vector<double> matrix;                                // 16, row by row
+};
+
+// print-list.csv, by STL name.
+std::map<std::string, PrintRow> printList(const fs::path& dir) {
+    std::istringstream in(slurp(dir / "print-list.csv"));
+    std::string line;
+    std::getline(in, line); // header
+    std::map<std::string, PrintRow> out;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::string cell;
+        std::istringstream cells(line);
+        while (std::getline(cells, cell, ',')) {
+            f.push_back(cell);
+        }
+        f.resize(10);
+        PrintRow r;
+        r.kind = f[1];
+        r.volume = f[4].empty() ? 0 : std::stod(f[4]);
+        r.grams = f[5].empty() ? 0 : std::stod(f[5]);
+        r.seconds = f[7].empty() ? -1 : std::stod(f[7]);
+        r.filament = f[8].empty() ? -1 : std::stod(f[8]);
+        std::istringstream m(f[9]);
+        double x = 0;
+        while (m >> x) {
+            r.matrix.push_back(x);
+        }
+        out[f[0]] = r;
+    }
+    return out;
+}
+
+// The share of a part's surface that a printer cannot lay down without support: faces whose
+// outward normal points more than 45 degrees below horizontal, but those on the bed (z = 0).
+double overhangShare(const TriangleSoup& soup) {
+    double total = 0, over = 0;
+    for (const auto& t : soup) {
+        const Vec3 n = cross(t[1] - t[0], t[2] - t[0]);
+        const double a = norm(n) / 2;
+        if (a == 0) {
+            continue;
+        }
+        total += a;
+        const bool onBed = std::max({t[0].z, t[1].z, t[2].z}) < 1e-3;
+        if (!onBed && n.z / norm(n) < -std::sin(kPi / 4)) {
+            over += a;
+        }
+    }
+    return over / total;
+}
+
+// Support-free hubs: standing on z = 0 in the print frame print-list.csv records, under 1%
+// overhang, and each socket, carried into the print frame by that matrix, open along its
+// axis and 0.5 mm inside its radius all the way down, and solid 0.5 mm outside its radius
+// except under its teardrop roof (within 60 degrees of up).
+void checkSupportFreeHubs(const Project& p, double strut) {
+    const double h = expectedHubOffset(p.cut, strut), rb = strut / 2 + kClearance;
+    const auto rows = printList(p.dir);
+    for (const auto& hub : p.cut["hubs"]) {
+        const std::string name = hub["type"], stl = "hub_" + name + ".stl";
+        INFO(p.dir.filename().string() << " hub " << name);
+        const TriangleSoup soup = readStl(p.dir / stl);
+        checkPrintable(soup, name);
+        const MeshCheck c = checkMesh(soup);
+        CHECK(std::abs(c.min.z) < 1e-6);
+        const double share = overhangShare(soup);
+        MESSAGE(p.dir.filename().string() << " " << name << ": overhang " << 100 * share
+                                          << "% of the surface, " << c.volume / 1000 << " cm3");
+        CHECK(share < 0.01);
+        REQUIRE(rows.count(stl) == 1);
+        const std::vector<double>& m = rows.at(stl).matrix;
+        REQUIRE(m.size() == 16);
+        auto turn = [&](Vec3 v) {
+            return Vec3{m[0] * v.x + m[1] * v.y + m[2] * v.z, m[4] * v.x + m[5] * v.y + m[6] * v.z,
+                        m[8] * v.x + m[9] * v.y + m[10] * v.z};
+        };
+        auto place = [&](Vec3 v) { return turn(v) + Vec3{m[3], m[7], m[11]}; };
+        // A rotation: its columns orthonormal, right-handed.
+        const Vec3 X = turn({1, 0, 0}), Y = turn({0, 1, 0}), Z = turn({0, 0, 1});
+        CHECK(std::abs(norm(X) - 1) < 1e-9);
+        CHECK(std::abs(dot(X, Y)) < 1e-9);
+        CHECK(norm(cross(X, Y) - Z) < 1e-9);
+        for (const auto& s : hub["struts"]) {
+            const Vec3 d = turn(socketDir(s)); // in the print frame
+            const Vec3 up0 = Vec3{0, 0, 1} - d.z * d;
+            const Vec3 up = norm(up0) > 1e-6 ? normalized(up0) : normalized(cross(d, {1, 0, 0}));
+            const Vec3 across = cross(d, up);
+            for (const double t : {h + 1, h + kDepth / 2, h + kDepth - 1}) {
+                const Vec3 axis = place(t * socketDir(s));
+                CHECK_FALSE(insideSolid(soup, axis));
+                for (int k = 0; k < 12; ++k) {
+                    const double psi = k * kPi / 6;
+                    const Vec3 ring = std::cos(psi) * up + std::sin(psi) * across;
+                    CHECK_FALSE(insideSolid(soup, axis + (rb - 0.5) * ring));
+                    if (std::abs(std::remainder(psi, 2 * kPi)) >= kPi / 3 - 1e-9) {
+                        CHECK(insideSolid(soup, axis + (rb + 0.5) * ring));
+                    }
+                }
+            }
+        }
+    }
+}
+
 } // namespace
 
-TEST_CASE(
-    "hubs of a 2V dome, a 3V 5/8 dome and a GP(2,1) sphere render printable, sockets in place") {
-    checkHubs(project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m"));
-    checkHubs(project("gd30", "gd 3 0 --cut 5/8 --radius 2m"));
-    const Project& gp = project("gp21", "gp 2 1 --radius 1m");
-    checkHubs(gp);
+TEST_CASE("round hubs (--support-free off) of a 2V dome render printable, sockets in place") {
+    checkHubs(project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m --support-free off"));
+}
+
+TEST_CASE("support-free hubs of a 3V 5/8 dome and a GP(2,1) lamp: under 1% overhang, sockets "
+          "open along their exact axes in the print frame") {
+    checkSupportFreeHubs(project("gd30", "gd 3 0 --cut 5/8 --radius 2m"), kStrut);
+    const Project& gp = project("lamp", "gp 2 1 --radius 150mm --strut-diameter 4mm");
+    checkSupportFreeHubs(gp, 4);
     for (const auto& hub : gp.cut["hubs"]) {
         CHECK(hub["valence"] == 3);
     }
+}
+
+TEST_CASE("render --slice: prusa-slicer's print time and filament per hub in print-list.csv") {
+    const fs::path dir = scratch() / "slice";
+    Run r = runGeodome("build gd 2 0 --cut 1/2 --radius 1m -o " + dir.string());
+    REQUIRE(r.code == 0);
+    r = runGeodome("render " + dir.string() + " --slice --filament petg");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const auto rows = printList(dir);
+    std::size_t sliced = 0;
+    for (const auto& [stl, row] : rows) {
+        if (row.kind != "hub") {
+            continue;
+        }
+        ++sliced;
+        INFO(stl);
+        // A real slice with sparse infill lays down less plastic than the solid part but
+        // more than its walls alone, and takes minutes, not seconds.
+        CHECK(row.filament > 0.2 * row.volume);
+        CHECK(row.filament < row.volume);
+        CHECK(row.seconds > 600);
+        CHECK(row.grams == doctest::Approx(1.27 * row.filament).epsilon(0.01));
+    }
+    CHECK(sliced == nlohmann::json::parse(slurp(dir / "cutlist.json"))["hubs"].size());
+    // Without prusa-slicer on PATH, --slice says so before rendering anything.
+    const fs::path empty = scratch() / "empty-path";
+    fs::create_directories(empty);
+    r = runGeodome("render " + dir.string() + " --slice --openscad /usr/bin/openscad",
+                   "PATH=" + empty.string());
+    CHECK(r.code != 0);
+    CHECK(r.err.find("prusa-slicer") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 }
 
 // The hubs' sockets, turned into the dome's frame at each hub, point along the dome's
@@ -187,9 +330,9 @@ TEST_CASE("socket directions are the dome's strut directions at every hub") {
 TEST_CASE(
     "the fused frame of a 2V dome and of GP(2,1) is one closed shell with E - V + 1 handles") {
     for (const char* name : {"gd20", "gp21"}) {
-        const Project& p =
-            project(name, std::string(name) == "gd20" ? "gd 2 0 --cut 1/2 --radius 1.5m"
-                                                      : "gp 2 1 --radius 1m");
+        const Project& p = project(name, std::string(name) == "gd20"
+                                             ? "gd 2 0 --cut 1/2 --radius 1.5m --support-free off"
+                                             : "gp 2 1 --radius 1m");
         INFO(name);
         const TriangleSoup soup = readStl(p.dir / "frame.stl");
         checkPrintable(soup, "frame");
@@ -236,7 +379,7 @@ TEST_CASE("a panel renders as a closed solid of the panel's outline and thicknes
 // openscad 2021.01 writes a mesh's facets in an order that changes from run to run; the
 // renderer puts them in one order, so that the same input gives the same bytes.
 TEST_CASE("rendering the same folder again gives byte-identical STLs") {
-    const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m");
+    const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m --support-free off");
     std::map<std::string, std::string> before;
     for (const auto& f : fs::directory_iterator(p.dir)) {
         if (f.path().extension() == ".stl") {
@@ -254,7 +397,7 @@ TEST_CASE("rendering the same folder again gives byte-identical STLs") {
 }
 
 TEST_CASE("-D overrides reach the render: a larger strut diameter makes larger sockets") {
-    const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m");
+    const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m --support-free off");
     const std::string hub = p.cut["hubs"][0]["type"];
     const fs::path wide = scratch() / "wide.stl";
     const std::string cmd = "openscad -D strut_diameter=30 --export-format binstl -o " +
@@ -287,7 +430,7 @@ TEST_CASE("the library computes the same hub offset as the cut list") {
 }
 
 TEST_CASE("rendering fails cleanly: no openscad, a broken template, an unwritable folder") {
-    const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m");
+    const Project& p = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m --support-free off");
     auto stls = [](const fs::path& dir) {
         std::size_t n = 0;
         for (const auto& e : fs::directory_iterator(dir)) {
@@ -378,6 +521,7 @@ TEST_CASE("plate hubs and struts render: bolt holes at the hub angles, struts at
         INFO("plate " << name);
         const TriangleSoup soup = readStl(p.dir / ("hub_" + name + ".stl"));
         checkPrintable(soup, name);
+        CHECK(overhangShare(soup) < 0.01); // a flat plate, its holes straight through
         // Library defaults: 5 mm thick, 6.5 mm bolts on a 45 mm circle, lugs 1.5 bolts wide.
         for (const auto& s : hub["struts"]) {
             const double az = s["azimuth"].get<double>() * kPi / 180;
@@ -388,7 +532,7 @@ TEST_CASE("plate hubs and struts render: bolt holes at the hub angles, struts at
         }
     }
     // A strut: the chord less a socket hub's offset at each end, along z.
-    const Project& s = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m");
+    const Project& s = project("gd20", "gd 2 0 --cut 1/2 --radius 1.5m --support-free off");
     const auto& strut = s.cut["struts"][0];
     const fs::path stl = scratch() / "strut.stl";
     const std::string cmd =

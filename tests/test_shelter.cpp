@@ -388,8 +388,10 @@ TEST_CASE("the riser panels are on the panel sheets, planar, as quadrilaterals")
 
 TEST_CASE("the shelter's frame renders as one closed shell; its vertical sockets point down") {
     const fs::path dir = scratch() / "shelter-stl";
+    // Round hubs, in the hub frame the probes below are written in (print orientation is
+    // checked in test_scad).
     const Run b = runGeodome("build gd 3 0 --cut 5/8 --radius 3000mm --riser 600mm --door 2000mm "
-                             "--strut-diameter 21.3mm -o " +
+                             "--strut-diameter 21.3mm --support-free off -o " +
                              dir.string());
     INFO(b.err);
     REQUIRE(b.code == 0);

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fmt/format.h>
 #include <string_view>
 
 namespace geodome::cli {
@@ -248,6 +249,16 @@ void RenderArgs::addTo(CLI::App* cmd) {
     jobsOption = cmd->add_option("-j,--jobs", jobs,
                                  "renders at once, 1 to 64 (default: the number of cores)");
     cmd->add_option("--openscad", openscad, "the openscad binary (default: the one on PATH)");
+    cmd->add_option("--filament", filament,
+                    "the filament, for each part's mass in print-list.csv: pla (1.24 g/cm3), "
+                    "petg (1.27), abs (1.04) or asa (1.07)")
+        ->option_text("pla|petg|abs|asa")
+        ->capture_default_str();
+    cmd->add_flag("--slice", slice,
+                  "slice each hub with prusa-slicer (supports off) and put its print time and "
+                  "filament in print-list.csv");
+    cmd->add_option("--layer-height", layerHeight, "layer height for --slice, in mm")
+        ->capture_default_str();
 }
 
 RenderOptions RenderArgs::options() const {
@@ -260,7 +271,15 @@ RenderOptions RenderArgs::options() const {
         throw Error(ErrorCode::InvalidInput, "-j must be at most " + std::to_string(kMaxChildren) +
                                                  ": got " + std::to_string(jobs));
     }
-    return {openscad, jobs};
+    if (filamentDensity(filament) == 0) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--filament must be pla, petg, abs or asa: got " + filament);
+    }
+    if (!(layerHeight >= 0.05 && layerHeight <= 0.6)) {
+        throw Error(ErrorCode::InvalidInput,
+                    fmt::format("--layer-height must be from 0.05 to 0.6 mm: got {}", layerHeight));
+    }
+    return {openscad, jobs, filament, slice, layerHeight};
 }
 
 std::filesystem::path makeFolder(const std::string& dir) {

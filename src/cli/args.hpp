@@ -76,6 +76,9 @@ struct RenderArgs {
     int jobs = 0; // 0: -j left out, every core
     CLI::Option* jobsOption = nullptr;
     std::string openscad;
+    std::string filament = "pla";
+    bool slice = false;
+    double layerHeight = 0.2;
 
     void addTo(CLI::App* cmd);
     RenderOptions options() const;

@@ -29,7 +29,7 @@ struct BuildArgs {
     FabricationArgs fab;
     std::string strutDiameter = "21.3mm", clearance = "0.3mm", socketDepth = "30mm", wall = "3mm",
                 boltHole = "0", core = "sphere", hubStyle = "socket", out, sheet, margin = "10mm",
-                gap = "3mm", tabHeight = "6mm", minTab = "4mm", net = "auto";
+                gap = "3mm", tabHeight = "6mm", minTab = "4mm", net = "auto", supportFree = "on";
     std::string from; // a manifest to rebuild from
     bool labels = false, stl = false, tabs = false, force = false;
     int frameSides = 16;
@@ -59,6 +59,12 @@ struct BuildArgs {
             ->capture_default_str();
         cmd->add_option("--core", core, "hub core: sphere or cylinder")
             ->option_text("sphere|cylinder")
+            ->capture_default_str();
+        cmd->add_option("--support-free", supportFree,
+                        "on: socket hubs that print without support (teardrop bores, each socket "
+                        "built down to the bed, a flat-bottomed core), written standing on the "
+                        "bed; off: round hubs in the hub's own frame")
+            ->option_text("on|off")
             ->capture_default_str();
         cmd->add_flag("--labels", labels,
                       "engrave hub and strut names on the hubs (slower to render)");
@@ -177,6 +183,11 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     so.wall = parseLength(b.wall, units, "--wall");
     so.boltHole = parseLength(b.boltHole, units, "--bolt-hole");
     so.labels = b.labels;
+    if (b.supportFree != "on" && b.supportFree != "off") {
+        throw Error(ErrorCode::InvalidInput,
+                    "--support-free must be on or off: got " + b.supportFree);
+    }
+    so.supportFree = b.supportFree == "on";
     if (b.core != "sphere" && b.core != "cylinder") {
         throw Error(ErrorCode::InvalidInput,
                     "--core must be sphere or cylinder: got '" + b.core + "'");
@@ -221,6 +232,11 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     const RenderOptions ro = b.render.options();
     if (b.stl) {
         findOpenscad(ro.openscad); // fail before writing anything
+        if (ro.slice) {
+            findSlicer();
+        }
+    } else if (ro.slice) {
+        throw Error(ErrorCode::InvalidInput, "--slice slices the rendered hubs: add --stl");
     }
 
     // The structural check's options, read before the work.

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +18,7 @@
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace geodome::cli {
 namespace fs = std::filesystem;
@@ -93,9 +95,39 @@ pid_t spawn(const std::string& openscad, const fs::path& scad, const fs::path& t
     return pid;
 }
 
+// What print-list.csv says of a part.
+struct PrintFacts {
+    double volume = 0;    // mm^3, from the STL
+    std::string matrix;   // hubs: the print matrix, 16 numbers row by row
+    double seconds = -1;  // sliced: the estimated print time
+    double filament = -1; // sliced: mm^3 of filament
+};
+
+// The hub's print matrix from openscad's log: "ECHO: print_matrix = [[1, 0, 0, 0], ...]".
+std::string printMatrix(const std::string& log) {
+    const auto at = log.find("ECHO: print_matrix = ");
+    if (at == std::string::npos) {
+        return {};
+    }
+    std::string out;
+    for (char c : log.substr(at + 21, log.find('\n', at) - at - 21)) {
+        if (c == '[' || c == ']' || c == ',') {
+            c = ' ';
+        }
+        if (c != ' ' || (!out.empty() && out.back() != ' ')) {
+            out += c;
+        }
+    }
+    while (!out.empty() && out.back() == ' ') {
+        out.pop_back();
+    }
+    return out;
+}
+
 // Why a finished render is not acceptable, or "" if it is; stl gets the STL's bytes.
-std::string judge(int status, const Running& r, std::string& stl) {
+std::string judge(int status, const Running& r, std::string& stl, PrintFacts& facts) {
     const std::string log = readFile(r.log);
+    facts.matrix = printMatrix(log);
     const std::string problem = firstProblem(log);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         return problem.empty() ? fmt::format("openscad exited with status {}",
@@ -120,6 +152,7 @@ std::string judge(int status, const Running& r, std::string& stl) {
     if (!(c.volume > 0)) {
         return "the STL has its faces turned inside out";
     }
+    facts.volume = c.volume;
     if (auto canonical = canonicalBinaryStl(stl)) {
         stl = std::move(*canonical);
         std::ofstream f(r.tmp, std::ios::binary | std::ios::trunc);
@@ -130,7 +163,145 @@ std::string judge(int status, const Running& r, std::string& stl) {
     return {};
 }
 
+// A duration for people: 4h 50m 31s.
+std::string clock(double seconds) {
+    const long s = std::lround(seconds);
+    return fmt::format("{}h {:02}m {:02}s", s / 3600, (s / 60) % 60, s % 60);
+}
+
+// "1d 2h 3m 4s" (prusa-slicer's estimate) in seconds; -1 if it does not read.
+double slicerSeconds(const std::string& text) {
+    double total = 0;
+    bool any = false;
+    std::istringstream in(text);
+    std::string token;
+    while (in >> token) {
+        const char unit = token.back();
+        const double mult = unit == 'd'   ? 86400
+                            : unit == 'h' ? 3600
+                            : unit == 'm' ? 60
+                            : unit == 's' ? 1
+                                          : 0;
+        if (mult == 0) {
+            return -1;
+        }
+        char* end = nullptr;
+        const double v = std::strtod(token.c_str(), &end);
+        if (end != token.c_str() + token.size() - 1) {
+            return -1;
+        }
+        total += v * mult;
+        any = true;
+    }
+    return any ? total : -1;
+}
+
+// Slices one STL with supports off, the profile stated in the README, and reads the
+// estimate from the G-code's comments.
+void sliceHub(const std::string& slicer, const fs::path& stl, const fs::path& temp,
+              const RenderOptions& o, PrintFacts& facts, const std::string& name) {
+    const fs::path gcode = temp / (stl.stem().string() + ".gcode"),
+                   log = temp / (stl.stem().string() + ".slice.log");
+    const std::string layer = fmt::format("{}", o.layerHeight), out = gcode.string(),
+                      in = stl.string();
+    const std::vector<std::string> args = {slicer,
+                                           "--export-gcode",
+                                           "--layer-height",
+                                           layer,
+                                           "--first-layer-height",
+                                           layer,
+                                           "--nozzle-diameter",
+                                           "0.4",
+                                           "--filament-diameter",
+                                           "1.75",
+                                           "--perimeters",
+                                           "2",
+                                           "--top-solid-layers",
+                                           "5",
+                                           "--bottom-solid-layers",
+                                           "4",
+                                           "--fill-density",
+                                           "15%",
+                                           "--skirts",
+                                           "0",
+                                           "--bed-shape",
+                                           "0x0,250x0,250x210,0x210",
+                                           "--center",
+                                           "125,105",
+                                           "--output",
+                                           out,
+                                           in};
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
+        if (fd >= 0) {
+            ::dup2(fd, 1);
+            ::dup2(fd, 2);
+            ::close(fd);
+        }
+        std::vector<const char*> argv;
+        for (const std::string& a : args) {
+            argv.push_back(a.c_str());
+        }
+        argv.push_back(nullptr);
+        ::execv(slicer.c_str(), const_cast<char* const*>(argv.data()));
+        ::_exit(127);
+    }
+    if (pid < 0) {
+        throw ToolError(std::string("cannot start prusa-slicer: ") + std::strerror(errno));
+    }
+    watchChild(pid);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR) {
+            break;
+        }
+        if (const int sig = pendingSignal()) {
+            ::kill(pid, sig);
+        }
+    }
+    forgetChild(pid);
+    if (const int sig = pendingSignal()) {
+        throw Interrupted(sig);
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        throw ToolError("slicing " + name + " failed: prusa-slicer exited with status " +
+                        std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+    }
+    std::istringstream g(readFile(gcode));
+    std::string line;
+    while (std::getline(g, line)) {
+        if (line.starts_with("; estimated printing time (normal mode) = ")) {
+            facts.seconds = slicerSeconds(line.substr(42));
+        } else if (line.starts_with("; filament used [cm3] = ")) {
+            facts.filament = 1000 * std::strtod(line.c_str() + 24, nullptr);
+        }
+    }
+    if (facts.seconds < 0 || facts.filament < 0) {
+        throw ToolError("slicing " + name +
+                        ": prusa-slicer's G-code gave no print time or filament");
+    }
+}
+
 } // namespace
+
+double filamentDensity(const std::string& f) {
+    return f == "pla" ? 1.24 : f == "petg" ? 1.27 : f == "abs" ? 1.04 : f == "asa" ? 1.07 : 0;
+}
+
+std::string findSlicer() {
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "");
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+        const fs::path candidate = fs::path(dir.empty() ? "." : dir) / "prusa-slicer";
+        if (isExecutable(candidate)) {
+            return candidate.string();
+        }
+    }
+    throw ToolError("--slice needs prusa-slicer, which was not found on PATH: install it "
+                    "(apt-get install prusa-slicer, or tools/setup)");
+}
 
 std::string findOpenscad(const std::string& given) {
     if (!given.empty()) {
@@ -201,6 +372,8 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
     const TempFolder temp(dir);
     const auto begin = Clock::now();
     std::map<pid_t, Running> running;
+    std::vector<PrintFacts> facts(parts.size());
+    const std::string slicer = options.slice ? findSlicer() : std::string();
     std::size_t next = 0, done = 0;
     // Stops every render: sig to each, SIGKILL to any still there after five seconds.
     auto stopAll = [&](int sig) {
@@ -263,7 +436,7 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
         running.erase(it);
         const ProjectPart& part = parts[r.part];
         std::string stl;
-        const std::string why = judge(status, r, stl);
+        const std::string why = judge(status, r, stl, facts[r.part]);
         if (!why.empty()) {
             stopAll(SIGTERM);
             if (const int sig = pendingSignal()) {
@@ -287,10 +460,50 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
                                 std::chrono::duration<double>(Clock::now() - begin).count())
                  << std::flush;
     }
-    std::string list = "stl,kind,name,count\n";
-    for (const ProjectPart& p : parts) {
-        list += fmt::format("{},{},{},{}\n", p.stl, p.kind, p.name, p.count);
+    // Each hub sliced, one at a time (prusa-slicer uses every core itself).
+    for (std::size_t i = 0; options.slice && i < parts.size(); ++i) {
+        if (parts[i].kind != "hub") {
+            continue;
+        }
+        if (const int sig = pendingSignal()) {
+            throw Interrupted(sig);
+        }
+        sliceHub(slicer, dir / parts[i].stl, temp.path(), options, facts[i], parts[i].stl);
+        progress << fmt::format("{} sliced: {} and {:.1f} cm3 of filament\n", parts[i].stl,
+                                clock(facts[i].seconds), facts[i].filament / 1000)
+                 << std::flush;
     }
+    const double density = filamentDensity(options.filament);
+    std::string list = fmt::format("stl,kind,name,count,volume_cm3,{}_g,print_time,print_s,"
+                                   "filament_cm3,print_matrix\n",
+                                   options.filament);
+    double count = 0, volume = 0, mass = 0, seconds = 0, filament = 0;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const ProjectPart& p = parts[i];
+        const PrintFacts& f = facts[i];
+        const double n = static_cast<double>(p.count);
+        // The mass of what the slicer lays down when sliced, else of the solid part.
+        const double grams = density * (f.filament >= 0 ? f.filament : f.volume) / 1000;
+        list +=
+            fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{}\n", p.stl, p.kind, p.name, p.count,
+                        f.volume / 1000, grams, f.seconds >= 0 ? clock(f.seconds) : "",
+                        f.seconds >= 0 ? fmt::format("{:.0f}", f.seconds) : "",
+                        f.filament >= 0 ? fmt::format("{:.2f}", f.filament / 1000) : "", f.matrix);
+        if (p.kind != "hub") {
+            continue; // the total is what the printer does: the hubs
+        }
+        count += n;
+        volume += n * f.volume / 1000;
+        mass += n * grams;
+        if (f.seconds >= 0) {
+            seconds += n * f.seconds;
+            filament += n * f.filament / 1000;
+        }
+    }
+    list += fmt::format("total,,,{:.0f},{:.2f},{:.1f},{},{},{},\n", count, volume, mass,
+                        options.slice ? clock(seconds) : "",
+                        options.slice ? fmt::format("{:.0f}", seconds) : "",
+                        options.slice ? fmt::format("{:.2f}", filament) : "");
     writeFileAtomically(dir / "print-list.csv", [&](std::ostream& out) { out << list; });
     if (placed) {
         placed("print-list.csv", list);

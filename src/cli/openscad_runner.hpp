@@ -24,9 +24,18 @@ class ToolError : public std::runtime_error {
 };
 
 struct RenderOptions {
-    std::string openscad; // a path; empty: find "openscad" on PATH
-    int jobs = 0;         // renders at once, at most kMaxChildren; 0: the number of cores
+    std::string openscad;         // a path; empty: find "openscad" on PATH
+    int jobs = 0;                 // renders at once, at most kMaxChildren; 0: the number of cores
+    std::string filament = "pla"; // for the masses in print-list.csv: pla, petg, abs, asa
+    bool slice = false;           // slice each hub with prusa-slicer (found on PATH)
+    double layerHeight = 0.2;     // mm, for slicing
 };
+
+/// g/cm^3 of a filament named as --filament takes it; 0 for an unknown name.
+double filamentDensity(const std::string& filament);
+
+/// The prusa-slicer on PATH. Throws ToolError saying how to get one.
+std::string findSlicer();
 
 /// The openscad to run: options.openscad if it is an executable file, else the first on
 /// PATH. Throws ToolError saying how to get one.

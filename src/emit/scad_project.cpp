@@ -234,6 +234,7 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
               {"BOLT_HOLE", number(o.boltHole * mm)},
               {"CORE", Json(o.cylinderCore ? "cylinder" : "sphere").dump()},
               {"LABELS", o.labels ? "true" : "false"},
+              {"SUPPORT_FREE", o.supportFree ? "true" : "false"},
               {"PANEL_THICKNESS", number(o.panelThickness * mm)},
               {"FRAME_STRUT_DIAMETER", number(o.strutDiameter * mm)},
               {"FRAME_NODE_DIAMETER", number(2 * std::hypot(node, o.strutDiameter / 2) * mm)},

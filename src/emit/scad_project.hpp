@@ -22,6 +22,7 @@ struct ScadOptions {
     bool labels = false;       // engrave hub and strut names
     bool cylinderCore = false; // a puck instead of a ball at the hub's centre
     bool plateHubs = false;    // bolted plates instead of socket hubs
+    bool supportFree = true;   // socket hubs that print without support, in print orientation
     int frameSides = 16;       // sides of each strut prism in the fused frame
     double nodeFactor = 1.25;  // see FrameMeshOptions
 };
