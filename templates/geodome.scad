@@ -151,6 +151,7 @@ module hub_support_free(h) {
     up = [0, 0, f ? -1 : 1];
     bed = hub_bed(h);
     dirs = hub_dirs(h);
+    big = 4 * (hub_offset + socket_depth) + 4 * socket_outer;
     // Below the bed, in the hub frame: onto the print bed, which is z = bed after the turn.
     module down() multmatrix(f ? [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, -bed], [0, 0, 0, 1]]
                                : [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, bed], [0, 0, 0, 1]]) children();
@@ -174,9 +175,14 @@ module hub_support_free(h) {
             }
             // Each socket's tube has the bore's roof too, a wall higher, so the roof keeps
             // its wall; hulled with its shadow on the bed, its underside is walls straight down.
-            for (d = dirs) hull() {
-                along(d) tube_support_free(f);
-                down() along(d) tube_support_free(f);
+            // Cut half a mm past the socket's mouth: the shadow of a tube that points down reaches out
+            // in front of it, and would wall the bore in.
+            for (d = dirs) intersection() {
+                hull() {
+                    along(d) tube_support_free(f);
+                    down() along(d) tube_support_free(f);
+                }
+                along(d) translate([-big, -big, -big]) cube([2 * big, 2 * big, big + hub_offset + socket_depth + 0.5]);
             }
         }
         for (d = dirs) along(d) {

@@ -2,6 +2,23 @@
 // the page's JSON island (#geodome-data), three.js the copy beside this file.
 (function () {
   "use strict";
+  // What a render measured (print-list.js): each part's volume and mass, and with --slice
+  // PrusaSlicer's print time and filament; the hubs' total under the table.
+  const printed = window.geodomePrintList;
+  if (printed) {
+    document.querySelectorAll("#print tbody tr").forEach(function (tr) {
+      const p = printed.parts[tr.dataset.stl];
+      if (!p) return;
+      tr.querySelector("td.volume").textContent = p.volume_cm3.toFixed(1);
+      tr.querySelector("td.mass").textContent = p.mass_g.toFixed(1);
+      tr.querySelector("td.time").textContent = p.print_time || "";
+      tr.querySelector("td.filament").textContent = p.filament_cm3 >= 0 ? p.filament_cm3.toFixed(1) : "";
+    });
+    const t = printed.total;
+    document.getElementById("print-total").textContent = "The hubs: " + t.count + " parts, " +
+      (t.mass_g / 1000).toFixed(2) + " kg of " + printed.filament.toUpperCase() +
+      (t.print_time ? ", " + t.print_time + " of printing (PrusaSlicer's estimate)" : "") + ".";
+  }
   const data = JSON.parse(document.getElementById("geodome-data").textContent);
   const canvas = document.getElementById("dome");
   const info = document.getElementById("info");

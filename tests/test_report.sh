@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The report page and the glTF of two real build folders, a 3V 5/8 dome with its structural
-# check and a GP(2,1) lamp, in headless chromium and the Khronos validator
+# check, rendered and sliced (prusa-slicer), and a GP(2,1) lamp, in headless chromium and the Khronos validator
 # (tests/browser/report.test.js; tools/setup installs its node packages from the lock file).
 # Usage: tests/test_report.sh GEODOME SOURCE_DIR
 set -euo pipefail
@@ -12,6 +12,8 @@ trap 'rm -rf "$work"' EXIT
   { echo "test_report: run tools/setup first (npm ci in tests/browser)" >&2; exit 1; }
 "$geodome" build gd 3 0 --cut 5/8 --radius 2m --strut-diameter 21.3mm --section emt-3/4 \
   --material steel --load self+snow=1kPa -o "$work/dome" >/dev/null
+# The dome's hubs rendered and sliced, so the page shows what they cost.
+"$geodome" render "$work/dome" --slice >/dev/null
 "$geodome" build gp 2 1 --radius 150mm --strut-diameter 4mm --panel-thickness 3mm --tabs \
   -o "$work/lamp" >/dev/null
 cd "$src/tests/browser"

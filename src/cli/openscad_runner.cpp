@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/wait.h>
 #include <thread>
@@ -353,10 +354,12 @@ void checkPartFiles(const fs::path& dir, const std::vector<ProjectPart>& parts) 
             refuse(i, parts[i].stl, "is not a plain file");
         }
     }
-    if (const Entry e = entryAt(dir / "print-list.csv"); e != Entry::None && e != Entry::File) {
-        throw Error(ErrorCode::InvalidInput, "print-list.csv in " + dir.string() +
-                                                 " is not a plain file; geodome will not "
-                                                 "write through it");
+    for (const char* name : {"print-list.csv", "print-list.js"}) {
+        if (const Entry e = entryAt(dir / name); e != Entry::None && e != Entry::File) {
+            throw Error(ErrorCode::InvalidInput, std::string(name) + " in " + dir.string() +
+                                                     " is not a plain file; geodome will not "
+                                                     "write through it");
+        }
     }
 }
 
@@ -507,6 +510,31 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
     writeFileAtomically(dir / "print-list.csv", [&](std::ostream& out) { out << list; });
     if (placed) {
         placed("print-list.csv", list);
+    }
+    // The same for the report page, which reads it as a script beside it (file:// pages
+    // cannot read a CSV).
+    nlohmann::json js{{"filament", options.filament}, {"parts", nlohmann::json::object()}};
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const PrintFacts& f = facts[i];
+        nlohmann::json row{{"volume_cm3", f.volume / 1000},
+                           {"mass_g", density * (f.filament >= 0 ? f.filament : f.volume) / 1000},
+                           {"filament_cm3", f.filament >= 0 ? f.filament / 1000 : -1.0}};
+        if (f.seconds >= 0) {
+            row["print_time"] = clock(f.seconds);
+            row["print_s"] = std::round(f.seconds);
+        }
+        js["parts"][parts[i].stl] = row;
+    }
+    js["total"] = {{"count", count}, {"volume_cm3", volume}, {"mass_g", mass}};
+    if (options.slice) {
+        js["total"]["print_time"] = clock(seconds);
+        js["total"]["print_s"] = std::round(seconds);
+        js["total"]["filament_cm3"] = filament;
+    }
+    const std::string script = "window.geodomePrintList = " + js.dump() + ";\n";
+    writeFileAtomically(dir / "print-list.js", [&](std::ostream& out) { out << script; });
+    if (placed) {
+        placed("print-list.js", script);
     }
 }
 

@@ -189,13 +189,19 @@ std::string reportHtml(const ReportView& r) {
     rows.clear();
     for (const ProjectPart& part : r.parts) {
         const std::string file = r.stl ? part.stl : part.scad;
-        rows.push_back(fmt::format("<tr><td>{}</td><td>{}</td><td class=\"parts\">{}</td><td><a "
-                                   "href=\"{}\">{}</a></td></tr>",
-                                   part.kind, escape(part.name), part.count, escape(file),
-                                   escape(file)));
+        rows.push_back(fmt::format(
+            "<tr data-stl=\"{}\"><td>{}</td><td>{}</td><td class=\"parts\">{}</td><td><a "
+            "href=\"{}\">{}</a></td><td class=\"volume\"></td><td class=\"mass\"></td><td "
+            "class=\"time\"></td><td class=\"filament\"></td></tr>",
+            escape(part.stl), part.kind, escape(part.name), part.count, escape(file),
+            escape(file)));
     }
+    // The last four columns come from print-list.js, which a render writes (report.js).
     tables += table("print", r.stl ? "Print list" : "Print list (render with --stl for STL)",
-                    {"kind", "part", "count", "file"}, rows);
+                    {"kind", "part", "count", "file", "volume cm<sup>3</sup>", "mass g",
+                     "print time", "filament cm<sup>3</sup>"},
+                    rows);
+    tables += "<p id=\"print-total\"></p>\n";
     if (!d.groundHubs.empty()) {
         rows.clear();
         for (const Anchor& a : anchorPlan(d, cl)) {
@@ -330,7 +336,9 @@ std::string reportHtml(const ReportView& r) {
 std::vector<std::pair<std::string, std::string>> reportScripts() {
     return {{"three.min.js", std::string(templateText("three.min.js"))},
             {"OrbitControls.js", std::string(templateText("OrbitControls.js"))},
-            {"report.js", std::string(templateText("report.js"))}};
+            {"report.js", std::string(templateText("report.js"))},
+            // Until a render writes what it measured (volumes, masses, slicing) in its place.
+            {"print-list.js", "window.geodomePrintList = null;\n"}};
 }
 
 } // namespace geodome

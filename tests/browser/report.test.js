@@ -141,6 +141,42 @@ async function checkPage(browser, dir, cut) {
   check(sums.printedPanels === cut.counts.panels, "the print list has " + sums.printedPanels + " panels, the cut list " + cut.counts.panels);
   check(sums.anchors === cut.anchors.length, "the anchor table has " + sums.anchors + " rows, the cut list " + cut.anchors.length);
 
+  // What a render measured, from print-list.js: in a rendered and sliced folder every hub row
+  // has its print time and filament, and the total line adds the hubs' filament up (the
+  // CSV beside it is the independent record); in a folder not rendered, nothing.
+  const csvPath = path.join(dir, "print-list.csv");
+  const measured = await page.evaluate(function () {
+    const rows = [];
+    document.querySelectorAll("#print tbody tr").forEach(function (tr) {
+      rows.push({ kind: tr.cells[0].textContent, stl: tr.dataset.stl,
+                  count: Number(tr.querySelector("td.parts").textContent),
+                  time: tr.querySelector("td.time").textContent,
+                  filament: tr.querySelector("td.filament").textContent });
+    });
+    return { rows: rows, total: document.getElementById("print-total").textContent };
+  });
+  if (fs.existsSync(csvPath)) {
+    const csv = {};
+    fs.readFileSync(csvPath, "utf8").trim().split("\n").slice(1).forEach(function (line) {
+      const f = line.split(",");
+      csv[f[0]] = { time: f[6], filament: f[8] };
+    });
+    let grams = 0;
+    measured.rows.filter(function (r) { return r.kind === "hub"; }).forEach(function (r) {
+      check(r.time !== "" && r.time === csv[r.stl].time, "hub " + r.stl + " shows print time '" + r.time + "'");
+      check(Math.abs(Number(r.filament) - Number(csv[r.stl].filament)) < 0.051,
+            "hub " + r.stl + " shows filament " + r.filament);
+      grams += r.count * Number(csv[r.stl].filament) * 1.24;
+    });
+    const kg = measured.total.match(/([0-9.]+) kg of PLA/);
+    check(kg !== null && Math.abs(Number(kg[1]) - grams / 1000) < 0.011,
+          "the print total '" + measured.total + "' is the hubs' " + (grams / 1000).toFixed(2) + " kg");
+    check(/of printing/.test(measured.total), "the print total names the print time: " + measured.total);
+  } else {
+    measured.rows.forEach(function (r) { check(r.time === "", "an unrendered part shows no print time"); });
+    check(measured.total === "", "an unrendered folder shows no print total");
+  }
+
   // Every link and source is a relative path to a file in the folder.
   const links = await page.evaluate(function () {
     return Array.from(document.querySelectorAll("a[href], img[src], script[src]")).map(function (e) {
