@@ -61,7 +61,8 @@ struct BuildArgs {
             ->option_text("sphere|cylinder")
             ->capture_default_str();
         cmd->add_option("--support-free", supportFree,
-                        "on: socket hubs that print without support (teardrop bores, each socket "
+                        "on (the default): socket hubs that print without support (teardrop bores, "
+                        "each socket "
                         "built down to the bed, a flat-bottomed core), written standing on the "
                         "bed; off: round hubs in the hub's own frame")
             ->option_text("on|off")
@@ -91,9 +92,10 @@ struct BuildArgs {
                         "no glue tab is lower: where one has no room, the net is cut apart "
                         "there instead")
             ->capture_default_str();
-        cmd->add_option("--net", net,
-                        "write the foldable net: on, off, or auto (only when it fits on at "
-                        "most 20 sheets)")
+        cmd->add_option(
+               "--net", net,
+               "write the foldable net: on, off, or auto (the default: only when it fits on at "
+               "most 20 sheets)")
             ->option_text("auto|on|off")
             ->capture_default_str();
         cmd->add_option("-o,--output", out, "the project folder to write");
