@@ -12,8 +12,14 @@ function(geodome_test name)
   target_compile_definitions(${name} PRIVATE
     GEODOME_CLI="$<TARGET_FILE:geodome>")
   target_compile_definitions(${name} PRIVATE GEODOME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_test(NAME ${name} COMMAND ${name})
+  add_test(NAME ${name} COMMAND ${name} ${${name}_ARGS})
 endfunction()
+
+if(GEODOME_SANITIZE)
+  # Measuring every support-free hub is openscad's geometry, not geodome's code (which the
+  # other cases run): the sanitizer build leaves it to the normal build, for CI's time.
+  set(test_scad_ARGS "--test-case-exclude=support-free*")
+endif()
 
 geodome_test(test_isometric test_isometric.cpp)
 geodome_test(test_icosahedron_net test_icosahedron_net.cpp)
@@ -26,6 +32,7 @@ target_link_libraries(test_fab PRIVATE geodome::fab)
 geodome_test(test_scad test_scad.cpp)
 target_link_libraries(test_scad PRIVATE geodome::fab)
 add_dependencies(test_scad geodome)
+
 find_package(pugixml REQUIRED)
 geodome_test(test_svg test_svg.cpp)
 target_link_libraries(test_svg PRIVATE geodome::fab pugixml::pugixml)
