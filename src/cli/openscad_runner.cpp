@@ -76,8 +76,9 @@ class TempFolder {
     fs::path path_;
 };
 
-pid_t spawn(const std::string& openscad, const fs::path& scad, const fs::path& tmp,
-            const fs::path& log) {
+// Starts args[0] with the rest as its arguments, its output and errors into log (a new
+// file); the child's pid, or -1.
+pid_t spawnLogged(const std::vector<std::string>& args, const fs::path& log) {
     const pid_t pid = ::fork();
     if (pid == 0) {
         const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
@@ -86,14 +87,22 @@ pid_t spawn(const std::string& openscad, const fs::path& scad, const fs::path& t
             ::dup2(fd, 2);
             ::close(fd);
         }
-        const std::string out = tmp.string(), in = scad.string();
-        const char* argv[] = {openscad.c_str(), "--export-format", "binstl", "-o",
-                              out.c_str(),      in.c_str(),        nullptr};
-        ::execv(openscad.c_str(), const_cast<char* const*>(argv));
-        std::fprintf(stderr, "ERROR: cannot run %s: %s\n", openscad.c_str(), std::strerror(errno));
+        std::vector<const char*> argv;
+        for (const std::string& a : args) {
+            argv.push_back(a.c_str());
+        }
+        argv.push_back(nullptr);
+        ::execv(argv[0], const_cast<char* const*>(argv.data()));
+        std::fprintf(stderr, "ERROR: cannot run %s: %s\n", argv[0], std::strerror(errno));
         ::_exit(127);
     }
     return pid;
+}
+
+pid_t spawn(const std::string& openscad, const fs::path& scad, const fs::path& tmp,
+            const fs::path& log) {
+    return spawnLogged({openscad, "--export-format", "binstl", "-o", tmp.string(), scad.string()},
+                       log);
 }
 
 // What print-list.csv says of a part.
@@ -232,22 +241,7 @@ void sliceHub(const std::string& slicer, const fs::path& stl, const fs::path& te
                                            "--output",
                                            out,
                                            in};
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
-        if (fd >= 0) {
-            ::dup2(fd, 1);
-            ::dup2(fd, 2);
-            ::close(fd);
-        }
-        std::vector<const char*> argv;
-        for (const std::string& a : args) {
-            argv.push_back(a.c_str());
-        }
-        argv.push_back(nullptr);
-        ::execv(slicer.c_str(), const_cast<char* const*>(argv.data()));
-        ::_exit(127);
-    }
+    const pid_t pid = spawnLogged(args, log);
     if (pid < 0) {
         throw ToolError(std::string("cannot start prusa-slicer: ") + std::strerror(errno));
     }
