@@ -151,7 +151,6 @@ module hub_support_free(h) {
     up = [0, 0, f ? -1 : 1];
     bed = hub_bed(h);
     dirs = hub_dirs(h);
-    big = 4 * (hub_offset + socket_depth) + 4 * socket_outer;
     // Below the bed, in the hub frame: onto the print bed, which is z = bed after the turn.
     module down() multmatrix(f ? [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, -bed], [0, 0, 0, 1]]
                                : [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, bed], [0, 0, 0, 1]]) children();
@@ -175,14 +174,12 @@ module hub_support_free(h) {
             }
             // Each socket's tube has the bore's roof too, a wall higher, so the roof keeps
             // its wall; hulled with its shadow on the bed, its underside is walls straight down.
-            // Cut half a mm past the socket's mouth: the shadow of a tube that points down reaches out
-            // in front of it, and would wall the bore in.
-            for (d = dirs) intersection() {
-                hull() {
-                    along(d) tube_support_free(f);
-                    down() along(d) tube_support_free(f);
-                }
-                along(d) translate([-big, -big, -big]) cube([2 * big, 2 * big, big + hub_offset + socket_depth + 0.5]);
+            // The shadow is cast by the tube shortened so that, for a tube that points down,
+            // it reaches no further out than the bottom of the mouth: the whole tube's would
+            // reach out in front of the mouth and wall the bore in.
+            for (d = dirs) hull() {
+                along(d) tube_support_free(f, 0);
+                down() along(d) tube_support_free(f, shadow_short(flipped(d, f)));
             }
         }
         for (d = dirs) along(d) {
@@ -203,8 +200,14 @@ module hub_support_free(h) {
     }
 }
 
-module tube_support_free(f) translate([0, 0, socket_start])
-    linear_extrude(hub_offset + socket_depth - socket_start) rotate(f ? 180 : 0) teardrop(socket_outer);
+// A socket's tube, short of its mouth by `short`.
+module tube_support_free(f, short) translate([0, 0, socket_start])
+    linear_extrude(max(1, hub_offset + socket_depth - socket_start - short))
+        rotate(f ? 180 : 0) teardrop(socket_outer);
+// How much shorter a tube along d (print frame) casts its shadow: its mouth, from the roof's
+// ridge to its bottom, leans out by this much over the bed when d points down.
+function shadow_short(d) = d[2] >= 0 ? 0
+    : 0.9 * (socket_outer / sin(print_roof) + socket_outer) * -d[2] / sqrt(1 - d[2] * d[2]);
 
 module hub_round(h) {
     name = h[0];

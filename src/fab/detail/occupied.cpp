@@ -1,6 +1,7 @@
 #include "occupied.hpp"
 
-#include <boost/geometry.hpp>
+#include <boost/geometry/algorithms/equals.hpp>
+#include <boost/geometry/algorithms/intersects.hpp>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point.hpp>
 #include <boost/geometry/index/rtree.hpp>
@@ -16,7 +17,7 @@ using Box = bg::model::box<Point>;
 using Entry = std::pair<Box, std::size_t>;
 
 struct Occupied::Index {
-    bgi::rtree<Entry, bgi::rstar<16>> tree;
+    bgi::rtree<Entry, bgi::quadratic<16>> tree;
 };
 
 namespace {
