@@ -182,18 +182,11 @@ if(GEODOME_BUILD_BENCH)
   add_executable(geodome_bench_core bench/bench_core.cpp)
   target_link_libraries(geodome_bench_core PRIVATE geodome::core geodome::emit fmt::fmt
     geodome::options)
-
-  add_executable(geodome_bench_cutlist bench/bench_cutlist.cpp)
-  target_link_libraries(geodome_bench_cutlist PRIVATE geodome::core geodome::fab fmt::fmt
-    geodome::options)
-
-  add_executable(geodome_bench_layout bench/bench_layout.cpp)
-  target_link_libraries(geodome_bench_layout PRIVATE geodome::core geodome::fab fmt::fmt
-    geodome::options)
-
-  add_executable(geodome_bench_analysis bench/bench_analysis.cpp)
-  target_link_libraries(geodome_bench_analysis PRIVATE geodome::core geodome::fab fmt::fmt
-    geodome::options)
+  foreach(bench cutlist layout analysis)
+    add_executable(geodome_bench_${bench} bench/bench_${bench}.cpp)
+    target_link_libraries(geodome_bench_${bench} PRIVATE geodome::core geodome::fab fmt::fmt
+      geodome::options)
+  endforeach()
 endif()
 
 if(GEODOME_BUILD_TESTS)

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <sys/wait.h>
 #include <thread>
@@ -30,6 +31,20 @@ using Clock = std::chrono::steady_clock;
 bool isExecutable(const fs::path& p) {
     std::error_code ec;
     return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+}
+
+// The first executable called name in a PATH folder (an empty entry is the current folder).
+std::optional<std::string> onPath(const std::string& name) {
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "");
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+        const fs::path candidate = fs::path(dir.empty() ? "." : dir) / name;
+        if (isExecutable(candidate)) {
+            return candidate.string();
+        }
+    }
+    return std::nullopt;
 }
 
 // The first line of openscad's output that reports a problem.
@@ -285,14 +300,8 @@ double filamentDensity(const std::string& f) {
 }
 
 std::string findSlicer() {
-    const char* path = std::getenv("PATH");
-    std::istringstream dirs(path ? path : "");
-    std::string dir;
-    while (std::getline(dirs, dir, ':')) {
-        const fs::path candidate = fs::path(dir.empty() ? "." : dir) / "prusa-slicer";
-        if (isExecutable(candidate)) {
-            return candidate.string();
-        }
+    if (auto found = onPath("prusa-slicer")) {
+        return *found;
     }
     throw ToolError("--slice needs prusa-slicer, which was not found on PATH: install it "
                     "(apt-get install prusa-slicer, or tools/setup)");
@@ -305,14 +314,8 @@ std::string findOpenscad(const std::string& given) {
         }
         return given;
     }
-    const char* path = std::getenv("PATH");
-    std::istringstream dirs(path ? path : "");
-    std::string dir;
-    while (std::getline(dirs, dir, ':')) {
-        const fs::path candidate = fs::path(dir.empty() ? "." : dir) / "openscad";
-        if (isExecutable(candidate)) {
-            return candidate.string();
-        }
+    if (auto found = onPath("openscad")) {
+        return *found;
     }
     throw ToolError(
         "openscad was not found on PATH: install it (apt-get install openscad, or tools/setup) or "
