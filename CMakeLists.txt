@@ -65,7 +65,7 @@ target_link_libraries(geodome_core PRIVATE geodome::options)
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
 add_library(geodome_fab src/fab/analysis.cpp src/fab/cutlist.cpp src/fab/dome.cpp src/fab/frame_mesh.cpp
   src/fab/layout.cpp src/fab/net.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp
-  src/fab/detail/occupied.cpp src/fab/detail/shelter.cpp)
+  src/fab/detail/occupied.cpp src/fab/detail/row_grouper.cpp src/fab/detail/shelter.cpp)
 add_library(geodome::fab ALIAS geodome_fab)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,6 +1,7 @@
 // The fabrication layer against the published dome tables, exact formulas and its own
 // bookkeeping.
 #include "core/core.hpp"
+#include "fab/detail/row_grouper.hpp"
 #include "fab/fab.hpp"
 #include "invariants.hpp"
 
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <doctest/doctest.h>
 #include <map>
+#include <numeric>
 
 using namespace geodome;
 
@@ -434,4 +436,117 @@ TEST_CASE("bad fabrication input is rejected with a typed error") {
     flat.flatBase = true;
     flat.cut = 0.5;
     CHECK_THROWS_AS(makeDome(buildGoldberg(2, 1), flat), Error);
+}
+
+// ---- grouping rows into types -----------------------------------------------------------
+
+namespace {
+
+using detail::groupRows;
+using detail::RowTable;
+
+RowTable table(const std::vector<std::vector<double>>& rows) {
+    std::size_t width = 0;
+    for (const auto& r : rows) {
+        width = std::max(width, r.size());
+    }
+    RowTable t(rows.size(), width);
+    for (const auto& r : rows) {
+        t.values().insert(t.values().end(), r.begin(), r.end());
+        t.endRow();
+    }
+    return t;
+}
+
+// The definition, written plainly: sort the rows by a component, cut where the next value
+// is more than the tolerance above the last, and do the same with each chain by the next
+// component; groups numbered in the order they are finished.
+void referenceSplit(const RowTable& t, std::vector<std::uint32_t> ids, std::size_t c,
+                    const std::vector<double>& tol, std::vector<std::uint32_t>& group,
+                    std::uint32_t& next) {
+    if (ids.size() == 1 || c == t.width()) {
+        for (std::uint32_t i : ids) {
+            group[i] = next;
+        }
+        ++next;
+        return;
+    }
+    const double tc = tol[std::min(c, tol.size() - 1)];
+    std::stable_sort(ids.begin(), ids.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return t.at(a, c) < t.at(b, c); });
+    std::vector<std::uint32_t> chain{ids[0]};
+    for (std::size_t k = 1; k <= ids.size(); ++k) {
+        if (k == ids.size() || t.at(ids[k], c) - t.at(ids[k - 1], c) > tc) {
+            referenceSplit(t, chain, c + 1, tol, group, next);
+            chain.clear();
+        }
+        if (k < ids.size()) {
+            chain.push_back(ids[k]);
+        }
+    }
+}
+
+std::vector<std::uint32_t> referenceGroups(const RowTable& t, const std::vector<double>& tol) {
+    std::vector<std::uint32_t> ids(t.size()), group(t.size());
+    std::iota(ids.begin(), ids.end(), 0U);
+    std::uint32_t next = 0;
+    referenceSplit(t, ids, 0, tol, group, next);
+    return group;
+}
+
+} // namespace
+
+TEST_CASE("rows group into chains within tolerance, the same sorted or bucketed") {
+    // bucketedFrom 1 cuts every group by buckets, SIZE_MAX every group by sorting.
+    const std::vector<std::size_t> ways{1, 2, SIZE_MAX};
+    SUBCASE("by hand") {
+        // Gaps of 0.6 chain 0 .. 1.2 although its ends differ by more than the tolerance 1;
+        // 3 and 3.9 are a chain; 10 stands alone. Groups count up with the values.
+        const RowTable one = table({{10}, {1.2}, {3.9}, {0}, {3}, {0.6}});
+        // Equal first components (within 0.6) leave the second to part the rows: (0.5, 1)
+        // comes first; the shorter row sorts before a longer one it agrees with.
+        const RowTable two = table({{0, 5}, {0.5, 1}, {1.0, 5}, {0.2}});
+        for (std::size_t way : ways) {
+            CAPTURE(way);
+            CHECK(groupRows(one, {1.0}, way) == std::vector<std::uint32_t>{2, 0, 1, 0, 1, 0});
+            CHECK(groupRows(two, {0.6}, way) == std::vector<std::uint32_t>{2, 1, 2, 0});
+        }
+    }
+    SUBCASE("against the definition, on rows made to sit on bucket edges") {
+        // Components near a few centres, with noise up to a third of the tolerance; values
+        // on exact multiples of the tolerance (the bucket edges) and gaps of exactly the
+        // tolerance; and runs of steps of 0.9 tolerance, chains across many buckets.
+        const double tol = 1e-3;
+        std::uint64_t seed = 12345;
+        auto uniform = [&seed] { // [0, 1), a fixed LCG: the same rows every run
+            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+            return static_cast<double>(seed >> 11) * 0x1p-53;
+        };
+        std::vector<std::vector<double>> rows;
+        for (int i = 0; i < 30000; ++i) {
+            std::vector<double> r;
+            const int width = 1 + static_cast<int>(uniform() * 4);
+            for (int c = 0; c < width; ++c) {
+                const double kind = uniform();
+                const double centre = std::floor(uniform() * 5) * 0.01;
+                if (kind < 0.5) {
+                    r.push_back(centre + (uniform() - 0.5) * tol / 1.5);
+                } else if (kind < 0.7) {
+                    r.push_back(std::floor(uniform() * 40) * tol);
+                } else if (kind < 0.9) {
+                    r.push_back(0.5 + std::floor(uniform() * 200) * 0.9 * tol);
+                } else {
+                    r.push_back(-centre);
+                }
+            }
+            rows.push_back(std::move(r));
+        }
+        const RowTable t = table(rows);
+        const auto expected = referenceGroups(t, {tol});
+        CHECK(*std::max_element(expected.begin(), expected.end()) > 100);
+        for (std::size_t way : ways) {
+            CAPTURE(way);
+            CHECK(groupRows(t, {tol}, way) == expected);
+        }
+    }
 }

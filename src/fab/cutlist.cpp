@@ -5,16 +5,18 @@
 
 #include "core/error.hpp"
 #include "core/measure.hpp"
+#include "detail/row_grouper.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <future>
-#include <map>
-#include <numeric>
 #include <string>
 
 namespace geodome {
 namespace {
+
+using detail::groupRows;
+using detail::RowTable;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAngleTol = 1e-7; // degrees
@@ -23,106 +25,6 @@ double degrees(double rad) {
 }
 double angleBetween(Vec3 a, Vec3 b) {
     return degrees(std::atan2(norm(cross(a, b)), dot(a, b)));
-}
-
-// Rows of numbers of any length, one after another in one array (no allocation per row).
-struct RowTable {
-    std::vector<double> values;
-    std::vector<std::size_t> start{0}; // row i is values[start[i], start[i + 1])
-
-    std::size_t size() const { return start.size() - 1; }
-    std::size_t length(std::size_t i) const { return start[i + 1] - start[i]; }
-    const double* row(std::size_t i) const { return values.data() + start[i]; }
-    /// A component, -infinity past the row's end (a shorter row sorts first).
-    double at(std::size_t i, std::size_t c) const {
-        return c < length(i) ? values[start[i] + c] : -INFINITY;
-    }
-    void endRow() { start.push_back(values.size()); }
-    void reserve(std::size_t rows, std::size_t valuesPerRow) {
-        start.reserve(rows + 1);
-        values.reserve(rows * valuesPerRow);
-    }
-};
-
-// Rows grouped component by component: rows share a group when each component agrees with
-// the previous row's within its tolerance, after sorting by it. Splitting one component at
-// a time keeps near-equal values of a later component from interleaving. Returns each
-// row's group, numbered in ascending order of the rows' keys.
-//
-// The splits are made depth first: a group is sorted by one component, cut into chains,
-// and each chain is finished, through every later component, before the next; the groups
-// come out in the same order as splitting every group by one component at a time, and a
-// small group is done while its rows are in cache. A group is sorted (as contiguous
-// (value, row) pairs) only if it is not in order already; ties are ordered by row, which
-// changes no group, since a chain split sees only the sorted values.
-class RowGrouper {
-  public:
-    RowGrouper(const RowTable& rows, const std::vector<double>& tolerance)
-        : rows_(rows), tolerance_(tolerance), perm_(rows.size()), group_(rows.size()) {
-        std::iota(perm_.begin(), perm_.end(), 0);
-        keys_.reserve(rows.size());
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            width_ = std::max(width_, rows.length(i));
-        }
-        if (!perm_.empty()) {
-            split(0, perm_.size(), 0);
-        }
-    }
-    std::vector<std::size_t> groups() && { return std::move(group_); }
-
-  private:
-    void split(std::size_t b, std::size_t e, std::size_t c) {
-        if (e - b == 1 || c == width_) {
-            for (std::size_t k = b; k < e; ++k) {
-                group_[perm_[k]] = groups_;
-            }
-            ++groups_;
-            return;
-        }
-        const double tol = tolerance_[std::min(c, tolerance_.size() - 1)];
-        // A component on which the whole group agrees (a hub's valence, mostly) cuts nothing:
-        // go on to the next one without sorting.
-        double lo = INFINITY, hi = -INFINITY;
-        for (std::size_t k = b; k < e; ++k) {
-            const double x = rows_.at(perm_[k], c);
-            lo = std::min(lo, x);
-            hi = std::max(hi, x);
-        }
-        if (hi - lo <= tol) {
-            split(b, e, c + 1);
-            return;
-        }
-        keys_.clear();
-        for (std::size_t k = b; k < e; ++k) {
-            keys_.push_back({rows_.at(perm_[k], c), perm_[k]});
-        }
-        const auto byValue = [](const auto& x, const auto& y) { return x.first < y.first; };
-        if (!std::is_sorted(keys_.begin(), keys_.end(), byValue)) {
-            std::sort(keys_.begin(), keys_.end());
-        }
-        std::vector<std::size_t> cuts{b};
-        for (std::size_t k = 0; k < keys_.size(); ++k) {
-            perm_[b + k] = keys_[k].second;
-            if (k > 0 && keys_[k].first - keys_[k - 1].first > tol) {
-                cuts.push_back(b + k);
-            }
-        }
-        cuts.push_back(e);
-        for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-            split(cuts[i], cuts[i + 1], c + 1);
-        }
-    }
-
-    const RowTable& rows_;
-    const std::vector<double>& tolerance_;
-    std::vector<std::size_t> perm_;  // the rows, group after group
-    std::vector<std::size_t> group_; // per row
-    std::size_t width_ = 0, groups_ = 0;
-    std::vector<std::pair<double, std::size_t>> keys_; // scratch, one split at a time
-};
-
-std::vector<std::size_t> groupRows(const RowTable& rows, const std::vector<double>& tolerance) {
-    return RowGrouper(rows, tolerance).groups();
 }
 
 // A cyclic sequence of fixed-size tokens, rotated to start at token `start`, appended to out.
@@ -213,21 +115,42 @@ StrutRole strutRole(const Dome& d, std::uint32_t e) {
     return feet == 2 ? StrutRole::Ground : feet == 1 ? StrutRole::Vertical : StrutRole::Dome;
 }
 
-void typeStruts(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
+// The angle between the normals of the panels on each edge (degrees), where two kept panels
+// meet there; NaN elsewhere. The struts' dihedral angles and the panels' bevels both come
+// from it, each computed once.
+std::vector<double> foldAngles(const Dome& d, const std::vector<Vec3>& normal) {
+    const Adjacency& adj = d.adjacency;
+    std::vector<double> fold(adj.edgeFaces.size(), NAN);
+    for (std::size_t e = 0; e < fold.size(); ++e) {
+        if (d.panelsOn(static_cast<std::uint32_t>(e)) == 2) {
+            fold[e] = angleBetween(normal[adj.edgeFaces[e][0]], normal[adj.edgeFaces[e][1]]);
+        }
+    }
+    return fold;
+}
+
+struct StrutKey {
+    double length, bendMin, bendMax;
+};
+
+StrutKey strutKey(const Dome& d, std::uint32_t e) {
+    const auto [a, b] = d.adjacency.edgeVertices[e];
+    const StrutEnds s = strutEnds(d, a, b);
+    return {norm(d.sphere.positions[b] - d.sphere.positions[a]), std::min(s.bendA, s.bendB),
+            std::max(s.bendA, s.bendB)};
+}
+
+void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
     const Polyhedron& p = d.sphere;
     const Adjacency& adj = d.adjacency;
     const double tolLength = 1e-9 * p.radius;
-    RowTable rows;
-    rows.reserve(d.struts.size(), 4);
+    RowTable rows(d.struts.size(), 4);
     for (std::uint32_t e : d.struts) {
-        const auto [a, b] = adj.edgeVertices[e];
-        const StrutEnds s = strutEnds(d, a, b);
+        const StrutKey k = strutKey(d, e);
         // A wall strut, or one the door changed, is a type of its own.
-        rows.values.insert(rows.values.end(),
-                           {2.0 * static_cast<double>(strutRole(d, e)) +
-                                (d.doorChanged(d.doorStrut, e) ? 1.0 : 0.0),
-                            norm(p.positions[b] - p.positions[a]), std::min(s.bendA, s.bendB),
-                            std::max(s.bendA, s.bendB)});
+        rows.values().insert(rows.values().end(), {2.0 * static_cast<double>(strutRole(d, e)) +
+                                                       (d.doorChanged(d.doorStrut, e) ? 1.0 : 0.0),
+                                                   k.length, k.bendMin, k.bendMax});
         rows.endRow();
     }
     const auto group = groupRows(rows, {0.5, tolLength, kAngleTol});
@@ -240,17 +163,16 @@ void typeStruts(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
         StrutType& t = out.struts[group[i]];
         out.strutTypeOfEdge[e] = static_cast<std::int32_t>(group[i]);
         if (t.edges.empty()) {
-            const double* r = rows.row(i) + 1;
-            t.length = r[0];
-            t.bend = {r[1], r[2]};
-            t.axial = {90.0 - r[1], 90.0 - r[2]};
+            const StrutKey k = strutKey(d, e);
+            t.length = k.length;
+            t.bend = {k.bendMin, k.bendMax};
+            t.axial = {90.0 - k.bendMin, 90.0 - k.bendMax};
             t.door = d.doorChanged(d.doorStrut, e);
             t.role = strutRole(d, e);
         }
         t.edges.push_back(e);
-        if (d.panelsOn(e) == 2 && !d.isBrace(e)) {
-            const double dihedral =
-                180.0 - angleBetween(normal[adj.edgeFaces[e][0]], normal[adj.edgeFaces[e][1]]);
+        if (!std::isnan(fold[e]) && !d.isBrace(e)) {
+            const double dihedral = 180.0 - fold[e];
             t.dihedralMin = std::min(t.dihedralMin.value_or(dihedral), dihedral);
             t.dihedralMax = std::max(t.dihedralMax.value_or(dihedral), dihedral);
         }
@@ -279,12 +201,12 @@ struct HubShape {
 };
 
 // The kept struts around v, counter-clockwise from outside; for a base hub, the fan from
-// the base strut that follows the open sector.
-HubShape hubShape(const Dome& d, std::uint32_t v) {
+// the base strut that follows the open sector. Fills h (reused from hub to hub).
+void hubShape(const Dome& d, std::uint32_t v, HubShape& h) {
     const Adjacency& adj = d.adjacency;
     const std::uint32_t begin = adj.ringStart[v];
     const auto k = static_cast<std::uint32_t>(adj.valence(v));
-    HubShape h;
+    h.ringIndex.clear();
     h.base = d.baseHub[v] != 0;
     std::uint32_t start = 0;
     if (h.base) {
@@ -306,7 +228,6 @@ HubShape hubShape(const Dome& d, std::uint32_t v) {
             break; // the other base strut closes the fan
         }
     }
-    return h;
 }
 
 struct HubGeometry {
@@ -339,54 +260,62 @@ void hubGeometry(const Dome& d, std::uint32_t v, const std::vector<std::uint32_t
     }
 }
 
+// A hub's row: (door, valence, base, then a token per strut: its type, elevation and the
+// azimuth step to the next strut), rotated to the smallest start for a full ring. Returns
+// the start.
+std::size_t hubRow(const Dome& d, const CutList& out, std::uint32_t v, const HubShape& h,
+                   HubGeometry& g, std::vector<double>& tokens, std::vector<double>& row) {
+    const std::size_t k = h.ringIndex.size();
+    hubGeometry(d, v, h.ringIndex, 0, g);
+    tokens.clear();
+    for (std::size_t j = 0; j < k; ++j) {
+        const double step =
+            j + 1 < k ? g.azimuth[j + 1] - g.azimuth[j] : (h.base ? 0.0 : 360.0 - g.azimuth[j]);
+        tokens.insert(
+            tokens.end(),
+            {static_cast<double>(out.strutTypeOfEdge[d.adjacency.ringEdge(v, h.ringIndex[j])]),
+             g.elevation[j], step});
+    }
+    const std::size_t first = h.base ? 0 : smallestRotation(tokens, 3, kAngleTol);
+    row.insert(row.end(), {d.doorChanged(d.doorHub, v) ? 1.0 : 0.0, static_cast<double>(k),
+                           h.base ? 1.0 : 0.0});
+    appendRotated(tokens, 3, first, row);
+    return first;
+}
+
 void typeHubs(const Dome& d, CutList& out) {
     const Polyhedron& p = d.sphere;
     const Adjacency& adj = d.adjacency;
     out.hubTypeOfVertex.assign(p.vertexCount(), -1);
     out.hubFirstStrut.assign(p.vertexCount(), 0);
-    RowTable rows;
-    std::vector<double> tokens;
-    std::vector<HubShape> shapes;
-    std::vector<std::size_t> firsts;
-    HubGeometry g0;
-    rows.reserve(d.hubs.size(), 3 + 3 * 6); // valence 6 at most but for a few
-    shapes.reserve(d.hubs.size());
-    firsts.reserve(d.hubs.size());
+    std::size_t valence = 0;
     for (std::uint32_t v : d.hubs) {
-        HubShape h = hubShape(d, v);
-        const std::size_t k = h.ringIndex.size();
-        auto strutType = [&](std::size_t j) {
-            return static_cast<double>(out.strutTypeOfEdge[adj.ringEdge(v, h.ringIndex[j])]);
-        };
-        // Tokens (strut type, elevation, azimuth step to the next strut), from strut 0.
-        hubGeometry(d, v, h.ringIndex, 0, g0);
-        tokens.clear();
-        for (std::size_t j = 0; j < k; ++j) {
-            const double step = j + 1 < k ? g0.azimuth[j + 1] - g0.azimuth[j]
-                                          : (h.base ? 0.0 : 360.0 - g0.azimuth[j]);
-            tokens.insert(tokens.end(), {strutType(j), g0.elevation[j], step});
-        }
-        const std::size_t first = h.base ? 0 : smallestRotation(tokens, 3, kAngleTol);
-        rows.values.insert(rows.values.end(), {d.doorChanged(d.doorHub, v) ? 1.0 : 0.0,
-                                               static_cast<double>(k), h.base ? 1.0 : 0.0});
-        appendRotated(tokens, 3, first, rows.values);
+        valence = std::max(valence, adj.valence(v));
+    }
+    RowTable rows(d.hubs.size(), 3 + 3 * valence);
+    std::vector<double> tokens;
+    HubShape h;
+    HubGeometry g;
+    for (std::uint32_t v : d.hubs) {
+        hubShape(d, v, h);
+        const std::size_t first = hubRow(d, out, v, h, g, tokens, rows.values());
         rows.endRow();
-        shapes.push_back(std::move(h));
-        firsts.push_back(first);
+        out.hubFirstStrut[v] = h.ringIndex[first];
     }
     const auto group = groupRows(rows, {0.5, 0.5, 0.5, 0.5, kAngleTol, kAngleTol});
     const std::size_t types =
         d.hubs.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     out.hubs.assign(types, {});
+    std::vector<double> row;
     for (std::size_t i = 0; i < d.hubs.size(); ++i) {
         const std::uint32_t v = d.hubs[i];
         HubType& t = out.hubs[group[i]];
         out.hubTypeOfVertex[v] = static_cast<std::int32_t>(group[i]);
-        out.hubFirstStrut[v] = shapes[i].ringIndex[firsts[i]];
         if (t.vertices.empty()) {
-            const HubShape& h = shapes[i];
-            HubGeometry g;
-            hubGeometry(d, v, h.ringIndex, firsts[i], g);
+            hubShape(d, v, h);
+            row.clear();
+            const std::size_t first = hubRow(d, out, v, h, g, tokens, row);
+            hubGeometry(d, v, h.ringIndex, first, g);
             t.valence = h.ringIndex.size();
             t.base = h.base;
             t.door = d.doorChanged(d.doorHub, v);
@@ -394,7 +323,7 @@ void typeHubs(const Dome& d, CutList& out) {
             const Vec3 hub = p.positions[v];
             std::vector<Vec3> dirs;
             for (std::size_t j = 0; j < t.valence; ++j) {
-                const std::uint32_t ri = h.ringIndex[(firsts[i] + j) % t.valence];
+                const std::uint32_t ri = h.ringIndex[(first + j) % t.valence];
                 t.struts.push_back(
                     {static_cast<std::size_t>(out.strutTypeOfEdge[adj.ringEdge(v, ri)]),
                      g.azimuth[j], g.elevation[j]});
@@ -424,53 +353,54 @@ PanelFrame panelFrame(const Polyhedron& p, std::uint32_t f, std::size_t first, V
     return {o, x, cross(n, x), n};
 }
 
-void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
+// A panel's corners in the face's order: each the length of its edge to the next corner, the
+// corner's angle, the edge's bevel (half the fold between the panels) and the edge.
+struct Corner {
+    double length, angle, bevel;
+    std::uint32_t edge;
+};
+
+void panelCorners(const Dome& d, const std::vector<double>& fold, std::uint32_t f,
+                  std::vector<Corner>& corners) {
     const Polyhedron& p = d.sphere;
-    const Adjacency& adj = d.adjacency;
+    const auto c = p.face(f);
+    const std::size_t k = c.size();
+    corners.clear();
+    for (std::size_t i = 0; i < k; ++i) {
+        const Vec3 a = p.positions[c[i]], b = p.positions[c[(i + 1) % k]],
+                   z = p.positions[c[(i + k - 1) % k]];
+        const std::uint32_t e = d.adjacency.edgeBetween(c[i], c[(i + 1) % k]);
+        corners.push_back(
+            {norm(b - a), angleBetween(b - a, z - a), std::isnan(fold[e]) ? 0.0 : fold[e] / 2, e});
+    }
+}
+
+void typePanels(const Dome& d, const std::vector<Vec3>& normal, const std::vector<double>& fold,
+                CutList& out) {
+    const Polyhedron& p = d.sphere;
     const double tolLength = 1e-9 * p.radius;
     const bool bevelled = out.options.panelThickness > 0;
     out.panelTypeOfFace.assign(p.faceCount(), -1);
     out.panelFirstCorner.assign(p.faceCount(), 0);
-
-    struct Corner {
-        double length, angle, bevel;
-        std::uint32_t edge;
-    };
-    std::vector<Corner> corners; // panel i's are corners[cornerStart[i], cornerStart[i + 1])
-    std::vector<std::size_t> cornerStart{0};
-    RowTable rows;
-    std::vector<double> tokens;
-    std::vector<std::size_t> firsts;
-    rows.reserve(d.panels.size(), 2 + 3 * 6);
-    corners.reserve(d.panels.size() * 6);
-    cornerStart.reserve(d.panels.size() + 1);
-    firsts.reserve(d.panels.size());
+    std::size_t sides = 0;
     for (std::uint32_t f : d.panels) {
-        const auto c = p.face(f);
-        const std::size_t k = c.size();
-        const Vec3 n = normal[f];
+        sides = std::max(sides, p.face(f).size());
+    }
+    RowTable rows(d.panels.size(), 2 + 3 * sides);
+    std::vector<Corner> corners;
+    std::vector<double> tokens;
+    for (std::uint32_t f : d.panels) {
+        panelCorners(d, fold, f, corners);
         tokens.clear();
-        for (std::size_t i = 0; i < k; ++i) {
-            const Vec3 a = p.positions[c[i]], b = p.positions[c[(i + 1) % k]],
-                       z = p.positions[c[(i + k - 1) % k]];
-            const std::uint32_t e = adj.edgeBetween(c[i], c[(i + 1) % k]);
-            double bevel = 0;
-            if (d.panelsOn(e) == 2) {
-                const auto faces = adj.edgeFaces[e];
-                const std::uint32_t other = faces[0] == f ? faces[1] : faces[0];
-                bevel = angleBetween(n, normal[other]) / 2;
-            }
-            corners.push_back({norm(b - a), angleBetween(b - a, z - a), bevel, e});
-            tokens.insert(tokens.end(),
-                          {corners.back().length, corners.back().angle, bevelled ? bevel : 0.0});
+        for (const Corner& c : corners) {
+            tokens.insert(tokens.end(), {c.length, c.angle, bevelled ? c.bevel : 0.0});
         }
         const std::size_t first = smallestRotation(tokens, 3, 1e-7);
-        rows.values.insert(rows.values.end(),
-                           {d.doorChanged(d.doorPanel, f) ? 1.0 : 0.0, static_cast<double>(k)});
-        appendRotated(tokens, 3, first, rows.values);
+        rows.values().insert(rows.values().end(), {d.doorChanged(d.doorPanel, f) ? 1.0 : 0.0,
+                                                   static_cast<double>(corners.size())});
+        appendRotated(tokens, 3, first, rows.values());
         rows.endRow();
-        cornerStart.push_back(corners.size());
-        firsts.push_back(first);
+        out.panelFirstCorner[f] = static_cast<std::uint32_t>(first);
     }
     const auto group = groupRows(rows, {0.5, 0.5, tolLength, kAngleTol, kAngleTol});
     const std::size_t types =
@@ -482,14 +412,14 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
         const std::uint32_t f = d.panels[i];
         PanelType& t = out.panels[group[i]];
         out.panelTypeOfFace[f] = static_cast<std::int32_t>(group[i]);
-        out.panelFirstCorner[f] = static_cast<std::uint32_t>(firsts[i]);
+        const std::size_t first = out.panelFirstCorner[f];
         const auto c = p.face(f);
         const std::size_t k = c.size();
-        const PanelFrame fr = panelFrame(p, f, firsts[i], normal[f]);
+        const PanelFrame fr = panelFrame(p, f, first, normal[f]);
         outline.clear();
         double area2 = 0, flat = 0;
         for (std::size_t j = 0; j < k; ++j) {
-            const Vec3 q = p.positions[c[(firsts[i] + j) % k]] - fr.origin;
+            const Vec3 q = p.positions[c[(first + j) % k]] - fr.origin;
             outline.push_back({dot(q, fr.x), dot(q, fr.y)});
             flat = std::max(flat, std::abs(dot(q, fr.normal)));
         }
@@ -511,8 +441,9 @@ void typePanels(const Dome& d, const std::vector<Vec3>& normal, CutList& out) {
         t.area = area2 / 2;
         t.outline = outline;
         t.flatness = flat;
+        panelCorners(d, fold, f, corners);
         for (std::size_t j = 0; j < k; ++j) {
-            const Corner& cj = corners[cornerStart[i] + (firsts[i] + j) % k];
+            const Corner& cj = corners[(first + j) % k];
             std::optional<double> dihedral;
             if (d.panelsOn(cj.edge) == 2) {
                 dihedral = 180.0 - 2 * cj.bevel;
@@ -624,17 +555,18 @@ CutList makeCutList(const Dome& dome, const FabricationOptions& options) {
     CutList cl;
     cl.options = options;
     const std::vector<Vec3> normal = faceNormals(dome.sphere);
-    typeStruts(dome, normal, cl);
+    const std::vector<double> fold = foldAngles(dome, normal);
+    typeStruts(dome, fold, cl);
     // Hubs and panels both name their struts' types, and write only their own fields: on a
     // large dome the panels are typed on a second thread while the hubs are typed on this
     // one. The result is the same as one after the other.
     if (dome.panels.size() > 20000) {
-        auto panels = std::async(std::launch::async, [&] { typePanels(dome, normal, cl); });
+        auto panels = std::async(std::launch::async, [&] { typePanels(dome, normal, fold, cl); });
         typeHubs(dome, cl);
         panels.get(); // rethrows what the panels' thread threw
     } else {
         typeHubs(dome, cl);
-        typePanels(dome, normal, cl);
+        typePanels(dome, normal, fold, cl);
     }
     if (options.stock) {
         cl.plan = planCuts(cl);
