@@ -12,10 +12,14 @@
 #include "output_file.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <malloc.h>
 #include <new>
 #include <string>
+#include <sys/mman.h>
+#include <unistd.h>
 #include <vector>
 
 namespace geodome::cli {
@@ -83,21 +87,36 @@ int run(int argc, char** argv) {
 
 namespace {
 
-// A large dome allocates and frees arrays of hundreds of megabytes, one stage after another.
-// glibc would map each with mmap and unmap it when freed, so that every stage paid again for
-// the kernel to hand out and zero fresh pages (a third of `cutlist gp 100 100`'s time).
-// Keep freed memory in the heap instead, to be reused: the program is short-lived.
-void keepFreedMemory() {
+// A large dome allocates and frees arrays of hundreds of megabytes, one stage after another,
+// and on a virtual machine the kernel is slow to hand out fresh pages: 4 KiB page faults
+// were half of `cutlist gp 100 100`'s time. So:
+// - Freed memory stays in the heap, to be reused (glibc would unmap large blocks and trim the
+//   heap, and every stage would fault them in again). The program is short-lived.
+// - One thread's heap for all threads, and that heap grown in steps of 512 MiB (address
+//   space, not memory) at once, so that one madvise asks for transparent huge pages for
+//   all of it: one fault per 2 MiB touched. Memory past the first step, or everywhere
+//   where transparent huge pages are off, is faulted in as before.
+void tuneHeap() {
+    constexpr std::size_t kStep = std::size_t{512} << 20, kHuge = std::size_t{2} << 20;
     mallopt(M_MMAP_THRESHOLD, 1 << 30);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    mallopt(M_TOP_PAD, 64 << 20);
+    mallopt(M_ARENA_MAX, 1);
+    mallopt(M_TOP_PAD, static_cast<int>(kStep));
+    const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    void* volatile grow = std::malloc(kHuge); // volatile: not elided with its free
+    std::free(grow);
+    const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const std::uintptr_t begin = (before + kHuge - 1) / kHuge * kHuge, end = after / kHuge * kHuge;
+    if (end > begin) {
+        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // a hint: may fail
+    }
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     using namespace geodome::cli;
-    keepFreedMemory();
+    tuneHeap();
     auto fail = [](int code, const std::string& what) {
         std::fflush(stdout);
         std::fprintf(stderr, "geodome: error: %s\n", what.c_str());
