@@ -90,6 +90,10 @@ add_custom_command(OUTPUT ${GEODOME_EMBEDDED}
   DEPENDS ${GEODOME_TEMPLATES} ${PROJECT_SOURCE_DIR}/cmake/embed_templates.cmake
     ${GEODOME_THREE_JS} ${GEODOME_ORBIT_JS}
   COMMENT "Embedding templates/ and three.js" VERBATIM)
+# Each template is one string literal, three.js one of 850 KB: clang's -Wpedantic warns of
+# any over 64 KB (GCC's does not), and both compilers take them.
+set_source_files_properties(${GEODOME_EMBEDDED} PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:Clang>:-Wno-overlength-strings>")
 
 # Emitters: text formats built from the core's and the fabrication layer's data.
 add_library(geodome_emit src/emit/analysis_writer.cpp src/emit/gltf_writer.cpp src/emit/report_writer.cpp

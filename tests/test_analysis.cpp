@@ -339,8 +339,9 @@ TEST_CASE("analyze: bad input is one line and exit 2, and no file") {
         {"--section emt-3/4 --material steel --load self --safety 0.5", "--safety"},
         {"--section emt-3/4 --material E=1GPa --load self", "give all of E, G, fy"},
     };
-    for (const auto& [args, says] : cases) {
-        INFO(args);
+    for (const auto& c : cases) {
+        const auto& [args, says] = c;
+        INFO(c.first);
         const Run r = runGeodome(dome + args + " --json " + out.string());
         INFO(r.err);
         CHECK(r.code == 2);

@@ -396,8 +396,10 @@ TEST_CASE("an interrupted render stops its openscad children and removes their t
     // Engraved labels make each hub take seconds to render.
     REQUIRE(runGeodome("build gd 3 0 --cut 5/8 --radius 2m --labels -o " + d.string()).code == 0);
     const auto before = snapshot(d);
-    for (const auto& [sig, code] : {std::pair{SIGTERM, 143}, {SIGINT, 130}, {SIGHUP, 129}}) {
-        const auto [exit, err] = interruptRender(d, sig);
+    for (const auto& [which, code] : {std::pair{SIGTERM, 143}, {SIGINT, 130}, {SIGHUP, 129}}) {
+        const int sig = which;
+        const auto [exit, message] = interruptRender(d, sig);
+        const std::string err = message;
         INFO("signal " << sig << ": " << err);
         CHECK(exit == code);
         CHECK(lines(err) == 1);
@@ -410,7 +412,8 @@ TEST_CASE("an interrupted render stops its openscad children and removes their t
         }
         // Whatever finished is in place and in the manifest; nothing else changed.
         auto now = snapshot(d);
-        for (const auto& [name, bytes] : before) {
+        for (const auto& [file, bytes] : before) {
+            const std::string& name = file;
             if (name != "geodome.json") {
                 CHECK_MESSAGE(now[name] == bytes, name);
             }

@@ -304,7 +304,8 @@ TEST_CASE("export with dome options writes the dome as built, its parts named by
     const std::map<std::string, std::pair<double, std::size_t>> published = {
         {"A", {0.34862, 30}}, {"B", {0.40355, 55}}, {"C", {0.41241, 80}}};
     REQUIRE(factors.size() == 3);
-    for (const auto& [type, fs] : factors) {
+    for (const auto& [name, fs] : factors) {
+        const std::string& type = name;
         INFO("strut " << type);
         CHECK(fs.size() == published.at(type).second);
         for (double f : fs) {
@@ -321,7 +322,8 @@ TEST_CASE("export with dome options writes the dome as built, its parts named by
     for (std::size_t v = 0; v < 61; ++v) {
         hubValences[j["hubTypes"][v]].insert(valence[v]);
     }
-    for (const auto& [type, vs] : hubValences) {
+    for (const auto& [name, vs] : hubValences) {
+        const std::string& type = name;
         CHECK_MESSAGE(vs.size() == 1, type);
     }
     for (const auto& f : j["faces"]) {

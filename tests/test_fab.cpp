@@ -127,7 +127,8 @@ TEST_CASE("the published Class I domes and spheres") {
 }
 
 TEST_CASE("bend angles are asin(chord / 2R) on a sphere; axial angles their complement") {
-    for (const auto& [m, n] : std::vector<std::pair<int, int>>{{3, 0}, {2, 2}, {3, 1}, {4, 0}}) {
+    for (const auto& mn : std::vector<std::pair<int, int>>{{3, 0}, {2, 2}, {3, 1}, {4, 0}}) {
+        const int m = mn.first, n = mn.second;
         const Dome d = gdDome(m, n, 5.0 / 8, 2.5);
         const CutList cl = makeCutList(d, {});
         for (const StrutType& s : cl.struts) {
@@ -164,7 +165,8 @@ TEST_CASE("dihedral and corner angles at each hub are consistent") {
     // GP hubs are trihedral: with corner angles a, b, c, the dihedral on the edge between the
     // faces with a and b is acos((cos c - cos a cos b) / (sin a sin b)) (spherical law of
     // cosines on the hub's vertex figure).
-    for (const auto& [m, n] : std::vector<std::pair<int, int>>{{2, 0}, {2, 1}, {3, 3}}) {
+    for (const auto& mn : std::vector<std::pair<int, int>>{{2, 0}, {2, 1}, {3, 3}}) {
+        const int m = mn.first, n = mn.second;
         DomeOptions o;
         const Dome d = makeDome(buildGoldberg(m, n), o);
         const CutList cl = makeCutList(d, {});
@@ -201,7 +203,8 @@ TEST_CASE("dihedral and corner angles at each hub are consistent") {
         CHECK(worst < 1e-9);
     }
     // Descartes: the angle defects of a closed polyhedron's hubs add up to 720 degrees.
-    for (const auto& [m, n] : std::vector<std::pair<int, int>>{{3, 0}, {2, 2}, {4, 1}}) {
+    for (const auto& mn : std::vector<std::pair<int, int>>{{3, 0}, {2, 2}, {4, 1}}) {
+        const int m = mn.first, n = mn.second;
         const Dome d = gdDome(m, n, std::nullopt);
         const CutList cl = makeCutList(d, {});
         double defect = 0;
@@ -217,8 +220,9 @@ TEST_CASE("dihedral and corner angles at each hub are consistent") {
 }
 
 TEST_CASE("GP domes keep whole panels: 12 pentagons and 10(T-1) hexagons on the sphere") {
-    for (const auto& [m, n] :
+    for (const auto& mn :
          std::vector<std::pair<int, int>>{{1, 0}, {2, 1}, {3, 0}, {2, 2}, {5, 2}}) {
+        const int m = mn.first, n = mn.second;
         const std::int64_t t = m * m + m * n + n * n;
         DomeOptions whole;
         const Dome sphere = makeDome(buildGoldberg(m, n), whole);
@@ -246,8 +250,9 @@ TEST_CASE("GP domes keep whole panels: 12 pentagons and 10(T-1) hexagons on the 
 }
 
 TEST_CASE("Class II and III domes are self-consistent, and mirror images agree") {
-    for (const auto& [m, n] :
+    for (const auto& mn :
          std::vector<std::pair<int, int>>{{2, 2}, {2, 1}, {1, 2}, {3, 2}, {4, 1}, {5, 2}}) {
+        const int m = mn.first, n = mn.second;
         for (double cut : {0.5, 5.0 / 8, 3.0 / 8, 0.8}) {
             INFO("GD(" << m << "," << n << ") cut " << cut);
             const Dome d = gdDome(m, n, cut);

@@ -134,11 +134,10 @@ TEST_CASE("lattice point counts follow Pick's theorem for every small triangle")
                 continue;
             }
             const PrimaryTriangle t(m, n);
-            std::int64_t closed = 0, interior = 0, boundary = 0;
+            std::int64_t interior = 0, boundary = 0;
             for (std::int64_t y = 0; y <= m + n; ++y) {
                 for (std::int64_t x = -n; x <= m; ++x) {
                     const Site s = t.classify({x, y});
-                    closed += s.kind != Site::Kind::Outside;
                     interior += s.kind == Site::Kind::Interior;
                     boundary += s.kind == Site::Kind::Corner || s.kind == Site::Kind::Edge;
                 }

@@ -83,7 +83,8 @@ Polyhedron mirrored(const Polyhedron& p) {
 } // namespace
 
 TEST_CASE("invariants of GD(m,n) and GP(m,n) for every m + n <= 12") {
-    for (const auto& [m, n] : smallIndices(12)) {
+    for (const auto& mn : smallIndices(12)) {
+        const int m = mn.first, n = mn.second;
         const Polyhedron gd = buildGeodesic(m, n);
         checkInvariants(gd);
         const Adjacency adj = computeAdjacency(gd);
@@ -121,7 +122,8 @@ TEST_CASE("published Class I chord factors and strut counts (radius 1)") {
 }
 
 TEST_CASE("GD(n,m) is the mirror image of GD(m,n), and Class III is chiral") {
-    for (const auto& [m, n] : smallIndices(8)) {
+    for (const auto& mn : smallIndices(8)) {
+        const int m = mn.first, n = mn.second;
         const Polyhedron a = buildGeodesic(m, n);
         const Polyhedron b = buildGeodesic(n, m);
         INFO("GD(" << m << "," << n << ")");
@@ -146,7 +148,8 @@ TEST_CASE("GD(n,m) is the mirror image of GD(m,n), and Class III is chiral") {
 }
 
 TEST_CASE("the radius scales every length and nothing else") {
-    for (const auto& [m, n] : std::vector<std::pair<int, int>>{{3, 0}, {2, 2}, {5, 2}, {1, 4}}) {
+    for (const auto& mn : std::vector<std::pair<int, int>>{{3, 0}, {2, 2}, {5, 2}, {1, 4}}) {
+        const int m = mn.first, n = mn.second;
         const Polyhedron one = buildGeodesic(m, n, {1.0});
         const Polyhedron big = buildGeodesic(m, n, {2.5});
         CHECK(one.faceVertices == big.faceVertices);
@@ -172,7 +175,8 @@ TEST_CASE("the radius scales every length and nothing else") {
 // midpoint is an icosahedron edge's midpoint: there are 30 such when g = HCF(m,n) is odd
 // (the midpoint (m/2, n/2) of OA is then the midpoint of a grid edge), none when g is even.
 TEST_CASE("edge length classes have icosahedral symmetry") {
-    for (const auto& [m, n] : smallIndices(10)) {
+    for (const auto& mn : smallIndices(10)) {
+        const int m = mn.first, n = mn.second;
         const Polyhedron gd = buildGeodesic(m, n);
         const bool chiral = m != n && m != 0 && n != 0;
         int halfOrbits = 0;
@@ -189,7 +193,8 @@ TEST_CASE("edge length classes have icosahedral symmetry") {
 }
 
 TEST_CASE("GP planar faces lie in the tangent planes at the GD vertices") {
-    for (const auto& [m, n] : std::vector<std::pair<int, int>>{{1, 0}, {2, 1}, {3, 3}, {5, 2}}) {
+    for (const auto& mn : std::vector<std::pair<int, int>>{{1, 0}, {2, 1}, {3, 3}, {5, 2}}) {
+        const int m = mn.first, n = mn.second;
         const double r = 1.75;
         const Polyhedron gd = buildGeodesic(m, n, {r});
         const Polyhedron gp = buildGoldberg(m, n, {r, DualMode::Planar});
@@ -246,7 +251,8 @@ TEST_CASE("vertices agree with a brute-force construction, every class") {
         }
     }
     REQUIRE(faces.size() == 20);
-    for (const auto& [m, n] : smallIndices(7)) {
+    for (const auto& mn : smallIndices(7)) {
+        const int m = mn.first, n = mn.second;
         const double T = m * m + m * n + n * n;
         std::vector<Vec3> points;
         for (const auto& f : faces) {

@@ -265,7 +265,8 @@ TEST_CASE("render --slice: prusa-slicer's print time and filament per hub in pri
     REQUIRE(r.code == 0);
     const auto rows = printList(dir);
     std::size_t sliced = 0;
-    for (const auto& [stl, row] : rows) {
+    for (const auto& [file, row] : rows) {
+        const std::string& stl = file;
         if (row.kind != "hub") {
             continue;
         }
@@ -390,7 +391,8 @@ TEST_CASE("rendering the same folder again gives byte-identical STLs") {
     const Run r = runGeodome("render " + p.dir.string());
     INFO(r.err);
     REQUIRE(r.code == 0);
-    for (const auto& [name, bytes] : before) {
+    for (const auto& [file, bytes] : before) {
+        const auto& name = file;
         INFO(name);
         CHECK(slurp(p.dir / name) == bytes);
     }

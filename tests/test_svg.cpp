@@ -380,7 +380,8 @@ void checkNet(const Build& b, double radiusMm) {
     }
     CHECK(seen.size() == d.panels.size());
     CHECK(worst < 1e-9 * radiusMm);
-    for (const auto& [n, count] : numbers) {
+    for (const auto& [edge, count] : numbers) {
+        const auto n = edge;
         INFO("edge number " << n);
         CHECK(count == 2);
     }
@@ -622,7 +623,8 @@ TabCount checkTabs(const Build& b, double radiusMm, double minTab) {
             }
         }
     }
-    for (const auto& [number, faces] : facesOfNumber) {
+    for (const auto& [edge, faces] : facesOfNumber) {
+        const auto number = edge;
         INFO("edge " << number);
         CHECK(faces.size() == 2);
         ++out.pairs;
