@@ -1,7 +1,8 @@
 # Fuzz targets: every parser of text that a user or a file supplies, each with a property
 # (fuzz_*.cpp say which). Under GEODOME_FUZZ (clang) each is a libFuzzer program that
-# tools/fuzz runs for a bounded time; otherwise each is built with standalone_main.cpp, and
-# ctest replays its corpus, the seeds and every crash kept as a regression, in every build.
+# tools/fuzz runs for a bounded time; otherwise each is built with standalone_main.cpp. In
+# every build ctest replays each target's corpus, the seeds and every crash kept as a
+# regression.
 set(GEODOME_FUZZ_TARGETS length fraction sheet parts_csv stl manifest analysis_args)
 add_custom_target(fuzz_all)
 if(NOT GEODOME_FUZZ)
@@ -12,6 +13,8 @@ foreach(t ${GEODOME_FUZZ_TARGETS})
   if(GEODOME_FUZZ)
     add_executable(fuzz_${t} fuzz_${t}.cpp)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    # -runs=0: run each input of the corpus once, then stop.
+    add_test(NAME fuzz_${t} COMMAND fuzz_${t} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
   else()
     add_executable(fuzz_${t} fuzz_${t}.cpp $<TARGET_OBJECTS:geodome_fuzz_replay>)
     add_test(NAME fuzz_${t} COMMAND fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
