@@ -413,29 +413,6 @@ bool containsAll(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double 
     return true;
 }
 
-// Separating axes in doubles: interiors overlap by more than tol?
-bool overlapApprox(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double tol) {
-    for (const auto* poly : {&a, &b}) {
-        for (std::size_t i = 0; i < poly->size(); ++i) {
-            const Vec2 e = (*poly)[(i + 1) % poly->size()] - (*poly)[i];
-            const Vec2 n = (1 / norm(e)) * Vec2{e.y, -e.x};
-            double aMin = INFINITY, aMax = -INFINITY, bMin = INFINITY, bMax = -INFINITY;
-            for (const Vec2& q : a) {
-                aMin = std::min(aMin, dot(q, n));
-                aMax = std::max(aMax, dot(q, n));
-            }
-            for (const Vec2& q : b) {
-                bMin = std::min(bMin, dot(q, n));
-                bMax = std::max(bMax, dot(q, n));
-            }
-            if (aMax <= bMin + tol || bMax <= aMin + tol) {
-                return false;
-            }
-        }
-    }
-    return true;
-}
-
 struct TabCount {
     std::size_t pairs = 0, tabbed = 0, pieces = 0;
 };
@@ -619,7 +596,7 @@ TabCount checkTabs(const Build& b, double radiusMm, double minTab) {
     for (const auto& [mate, list] : under) {
         for (std::size_t i = 0; i < list.size(); ++i) {
             for (std::size_t j = i + 1; j < list.size(); ++j) {
-                CHECK_FALSE(overlapApprox(list[i], list[j], 1e-6));
+                CHECK_FALSE(convexOverlap(list[i], list[j], 1e-6));
             }
         }
     }

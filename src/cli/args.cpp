@@ -273,7 +273,7 @@ RenderOptions RenderArgs::options() const {
     }
     if (filamentDensity(filament) == 0) {
         throw Error(ErrorCode::InvalidInput,
-                    "--filament must be pla, petg, abs or asa: got " + filament);
+                    "--filament must be pla, petg, abs or asa: got '" + filament + "'");
     }
     if (!(layerHeight >= 0.05 && layerHeight <= 0.6)) {
         throw Error(ErrorCode::InvalidInput,

@@ -187,7 +187,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     so.labels = b.labels;
     if (b.supportFree != "on" && b.supportFree != "off") {
         throw Error(ErrorCode::InvalidInput,
-                    "--support-free must be on or off: got " + b.supportFree);
+                    "--support-free must be on or off: got '" + b.supportFree + "'");
     }
     so.supportFree = b.supportFree == "on";
     if (b.core != "sphere" && b.core != "cylinder") {
@@ -229,7 +229,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                         formatLength(netOptions.minTabHeight, units));
     }
     if (b.net != "auto" && b.net != "on" && b.net != "off") {
-        throw Error(ErrorCode::InvalidInput, "--net must be auto, on or off: got " + b.net);
+        throw Error(ErrorCode::InvalidInput, "--net must be auto, on or off: got '" + b.net + "'");
     }
     const RenderOptions ro = b.render.options();
     if (b.stl) {

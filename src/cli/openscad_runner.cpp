@@ -473,10 +473,13 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
                                 clock(facts[i].seconds), facts[i].filament / 1000)
                  << std::flush;
     }
+    // print-list.csv, and the same for the report page, which reads it as a script beside
+    // it (file:// pages cannot read a CSV).
     const double density = filamentDensity(options.filament);
     std::string list = fmt::format("stl,kind,name,count,volume_cm3,{}_g,print_time,print_s,"
                                    "filament_cm3,print_matrix\n",
                                    options.filament);
+    nlohmann::json js{{"filament", options.filament}, {"parts", nlohmann::json::object()}};
     double count = 0, volume = 0, mass = 0, seconds = 0, filament = 0;
     for (std::size_t i = 0; i < parts.size(); ++i) {
         const ProjectPart& p = parts[i];
@@ -489,6 +492,14 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
                         f.volume / 1000, grams, f.seconds >= 0 ? clock(f.seconds) : "",
                         f.seconds >= 0 ? fmt::format("{:.0f}", f.seconds) : "",
                         f.filament >= 0 ? fmt::format("{:.2f}", f.filament / 1000) : "", f.matrix);
+        nlohmann::json row{{"volume_cm3", f.volume / 1000},
+                           {"mass_g", grams},
+                           {"filament_cm3", f.filament >= 0 ? f.filament / 1000 : -1.0}};
+        if (f.seconds >= 0) {
+            row["print_time"] = clock(f.seconds);
+            row["print_s"] = std::round(f.seconds);
+        }
+        js["parts"][p.stl] = row;
         if (p.kind != "hub") {
             continue; // the total is what the printer does: the hubs
         }
@@ -507,20 +518,6 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
     writeFileAtomically(dir / "print-list.csv", [&](std::ostream& out) { out << list; });
     if (placed) {
         placed("print-list.csv", list);
-    }
-    // The same for the report page, which reads it as a script beside it (file:// pages
-    // cannot read a CSV).
-    nlohmann::json js{{"filament", options.filament}, {"parts", nlohmann::json::object()}};
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-        const PrintFacts& f = facts[i];
-        nlohmann::json row{{"volume_cm3", f.volume / 1000},
-                           {"mass_g", density * (f.filament >= 0 ? f.filament : f.volume) / 1000},
-                           {"filament_cm3", f.filament >= 0 ? f.filament / 1000 : -1.0}};
-        if (f.seconds >= 0) {
-            row["print_time"] = clock(f.seconds);
-            row["print_s"] = std::round(f.seconds);
-        }
-        js["parts"][parts[i].stl] = row;
     }
     js["total"] = {{"count", count}, {"volume_cm3", volume}, {"mass_g", mass}};
     if (options.slice) {

@@ -25,6 +25,10 @@ namespace {
 Box toBox(const Box2& b) {
     return {Point(b.min.x, b.min.y), Point(b.max.x, b.max.y)};
 }
+Box2 fromBox(const Box& b) {
+    return {{b.min_corner().get<0>(), b.min_corner().get<1>()},
+            {b.max_corner().get<0>(), b.max_corner().get<1>()}};
+}
 
 } // namespace
 
@@ -47,10 +51,7 @@ bool Occupied::hits(const Polygon2& p, double tol, std::size_t skip) const {
     const Box2 b = bounds(p);
     for (auto it = index_->tree.qbegin(bgi::intersects(toBox(b))); it != index_->tree.qend();
          ++it) {
-        const Box& o = it->first;
-        const Box2 ob{{o.min_corner().get<0>(), o.min_corner().get<1>()},
-                      {o.max_corner().get<0>(), o.max_corner().get<1>()}};
-        if (it->second != skip && b.overlaps(ob, tol) &&
+        if (it->second != skip && b.overlaps(fromBox(it->first), tol) &&
             convexOverlap(p, shapes_[it->second], tol)) {
             return true;
         }
@@ -59,29 +60,27 @@ bool Occupied::hits(const Polygon2& p, double tol, std::size_t skip) const {
 }
 
 double Occupied::travel(const Polygon2& p, Vec2 d) const {
-    const Box2 b = bounds(p);
-    // The strip p sweeps along d, out to the index's own bounds.
-    const Box all = index_->tree.bounds();
     if (index_->tree.empty()) {
         return INFINITY;
     }
+    const Box2 b = bounds(p);
+    // The strip p sweeps along d, out to the index's own bounds.
+    const Box2 all = fromBox(index_->tree.bounds());
     Box2 swept = b;
     if (d.x < 0) {
-        swept.min.x = std::min(b.min.x, all.min_corner().get<0>());
+        swept.min.x = std::min(b.min.x, all.min.x);
     } else if (d.x > 0) {
-        swept.max.x = std::max(b.max.x, all.max_corner().get<0>());
+        swept.max.x = std::max(b.max.x, all.max.x);
     }
     if (d.y < 0) {
-        swept.min.y = std::min(b.min.y, all.min_corner().get<1>());
+        swept.min.y = std::min(b.min.y, all.min.y);
     } else if (d.y > 0) {
-        swept.max.y = std::max(b.max.y, all.max_corner().get<1>());
+        swept.max.y = std::max(b.max.y, all.max.y);
     }
     double best = INFINITY;
     for (auto it = index_->tree.qbegin(bgi::intersects(toBox(swept))); it != index_->tree.qend();
          ++it) {
-        const Box& ob = it->first;
-        const Box2 o{{ob.min_corner().get<0>(), ob.min_corner().get<1>()},
-                     {ob.max_corner().get<0>(), ob.max_corner().get<1>()}};
+        const Box2 o = fromBox(it->first);
         const bool inPath = d.y != 0 ? (o.min.x < b.max.x && b.min.x < o.max.x &&
                                         (d.y < 0 ? o.min.y < b.max.y : o.max.y > b.min.y))
                                      : (o.min.y < b.max.y && b.min.y < o.max.y &&
