@@ -118,7 +118,8 @@ find_package(OpenSSL REQUIRED) # SHA-256 for the build manifest
 set(GEODOME_CLI_SOURCES src/cli/analyze.cpp src/cli/args.cpp src/cli/build.cpp src/cli/build_folder.cpp
   src/cli/docs.cpp
   src/cli/cutlist.cpp src/cli/export.cpp src/cli/info.cpp src/cli/interrupt.cpp
-  src/cli/manifest.cpp src/cli/openscad_runner.cpp src/cli/output_file.cpp src/cli/render.cpp)
+  src/cli/child.cpp src/cli/folder.cpp src/cli/manifest.cpp src/cli/openscad_runner.cpp
+  src/cli/render.cpp)
 add_library(geodome_cli STATIC ${GEODOME_CLI_SOURCES})
 add_library(geodome::cli ALIAS geodome_cli)
 # CLI11 is header-only and slow to parse (about 6 s a file here, at any -O), and most

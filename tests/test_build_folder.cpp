@@ -14,6 +14,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
@@ -191,10 +192,24 @@ void checkManifestTrue(const fs::path& dir) {
     }
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string name = e.path().filename().string();
-        if (name != "geodome.json") {
+        if (name != "geodome.json" && name != ".geodome-replaced") {
             CHECK_MESSAGE(listed.count(name) == 1, name << " is not in the manifest");
         }
     }
+}
+
+// The files moved into dir/.geodome-replaced/<stamp>/ by every --force so far, by name.
+std::multimap<std::string, std::string> replacedFiles(const fs::path& dir) {
+    std::multimap<std::string, std::string> out;
+    if (!fs::exists(dir / ".geodome-replaced")) {
+        return out;
+    }
+    for (const auto& stamp : fs::directory_iterator(dir / ".geodome-replaced")) {
+        for (const auto& e : fs::directory_iterator(stamp.path())) {
+            out.emplace(e.path().filename().string(), slurp(e.path()));
+        }
+    }
+    return out;
 }
 
 std::set<std::string> namesIn(const fs::path& dir) {
@@ -276,6 +291,13 @@ TEST_CASE("a rebuild over an edited file stops before writing anything, unless -
     CHECK(forced.code == 0);
     CHECK(slurp(d / "hub_H1.scad").find("my change") == std::string::npos);
     checkManifestTrue(d);
+    // The edit is not lost: it was moved aside, and the build said where.
+    const auto moved = replacedFiles(d);
+    REQUIRE(moved.size() == 1);
+    CHECK(moved.begin()->first == "hub_H1.scad");
+    CHECK(moved.begin()->second.find("// my change") != std::string::npos);
+    CHECK(forced.out.find("moved 1 file(s)") != std::string::npos);
+    CHECK(forced.out.find("hub_H1.scad") != std::string::npos);
 }
 
 TEST_CASE("into a folder without a manifest, a build overwrites nothing unless --force") {
@@ -338,25 +360,47 @@ TEST_CASE("build --from rebuilds a folder from its manifest alone") {
 
 namespace {
 
-// Processes (other than zombies) whose command line mentions text.
-int processesMentioning(const std::string& text) {
-    int count = 0;
+// The processes (not zombies) descended from pid: geodome's sandboxes and their openscad.
+std::set<int> descendantsOf(int root) {
+    std::map<int, int> parent;
     for (const auto& e : fs::directory_iterator("/proc")) {
         const std::string pid = e.path().filename().string();
         if (pid.find_first_not_of("0123456789") != std::string::npos) {
             continue;
         }
-        std::string cmd = slurp(e.path() / "cmdline");
-        std::replace(cmd.begin(), cmd.end(), '\0', ' ');
         const std::string stat = slurp(e.path() / "stat");
-        const bool zombie = stat.find(") Z") != std::string::npos;
-        count += !zombie && cmd.find(text) != std::string::npos;
+        const auto close = stat.rfind(')');
+        if (close == std::string::npos || stat.compare(close, 3, ") Z") == 0) {
+            continue;
+        }
+        std::istringstream rest(stat.substr(close + 2));
+        std::string state;
+        int ppid = 0;
+        rest >> state >> ppid;
+        parent[std::stoi(pid)] = ppid;
     }
-    return count;
+    std::set<int> out;
+    for (const auto& [pid, pp] : parent) {
+        for (int up = pp; up > 1 && parent.count(up); up = parent[up]) {
+            if (up == root) {
+                out.insert(pid);
+                break;
+            }
+        }
+        if (pp == root) {
+            out.insert(pid);
+        }
+    }
+    return out;
+}
+
+bool alive(int pid) {
+    const std::string stat = slurp(fs::path("/proc") / std::to_string(pid) / "stat");
+    return !stat.empty() && stat.find(") Z") == std::string::npos;
 }
 
 // Starts `geodome render dir -j 2`, waits until openscad is at work, sends sig, and returns
-// geodome's exit code and its stderr.
+// geodome's exit code and its stderr; after, no process it started is left.
 std::pair<int, std::string> interruptRender(const fs::path& dir, int sig) {
     const fs::path err = scratch() / "interrupt.err";
     std::fflush(nullptr); // or the child flushes our buffered output again
@@ -381,10 +425,19 @@ std::pair<int, std::string> interruptRender(const fs::path& dir, int sig) {
     }
     CHECK(started);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    CHECK(processesMentioning(dir.string()) >= 2); // geodome and its openscad children
+    const std::set<int> children = descendantsOf(pid);
+    CHECK(children.size() >= 2); // a sandbox and its openscad, at least
     ::kill(pid, sig);
     int status = 0;
     ::waitpid(pid, &status, 0);
+    // The sandboxes' inner processes die with them (a kill from the kernel, so allow it a
+    // moment); none may go on rendering.
+    for (int child : children) {
+        for (int i = 0; i < 100 && alive(child); ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        CHECK_MESSAGE(!alive(child), "process " << child << " outlived geodome");
+    }
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
 }
 
@@ -404,7 +457,6 @@ TEST_CASE("an interrupted render stops its openscad children and removes their t
         CHECK(exit == code);
         CHECK(lines(err) == 1);
         CHECK(err.find("interrupted by") != std::string::npos);
-        CHECK(processesMentioning(d.string()) == 0);
         for (const auto& e : fs::directory_iterator(d)) {
             const std::string name = e.path().filename().string();
             CHECK_MESSAGE(name.front() != '.', name);

@@ -90,7 +90,7 @@ TEST_CASE("bad input: one clear line, a non-zero exit, no output file") {
     checkRejected("export gd 2 -3 --format off", 2, "whole numbers >= 0");
     checkRejected("export gd x 2 --format off", 2, "got m=x");
     checkRejected("export gd 2.5 2 --format off", 2, "got m=2.5");
-    checkRejected("export gd 3 0 --radius 0 --format off", 2, "radius must be a finite number > 0");
+    checkRejected("export gd 3 0 --radius 0 --format off", 2, "--radius must be from 1 mm to 1000 m");
     checkRejected("export gd 3 0 --radius -2 --format off", 2, "radius");
     checkRejected("export gd 3 0 --radius inf --format off", 2, "radius");
     checkRejected("export gd 3 0 --radius nan --format off", 2, "radius");
@@ -221,7 +221,7 @@ TEST_CASE("bad cut-list input: one clear line and a non-zero exit") {
     rejected("gd 3 0 --cut 5/0", "zero denominator");
     rejected("gd 3 0 --cut half", "--cut must be a fraction");
     rejected("gd 3 0 --radius 2.5m --stock 0.5m", "shorter than the longest strut");
-    rejected("gd 3 0 --radius 2.5m --stock 6m --kerf -3mm", "--kerf must be a length >= 0");
+    rejected("gd 3 0 --radius 2.5m --stock 6m --kerf -3mm", "--kerf must be 0 or from 0.001 mm to 1 m");
     rejected("gd 3 0 --radius 2.5m --hub-offset 600mm", "with no length");
     rejected("gd 3 0 --radius 2.5m --units furlong", "--units must be mm, cm, m, in or ft");
     rejected("gd 3 0 --radius 2.5furlong", "unknown unit 'furlong'");

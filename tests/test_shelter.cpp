@@ -232,9 +232,9 @@ TEST_CASE("riser and door: bad input is one line, exit 2 and no file") {
     const std::vector<std::pair<std::string, std::string>> cases{
         {"gd 3 0 --riser 0.5", "--riser needs a --cut"},
         {"gd 3 0 --door 1.5", "--door needs a --cut"},
-        {"gd 3 0 --cut 5/8 --riser 0", "--riser must be a height > 0"},
-        {"gd 3 0 --cut 5/8 --riser -0.5", "--riser must be a height > 0"},
-        {"gd 3 0 --cut 5/8 --door -2", "--door must be a height > 0"},
+        {"gd 3 0 --cut 5/8 --riser 0", "--riser must be from 1 mm to 100 m"},
+        {"gd 3 0 --cut 5/8 --riser -0.5", "--riser must be from 1 mm to 100 m"},
+        {"gd 3 0 --cut 5/8 --door -2", "--door must be from 1 mm to 100 m"},
         {"gp 3 0 --cut 1/2 --door 1", "it is for GD domes"},
         // 3V 5/8 of radius 3 m: the door hub stands 1.1256 m over the base and can rise to
         // 1.8434 m before a panel folds (the 0.6145 R of a unit dome).

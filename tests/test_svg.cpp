@@ -709,8 +709,8 @@ TEST_CASE("bad sheet input: one clear line and a non-zero exit") {
         CHECK(r.err.find(mentions) != std::string::npos);
     };
     rejected("gd 3 0 --cut 5/8 --radius 250mm --sheet 80x60", "smaller than panel");
-    rejected("gd 3 0 --radius 250mm --kerf -0.1mm", "--kerf must be a length >= 0");
-    rejected("gd 3 0 --radius 250mm --gap -1mm", "--gap must be a length >= 0");
+    rejected("gd 3 0 --radius 250mm --kerf -0.1mm", "--kerf must be 0 or from 0.001 mm to 1 m");
+    rejected("gd 3 0 --radius 250mm --gap -1mm", "--gap must be 0 or from 0.001 mm to 10 m");
     rejected("gd 3 0 --radius 250mm --sheet 600by400", "--sheet must be WxH");
     CHECK(!fs::exists(scratch() / "bad"));
 }

@@ -103,10 +103,10 @@ void runAnalyze(const AnalyzeArgs& a) {
     sheet.units = units;
     const std::string svg = a.svg.empty() ? "" : forcesSvg(view, sheet).text;
     if (!a.json.empty()) {
-        writeText(a.json, json);
+        writeOutput(a.json, json);
     }
     if (!a.svg.empty()) {
-        writeText(a.svg, svg);
+        writeOutput(a.svg, svg);
     }
     fmt::print("{}", analysisReport(view));
 }

@@ -1,6 +1,6 @@
 #include "args.hpp"
 
-#include "output_file.hpp"
+#include "folder.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -97,8 +97,8 @@ std::pair<double, double> parseSheet(const std::string& text, Unit units) {
                     "--sheet must be WxH, like 600x400 or 24x12in: got '" + text + "'");
     }
     h = h.substr(0, at);
-    return {parseLength(w + unit, units, "--sheet width"),
-            parseLength(h + unit, units, "--sheet height")};
+    return {parseLength(w + unit, units, "--sheet width", ranges::kSheetSide),
+            parseLength(h + unit, units, "--sheet height", ranges::kSheetSide)};
 }
 
 void PolyhedronArgs::addTo(CLI::App* cmd, bool required) {
@@ -134,7 +134,7 @@ Polyhedron PolyhedronArgs::build(Unit units) const {
     const std::int64_t mi = parseIndex("m", m), ni = parseIndex("n", n);
     checkIndices(mi, ni);
     const DualMode d = parseDual(dual);
-    const double r = parseLength(radius, units, "--radius");
+    const double r = parseLength(radius, units, "--radius", ranges::kRadius);
     if (k == PolyhedronKind::Geodesic) {
         return buildGeodesic(static_cast<int>(mi), static_cast<int>(ni), {r});
     }
@@ -173,7 +173,7 @@ DomeOptions DomeArgs::options(Unit units) const {
     o.flatBase = flatBase;
     o.units = units;
     if (!riser.empty()) {
-        o.riser = parseLength(riser, units, "--riser");
+        o.riser = parseLength(riser, units, "--riser", ranges::kWalkIn);
     }
     if (riserBracing != "diagonal" && riserBracing != "none") {
         throw Error(ErrorCode::InvalidInput,
@@ -184,7 +184,7 @@ DomeOptions DomeArgs::options(Unit units) const {
         throw Error(ErrorCode::InvalidInput, "--riser-bracing needs a --riser");
     }
     if (!door.empty()) {
-        o.door = parseLength(door, units, "--door");
+        o.door = parseLength(door, units, "--door", ranges::kWalkIn);
     }
     if (!doorAzimuth.empty()) {
         double deg = 0;
@@ -234,13 +234,13 @@ Unit FabricationArgs::outputUnits(const PolyhedronArgs& poly) const {
 
 FabricationOptions FabricationArgs::fabrication(Unit u) const {
     FabricationOptions o;
-    o.hubOffset = parseLength(hubOffset, u, "--hub-offset");
-    o.overlap = parseLength(overlap, u, "--overlap");
-    o.panelThickness = parseLength(panelThickness, u, "--panel-thickness");
+    o.hubOffset = parseLength(hubOffset, u, "--hub-offset", ranges::kStrutEnd);
+    o.overlap = parseLength(overlap, u, "--overlap", ranges::kStrutEnd);
+    o.panelThickness = parseLength(panelThickness, u, "--panel-thickness", ranges::kPanel);
     if (!stock.empty()) {
-        o.stock = parseLength(stock, u, "--stock");
+        o.stock = parseLength(stock, u, "--stock", ranges::kStock);
     }
-    o.kerf = parseLength(kerf, u, "--kerf");
+    o.kerf = parseLength(kerf, u, "--kerf", ranges::kKerf);
     o.units = u;
     return o;
 }
@@ -259,6 +259,11 @@ void RenderArgs::addTo(CLI::App* cmd) {
                   "filament in print-list.csv");
     cmd->add_option("--layer-height", layerHeight, "layer height for --slice, in mm")
         ->capture_default_str();
+    cmd->add_flag("--wait", wait,
+                  "if another geodome is writing the folder, wait for it (else exit 7 at once)");
+    cmd->add_flag("--no-sandbox", noSandbox,
+                  "run openscad and prusa-slicer unconfined, reading anything you can; only for "
+                  "a folder you trust, where bubblewrap cannot start");
 }
 
 RenderOptions RenderArgs::options() const {
@@ -279,28 +284,7 @@ RenderOptions RenderArgs::options() const {
         throw Error(ErrorCode::InvalidInput,
                     fmt::format("--layer-height must be from 0.05 to 0.6 mm: got {}", layerHeight));
     }
-    return {openscad, jobs, filament, slice, layerHeight};
-}
-
-std::filesystem::path makeFolder(const std::string& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir)) {
-        throw OutputError("cannot write to folder " + dir + ": " +
-                          (ec ? ec.message() : std::string("not a folder")));
-    }
-    return dir;
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    if (path.empty() || path == "-") {
-        std::fwrite(text.data(), 1, text.size(), stdout);
-        if (std::fflush(stdout) != 0) {
-            throw OutputError("cannot write to standard output");
-        }
-        return;
-    }
-    writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+    return {openscad, jobs, filament, slice, layerHeight, !noSandbox};
 }
 
 } // namespace geodome::cli

@@ -19,6 +19,22 @@
 
 namespace geodome::cli {
 
+/// The range of every length option, in millimetres (LengthRange), declared once.
+namespace ranges {
+inline constexpr LengthRange kRadius{1, 1e6};              // 1 mm to 1 km
+inline constexpr LengthRange kWalkIn{1, 1e5};              // --riser, --door: to 100 m
+inline constexpr LengthRange kStrutEnd{1e-3, 1e5, true};   // --hub-offset, --overlap
+inline constexpr LengthRange kPanel{1e-3, 1e3, true};      // --panel-thickness
+inline constexpr LengthRange kStock{1, 1e6};               // --stock
+inline constexpr LengthRange kKerf{1e-3, 1e3, true};       // --kerf
+inline constexpr LengthRange kStrut{0.1, 1e4};             // --strut-diameter, --socket-depth
+inline constexpr LengthRange kFit{1e-3, 1e3, true};        // --clearance, --bolt-hole
+inline constexpr LengthRange kWall{0.1, 1e3};              // --wall
+inline constexpr LengthRange kSheetSide{1, 1e5};           // --sheet W and H
+inline constexpr LengthRange kSheetSpace{1e-3, 1e4, true}; // --margin, --gap
+inline constexpr LengthRange kTab{0.1, 1e3};               // --tab-height, --min-tab
+} // namespace ranges
+
 /// A command line that does not parse (unknown option, missing argument).
 struct Usage : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -79,6 +95,8 @@ struct RenderArgs {
     std::string filament = "pla";
     bool slice = false;
     double layerHeight = 0.2;
+    bool wait = false;      // --wait: for another geodome writing the folder
+    bool noSandbox = false; // --no-sandbox: run openscad and prusa-slicer unconfined
 
     void addTo(CLI::App* cmd);
     RenderOptions options() const;
@@ -103,12 +121,6 @@ struct Analysis {
 };
 Analysis analyze(const Dome& dome, const CutList& cutList, const AnalysisOptions& options,
                  const std::vector<LoadCase>& cases);
-
-/// Creates dir (and its parents) if needed; throws OutputError if it is not a writable folder.
-std::filesystem::path makeFolder(const std::string& dir);
-
-/// To a file (atomically) or, for "" and "-", to standard output.
-void writeText(const std::string& path, const std::string& text);
 
 Command addExportCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);

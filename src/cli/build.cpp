@@ -4,13 +4,16 @@
 #include "build_folder.hpp"
 #include "emit/analysis_writer.hpp"
 #include "emit/cutlist_writer.hpp"
+#include "emit/file_names.hpp"
 #include "emit/gltf_writer.hpp"
 #include "emit/report_writer.hpp"
 #include "emit/scad_project.hpp"
 #include "emit/svg_writer.hpp"
+#include "folder.hpp"
 #include "openscad_runner.hpp"
-#include "output_file.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fmt/core.h>
@@ -75,6 +78,7 @@ struct BuildArgs {
             ->option_text("socket|plate")
             ->capture_default_str();
         cmd->add_option("--frame-sides", frameSides, "sides of each strut in the fused frame")
+            ->check(CLI::Range(3, 256))
             ->capture_default_str();
         cmd->add_option("--node-size", nodeSize,
                         "frame node size, as a multiple of the least that keeps struts apart")
@@ -105,17 +109,37 @@ struct BuildArgs {
     }
 };
 
-// Options that say where and how, not what: a manifest does not record them.
+// Options that say where and how, not what: a manifest does not record them, and build
+// --from takes them only from the command line.
 bool isWhereOrHow(const CLI::Option* o) {
     const std::string n = o->get_name();
     return n == "--help" || n == "--output" || n == "--force" || n == "--from" || n == "--jobs" ||
-           n == "--openscad";
+           n == "--openscad" || n == "--stl" || n == "--slice" || n == "--wait" ||
+           n == "--no-sandbox";
 }
 
+// For the manifest's "command", which people paste into a shell: quoted as needed, and a
+// name that is not UTF-8 (a folder called lat\xe9) in bash's $'...' form, so that the JSON
+// stays valid UTF-8 and the bytes are not lost.
 std::string shellQuoted(const std::string& s) {
     if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                           "0123456789-_./=:,+@%") == std::string::npos) {
         return s;
+    }
+    const bool control = std::any_of(s.begin(), s.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
+    if (!isUtf8(s) || control) {
+        std::string q = "$'";
+        for (char c : s) {
+            const auto u = static_cast<unsigned char>(c);
+            if (u < 0x20 || u >= 0x7f || c == '\'' || c == '\\') {
+                q += fmt::format("\\x{:02x}", u);
+            } else {
+                q += c;
+            }
+        }
+        return q + "'";
     }
     std::string q = "'";
     for (char c : s) {
@@ -164,6 +188,10 @@ Manifest describe(const CLI::App& cmd, const BuildArgs& b) {
     }
     m.command = "geodome build";
     for (const std::string& a : m.arguments) {
+        if (!isUtf8(a)) {
+            throw Error(ErrorCode::InvalidInput,
+                        "an argument is not UTF-8 text: " + shellQuoted(a));
+        }
         m.command += " " + shellQuoted(a);
     }
     m.command += " -o " + shellQuoted(b.out);
@@ -179,11 +207,11 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     }
     const Unit units = b.fab.outputUnits(b.poly);
     ScadOptions so;
-    so.strutDiameter = parseLength(b.strutDiameter, units, "--strut-diameter");
-    so.clearance = parseLength(b.clearance, units, "--clearance");
-    so.socketDepth = parseLength(b.socketDepth, units, "--socket-depth");
-    so.wall = parseLength(b.wall, units, "--wall");
-    so.boltHole = parseLength(b.boltHole, units, "--bolt-hole");
+    so.strutDiameter = parseLength(b.strutDiameter, units, "--strut-diameter", ranges::kStrut);
+    so.clearance = parseLength(b.clearance, units, "--clearance", ranges::kFit);
+    so.socketDepth = parseLength(b.socketDepth, units, "--socket-depth", ranges::kStrut);
+    so.wall = parseLength(b.wall, units, "--wall", ranges::kWall);
+    so.boltHole = parseLength(b.boltHole, units, "--bolt-hole", ranges::kFit);
     so.labels = b.labels;
     if (b.supportFree != "on" && b.supportFree != "off") {
         throw Error(ErrorCode::InvalidInput,
@@ -210,15 +238,15 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     const auto [sw, sh] = parseSheet(b.sheet.empty() ? "600x400" : b.sheet, units);
     sheet.width = sw;
     sheet.height = sh;
-    sheet.margin = parseLength(b.margin, units, "--margin");
-    sheet.gap = parseLength(b.gap, units, "--gap");
+    sheet.margin = parseLength(b.margin, units, "--margin", ranges::kSheetSpace);
+    sheet.gap = parseLength(b.gap, units, "--gap", ranges::kSheetSpace);
     sheet.kerf = fo.kerf;
     sheet.units = units;
     NetOptions netOptions;
     netOptions.sheet = sheet;
     netOptions.tabs = b.tabs;
-    netOptions.tabHeight = parseLength(b.tabHeight, units, "--tab-height");
-    netOptions.minTabHeight = parseLength(b.minTab, units, "--min-tab");
+    netOptions.tabHeight = parseLength(b.tabHeight, units, "--tab-height", ranges::kTab);
+    netOptions.minTabHeight = parseLength(b.minTab, units, "--min-tab", ranges::kTab);
     if (!(netOptions.tabHeight > 0)) {
         throw Error(ErrorCode::InvalidInput, "--tab-height must be a length > 0");
     }
@@ -376,11 +404,12 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     for (SvgFile& f : svgs) {
         files.push_back({std::move(f.name), std::move(f.text)});
     }
-    const std::filesystem::path dir = makeFolder(b.out);
+    Manifest manifest = describe(cmd, b);
+    const Folder dir = Folder::open(b.out, true);
+    dir.lock(b.render.wait); // one writer at a time, until the renders are done too
     const RebuildPlan plan = planRebuild(dir, files, b.force);
     const InterruptGuard guard; // until the folder and its manifest agree
-    Manifest manifest = describe(cmd, b);
-    writeBuild(dir, files, plan, manifest);
+    const std::string aside = writeBuild(dir, files, plan, manifest);
     std::size_t hubs = 0, panels = 0;
     for (const ProjectPart& part : project.parts) {
         hubs += part.kind == "hub";
@@ -388,7 +417,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     }
     fmt::print("wrote {} files to {}: {} hub types, {} panel types, {} strut types, the frame; "
                "struts end {} {} from hub centres{}\n",
-               files.size() + 1, dir.string(), hubs, panels, cl.struts.size(),
+               files.size() + 1, dir.path(), hubs, panels, cl.struts.size(),
                humanLength(fo.hubOffset, units), unitName(units), svgNote);
     if (!analysisNote.empty()) {
         fmt::print("analysis.json, forces.svg: {}\n", analysisNote.substr(1));
@@ -397,6 +426,14 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     if (plan.stale.size() > 0) {
         fmt::print("removed {} file(s) of the previous build that this one does not make\n",
                    plan.stale.size());
+    }
+    if (!aside.empty()) {
+        std::string names;
+        for (const std::string& n : plan.replaced) {
+            names += (names.empty() ? "" : ", ") + n;
+        }
+        fmt::print("moved {} file(s) that were changed or not geodome's into {}: {}\n",
+                   plan.replaced.size(), dir.shown(aside), names);
     }
     std::fflush(stdout);
     if (b.stl) {
@@ -408,12 +445,147 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     }
 }
 
+// What build --from takes from a manifest (issue 21: the manifest is data): the dome's and
+// the parts' options, each with the shape of value it may have. Never a program path, an
+// output, a job count, --force, --from, --stl or --slice: those come from the command line.
+enum class ValueShape { Flag, Number, Length, Word, Fraction, Sheet, Text };
+
+struct ManifestOption {
+    std::string_view name;
+    ValueShape shape;
+};
+
+constexpr ManifestOption kManifestOptions[] = {
+    {"--radius", ValueShape::Length},
+    {"--dual", ValueShape::Word},
+    {"--units", ValueShape::Word},
+    {"--up", ValueShape::Word},
+    {"--cut", ValueShape::Fraction},
+    {"--flat-base", ValueShape::Flag},
+    {"--riser", ValueShape::Length},
+    {"--riser-bracing", ValueShape::Word},
+    {"--door", ValueShape::Length},
+    {"--door-azimuth", ValueShape::Number},
+    {"--hub-offset", ValueShape::Length},
+    {"--overlap", ValueShape::Length},
+    {"--panel-thickness", ValueShape::Length},
+    {"--stock", ValueShape::Length},
+    {"--kerf", ValueShape::Length},
+    {"--strut-diameter", ValueShape::Length},
+    {"--clearance", ValueShape::Length},
+    {"--socket-depth", ValueShape::Length},
+    {"--wall", ValueShape::Length},
+    {"--bolt-hole", ValueShape::Length},
+    {"--core", ValueShape::Word},
+    {"--support-free", ValueShape::Word},
+    {"--labels", ValueShape::Flag},
+    {"--hub-style", ValueShape::Word},
+    {"--frame-sides", ValueShape::Number},
+    {"--node-size", ValueShape::Number},
+    {"--sheet", ValueShape::Sheet},
+    {"--margin", ValueShape::Length},
+    {"--gap", ValueShape::Length},
+    {"--tabs", ValueShape::Flag},
+    {"--tab-height", ValueShape::Length},
+    {"--min-tab", ValueShape::Length},
+    {"--net", ValueShape::Word},
+    {"--section", ValueShape::Text},
+    {"--material", ValueShape::Word},
+    {"--load", ValueShape::Text},
+    {"--joints", ValueShape::Word},
+    {"--safety", ValueShape::Number},
+    {"--filament", ValueShape::Word},
+    {"--layer-height", ValueShape::Number},
+};
+
+bool onlyOf(std::string_view v, std::string_view allowed) {
+    return !v.empty() && v.size() <= 64 && v.find_first_not_of(allowed) == std::string_view::npos;
+}
+
+bool hasShape(std::string_view v, ValueShape shape) {
+    constexpr std::string_view digits = "0123456789", letters = "abcdefghijklmnopqrstuvwxyz";
+    const std::string number = std::string(digits) + ".eE+-";
+    const bool numeric =
+        !v.empty() && (std::isdigit(static_cast<unsigned char>(v[0])) ||
+                       ((v[0] == '.' || v[0] == '-' || v[0] == '+') && v.size() > 1));
+    switch (shape) {
+    case ValueShape::Flag:
+        return false;
+    case ValueShape::Number:
+        return numeric && onlyOf(v, number);
+    case ValueShape::Length:
+    case ValueShape::Sheet:
+        return numeric && onlyOf(v, number + std::string(letters) + "ABCDEFGHIJKLMNOPQRSTUVWXYZ");
+    case ValueShape::Word:
+        return std::islower(static_cast<unsigned char>(v[0])) &&
+               onlyOf(v, std::string(letters) + std::string(digits) + "-");
+    case ValueShape::Fraction:
+        return numeric && onlyOf(v, std::string(digits) + "./");
+    case ValueShape::Text:
+        return v[0] != '-' && onlyOf(v, std::string(letters) + std::string(digits) +
+                                            "ABCDEFGHIJKLMNOPQRSTUVWXYZ.,:=@/+_%*-");
+    }
+    return false;
+}
+
+// A value from a manifest, for a message: printable ASCII, at most 40 bytes.
+std::string shownValue(std::string_view v) {
+    std::string out;
+    for (char c : v.substr(0, 40)) {
+        out += c >= 0x20 && c < 0x7f ? c : '?';
+    }
+    return v.size() > 40 ? out + "..." : out;
+}
+
+// The manifest's arguments, checked against kManifestOptions: KIND M N, then options.
+// Throws Error(InvalidInput) naming the first that is not allowed.
+void checkManifestArguments(const std::string& file, const std::vector<std::string>& args) {
+    auto refuse = [&](const std::string& why) {
+        throw Error(ErrorCode::InvalidInput, file + ": " + why);
+    };
+    std::size_t positional = 0;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (!a.starts_with("-")) {
+            const bool ok = positional == 0 ? (a == "gd" || a == "gp" || a == "GD" || a == "GP")
+                                            : onlyOf(a, "0123456789") && a.size() <= 10;
+            if (positional >= 3 || !ok) {
+                refuse("its arguments hold '" + shownValue(a) +
+                       "', which is not KIND M N (gd 3 0) or an option's value");
+            }
+            ++positional;
+            continue;
+        }
+        const auto it = std::find_if(std::begin(kManifestOptions), std::end(kManifestOptions),
+                                     [&](const ManifestOption& o) { return o.name == a; });
+        if (it == std::end(kManifestOptions)) {
+            refuse("its arguments hold " + shownValue(a) +
+                   ", which a manifest may not carry: it holds only the dome's and the parts' "
+                   "options; program paths, -o, -j, --force, --from, --stl and --slice come "
+                   "from your command line");
+        }
+        if (it->shape == ValueShape::Flag) {
+            continue;
+        }
+        if (i + 1 >= args.size() || !hasShape(args[i + 1], it->shape)) {
+            refuse("its arguments give " + std::string(it->name) + " the value '" +
+                   (i + 1 < args.size() ? shownValue(args[i + 1]) : std::string()) +
+                   "', which is not a value of that option");
+        }
+        ++i;
+    }
+    if (positional != 3) {
+        refuse("its arguments do not start with KIND M N (gd 3 0)");
+    }
+}
+
 // build --from DIR/geodome.json: the manifest's arguments, into its folder unless -o says
-// otherwise; only -o, --force, --stl, -j and --openscad may join it.
+// otherwise; only the where and how options (-o, --force, --stl, --slice, -j, --openscad,
+// --wait, --no-sandbox) may join it, from the command line.
 void rebuildFrom(const BuildArgs& b, const CLI::App& cmd) {
     for (const CLI::Option* o : cmd.get_options()) {
         const std::string n = o->get_name();
-        if (o->count() > 0 && !isWhereOrHow(o) && n != "--stl") {
+        if (o->count() > 0 && !isWhereOrHow(o)) {
             throw Usage("--from rebuilds what the manifest says; give " + n +
                         " in a build without --from");
         }
@@ -424,24 +596,31 @@ void rebuildFrom(const BuildArgs& b, const CLI::App& cmd) {
                     "--from takes a build folder's manifest, DIR/geodome.json: got " + b.from);
     }
     const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
-    const std::optional<Manifest> m = readManifest(folder);
+    const std::optional<Manifest> m = [&] {
+        try {
+            return readManifest(Folder::open(folder.string(), false));
+        } catch (const OutputError&) {
+            throw Error(ErrorCode::InvalidInput, b.from + " does not exist");
+        }
+    }();
     if (!m) {
         throw Error(ErrorCode::InvalidInput, b.from + " does not exist");
     }
+    checkManifestArguments(b.from, m->arguments);
     std::vector<std::string> args{"geodome", "build"};
     args.insert(args.end(), m->arguments.begin(), m->arguments.end());
     args.insert(args.end(), {"-o", b.out.empty() ? folder.string() : b.out});
-    if (b.force) {
-        args.push_back("--force");
-    }
-    if (b.stl) {
-        args.push_back("--stl");
-    }
-    if (b.render.jobs != 0) {
-        args.insert(args.end(), {"-j", std::to_string(b.render.jobs)});
-    }
-    if (!b.render.openscad.empty()) {
-        args.insert(args.end(), {"--openscad", b.render.openscad});
+    for (const CLI::Option* o : cmd.get_options()) {
+        const std::string n = o->get_name();
+        if (o->count() == 0 || !isWhereOrHow(o) || n == "--from" || n == "--output") {
+            continue;
+        }
+        if (o->get_items_expected_max() == 0) {
+            args.push_back(n);
+        } else {
+            args.push_back(n);
+            args.push_back(o->results().front());
+        }
     }
     std::vector<const char*> argv;
     for (const std::string& a : args) {

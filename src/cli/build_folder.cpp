@@ -2,35 +2,29 @@
 
 #include "core/error.hpp"
 #include "interrupt.hpp"
-#include "output_file.hpp"
+
+#include <set>
 
 namespace geodome::cli {
-namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kManifestName = "geodome.json";
 
 } // namespace
 
-std::optional<Manifest> readManifest(const fs::path& dir) {
-    const fs::path p = dir / kManifestName;
-    switch (entryAt(p)) {
-    case Entry::None:
+std::optional<Manifest> readManifest(const Folder& dir) {
+    const std::optional<std::string> text = dir.read(kManifestName, kMaxManifest);
+    if (!text) {
         return std::nullopt;
-    case Entry::File:
-        break;
-    default:
-        throw Error(ErrorCode::InvalidInput,
-                    p.string() + " is not a plain file; geodome reads only plain files there");
     }
     try {
-        return parseManifest(readFile(p));
+        return parseManifest(*text);
     } catch (const Error& e) {
-        throw Error(ErrorCode::InvalidInput, dir.string() + "/" + e.what());
+        throw Error(ErrorCode::InvalidInput, dir.shown(e.what()));
     }
 }
 
-RebuildPlan planRebuild(const fs::path& dir, const std::vector<ProjectFile>& files, bool force) {
+RebuildPlan planRebuild(const Folder& dir, const std::vector<ProjectFile>& files, bool force) {
     RebuildPlan plan;
     try {
         plan.previous = readManifest(dir);
@@ -38,78 +32,94 @@ RebuildPlan planRebuild(const fs::path& dir, const std::vector<ProjectFile>& fil
         if (!force) {
             throw;
         }
+        // A manifest geodome cannot trust is the maker's file: it goes aside too.
+        if (dir.entry(kManifestName) == Entry::File) {
+            plan.replaced.push_back(kManifestName);
+        }
     }
     for (const ProjectFile& f : files) {
         plan.sha256[f.name] = sha256Hex(f.text);
     }
+    std::vector<std::string> problems; // every file in the way, for one refusal
+    std::set<std::string> aside;
     for (const ProjectFile& f : files) {
-        const Entry kind = entryAt(dir / f.name);
+        const Entry kind = dir.entry(f.name);
         if (kind == Entry::Folder || kind == Entry::Other) {
-            throw OutputError("cannot write " + (dir / f.name).string() +
-                              ": it is there and not a file");
+            throw OutputError("cannot write " + dir.shown(f.name) + ": it is there and not a file");
         }
         const bool listed = plan.previous && plan.previous->find(f.name);
-        if (kind != Entry::None && !listed && !force) {
-            throw Error(ErrorCode::InvalidInput,
-                        (dir / f.name).string() +
-                            " is not from an earlier geodome build of this folder; geodome will "
-                            "not overwrite it (build into an empty folder, or add --force)");
+        if (kind != Entry::None && !listed) {
+            problems.push_back(f.name + " is not from an earlier geodome build of this folder");
+            aside.insert(f.name);
         }
     }
-    if (!plan.previous) {
-        return plan;
-    }
-    for (const ManifestFile& old : plan.previous->files) {
-        const fs::path p = dir / old.name;
-        const Entry kind = entryAt(p);
-        if (kind == Entry::None) {
-            continue;
-        }
-        if (kind != Entry::File) {
-            if (!plan.sha256.count(old.name)) {
-                continue; // a link or folder in its place now: the maker's, left alone
+    if (plan.previous) {
+        for (const ManifestFile& old : plan.previous->files) {
+            const Entry kind = dir.entry(old.name);
+            if (kind == Entry::None) {
+                continue;
             }
-            throw OutputError("cannot write " + p.string() + ": it is there and not a file");
-        }
-        const std::string now = sha256Hex(readFile(p));
-        // Unchanged, or already what this build writes (a build that stopped halfway).
-        const auto writes = plan.sha256.find(old.name);
-        const bool ours =
-            now == old.sha256 || (writes != plan.sha256.end() && writes->second == now);
-        if (!ours && !force) {
-            throw Error(ErrorCode::InvalidInput,
-                        p.string() + " was changed since geodome wrote it; move your edits "
-                                     "elsewhere, or rebuild with --force to replace them");
-        }
-        if (writes == plan.sha256.end()) {
-            plan.stale.push_back(old.name);
+            if (kind != Entry::File) {
+                if (!plan.sha256.count(old.name)) {
+                    continue; // a link or folder in its place now: the maker's, left alone
+                }
+                throw OutputError("cannot write " + dir.shown(old.name) +
+                                  ": it is there and not a file");
+            }
+            const std::optional<std::string> bytes = dir.read(old.name, kMaxManifest * 64);
+            const std::string now = bytes ? sha256Hex(*bytes) : old.sha256;
+            // Unchanged, or already what this build writes (a build that stopped halfway).
+            const auto writes = plan.sha256.find(old.name);
+            const bool ours =
+                now == old.sha256 || (writes != plan.sha256.end() && writes->second == now);
+            if (!ours) {
+                problems.push_back(old.name + " was changed since geodome wrote it");
+                aside.insert(old.name);
+            } else if (writes == plan.sha256.end()) {
+                plan.stale.push_back(old.name);
+            }
         }
     }
+    if (!problems.empty() && !force) {
+        std::string list;
+        for (const std::string& p : problems) {
+            list += (list.empty() ? "" : "; ") + p;
+        }
+        throw Error(ErrorCode::InvalidInput,
+                    "in " + dir.path() + ": " + list +
+                        ". Move your edits elsewhere, build into an empty folder, or rebuild "
+                        "with --force, which moves " +
+                        (problems.size() == 1 ? "it" : "them") + " into " +
+                        dir.shown(".geodome-replaced") + "/<UTC time>/");
+    }
+    plan.replaced.insert(plan.replaced.end(), aside.begin(), aside.end());
     return plan;
 }
 
-void writeBuild(const fs::path& dir, const std::vector<ProjectFile>& files, const RebuildPlan& plan,
-                Manifest& manifest) {
+std::string writeBuild(const Folder& dir, const std::vector<ProjectFile>& files,
+                       const RebuildPlan& plan, Manifest& manifest) {
     const InterruptGuard guard; // a signal now waits until the folder is whole again
     for (const ProjectFile& f : files) {
-        writeFileAtomically(dir / f.name, [&](std::ostream& out) { out << f.text; });
         manifest.recordHash(f.name, plan.sha256.at(f.name));
     }
-    for (const std::string& name : plan.stale) {
-        std::error_code ec;
-        fs::remove(dir / name, ec);
-        if (ec) {
-            throw OutputError("cannot remove " + (dir / name).string() +
-                              ", left from the previous build: " + ec.message());
-        }
+    // The manifest's text is made before the first write, so that nothing in it (a name, a
+    // path) can fail after the folder has changed.
+    const std::string manifestBytes = manifestText(manifest);
+    const std::string aside =
+        plan.replaced.empty() ? std::string() : dir.moveAside(plan.replaced, utcStamp());
+    for (const ProjectFile& f : files) {
+        dir.write(f.name, f.text);
     }
-    writeManifest(dir, manifest);
+    for (const std::string& name : plan.stale) {
+        dir.remove(name);
+    }
+    dir.write(kManifestName, manifestBytes);
     throwIfInterrupted();
+    return aside;
 }
 
-void writeManifest(const fs::path& dir, const Manifest& manifest) {
-    const std::string text = manifestText(manifest);
-    writeFileAtomically(dir / kManifestName, [&](std::ostream& out) { out << text; });
+void writeManifest(const Folder& dir, const Manifest& manifest) {
+    dir.write(kManifestName, manifestText(manifest));
 }
 
 } // namespace geodome::cli

@@ -2,16 +2,18 @@
 // previous build's parts behind (a laser cutter cuts whatever SVG it is sent).
 //
 // With a manifest (geodome.json) in the folder: the files it lists that this build does not
-// write are removed; a listed file whose bytes no longer match its hash was edited, and the
-// build stops before writing anything unless forced. Files the manifest does not list are
-// never touched, and a build that would overwrite one stops (unless forced). Without a
-// manifest, every existing file is the maker's.
+// write are removed; a listed file whose bytes no longer match its hash was edited. A file
+// the manifest does not list is never touched unless this build writes that name. An edited
+// file, or one of the maker's in the way, stops the build before it writes anything, and the
+// refusal names every such file; with --force each is moved into
+// .geodome-replaced/<UTC time>/ and named, never deleted (issue 21). Without a manifest,
+// every existing file is the maker's. All of it goes through the folder's handle (folder.hpp).
 #pragma once
 
 #include "emit/scad_project.hpp"
+#include "folder.hpp"
 #include "manifest.hpp"
 
-#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -19,29 +21,34 @@
 
 namespace geodome::cli {
 
+/// The largest manifest geodome reads.
+inline constexpr std::size_t kMaxManifest = std::size_t{64} << 20;
+
 /// dir/geodome.json, if there is one. Throws Error(InvalidInput) if it is a link, or not a
 /// manifest.
-std::optional<Manifest> readManifest(const std::filesystem::path& dir);
+std::optional<Manifest> readManifest(const Folder& dir);
 
 /// What a build will do to a folder, found before anything is written.
 struct RebuildPlan {
     std::optional<Manifest> previous;
     std::vector<std::string> stale;            // the previous build's files this one does not write
+    std::vector<std::string> replaced;         // edited or the maker's: moved aside (--force)
     std::map<std::string, std::string> sha256; // of each file this build writes
 };
 
 /// Checks that writing files into dir loses nothing (see the top of this file). Throws
-/// Error(InvalidInput) naming the first edited or clashing file, unless force; throws
+/// Error(InvalidInput) naming every edited or clashing file, unless force; throws
 /// OutputError for a name that is there as a folder.
-RebuildPlan planRebuild(const std::filesystem::path& dir, const std::vector<ProjectFile>& files,
-                        bool force);
+RebuildPlan planRebuild(const Folder& dir, const std::vector<ProjectFile>& files, bool force);
 
-/// Writes files (each atomically), removes the stale ones, records every file's hash in
-/// manifest and writes it, last, as geodome.json. Signals wait until it is done.
-void writeBuild(const std::filesystem::path& dir, const std::vector<ProjectFile>& files,
-                const RebuildPlan& plan, Manifest& manifest);
+/// Moves the plan's replaced files aside (naming where), writes files (each atomically),
+/// removes the stale ones, records every file's hash in manifest and writes it, last, as
+/// geodome.json. Signals wait until it is done. Returns the folder the replaced files went
+/// to, relative to dir ("" if none).
+std::string writeBuild(const Folder& dir, const std::vector<ProjectFile>& files,
+                       const RebuildPlan& plan, Manifest& manifest);
 
 /// Writes manifest as dir/geodome.json, atomically.
-void writeManifest(const std::filesystem::path& dir, const Manifest& manifest);
+void writeManifest(const Folder& dir, const Manifest& manifest);
 
 } // namespace geodome::cli

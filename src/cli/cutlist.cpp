@@ -18,7 +18,7 @@ void runCutlist(const CutlistArgs& a) {
     const Polyhedron p = a.poly.build(units);
     const Dome dome = makeDome(p, a.fab.dome(units));
     const CutList cl = makeCutList(dome, a.fab.fabrication(units));
-    writeText(a.out, cutListJson({dome, cl, units}).dump(2) + "\n");
+    writeOutput(a.out, cutListJson({dome, cl, units}).dump(2) + "\n");
 }
 
 } // namespace

@@ -1,7 +1,7 @@
 // geodome export: the polyhedron as an OFF, OBJ or JSON mesh.
 #include "args.hpp"
 #include "emit/mesh_writer.hpp"
-#include "output_file.hpp"
+#include "folder.hpp"
 
 #include <iostream>
 #include <memory>
@@ -43,7 +43,7 @@ void runExport(const ExportArgs& a) {
         }
         return;
     }
-    writeFileAtomically(a.out, [&](std::ostream& out) { write(out, a, p, *format); });
+    writeOutput(a.out, [&](std::ostream& out) { write(out, a, p, *format); });
 }
 
 } // namespace

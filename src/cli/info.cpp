@@ -54,16 +54,16 @@ void printSummary(const Polyhedron& p) {
 }
 
 void writeCsvFiles(const std::string& dir, const CutListView& view) {
-    const std::filesystem::path d = makeFolder(dir);
+    const Folder d = Folder::open(dir, true);
     // Make all three before writing any, so a failure leaves none half-done.
     const std::string struts = strutsCsv(view), hubs = hubsCsv(view), panels = panelsCsv(view);
     const bool grounded = !view.dome.groundHubs.empty();
     const std::string footing = grounded ? footingCsv(view) : "";
-    writeText((d / "struts.csv").string(), struts);
-    writeText((d / "hubs.csv").string(), hubs);
-    writeText((d / "panels.csv").string(), panels);
+    d.write("struts.csv", struts);
+    d.write("hubs.csv", hubs);
+    d.write("panels.csv", panels);
     if (grounded) {
-        writeText((d / "footing.csv").string(), footing);
+        d.write("footing.csv", footing);
     }
 }
 

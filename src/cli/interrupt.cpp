@@ -9,11 +9,13 @@
 namespace geodome::cli {
 namespace {
 
-constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGQUIT};
+constexpr int kSignalCount = sizeof kSignals / sizeof kSignals[0];
 std::atomic<int> caught{0};
 std::atomic<pid_t> owner{0};
 std::atomic<pid_t> children[kMaxChildren];
-struct sigaction previous[3];
+std::atomic<bool> hadChildren{false}; // since the outermost guard was made
+struct sigaction previous[kSignalCount];
 int depth = 0; // guards alive; only the outermost installs and restores
 
 extern "C" void onSignal(int sig) {
@@ -24,7 +26,7 @@ extern "C" void onSignal(int sig) {
     for (auto& c : children) {
         const pid_t pid = c.load();
         if (pid > 0) {
-            ::kill(pid, sig);
+            ::kill(pid, childSignal(sig));
         }
     }
 }
@@ -36,9 +38,16 @@ Interrupted::Interrupted(int sig)
                          (sig == SIGINT    ? "SIGINT"
                           : sig == SIGTERM ? "SIGTERM"
                           : sig == SIGHUP  ? "SIGHUP"
+                          : sig == SIGPIPE ? "SIGPIPE (the output's reader went away)"
+                          : sig == SIGQUIT ? "SIGQUIT"
                                            : "a signal") +
-                         "; stopped the renders and removed their temporaries"),
+                         (hadChildren.load() ? "; stopped the renders and removed their temporaries"
+                                             : "; removed the temporaries")),
       signal(sig) {}
+
+int childSignal(int sig) {
+    return sig == SIGPIPE || sig == SIGQUIT ? SIGTERM : sig;
+}
 
 InterruptGuard::InterruptGuard() {
     if (depth++ > 0) {
@@ -46,11 +55,12 @@ InterruptGuard::InterruptGuard() {
     }
     owner.store(::getpid());
     caught.store(0);
+    hadChildren.store(false);
     struct sigaction sa;
     std::memset(&sa, 0, sizeof sa);
     sa.sa_handler = onSignal; // no SA_RESTART: a blocking waitpid returns with EINTR
     sigemptyset(&sa.sa_mask);
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < kSignalCount; ++i) {
         ::sigaction(kSignals[i], &sa, &previous[i]);
     }
 }
@@ -59,7 +69,7 @@ InterruptGuard::~InterruptGuard() {
     if (--depth > 0) {
         return;
     }
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < kSignalCount; ++i) {
         ::sigaction(kSignals[i], &previous[i], nullptr);
     }
 }
@@ -75,6 +85,7 @@ void throwIfInterrupted() {
 }
 
 void watchChild(pid_t pid) {
+    hadChildren.store(true);
     for (auto& c : children) {
         pid_t empty = 0;
         if (c.compare_exchange_strong(empty, pid)) {
@@ -82,7 +93,7 @@ void watchChild(pid_t pid) {
         }
     }
     if (const int sig = caught.load()) { // caught before the child was listed
-        ::kill(pid, sig);
+        ::kill(pid, childSignal(sig));
     }
 }
 

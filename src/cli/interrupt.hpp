@@ -1,5 +1,6 @@
-// Clean interrupts. While an InterruptGuard lives, SIGINT, SIGTERM and SIGHUP (a closed
-// terminal) do not kill geodome at once: the handler forwards the signal to every child
+// Clean interrupts. While an InterruptGuard lives, SIGINT, SIGTERM, SIGHUP (a closed
+// terminal), SIGPIPE (a closed pipe: `render DIR | head -1`) and SIGQUIT do not kill geodome
+// at once: the handler forwards the signal (SIGTERM for SIGPIPE and SIGQUIT) to every child
 // registered with watchChild and records it; the code that owns temporaries notices
 // (pendingSignal, throwIfInterrupted), removes them and throws Interrupted, and main exits
 // 128 + the signal number (130 for SIGINT, 143 for SIGTERM).
@@ -14,6 +15,9 @@ struct Interrupted : std::runtime_error {
     explicit Interrupted(int signal);
     int signal;
 };
+
+/// The signal a caught one is forwarded to children as.
+int childSignal(int signal);
 
 /// Guards nest: an inner one (the renderer's inside a build) changes nothing.
 class InterruptGuard {

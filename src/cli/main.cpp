@@ -3,22 +3,28 @@
 // this registers them, runs the one asked for and turns errors into exit codes.
 //
 // Exit codes: 0 done; 1 internal error; 2 bad input or usage; 3 too large for memory;
-// 4 an output could not be written; 5 openscad is missing or a render failed; 128 + N
-// stopped by signal N (130 SIGINT, 143 SIGTERM, 129 SIGHUP) after removing its temporaries.
-// Every error is one line on stderr.
+// 4 an output could not be written (standard output too: a full disk, a closed pipe);
+// 5 openscad is missing or a render failed; 6 the frame is a mechanism; 7 the folder is in
+// use by another geodome; 128 + N stopped by signal N (130 SIGINT, 143 SIGTERM, 129 SIGHUP,
+// 141 SIGPIPE, 131 SIGQUIT) after removing its temporaries. Every error is one line on
+// stderr.
 #include "args.hpp"
 #include "docs.hpp"
+#include "folder.hpp"
 #include "interrupt.hpp"
-#include "output_file.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <iostream>
 #include <malloc.h>
 #include <new>
 #include <string>
 #include <sys/mman.h>
+#include <system_error>
 #include <unistd.h>
 #include <vector>
 
@@ -32,7 +38,8 @@ enum Exit {
     kTooLarge = 3,
     kOutput = 4,
     kTool = 5,
-    kMechanism = 6
+    kMechanism = 6,
+    kBusy = 7
 };
 
 int run(int argc, char** argv) {
@@ -78,6 +85,12 @@ int run(int argc, char** argv) {
         if (*c.app) {
             c.run();
         }
+    }
+    // Every write is checked, standard output's too: a full disk or a closed pipe is exit 4.
+    std::cout.flush();
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        throw OutputError(std::string("cannot write to standard output: ") +
+                          (errno == ENOSPC ? "the disk is full" : std::strerror(errno)));
     }
     return kOk;
 }
@@ -132,12 +145,17 @@ int main(int argc, char** argv) {
         return fail(kMechanism, e.what());
     } catch (const OutputError& e) {
         return fail(kOutput, e.what());
+    } catch (const FolderBusy& e) {
+        return fail(kBusy, e.what());
     } catch (const ToolError& e) {
         return fail(kTool, e.what());
     } catch (const Interrupted& e) {
         return fail(128 + e.signal, e.what());
     } catch (const std::bad_alloc&) {
         return fail(kTooLarge, "out of memory");
+    } catch (const std::system_error& e) {
+        // fmt's failed write to standard output, or a file system call's error.
+        return fail(kOutput, std::string("cannot write: ") + e.what());
     } catch (const std::exception& e) {
         return fail(kInternal, std::string("internal error: ") + e.what());
     }

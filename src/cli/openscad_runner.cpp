@@ -1,8 +1,8 @@
 #include "openscad_runner.hpp"
 
+#include "child.hpp"
 #include "core/error.hpp"
 #include "emit/stl.hpp"
-#include "output_file.hpp"
 
 #include <cerrno>
 #include <chrono>
@@ -28,25 +28,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-bool isExecutable(const fs::path& p) {
-    std::error_code ec;
-    return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-}
-
-// The first executable called name in a PATH folder (an empty entry is the current folder).
-std::optional<std::string> onPath(const std::string& name) {
-    const char* path = std::getenv("PATH");
-    std::istringstream dirs(path ? path : "");
-    std::string dir;
-    while (std::getline(dirs, dir, ':')) {
-        const fs::path candidate = fs::path(dir.empty() ? "." : dir) / name;
-        if (isExecutable(candidate)) {
-            return candidate.string();
-        }
-    }
-    return std::nullopt;
-}
-
 // The first line of openscad's output that reports a problem.
 std::string firstProblem(const std::string& log) {
     std::istringstream in(log);
@@ -63,61 +44,48 @@ std::string firstProblem(const std::string& log) {
 struct Running {
     std::size_t part;
     pid_t pid;
-    fs::path tmp, log;
+    std::string stl; // in the temporary folder
+    int log;         // openscad's output and errors, a file in the temporary folder
     Clock::time_point start;
 };
 
-// A folder of geodome's own inside the build folder, made fresh (mkdtemp: mode 0700, a
-// name no one could have prepared), removed with everything in it when done.
-class TempFolder {
-  public:
-    explicit TempFolder(const fs::path& dir) {
-        std::string name = (dir / ".geodome-render-XXXXXX").string();
-        if (!::mkdtemp(name.data())) {
-            throw OutputError("cannot write to folder " + dir.string() + ": " +
-                              std::strerror(errno));
-        }
-        path_ = name;
-    }
-    ~TempFolder() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    TempFolder(const TempFolder&) = delete;
-    TempFolder& operator=(const TempFolder&) = delete;
-    const fs::path& path() const { return path_; }
+constexpr std::size_t kMaxStl = std::size_t{1} << 30; // bytes of an STL geodome reads back
 
-  private:
-    fs::path path_;
-};
-
-// Starts args[0] with the rest as its arguments, its output and errors into log (a new
-// file); the child's pid, or -1.
-pid_t spawnLogged(const std::vector<std::string>& args, const fs::path& log) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
-        if (fd >= 0) {
-            ::dup2(fd, 1);
-            ::dup2(fd, 2);
-            ::close(fd);
-        }
-        std::vector<const char*> argv;
-        for (const std::string& a : args) {
-            argv.push_back(a.c_str());
-        }
-        argv.push_back(nullptr);
-        ::execv(argv[0], const_cast<char* const*>(argv.data()));
-        std::fprintf(stderr, "ERROR: cannot run %s: %s\n", argv[0], std::strerror(errno));
-        ::_exit(127);
+// A new file in folder for a child's output and errors, open for reading it back after.
+int openLog(const Folder& folder, const std::string& name) {
+    const int fd = ::openat(folder.fd(), name.c_str(),
+                            O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+    if (fd < 0) {
+        throw OutputError("cannot write " + folder.shown(name) + ": " + std::strerror(errno));
     }
-    return pid;
+    return fd;
 }
 
-pid_t spawn(const std::string& openscad, const fs::path& scad, const fs::path& tmp,
-            const fs::path& log) {
-    return spawnLogged({openscad, "--export-format", "binstl", "-o", tmp.string(), scad.string()},
-                       log);
+// What a child wrote to its log (up to 1 MiB), and closes it.
+std::string readLog(int fd) {
+    std::string out;
+    char buf[1 << 16];
+    for (off_t at = 0; out.size() < (1u << 20);) {
+        const ssize_t got = ::pread(fd, buf, sizeof buf, at);
+        if (got < 0 && errno == EINTR) {
+            continue;
+        }
+        if (got <= 0) {
+            break;
+        }
+        out.append(buf, static_cast<std::size_t>(got));
+        at += got;
+    }
+    ::close(fd);
+    return out;
+}
+
+// A text cell of a CSV that a spreadsheet opens: one that starts like a formula is prefixed
+// with ' so that it stays text (the names come from parts.csv, which the folder supplies).
+std::string csvText(const std::string& s) {
+    return !s.empty() && std::string_view("=+-@\t\r").find(s.front()) != std::string_view::npos
+               ? "'" + s
+               : s;
 }
 
 // What print-list.csv says of a part.
@@ -150,8 +118,9 @@ std::string printMatrix(const std::string& log) {
 }
 
 // Why a finished render is not acceptable, or "" if it is; stl gets the STL's bytes.
-std::string judge(int status, const Running& r, std::string& stl, PrintFacts& facts) {
-    const std::string log = readFile(r.log);
+std::string judge(int status, const Running& r, const Folder& temp, std::string& stl,
+                  PrintFacts& facts) {
+    const std::string log = readLog(r.log);
     facts.matrix = printMatrix(log);
     const std::string problem = firstProblem(log);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -162,7 +131,7 @@ std::string judge(int status, const Running& r, std::string& stl, PrintFacts& fa
     if (!problem.empty()) {
         return problem;
     }
-    stl = readFile(r.tmp);
+    stl = temp.read(r.stl, kMaxStl).value_or("");
     const auto soup = parseStl(stl);
     if (!soup) {
         return "openscad wrote no readable STL";
@@ -180,10 +149,6 @@ std::string judge(int status, const Running& r, std::string& stl, PrintFacts& fa
     facts.volume = c.volume;
     if (auto canonical = canonicalBinaryStl(stl)) {
         stl = std::move(*canonical);
-        std::ofstream f(r.tmp, std::ios::binary | std::ios::trunc);
-        if (!(f << stl) || !f.flush()) {
-            return "cannot rewrite the STL in order";
-        }
     }
     return {};
 }
@@ -223,14 +188,13 @@ double slicerSeconds(const std::string& text) {
 
 // Slices one STL with supports off, the profile stated in the README, and reads the
 // estimate from the G-code's comments.
-void sliceHub(const std::string& slicer, const fs::path& stl, const fs::path& temp,
-              const RenderOptions& o, PrintFacts& facts, const std::string& name) {
-    const fs::path gcode = temp / (stl.stem().string() + ".gcode"),
-                   log = temp / (stl.stem().string() + ".slice.log");
-    const std::string layer = fmt::format("{}", o.layerHeight), out = gcode.string(),
-                      in = stl.string();
-    const std::vector<std::string> args = {slicer,
-                                           "--export-gcode",
+void sliceHub(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
+              const std::string& stl, const Folder& temp, const RenderOptions& o,
+              PrintFacts& facts) {
+    const std::string stem = fs::path(stl).stem().string(), gcode = stem + ".gcode";
+    const int log = openLog(temp, stem + ".slice.log");
+    const std::string layer = fmt::format("{}", o.layerHeight);
+    const std::vector<std::string> args = {"--export-gcode",
                                            "--layer-height",
                                            layer,
                                            "--first-layer-height",
@@ -254,10 +218,11 @@ void sliceHub(const std::string& slicer, const fs::path& stl, const fs::path& te
                                            "--center",
                                            "125,105",
                                            "--output",
-                                           out,
-                                           in};
-    const pid_t pid = spawnLogged(args, log);
+                                           childOutput(sandbox) + "/" + gcode,
+                                           childInput(sandbox) + "/" + stl};
+    const pid_t pid = spawnChild(sandbox, slicer, args, dir.fd(), temp.fd(), log);
     if (pid < 0) {
+        ::close(log);
         throw ToolError(std::string("cannot start prusa-slicer: ") + std::strerror(errno));
     }
     watchChild(pid);
@@ -267,18 +232,23 @@ void sliceHub(const std::string& slicer, const fs::path& stl, const fs::path& te
             break;
         }
         if (const int sig = pendingSignal()) {
-            ::kill(pid, sig);
+            ::kill(pid, childSignal(sig));
         }
     }
     forgetChild(pid);
+    const std::string said = readLog(log);
     if (const int sig = pendingSignal()) {
         throw Interrupted(sig);
     }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        throw ToolError("slicing " + name + " failed: prusa-slicer exited with status " +
-                        std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+        const std::string problem = firstProblem(said);
+        throw ToolError("slicing " + stl + " failed: " +
+                        (problem.empty()
+                             ? "prusa-slicer exited with status " +
+                                   std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1)
+                             : problem));
     }
-    std::istringstream g(readFile(gcode));
+    std::istringstream g(temp.read(gcode, kMaxStl).value_or(""));
     std::string line;
     while (std::getline(g, line)) {
         if (line.starts_with("; estimated printing time (normal mode) = ")) {
@@ -288,7 +258,7 @@ void sliceHub(const std::string& slicer, const fs::path& stl, const fs::path& te
         }
     }
     if (facts.seconds < 0 || facts.filament < 0) {
-        throw ToolError("slicing " + name +
+        throw ToolError("slicing " + stl +
                         ": prusa-slicer's G-code gave no print time or filament");
     }
 }
@@ -309,10 +279,12 @@ std::string findSlicer() {
 
 std::string findOpenscad(const std::string& given) {
     if (!given.empty()) {
-        if (!isExecutable(given)) {
+        std::error_code ec;
+        const fs::path p = fs::absolute(given, ec);
+        if (ec || !fs::is_regular_file(p, ec) || ::access(p.c_str(), X_OK) != 0) {
             throw ToolError("--openscad " + given + " is not an executable file");
         }
-        return given;
+        return p.string();
     }
     if (auto found = onPath("openscad")) {
         return *found;
@@ -322,13 +294,13 @@ std::string findOpenscad(const std::string& given) {
         "pass --openscad PATH");
 }
 
-void checkPartFiles(const fs::path& dir, const std::vector<ProjectPart>& parts) {
+void checkPartFiles(const Folder& dir, const std::vector<ProjectPart>& parts) {
     auto refuse = [&](std::size_t i, const std::string& name, const std::string& why) {
         throw Error(ErrorCode::InvalidInput,
-                    fmt::format("parts.csv row {}: {} in {} {}", i + 2, name, dir.string(), why));
+                    fmt::format("parts.csv row {}: {} in {} {}", i + 2, name, dir.path(), why));
     };
     for (std::size_t i = 0; i < parts.size(); ++i) {
-        switch (entryAt(dir / parts[i].scad)) {
+        switch (dir.entry(parts[i].scad)) {
         case Entry::None:
             refuse(i, parts[i].scad, "is missing (is it a geodome build folder?)");
             break;
@@ -340,7 +312,7 @@ void checkPartFiles(const fs::path& dir, const std::vector<ProjectPart>& parts) 
         default:
             refuse(i, parts[i].scad, "is not a plain file");
         }
-        switch (entryAt(dir / parts[i].stl)) {
+        switch (dir.entry(parts[i].stl)) {
         case Entry::None:
         case Entry::File:
             break;
@@ -352,28 +324,30 @@ void checkPartFiles(const fs::path& dir, const std::vector<ProjectPart>& parts) 
         }
     }
     for (const char* name : {"print-list.csv", "print-list.js"}) {
-        if (const Entry e = entryAt(dir / name); e != Entry::None && e != Entry::File) {
-            throw Error(ErrorCode::InvalidInput, std::string(name) + " in " + dir.string() +
+        if (const Entry e = dir.entry(name); e != Entry::None && e != Entry::File) {
+            throw Error(ErrorCode::InvalidInput, std::string(name) + " in " + dir.path() +
                                                      " is not a plain file; geodome will not "
                                                      "write through it");
         }
     }
 }
 
-void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
+void renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
                  const RenderOptions& options, std::ostream& progress, const PlacedFile& placed) {
     const std::string openscad = findOpenscad(options.openscad);
+    const std::string slicer = options.slice ? findSlicer() : std::string();
+    const Sandbox sandbox = findSandbox(options.sandbox);
     checkPartFiles(dir, parts);
     const int jobs = std::min(
         kMaxChildren, options.jobs > 0
                           ? options.jobs
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
     const InterruptGuard guard;
-    const TempFolder temp(dir);
+    const Folder::TempFolder temp = dir.makeTemp(".geodome-render-");
+    checkSandbox(sandbox, dir.fd(), temp.fd());
     const auto begin = Clock::now();
     std::map<pid_t, Running> running;
     std::vector<PrintFacts> facts(parts.size());
-    const std::string slicer = options.slice ? findSlicer() : std::string();
     std::size_t next = 0, done = 0;
     // Stops every render: sig to each, SIGKILL to any still there after five seconds.
     auto stopAll = [&](int sig) {
@@ -386,7 +360,10 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
             const pid_t pid = ::waitpid(-1, &st, Clock::now() < deadline ? WNOHANG : 0);
             if (pid > 0) {
                 forgetChild(pid);
-                running.erase(pid);
+                if (const auto it = running.find(pid); it != running.end()) {
+                    ::close(it->second.log);
+                    running.erase(it);
+                }
             } else if (pid == 0) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(20));
                 if (Clock::now() >= deadline) {
@@ -398,19 +375,34 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
                 break;
             }
         }
+        for (auto& [pid, r] : running) {
+            ::close(r.log);
+        }
         running.clear();
+    };
+    // A render that failed on a full disk is the disk's fault, not the part's.
+    auto failed = [&](const std::string& what) {
+        if (temp.freeBytes() < (std::size_t{1} << 20)) {
+            throw OutputError("cannot write the STLs into " + dir.path() + ": the disk is full");
+        }
+        throw ToolError(what);
     };
     while (done < parts.size()) {
         if (const int sig = pendingSignal()) {
-            stopAll(sig);
+            stopAll(childSignal(sig));
             throw Interrupted(sig);
         }
         while (next < parts.size() && static_cast<int>(running.size()) < jobs) {
             const ProjectPart& part = parts[next];
-            const fs::path stem = temp.path() / fs::path(part.stl).stem();
-            Running r{next, 0, stem.string() + ".stl", stem.string() + ".log", Clock::now()};
-            r.pid = spawn(openscad, dir / part.scad, r.tmp, r.log);
+            const std::string stem = fs::path(part.stl).stem().string();
+            Running r{next, 0, stem + ".stl", openLog(temp.folder(), stem + ".log"), Clock::now()};
+            r.pid =
+                spawnChild(sandbox, openscad,
+                           {"--export-format", "binstl", "-o", childOutput(sandbox) + "/" + r.stl,
+                            childInput(sandbox) + "/" + part.scad},
+                           dir.fd(), temp.fd(), r.log);
             if (r.pid < 0) {
+                ::close(r.log);
                 stopAll(SIGTERM);
                 throw ToolError(std::string("cannot start openscad: ") + std::strerror(errno));
             }
@@ -436,19 +428,20 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
         running.erase(it);
         const ProjectPart& part = parts[r.part];
         std::string stl;
-        const std::string why = judge(status, r, stl, facts[r.part]);
+        const std::string why = judge(status, r, temp.folder(), stl, facts[r.part]);
         if (!why.empty()) {
             stopAll(SIGTERM);
             if (const int sig = pendingSignal()) {
                 throw Interrupted(sig); // openscad died of the signal we forwarded
             }
-            throw ToolError("rendering " + part.scad + " failed: " + why);
+            failed("rendering " + part.scad + " failed: " + why);
         }
-        std::error_code ec;
-        fs::rename(r.tmp, dir / part.stl, ec); // replaces a name, never writes through a link
-        if (ec) {
+        temp.folder().remove(r.stl);
+        try {
+            dir.write(part.stl, stl);
+        } catch (const OutputError&) {
             stopAll(SIGTERM);
-            throw OutputError("cannot write " + (dir / part.stl).string() + ": " + ec.message());
+            throw;
         }
         if (placed) {
             placed(part.stl, stl);
@@ -468,7 +461,7 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
         if (const int sig = pendingSignal()) {
             throw Interrupted(sig);
         }
-        sliceHub(slicer, dir / parts[i].stl, temp.path(), options, facts[i], parts[i].stl);
+        sliceHub(sandbox, slicer, dir, parts[i].stl, temp.folder(), options, facts[i]);
         progress << fmt::format("{} sliced: {} and {:.1f} cm3 of filament\n", parts[i].stl,
                                 clock(facts[i].seconds), facts[i].filament / 1000)
                  << std::flush;
@@ -488,8 +481,9 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
         // The mass of what the slicer lays down when sliced, else of the solid part.
         const double grams = density * (f.filament >= 0 ? f.filament : f.volume) / 1000;
         list +=
-            fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{}\n", p.stl, p.kind, p.name, p.count,
-                        f.volume / 1000, grams, f.seconds >= 0 ? clock(f.seconds) : "",
+            fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{}\n", csvText(p.stl), csvText(p.kind),
+                        csvText(p.name), p.count, f.volume / 1000, grams,
+                        f.seconds >= 0 ? clock(f.seconds) : "",
                         f.seconds >= 0 ? fmt::format("{:.0f}", f.seconds) : "",
                         f.filament >= 0 ? fmt::format("{:.2f}", f.filament / 1000) : "", f.matrix);
         nlohmann::json row{{"volume_cm3", f.volume / 1000},
@@ -515,7 +509,7 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
                         options.slice ? clock(seconds) : "",
                         options.slice ? fmt::format("{:.0f}", seconds) : "",
                         options.slice ? fmt::format("{:.2f}", filament) : "");
-    writeFileAtomically(dir / "print-list.csv", [&](std::ostream& out) { out << list; });
+    dir.write("print-list.csv", list);
     if (placed) {
         placed("print-list.csv", list);
     }
@@ -526,7 +520,7 @@ void renderParts(const fs::path& dir, const std::vector<ProjectPart>& parts,
         js["total"]["filament_cm3"] = filament;
     }
     const std::string script = "window.geodomePrintList = " + js.dump() + ";\n";
-    writeFileAtomically(dir / "print-list.js", [&](std::ostream& out) { out << script; });
+    dir.write("print-list.js", script);
     if (placed) {
         placed("print-list.js", script);
     }

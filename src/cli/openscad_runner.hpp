@@ -1,11 +1,14 @@
-// Rendering a project's parts to STL with the openscad binary, several at a time. Each part
-// renders into a private temporary folder inside the build folder (made fresh, so nothing a
-// shared folder holds can redirect it), is checked (openscad exit code, warnings on its
-// stderr, and the STL itself: closed 2-manifold, one shell, positive volume) and only then
-// renamed into place, so a failure or an interrupt never leaves a partial or stale STL.
+// Rendering a project's parts to STL with the openscad binary, several at a time, each
+// confined (child.hpp). Each part renders into a private temporary folder inside the build
+// folder, held by its descriptor so that nothing a shared folder does can redirect it, is
+// checked (openscad exit code, warnings on its stderr, and the STL itself: closed
+// 2-manifold, one shell, positive volume) and only then written into place, so a failure or
+// an interrupt never leaves a partial or stale STL.
 #pragma once
 
+#include "child.hpp"
 #include "emit/scad_project.hpp"
+#include "folder.hpp"
 #include "interrupt.hpp"
 
 #include <filesystem>
@@ -17,18 +20,13 @@
 
 namespace geodome::cli {
 
-/// openscad missing, or a render that failed, warned or made a bad mesh.
-class ToolError : public std::runtime_error {
-  public:
-    using std::runtime_error::runtime_error;
-};
-
 struct RenderOptions {
     std::string openscad;         // a path; empty: find "openscad" on PATH
     int jobs = 0;                 // renders at once, at most kMaxChildren; 0: the number of cores
     std::string filament = "pla"; // for the masses in print-list.csv: pla, petg, abs, asa
     bool slice = false;           // slice each hub with prusa-slicer (found on PATH)
     double layerHeight = 0.2;     // mm, for slicing
+    bool sandbox = true;          // run openscad and prusa-slicer confined (child.hpp)
 };
 
 /// g/cm^3 of a filament named as --filament takes it; 0 for an unknown name.
@@ -48,13 +46,13 @@ using PlacedFile = std::function<void(const std::string& name, const std::string
 /// Refuses, with Error(InvalidInput) naming the parts.csv row, a part whose .scad is not a
 /// plain file in dir or whose .stl (or print-list.csv) is there as anything but a plain file:
 /// a symbolic link, a folder. Checked before any render starts.
-void checkPartFiles(const std::filesystem::path& dir, const std::vector<ProjectPart>& parts);
+void checkPartFiles(const Folder& dir, const std::vector<ProjectPart>& parts);
 
 /// Renders parts (their .scad files in dir) to their .stl, printing a progress line per
 /// part to progress; writes print-list.csv. Throws ToolError on the first failure, after
 /// stopping the other renders and removing their temporaries; on SIGINT, SIGTERM or SIGHUP
 /// does the same and throws Interrupted.
-void renderParts(const std::filesystem::path& dir, const std::vector<ProjectPart>& parts,
+void renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
                  const RenderOptions& options, std::ostream& progress,
                  const PlacedFile& placed = {});
 

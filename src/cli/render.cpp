@@ -2,15 +2,15 @@
 #include "args.hpp"
 #include "build_folder.hpp"
 #include "emit/scad_project.hpp"
-#include "output_file.hpp"
+#include "folder.hpp"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 namespace geodome::cli {
 namespace {
+
+constexpr std::size_t kMaxPartsCsv = std::size_t{16} << 20;
 
 struct RenderCommandArgs {
     std::string dir;
@@ -18,22 +18,17 @@ struct RenderCommandArgs {
 };
 
 void runRender(const RenderCommandArgs& a) {
-    const std::filesystem::path dir(a.dir);
-    if (entryAt(dir / "parts.csv") == Entry::Link) {
-        throw Error(ErrorCode::InvalidInput, (dir / "parts.csv").string() +
-                                                 " is a symbolic link; geodome reads only plain "
-                                                 "files in a build folder");
-    }
-    std::ifstream in(dir / "parts.csv");
-    if (!in) {
+    const RenderOptions options = a.render.options();
+    const Folder dir = Folder::open(a.dir, false);
+    dir.lock(a.render.wait); // one writer at a time
+    const std::optional<std::string> text = dir.read("parts.csv", kMaxPartsCsv);
+    if (!text) {
         throw Error(ErrorCode::InvalidInput,
-                    dir.string() + " has no parts.csv: make it with geodome build");
+                    a.dir + " has no parts.csv: make it with geodome build");
     }
-    std::ostringstream text;
-    text << in.rdbuf();
     // A folder with a manifest keeps it true: each STL is recorded as it lands.
     std::optional<Manifest> manifest = readManifest(dir);
-    renderParts(dir, parsePartsCsv(text.str()), a.render.options(), std::cout,
+    renderParts(dir, parsePartsCsv(*text), options, std::cout,
                 [&](const std::string& name, const std::string& bytes) {
                     if (manifest) {
                         manifest->record(name, bytes);

@@ -4,9 +4,41 @@
 
 namespace geodome {
 
+bool isUtf8(std::string_view bytes) {
+    std::size_t i = 0;
+    while (i < bytes.size()) {
+        const auto b = static_cast<unsigned char>(bytes[i]);
+        const std::size_t len = b < 0x80         ? 1
+                                : (b >> 5) == 6  ? 2
+                                : (b >> 4) == 14 ? 3
+                                : (b >> 3) == 30 ? 4
+                                                 : 0;
+        if (len == 0 || i + len > bytes.size()) {
+            return false;
+        }
+        unsigned cp = len == 1 ? b : len == 2 ? (b & 0x1f) : len == 3 ? (b & 0x0f) : (b & 0x07);
+        for (std::size_t k = 1; k < len; ++k) {
+            const auto c = static_cast<unsigned char>(bytes[i + k]);
+            if ((c >> 6) != 2) {
+                return false;
+            }
+            cp = (cp << 6) | (c & 0x3f);
+        }
+        const unsigned least[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (cp < least[len] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) {
+            return false;
+        }
+        i += len;
+    }
+    return true;
+}
+
 std::string fileNameProblem(std::string_view name, std::string_view extension) {
     if (name.empty()) {
         return "an empty file name";
+    }
+    if (!isUtf8(name)) {
+        return "a file name that is not UTF-8 text";
     }
     if (name.size() > 255) {
         return "a file name longer than 255 bytes";

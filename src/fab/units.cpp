@@ -90,6 +90,19 @@ double parseLength(std::string_view text, Unit units, std::string_view what) {
     return converted;
 }
 
+double parseLength(std::string_view text, Unit units, std::string_view what, LengthRange range) {
+    const double v = parseLength(text, units, what);
+    const double mm = v * millimetresPer(units);
+    if ((range.zero && v == 0) || (mm >= range.least && mm <= range.most)) {
+        return v;
+    }
+    throw Error(ErrorCode::InvalidInput, std::string(what) + " must be " +
+                                             (range.zero ? "0 or " : "") + "from " +
+                                             formatLength(range.least, Unit::Millimetre) + " to " +
+                                             formatLength(range.most, Unit::Millimetre) +
+                                             ": got '" + std::string(text) + "'");
+}
+
 std::string formatLength(double value, Unit units) {
     Unit shown = units;
     if (units == Unit::Millimetre || units == Unit::Centimetre || units == Unit::Metre) {

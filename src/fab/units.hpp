@@ -20,6 +20,18 @@ double millimetresPer(Unit u);
 /// converted. Throws Error(InvalidInput) naming `what` for anything else.
 double parseLength(std::string_view text, Unit units, std::string_view what);
 
+/// The lengths an option may take, in millimetres: from least to most, or 0 where zero
+/// means "none" (--bolt-hole 0). Every length option has one (issue 21: every number is
+/// bounded, so no size can reach the geometry as an absurd one).
+struct LengthRange {
+    double least;
+    double most;
+    bool zero = false;
+};
+
+/// parseLength, then the range: out of it throws Error(InvalidInput) naming the limits.
+double parseLength(std::string_view text, Unit units, std::string_view what, LengthRange range);
+
 /// A length in `units` for a message, to 4 significant digits with its unit: "6.181 m",
 /// "10 mm" (metric lengths under a metre in mm), "96 in".
 std::string formatLength(double value, Unit units);
