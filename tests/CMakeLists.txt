@@ -53,3 +53,9 @@ add_test(NAME test_install COMMAND ${PROJECT_SOURCE_DIR}/tests/test_install.sh
 set_tests_properties(test_install PROPERTIES RUN_SERIAL ON)
 add_test(NAME test_report COMMAND ${PROJECT_SOURCE_DIR}/tests/test_report.sh
   $<TARGET_FILE:geodome> ${PROJECT_SOURCE_DIR})
+# Issue 21: a shared build folder is data. The swapper is the attacker of its races.
+add_executable(geodome_test_swapper swapper.cpp)
+geodome_test(test_trust test_trust.cpp)
+add_dependencies(test_trust geodome geodome_test_swapper)
+target_compile_definitions(test_trust PRIVATE
+  GEODOME_SWAPPER="$<TARGET_FILE:geodome_test_swapper>")

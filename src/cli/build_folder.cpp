@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "interrupt.hpp"
 
+#include <algorithm>
 #include <set>
 
 namespace geodome::cli {
@@ -107,13 +108,38 @@ std::string writeBuild(const Folder& dir, const std::vector<ProjectFile>& files,
     const std::string manifestBytes = manifestText(manifest);
     const std::string aside =
         plan.replaced.empty() ? std::string() : dir.moveAside(plan.replaced, utcStamp());
-    for (const ProjectFile& f : files) {
-        dir.write(f.name, f.text);
+    // What the folder holds as it goes: the previous build's files, then each new one as it
+    // lands. If a write fails (a full disk), this is written as the manifest if there is
+    // room, so that the folder stays one a rebuild can take over.
+    Manifest now;
+    if (plan.previous) {
+        now = *plan.previous;
+        std::erase_if(now.files, [&](const ManifestFile& f) {
+            return std::find(plan.replaced.begin(), plan.replaced.end(), f.name) !=
+                   plan.replaced.end();
+        });
     }
-    for (const std::string& name : plan.stale) {
-        dir.remove(name);
+    now.version = manifest.version;
+    now.command = manifest.command;
+    now.arguments = manifest.arguments;
+    now.options = manifest.options;
+    try {
+        for (const ProjectFile& f : files) {
+            dir.write(f.name, f.text);
+            now.recordHash(f.name, plan.sha256.at(f.name));
+        }
+        for (const std::string& name : plan.stale) {
+            dir.remove(name);
+        }
+        dir.write(kManifestName, manifestBytes);
+    } catch (const OutputError&) {
+        try {
+            writeManifest(dir, now);
+        } catch (const std::exception&) {
+            // no room even for that: the error that stopped the build is the one to tell
+        }
+        throw;
     }
-    dir.write(kManifestName, manifestBytes);
     throwIfInterrupted();
     return aside;
 }

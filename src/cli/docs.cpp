@@ -112,10 +112,14 @@ std::string manPage(const CLI::App& app, const std::string& version) {
                               {"1", "an internal error"},
                               {"2", "bad input or usage: one line on standard error says which"},
                               {"3", "too large to make"},
-                              {"4", "an output could not be written"},
-                              {"5", "openscad missing, or a render failed"},
+                              {"4", "an output could not be written (a full disk too, standard "
+                                    "output included)"},
+                              {"5", "openscad, prusa-slicer or the sandbox missing, or a render "
+                                    "failed"},
                               {"6", "analyze: the frame is a mechanism under these joints"},
-                              {"128+N", "stopped by signal N (130 Ctrl-C, 143 SIGTERM)"}};
+                              {"7", "the build folder is in use by another geodome (see --wait)"},
+                              {"128+N", "stopped by signal N (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP, "
+                                        "141 SIGPIPE, 131 SIGQUIT)"}};
     for (const auto& [code, meaning] : codes) {
         s += fmt::format(".TP\n.B {}\n{}\n", code, roff(meaning));
     }

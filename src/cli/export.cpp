@@ -3,7 +3,6 @@
 #include "emit/mesh_writer.hpp"
 #include "folder.hpp"
 
-#include <iostream>
 #include <memory>
 
 namespace geodome::cli {
@@ -34,15 +33,6 @@ void runExport(const ExportArgs& a) {
                     "--format must be off, obj or json: got '" + a.format + "'");
     }
     const Polyhedron p = a.poly.build();
-    if (a.out.empty() || a.out == "-") {
-        std::ios::sync_with_stdio(false);
-        write(std::cout, a, p, *format);
-        std::cout.flush();
-        if (!std::cout) {
-            throw OutputError("cannot write to standard output");
-        }
-        return;
-    }
     writeOutput(a.out, [&](std::ostream& out) { write(out, a, p, *format); });
 }
 

@@ -332,36 +332,48 @@ void Folder::write(std::string_view name, const std::function<void(std::ostream&
     try {
         error = fillFd(fd, fill);
     } catch (...) {
-        ::close(fd);
         dropTemp();
+        ::close(fd);
         throw;
     }
     if (error == 0 && ::fsync(fd) != 0) {
         error = errno;
     }
-    if (::close(fd) != 0 && error == 0) {
-        error = errno;
-    }
+    // The descriptor stays open until the name is checked: a file closed while unlinked
+    // frees its inode, and a link made then could get the same number.
+    const auto closeFd = [&] {
+        const int closed = ::close(fd);
+        fd = -1;
+        return closed;
+    };
     if (error != 0) {
         dropTemp();
+        closeFd();
         fail(error == ENOSPC ? "the disk is full" : std::strerror(error));
     }
     if (::renameat(fd_, tmp.c_str(), fd_, n.c_str()) != 0) {
-        const std::string why = errnoText();
+        const int why = errno;
         dropTemp();
-        fail(why);
+        closeFd();
+        fail(why == ENOENT ? "its temporary was removed while geodome wrote it; is another "
+                             "program changing the folder?"
+                           : std::strerror(why));
     }
     // The name must now be the file written: if the temporary was swapped for something else
     // (a link out of the folder), that is what the rename put in place, and it goes.
     struct stat placed;
-    if (::fstatat(fd_, n.c_str(), &placed, AT_SYMLINK_NOFOLLOW) != 0 ||
+    if (::fstatat(fd_, n.c_str(), &placed, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISREG(placed.st_mode) ||
         !sameFile(placed, written)) {
         if (::fstatat(fd_, n.c_str(), &placed, AT_SYMLINK_NOFOLLOW) == 0 &&
-            !S_ISDIR(placed.st_mode)) {
+            !S_ISDIR(placed.st_mode) && !sameFile(placed, written)) {
             ::unlinkat(fd_, n.c_str(), 0);
         }
+        closeFd();
         fail("its temporary was replaced while geodome wrote it; is another program changing "
              "the folder?");
+    }
+    if (closeFd() != 0) {
+        fail(errnoText());
     }
 }
 
@@ -434,7 +446,9 @@ Folder::TempFolder Folder::makeTemp(std::string_view prefix) const {
         }
         const int fd = ::openat(fd_, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
         if (fd < 0) {
-            throw OutputError("cannot open " + shown(name) + ", just made: " + errnoText());
+            throw OutputError(shown(name) +
+                              " was replaced as soon as geodome made it; is another program "
+                              "changing the folder?");
         }
         Folder made(fd, shown(name));
         // Still the folder made: ours, private and empty (not one put in its place).

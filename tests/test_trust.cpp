@@ -1,0 +1,571 @@
+// A shared build folder is data (issue 21): it never runs a program, never loses an edit,
+// and never makes geodome write outside it, whoever wrote it and whoever writes to it while
+// geodome runs. Each case is one of the issue's findings, tried against the real program.
+#include "cli_harness.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <doctest/doctest.h>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace geodome::test;
+
+namespace {
+
+void write(const fs::path& file, const std::string& text) {
+    std::ofstream(file, std::ios::binary) << text;
+}
+
+// Every entry below root (links as links), with its bytes.
+std::map<std::string, std::string> snapshot(const fs::path& root) {
+    std::map<std::string, std::string> out;
+    if (!fs::exists(root)) {
+        return out;
+    }
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
+        const std::string rel = fs::relative(e.path(), root).string();
+        out[rel] = e.is_symlink()        ? "-> " + fs::read_symlink(e.path()).string()
+                   : e.is_regular_file() ? slurp(e.path())
+                                         : std::string("<folder>");
+    }
+    return out;
+}
+
+const std::string kSmall = "build gd 2 0 --cut 1/2 --radius 250mm --strut-diameter 4mm -o ";
+const std::string kLarge = "build gd 3 0 --cut 5/8 --radius 250mm --strut-diameter 4mm -o ";
+// The smallest folder that renders: a 1V icosahedron, one hub, one panel, the frame.
+const std::string kTiny = "build gd 1 0 --radius 100mm --strut-diameter 2mm -o ";
+
+fs::path fresh(const std::string& name) {
+    const fs::path d = scratch() / name;
+    fs::remove_all(d);
+    return d;
+}
+
+// The manifest's files against the folder: each there as a plain file with its hash.
+void checkManifestTrue(const fs::path& dir) {
+    const auto m = nlohmann::json::parse(slurp(dir / "geodome.json"));
+    for (const auto& f : m["files"]) {
+        const fs::path p = dir / f["name"].get<std::string>();
+        INFO(p);
+        CHECK(fs::is_regular_file(fs::symlink_status(p)));
+    }
+    for (const auto& e : fs::directory_iterator(dir)) {
+        CHECK_MESSAGE(!e.is_symlink(), e.path() << " is a link");
+    }
+}
+
+// The manifest's arguments replaced by args.
+void setArguments(const fs::path& dir, const std::vector<std::string>& args) {
+    auto m = nlohmann::json::parse(slurp(dir / "geodome.json"));
+    m["arguments"] = args;
+    write(dir / "geodome.json", m.dump(2) + "\n");
+}
+
+// A program started in the background with its output in files; stop() signals it and
+// returns its exit code.
+struct Background {
+    pid_t pid = -1;
+    int wait() {
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        return WIFEXITED(status)     ? WEXITSTATUS(status)
+               : WIFSIGNALED(status) ? 128 + WTERMSIG(status)
+                                     : -1;
+    }
+};
+
+Background start(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err) {
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::freopen(out.c_str(), "w", stdout);
+        ::freopen(err.c_str(), "w", stderr);
+        std::vector<char*> a;
+        for (const std::string& s : argv) {
+            a.push_back(const_cast<char*>(s.c_str()));
+        }
+        a.push_back(nullptr);
+        ::execv(a[0], a.data());
+        ::_exit(127);
+    }
+    return {pid};
+}
+
+// The swapper (tests/swapper.cpp) on dir, until it is stopped; returns once it watches.
+struct Swapper {
+    Background process;
+    fs::path out;
+    long stop() {
+        ::kill(process.pid, SIGTERM);
+        process.wait();
+        return 0;
+    }
+};
+
+Swapper startSwapper(const fs::path& dir, const std::string& prefix, const fs::path& target) {
+    const fs::path out = scratch() / "swapper.out";
+    fs::remove(out);
+    Swapper s{start({GEODOME_SWAPPER, dir.string(), prefix, target.string(), "600"}, out,
+                    scratch() / "swapper.err"),
+              out};
+    for (int i = 0; i < 400 && slurp(out).find("ready") == std::string::npos; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    REQUIRE(slurp(out).find("ready") != std::string::npos);
+    return s;
+}
+
+bool anyTemporaryIn(const fs::path& dir) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string n = e.path().filename().string();
+        if (n.starts_with(".geodome-render-") || n.find(".tmp-") != std::string::npos) {
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+TEST_CASE("build --from takes only the dome's and the parts' options from a manifest") {
+    const fs::path d = fresh("from-data"), out = fresh("from-data-out");
+    REQUIRE(runGeodome(kSmall + d.string()).code == 0);
+    const auto base = nlohmann::json::parse(slurp(d / "geodome.json"))["arguments"]
+                          .get<std::vector<std::string>>();
+    // A program the manifest names, which would leave a mark if it ran.
+    const fs::path evil = scratch() / "evil.sh", mark = scratch() / "evil-ran";
+    write(evil, "#!/bin/sh\ntouch " + mark.string() + "\n");
+    fs::permissions(evil, fs::perms::owner_all);
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--stl", "--openscad", evil.string()}, "--stl"},
+        {{"--openscad", evil.string()}, "--openscad"},
+        {{"--force"}, "--force"},
+        {{"--from", (d / "geodome.json").string()}, "--from"},
+        {{"-o", out.string()}, "-o"},
+        {{"--output", out.string()}, "--output"},
+        {{"-j", "64"}, "-j"},
+        {{"--slice"}, "--slice"},
+        {{"--no-sandbox"}, "--no-sandbox"},
+        {{"--wait"}, "--wait"},
+        {{"--radius", "--stl"}, "--radius"},
+        {{"--radius", "2m;touch"}, "--radius"},
+        {{"--section", "-o"}, "--section"},
+        {{"extra"}, "extra"},
+    };
+    for (const auto& [extra, names] : cases) {
+        std::vector<std::string> args = base;
+        args.insert(args.end(), extra.begin(), extra.end());
+        setArguments(d, args);
+        const auto before = snapshot(d);
+        const Run r = runGeodome("build --from " + (d / "geodome.json").string() + " -o " +
+                                 (out / "x").string());
+        INFO(extra.front() << ": " << r.err);
+        CHECK(r.code == 2);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find(names) != std::string::npos);
+        CHECK(!fs::exists(mark));
+        CHECK(!fs::exists(out));
+        CHECK(snapshot(d) == before);
+    }
+    // The issue's attack: --stl and a program path from the manifest, rebuilt in place.
+    std::vector<std::string> args = base;
+    args.insert(args.end(), {"--stl", "--openscad", evil.string()});
+    setArguments(d, args);
+    CHECK(runGeodome("build --from " + (d / "geodome.json").string()).code == 2);
+    CHECK(!fs::exists(mark));
+    // The manifest as geodome wrote it rebuilds, and the user's own where and how join it.
+    setArguments(d, base);
+    const Run ok = runGeodome("build --from " + (d / "geodome.json").string() + " -o " +
+                              out.string() + " --force -j 1");
+    CHECK(ok.code == 0);
+    CHECK(fs::exists(out / "cutlist.json"));
+}
+
+TEST_CASE("a shared manifest cannot carry --force into the maker's folder") {
+    // The issue's finding 2: shared/geodome.json says --force; mine/ has an edit.
+    const fs::path shared = fresh("shared"), mine = fresh("mine");
+    REQUIRE(
+        runGeodome("build gd 1 0 --radius 100mm --strut-diameter 2mm -o " + shared.string()).code ==
+        0);
+    REQUIRE(
+        runGeodome("build gd 1 0 --radius 100mm --strut-diameter 2mm -o " + mine.string()).code ==
+        0);
+    std::ofstream(mine / "hub_H1.scad", std::ios::app) << "// mine\n";
+    auto m = nlohmann::json::parse(slurp(shared / "geodome.json"));
+    m["arguments"] = {"gd", "1", "0", "--force"};
+    write(shared / "geodome.json", m.dump(2));
+    const auto before = snapshot(mine);
+    const Run r =
+        runGeodome("build --from " + (shared / "geodome.json").string() + " -o " + mine.string());
+    CHECK(r.code == 2);
+    CHECK(r.err.find("--force") != std::string::npos);
+    CHECK(snapshot(mine) == before);
+}
+
+TEST_CASE("no edit is lost: the refusal names every changed file, --force moves them aside") {
+    const fs::path d = fresh("edits");
+    REQUIRE(runGeodome(kLarge + d.string()).code == 0);
+    std::ofstream(d / "hub_H1.scad", std::ios::app) << "// edit one\n";
+    std::ofstream(d / "hub_H6.scad", std::ios::app) << "// edit six\n"; // the small dome has no H6
+    write(d / "notes.txt", "mine\n");
+    const auto before = snapshot(d);
+    const Run refused = runGeodome(kSmall + d.string());
+    CHECK(refused.code == 2);
+    CHECK(lines(refused.err) == 1);
+    CHECK(refused.err.find("hub_H1.scad was changed") != std::string::npos);
+    CHECK(refused.err.find("hub_H6.scad was changed") != std::string::npos);
+    CHECK(refused.err.find(".geodome-replaced") != std::string::npos);
+    CHECK(snapshot(d) == before);
+    const Run forced = runGeodome(kSmall + d.string() + " --force");
+    CHECK(forced.code == 0);
+    CHECK(forced.out.find("moved 2 file(s)") != std::string::npos);
+    CHECK(forced.out.find("hub_H1.scad, hub_H6.scad") != std::string::npos);
+    std::map<std::string, std::string> moved;
+    for (const auto& stamp : fs::directory_iterator(d / ".geodome-replaced")) {
+        // Named by the UTC time: 20261216T023154Z.
+        const std::string n = stamp.path().filename().string();
+        CHECK(n.size() >= 16);
+        CHECK(n[8] == 'T');
+        CHECK(n[15] == 'Z');
+        for (const auto& e : fs::directory_iterator(stamp.path())) {
+            moved[e.path().filename().string()] = slurp(e.path());
+        }
+    }
+    CHECK(moved.size() == 2);
+    CHECK(moved["hub_H1.scad"].find("// edit one") != std::string::npos);
+    CHECK(moved["hub_H6.scad"].find("// edit six") != std::string::npos);
+    CHECK(!fs::exists(d / "hub_H6.scad"));
+    CHECK(slurp(d / "notes.txt") == "mine\n");
+    // A file of the maker's where the build writes goes aside too, with --force.
+    write(d / "frame.scad", "// my frame\n");
+    fs::remove(d / "geodome.json");
+    CHECK(runGeodome(kSmall + d.string()).code == 2);
+    const Run again = runGeodome(kSmall + d.string() + " --force");
+    CHECK(again.code == 0);
+    bool kept = false;
+    for (const auto& e : fs::recursive_directory_iterator(d / ".geodome-replaced")) {
+        kept = kept || (e.path().filename() == "frame.scad" && slurp(e.path()) == "// my frame\n");
+    }
+    CHECK(kept);
+}
+
+TEST_CASE("a folder swapped under geodome is never written outside (inotify race)") {
+    const fs::path victim = scratch() / "race-victim.txt";
+    write(victim, "keep me\n");
+    long refusedRounds = 0, cleanRounds = 0;
+    for (int round = 0; round < 12; ++round) {
+        const fs::path d = fresh("race");
+        fs::create_directories(d);
+        Swapper s = startSwapper(d, ".", victim);
+        const Run r = runGeodome(kSmall + d.string());
+        s.stop();
+        INFO("round " << round << ": " << r.err);
+        CHECK(slurp(victim) == "keep me\n");
+        CHECK((r.code == 0 || r.code == 4));
+        for (const auto& e : fs::directory_iterator(d)) {
+            // Nothing the build put there is a link out (the swapper's own, left after the
+            // build, start with '.': those are its, not the build's).
+            if (e.path().filename().string().front() != '.') {
+                CHECK_MESSAGE(!e.is_symlink(), e.path() << " is a link");
+            }
+        }
+        if (r.code == 4) {
+            CHECK(lines(r.err) == 1);
+            CHECK(r.err.find("while geodome wrote it") != std::string::npos);
+            ++refusedRounds;
+        } else {
+            checkManifestTrue(d);
+            ++cleanRounds;
+        }
+    }
+    MESSAGE("race: " << refusedRounds << " builds caught the swap, " << cleanRounds
+                     << " finished first");
+    CHECK(refusedRounds > 0); // the race was really run
+}
+
+TEST_CASE("render's temporary folder swapped for a link: nothing is written outside") {
+    const fs::path d = fresh("race-render"), away = fresh("race-away");
+    fs::create_directories(away);
+    REQUIRE(runGeodome(kTiny + d.string()).code == 0);
+    for (int round = 0; round < 3; ++round) {
+        Swapper s = startSwapper(d, ".geodome-render-", away);
+        const Run r = runGeodome("render " + d.string() + " -j 2");
+        s.stop();
+        INFO("round " << round << ": " << r.err);
+        // The swap usually comes after geodome holds the folder, and the render goes on
+        // through its handle; one that comes between making it and opening it is refused.
+        CHECK((r.code == 0 || (r.code == 4 && r.err.find("replaced") != std::string::npos)));
+        CHECK(fs::is_empty(away));
+        if (r.code == 0) {
+            CHECK(fs::file_size(d / "hub_H1.stl") > 84);
+        }
+        CHECK(!fs::is_symlink(d / "hub_H1.stl"));
+        // The folder it moved aside was emptied through its handle; the link is the swapper's.
+        for (const auto& e : fs::directory_iterator(d)) {
+            if (e.is_directory() && !e.is_symlink()) {
+                CHECK_MESSAGE(fs::is_empty(e.path()), e.path());
+            }
+        }
+        for (const auto& e : fs::directory_iterator(d)) {
+            if (e.path().filename().string().starts_with(".geodome-render-")) {
+                fs::remove_all(e.path());
+            }
+        }
+    }
+}
+
+TEST_CASE("-o writes a FIFO, a device and a link to standard output in place") {
+    const fs::path fifo = scratch() / "out.fifo";
+    fs::remove(fifo);
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    std::string got;
+    std::thread reader([&] { got = slurp(fifo); });
+    const Run r = runGeodome("export gd 2 0 -f off -o " + fifo.string());
+    reader.join();
+    CHECK(r.code == 0);
+    CHECK(got == runGeodome("export gd 2 0 -f off").out);
+    CHECK(got.starts_with("OFF"));
+    CHECK(fs::is_fifo(fs::symlink_status(fifo)));
+    // A device stays a device.
+    CHECK(runGeodome("cutlist gd 2 0 -o /dev/null").code == 0);
+    CHECK(fs::is_character_file(fs::symlink_status("/dev/null")));
+    // A link to standard output (what /dev/stdout is): the text goes there, the link stays.
+    const fs::path link = scratch() / "stdout-link";
+    fs::remove(link);
+    fs::create_symlink("/proc/self/fd/1", link);
+    const Run through = runGeodome("cutlist gd 2 0 -o " + link.string());
+    CHECK(through.code == 0);
+    CHECK(through.out == runGeodome("cutlist gd 2 0").out);
+    CHECK(fs::is_symlink(link));
+    // A link to a folder that is not there: said so, in one line.
+    const fs::path dangling = scratch() / "dangling";
+    fs::remove(dangling);
+    fs::create_symlink(scratch() / "not-there", dangling);
+    const Run gone = runGeodome(kSmall + dangling.string());
+    CHECK(gone.code == 4);
+    CHECK(lines(gone.err) == 1);
+    CHECK(gone.err.find("is a symbolic link to") != std::string::npos);
+    CHECK(gone.err.find("which does not exist") != std::string::npos);
+    CHECK(!fs::exists(scratch() / "not-there"));
+}
+
+TEST_CASE("one writer at a time: a second one is told who has the folder, or waits") {
+    const fs::path d = fresh("locked");
+    // Engraved labels make each hub take seconds to render.
+    REQUIRE(runGeodome("build gd 3 0 --cut 5/8 --radius 2m --labels -o " + d.string()).code == 0);
+    const fs::path out = scratch() / "locked.out", err = scratch() / "locked.err";
+    Background first = start({GEODOME_CLI, "render", d.string(), "-j", "1"}, out, err);
+    bool busy = false;
+    for (int i = 0; i < 400 && !busy; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+        busy = anyTemporaryIn(d);
+    }
+    REQUIRE(busy);
+    const auto before = snapshot(d);
+    const Run second = runGeodome(kSmall + d.string());
+    CHECK(second.code == 7);
+    CHECK(lines(second.err) == 1);
+    CHECK(second.err.find("is in use by another geodome (process " + std::to_string(first.pid) +
+                          ")") != std::string::npos);
+    CHECK(second.err.find("--wait") != std::string::npos);
+    const Run third = runGeodome("render " + d.string());
+    CHECK(third.code == 7);
+    // --wait: the build goes ahead once the render is stopped.
+    Background waiting =
+        start({GEODOME_CLI, "build", "gd", "2", "0", "--cut", "1/2", "--radius", "250mm",
+               "--strut-diameter", "4mm", "-o", d.string(), "--force", "--wait"},
+              scratch() / "waiting.out", scratch() / "waiting.err");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    int status = 0;
+    CHECK(::waitpid(waiting.pid, &status, WNOHANG) == 0); // still waiting
+    ::kill(first.pid, SIGTERM);
+    CHECK(first.wait() == 143);
+    CHECK(waiting.wait() == 0);
+    CHECK(slurp(scratch() / "waiting.out").find("wrote") != std::string::npos);
+    (void)before;
+}
+
+TEST_CASE("numbers out of range, and the issue's crashes, are one line and exit 2") {
+    const fs::path d = fresh("bounds");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"analyze gd 3 0 --cut 5/8 --radius 1e200m --section emt-1 --material steel --load self",
+         "--radius must be from 1 mm to 1000 m"},
+        {"build gd 3 0 --cut 5/8 --radius 1e6m -o " + d.string(), "--radius must be from"},
+        {"build gd 3 0 --cut 5/8 --radius 1e15m -o " + d.string(), "--radius must be from"},
+        {"build gd 3 0 --radius 1e-320 -o " + d.string(), "--radius must be from"},
+        {"build gd 3 0 --cut 5/8 --radius 3m --riser 1e9m -o " + d.string(),
+         "--riser must be from 1 mm to 100 m"},
+        {"build gd 3 0 --cut 5/8 --radius 3m --door 1e9m -o " + d.string(), "--door must be from"},
+        {"build gd 3 0 --radius 2m --strut-diameter 1e300mm -o " + d.string(),
+         "--strut-diameter must be from"},
+        {"build gd 3 0 --radius 2m --sheet 100000000x5 -o " + d.string(), "--sheet width must be"},
+        {"cutlist gd 3 0 --radius 2m --stock 1e300m", "--stock must be from"},
+        {"build gd 3 0 --radius 2m --frame-sides 100000 -o " + d.string(), "--frame-sides"},
+    };
+    for (const auto& [args, says] : cases) {
+        const Run r = runGeodome(args);
+        INFO(args << ": " << r.err);
+        CHECK(r.code == 2);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find(says) != std::string::npos);
+        CHECK(!fs::exists(d));
+    }
+    // A manifest that rebuilds itself is refused, not recursed into.
+    const fs::path self = fresh("self");
+    REQUIRE(runGeodome(kSmall + self.string()).code == 0);
+    setArguments(self, {"--from", (self / "geodome.json").string()});
+    const Run loop = runGeodome("build --from " + (self / "geodome.json").string());
+    CHECK(loop.code == 2);
+    CHECK(lines(loop.err) == 1);
+    // A FIFO named parts.csv is refused at once, not read for ever.
+    fs::remove(self / "parts.csv");
+    REQUIRE(::mkfifo((self / "parts.csv").c_str(), 0600) == 0);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Run fifo = runGeodome("render " + self.string(), "timeout 60");
+    CHECK(fifo.code == 2);
+    CHECK(fifo.err.find("parts.csv is not a plain file") != std::string::npos);
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20));
+}
+
+TEST_CASE("SIGPIPE stops a render like SIGTERM: children stopped, temporaries removed") {
+    const fs::path d = fresh("pipe");
+    REQUIRE(runGeodome(kSmall + d.string()).code == 0);
+    const fs::path code = scratch() / "pipe.code", err = scratch() / "pipe.err";
+    // head takes the first progress line and goes; the next line meets a closed pipe.
+    const std::string cmd = "bash -c '" + std::string(GEODOME_CLI) + " render " + d.string() +
+                            " -j 2 2>" + err.string() +
+                            " | head -1 >/dev/null; echo ${PIPESTATUS[0]} >" + code.string() + "'";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    CHECK(slurp(code) == "141\n");
+    CHECK(lines(slurp(err)) == 1);
+    CHECK(slurp(err).find("interrupted by SIGPIPE") != std::string::npos);
+    CHECK(slurp(err).find("stopped the renders") != std::string::npos);
+    // No openscad goes on to drop an STL into a temporary folder later.
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    CHECK(!anyTemporaryIn(d));
+}
+
+TEST_CASE("any bytes in a path: a folder whose name is not UTF-8 builds, its manifest stays JSON") {
+    const fs::path d = fresh("lat\xe9");
+    const Run r = runGeodome(kSmall + "'" + d.string() + "'");
+    CHECK(r.code == 0);
+    const std::string text = slurp(d / "geodome.json");
+    const auto m = nlohmann::json::parse(text, nullptr, false);
+    REQUIRE(!m.is_discarded()); // nlohmann refuses JSON that is not UTF-8
+    CHECK(m["command"].get<std::string>().find("$'" + scratch().string() + "/lat\\xe9'") !=
+          std::string::npos);
+    CHECK(runGeodome("build --from '" + (d / "geodome.json").string() + "'").code == 0);
+    // A parts.csv name that is not UTF-8 is refused before any render.
+    write(d / "parts.csv", "scad,stl,kind,name,count\nhub_H1.scad,hub_\xff\xfe.stl,hub,H1,5\n");
+    const Run bad = runGeodome("render '" + d.string() + "'");
+    CHECK(bad.code == 2);
+    CHECK(bad.err.find("not UTF-8") != std::string::npos);
+    CHECK(bad.out.empty());
+}
+
+TEST_CASE("a full disk is exit 4 on every command, standard output included") {
+    for (const std::string& args :
+         {std::string("cutlist gd 3 0 --cut 5/8"), std::string("info gd 3 0 --cut 5/8"),
+          std::string("export gd 3 0 -f off"),
+          std::string("analyze gd 3 0 --cut 5/8 --section emt-1 --material steel --load self")}) {
+        const fs::path err = scratch() / "full.err", code = scratch() / "full.code";
+        const std::string cmd = std::string(GEODOME_CLI) + " " + args + " >/dev/full 2>" +
+                                err.string() + "; echo $? >" + code.string();
+        REQUIRE(std::system(cmd.c_str()) == 0);
+        INFO(args << ": " << slurp(err));
+        CHECK(slurp(code) == "4\n");
+        CHECK(lines(slurp(err)) == 1);
+        CHECK(slurp(err).find("cannot write to standard output: the disk is full") !=
+              std::string::npos);
+    }
+    if (::geteuid() != 0) {
+        MESSAGE("not root: the full file system cases need a tmpfs of their own, skipped");
+        return;
+    }
+    // A small file system of its own (a mount namespace, gone with the shell): a build that
+    // does not fit, then a render into a full one.
+    const fs::path log = scratch() / "full.log";
+    const std::string script = "set -u; m=$(mktemp -d); mount -t tmpfs -o size=256k tmpfs $m; "
+                               "G=" +
+                               std::string(GEODOME_CLI) + "; " + "$G " + kLarge +
+                               "$m/big 2>/dev/null; echo build=$?; "
+                               "umount $m; mount -t tmpfs -o size=4m tmpfs $m; "
+                               "$G " +
+                               kTiny +
+                               "$m/d >/dev/null; "
+                               "dd if=/dev/zero of=$m/fill bs=64k 2>/dev/null; "
+                               "$G render $m/d -j 1 >/dev/null; echo render=$?; "
+                               "ls -a $m/d | grep -c geodome-render; umount $m";
+    const std::string cmd = "unshare -m sh -c '" + script + "' > " + log.string() + " 2>&1";
+    std::system(cmd.c_str());
+    const std::string said = slurp(log);
+    INFO(said);
+    CHECK(said.find("build=4") != std::string::npos);
+    CHECK(said.find("render=4") != std::string::npos);
+    CHECK(said.find("\n0\n") != std::string::npos); // no temporary folder left
+}
+
+TEST_CASE("openscad runs confined: a .scad cannot read a file outside the folder") {
+    const fs::path d = fresh("import"), secret = scratch() / "private.stl";
+    REQUIRE(runGeodome(kTiny + d.string()).code == 0);
+    // A real solid, so that an unconfined openscad would render it into the folder.
+    write(secret, "solid s\nfacet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\n"
+                  "vertex 1 0 0\nendloop\nendfacet\nendsolid s\n");
+    std::ofstream(d / "hub_H1.scad", std::ios::app) << "import(\"" << secret.string() << "\");\n";
+    const Run r = runGeodome("render " + d.string());
+    CHECK(r.code == 5);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("hub_H1.scad") != std::string::npos);
+    CHECK(r.err.find(secret.string()) != std::string::npos);
+    CHECK(!anyTemporaryIn(d));
+    // --no-sandbox is the maker's own choice for a folder they trust: the import is read.
+    const Run open = runGeodome("render " + d.string() + " --no-sandbox");
+    CHECK(open.err.find("Can't open import file") == std::string::npos);
+    // Without bwrap, rendering refuses in one line that names the way out.
+    const fs::path bin = fresh("bin-no-bwrap");
+    fs::create_directories(bin);
+    fs::create_symlink("/usr/bin/openscad", bin / "openscad");
+    const Run none = runGeodome("render " + d.string(), "PATH=" + bin.string());
+    CHECK(none.code == 5);
+    CHECK(lines(none.err) == 1);
+    CHECK(none.err.find("--no-sandbox") != std::string::npos);
+}
+
+TEST_CASE("smaller ones: formulas in print-list.csv, a folder named '-', the interrupt line") {
+    // A part name that a spreadsheet would run as a formula is written as text.
+    const fs::path d = fresh("formula");
+    REQUIRE(runGeodome(kTiny + d.string()).code == 0);
+    std::string parts = slurp(d / "parts.csv");
+    const auto at = parts.find(",hub,H1,");
+    REQUIRE(at != std::string::npos);
+    parts.replace(at, 8, ",hub,=HYPERLINK(1),");
+    write(d / "parts.csv", parts);
+    REQUIRE(runGeodome("render " + d.string()).code == 0);
+    const std::string list = slurp(d / "print-list.csv");
+    CHECK(list.find(",'=HYPERLINK(1),") != std::string::npos);
+    CHECK(list.find(",=HYPERLINK") == std::string::npos);
+    // A folder called '-' is a folder, not an option to openscad.
+    const fs::path box = fresh("dash-box");
+    fs::create_directories(box);
+    const std::string inBox = "cd " + box.string() + " && ";
+    CHECK(runGeodome(kTiny + "-", inBox).code == 0);
+    const Run rendered = runGeodome("render -", inBox);
+    INFO(rendered.err);
+    CHECK(rendered.code == 0);
+    CHECK(fs::file_size(box / "-" / "hub_H1.stl") > 84);
+}
