@@ -449,7 +449,8 @@ TEST_CASE("an interrupted render stops its openscad children and removes their t
     // Engraved labels make each hub take seconds to render.
     REQUIRE(runGeodome("build gd 3 0 --cut 5/8 --radius 2m --labels -o " + d.string()).code == 0);
     const auto before = snapshot(d);
-    for (const auto& [which, code] : {std::pair{SIGTERM, 143}, {SIGINT, 130}, {SIGHUP, 129}}) {
+    for (const auto& [which, code] :
+         {std::pair{SIGTERM, 143}, {SIGINT, 130}, {SIGHUP, 129}, {SIGQUIT, 131}}) {
         const int sig = which;
         const auto [exit, message] = interruptRender(d, sig);
         const std::string err = message;
