@@ -167,7 +167,9 @@ TEST_CASE("build --from takes only the dome's and the parts' options from a mani
         {{"--section", "-o"}, "--section"},
         {{"extra"}, "extra"},
     };
-    for (const auto& [extra, names] : cases) {
+    for (const auto& item : cases) {
+        const std::vector<std::string>& extra = item.first;
+        const std::string& names = item.second;
         std::vector<std::string> args = base;
         args.insert(args.end(), extra.begin(), extra.end());
         setArguments(d, args);
@@ -417,7 +419,9 @@ TEST_CASE("numbers out of range, and the issue's crashes, are one line and exit 
         {"cutlist gd 3 0 --radius 2m --stock 1e300m", "--stock must be from"},
         {"build gd 3 0 --radius 2m --frame-sides 100000 -o " + d.string(), "--frame-sides"},
     };
-    for (const auto& [args, says] : cases) {
+    for (const auto& item : cases) {
+        const std::string& args = item.first;
+        const std::string& says = item.second;
         const Run r = runGeodome(args);
         INFO(args << ": " << r.err);
         CHECK(r.code == 2);

@@ -103,6 +103,21 @@ double parseLength(std::string_view text, Unit units, std::string_view what, Len
                                              ": got '" + std::string(text) + "'");
 }
 
+double parsePartLength(std::string_view text, Unit units, std::string_view what,
+                       LengthRange range) {
+    const double v = parseLength(text, Unit::Millimetre, what);
+    const bool bare = !text.empty() && text.find_first_of("abcdfghijklmnopqrstuvwxyzABCDFGHIJKLMNOPQRSTUVWXYZ") ==
+                                           std::string_view::npos;
+    if (bare && v != 0 && std::abs(v) < 0.1) {
+        throw Error(ErrorCode::InvalidInput,
+                    std::string(what) + " " + std::string(text) + " is read as " +
+                        std::string(text) + " mm (a bare part length is millimetres), which "
+                        "nothing can be cut to; for " + formatLength(v, Unit::Metre) +
+                        " write " + std::string(text) + "m, or give the millimetres");
+    }
+    return parseLength(bare ? std::string(text) + "mm" : std::string(text), units, what, range);
+}
+
 std::string formatLength(double value, Unit units) {
     Unit shown = units;
     if (units == Unit::Millimetre || units == Unit::Centimetre || units == Unit::Metre) {

@@ -32,6 +32,13 @@ struct LengthRange {
 /// parseLength, then the range: out of it throws Error(InvalidInput) naming the limits.
 double parseLength(std::string_view text, Unit units, std::string_view what, LengthRange range);
 
+/// A part's length (issue 22: one unit rule): a bare number is millimetres, whatever the
+/// output units, as --sheet and --section read it; a unit suffix says otherwise. Converted
+/// to `units` and checked against range. A bare number under 0.1 mm (not 0) is refused with
+/// both readings, since it was written in another unit ("--kerf 0.003": 3 mm was meant).
+double parsePartLength(std::string_view text, Unit units, std::string_view what,
+                       LengthRange range);
+
 /// A length in `units` for a message, to 4 significant digits with its unit: "6.181 m",
 /// "10 mm" (metric lengths under a metre in mm), "96 in".
 std::string formatLength(double value, Unit units);
