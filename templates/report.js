@@ -136,8 +136,9 @@
   function describe(u) {
     if (u.kind === "strut") {
       const t = data.strutTypes[u.type], s = data.struts[u.index];
-      return "strut " + t.name + ": " + t.count + " of this type, " + t.length.toFixed(4) + " " +
-        data.units + " hub to hub (" + t.role + "), between hubs " + s[0] + " and " + s[1];
+      return "strut " + t.name + ": " + t.count + " of this type, cut to " +
+        t.cutLength.toFixed(4) + " " + data.units + " (" + t.length.toFixed(4) +
+        " hub to hub, " + t.role + "), between hubs " + s[0] + " and " + s[1];
     }
     if (u.kind === "hub") {
       const t = data.hubTypes[u.type];

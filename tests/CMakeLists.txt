@@ -59,3 +59,7 @@ geodome_test(test_trust test_trust.cpp)
 add_dependencies(test_trust geodome geodome_test_swapper)
 target_compile_definitions(test_trust PRIVATE
   GEODOME_SWAPPER="$<TARGET_FILE:geodome_test_swapper>")
+# Issue 22: every file of a folder, and info and cutlist with the same options, give the
+# same dome.
+add_test(NAME test_agree COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/agree.py
+  $<TARGET_FILE:geodome> ${CMAKE_CURRENT_BINARY_DIR}/agree)

@@ -160,14 +160,14 @@ TEST_CASE("cutlist: the 3V 5/8 dome of the issue, in metres from the radius's un
 
 TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
     const std::string cases[] = {
-        "gd 3 0 --cut 5/8 --stock 6 --kerf 0.003 --panel-thickness 0.012",
+        "gd 3 0 --cut 5/8 --stock 6 --kerf 3mm --panel-thickness 12mm",
         "gd 2 0",
         "gp 2 1 --cut 1/2 --radius 1200mm",
         "gp 3 0 --dual centroid",
-        "gd 5 2 --cut 0.5 --up face --flat-base --units ft",
-        "gd 2 2 --cut 3/8 --up edge --hub-offset 0.01 --overlap 0.02",
+        "gd 5 2 --cut 0.5 --up face --flat-base --radius 8ft --units ft",
+        "gd 2 2 --cut 3/8 --up edge --hub-offset 10mm --overlap 20mm",
         "gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m",
-        "gp 2 1 --cut 1/2 --riser 0.2 --riser-bracing none",
+        "gp 2 1 --cut 1/2 --riser 0.2 --riser-bracing none --strut-diameter 10mm",
     };
     std::string files;
     int i = 0;
@@ -241,8 +241,10 @@ TEST_CASE("messages a maker can act on") {
     CHECK(unknown.err.find("export, info, cutlist, build, render") != std::string::npos);
 
     // Lengths carry units and four digits. The longest strut of a 3V 5/8 dome of radius 2 m
-    // is C, chord factor 0.41241 (the published table): 824.8 mm.
-    const Run stock = runGeodome("info gd 3 0 --cut 5/8 --radius 2m --units m --stock 10mm");
+    // is C, chord factor 0.41241 (the published table): 824.8 mm, cut to its full chord by
+    // plate hubs with no hub offset.
+    const Run stock = runGeodome(
+        "info gd 3 0 --cut 5/8 --radius 2m --units m --stock 10mm --hub-style plate");
     CHECK(stock.code == 2);
     CHECK(stock.err.find("--stock 10 mm is shorter than the longest strut plus kerf (824.8 mm)") !=
           std::string::npos);
@@ -347,4 +349,56 @@ TEST_CASE("export with dome options writes the dome as built, its parts named by
     CHECK(!sphere.contains("edges"));
     // A bad dome option is refused like any other.
     checkRejected("export gd 3 0 --cut 2 --format off", 2, "--cut must be a fraction");
+}
+
+TEST_CASE("one unit rule: a bare part length is millimetres, whatever the radius's unit") {
+    // Issue 22: --socket-depth 30 on a 2 m dome was 30 m. Read by hand: 30 mm, 0.3 mm, 3 mm.
+    const fs::path dir = scratch() / "units";
+    fs::remove_all(dir);
+    const Run r = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --socket-depth 30 --clearance "
+                             "0.3 --wall 3 --strut-diameter 21.3 -o " +
+                             dir.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const std::string data = slurp(dir / "dome_data.scad");
+    CHECK(data.find("socket_depth = 30.0;") != std::string::npos);
+    CHECK(data.find("clearance = 0.3;") != std::string::npos);
+    CHECK(data.find("wall = 3.0;") != std::string::npos);
+    CHECK(data.find("strut_diameter = 21.3;") != std::string::npos);
+    // The radius, --riser and --door stay in the output units (metres here), and a unit
+    // always says what it says: 1.2in is 30.48 mm.
+    const fs::path inches = scratch() / "units-in";
+    fs::remove_all(inches);
+    REQUIRE(runGeodome("build gd 3 0 --cut 5/8 --radius 2 --socket-depth 1.2in -o " +
+                       inches.string())
+                .code == 0);
+    const std::string inData = slurp(inches / "dome_data.scad");
+    const auto depth = inData.find("socket_depth = ");
+    REQUIRE(depth != std::string::npos);
+    CHECK(std::stod(inData.substr(depth + 15)) == doctest::Approx(30.48).epsilon(1e-12));
+    // Off by a factor of 1000: refused, with both readings. 30 m is past every socket; 3 m
+    // is a possible socket, but not on a dome of radius 2 m.
+    const Run huge = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --socket-depth 30m -o " +
+                                (scratch() / "units-big").string());
+    CHECK(huge.code == 2);
+    CHECK(lines(huge.err) == 1);
+    CHECK(huge.err.find("--socket-depth must be from 0.1 mm to 10 m: got '30m'") !=
+          std::string::npos);
+    CHECK(huge.err.find("--socket-depth 30 (30 mm") != std::string::npos);
+    const Run big = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --socket-depth 3m -o " +
+                               (scratch() / "units-big").string());
+    CHECK(big.code == 2);
+    CHECK(lines(big.err) == 1);
+    CHECK(big.err.find("--socket-depth 3 m is larger than the dome's radius (2 m)") !=
+          std::string::npos);
+    CHECK(big.err.find("3 mm") != std::string::npos);
+    const Run small = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 2m --kerf 0.003");
+    CHECK(small.code == 2);
+    CHECK(lines(small.err) == 1);
+    CHECK(small.err.find("--kerf 0.003 is read as 0.003 mm") != std::string::npos);
+    CHECK(small.err.find("3 mm") != std::string::npos);
+    CHECK(!fs::exists(scratch() / "units-big"));
+    // --clearance and --wall blame themselves, not --strut-diameter.
+    const Run wall = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 2m --wall 5m");
+    CHECK(wall.err.find("--wall") == wall.err.find("geodome: error: ") + 16);
 }

@@ -91,7 +91,7 @@ void runAnalyze(const AnalyzeArgs& a) {
     const auto [sw, sh] = parseSheet(a.sheet.empty() ? "600x400" : a.sheet, units);
     const Polyhedron p = a.poly.build(units);
     const Dome dome = makeDome(p, a.fab.dome(units));
-    const CutList cl = makeCutList(dome, a.fab.fabrication(units));
+    const CutList cl = makeCutList(dome, a.fab.fabrication(units, dome));
     const Analysis r = analyze(dome, cl, options, cases);
     const CutListView dv{dome, cl, units};
     const AnalysisView view{dv, r.model, r.options, r.cases};

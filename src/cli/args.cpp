@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fmt/format.h>
 #include <string_view>
+#include <tuple>
 
 namespace geodome::cli {
 namespace {
@@ -209,15 +210,31 @@ void FabricationArgs::addTo(CLI::App* cmd) {
                     "output units: mm, cm, m, in, ft (default: the radius's unit, else m)")
         ->option_text("mm|cm|m|in|ft");
     shape.addTo(cmd);
-    cmd->add_option("--hub-offset", hubOffset, "length taken off each strut end")
+    hubStyleOption = cmd->add_option("--hub-style", hubStyle,
+                                     "socket (printed sockets, which set where each strut "
+                                     "ends) or plate (bolted plates, flattened conduit: "
+                                     "--hub-offset sets it); a --hub-offset alone means plate")
+                         ->option_text("socket|plate")
+                         ->capture_default_str();
+    cmd->add_option("--strut-diameter", strutDiameter,
+                    "outer diameter of the struts (a bare number is mm)")
         ->capture_default_str();
-    cmd->add_option("--overlap", overlap, "length added at each strut end (flattened conduit)")
+    cmd->add_option("--clearance", clearance, "added to each socket's radius (mm if bare)")
+        ->capture_default_str();
+    cmd->add_option("--wall", wall, "socket wall thickness (mm if bare)")->capture_default_str();
+    cmd->add_option("--hub-offset", hubOffset,
+                    "plate hubs: length taken off each strut end (mm if bare)")
+        ->capture_default_str();
+    cmd->add_option("--overlap", overlap,
+                    "length added at each strut end, flattened conduit (mm if bare)")
         ->capture_default_str();
     cmd->add_option("--panel-thickness", panelThickness,
-                    "panel thickness, for edge bevels and inner outlines")
+                    "panel thickness, for edge bevels and inner outlines (mm if bare)")
         ->capture_default_str();
-    cmd->add_option("--stock", stock, "stock length to plan strut cuts from");
-    cmd->add_option("--kerf", kerf, "saw kerf per cut")->capture_default_str();
+    cmd->add_option("--stock", stock,
+                    "stock length to plan strut cuts from (in the output units if bare, like "
+                    "the radius)");
+    cmd->add_option("--kerf", kerf, "saw kerf per cut (mm if bare)")->capture_default_str();
 }
 
 Unit FabricationArgs::outputUnits(const PolyhedronArgs& poly) const {
@@ -232,16 +249,85 @@ Unit FabricationArgs::outputUnits(const PolyhedronArgs& poly) const {
     return *u;
 }
 
-FabricationOptions FabricationArgs::fabrication(Unit u) const {
+bool FabricationArgs::plateHubs() const {
+    const bool explicitStyle = hubStyleOption && hubStyleOption->count() > 0;
+    return explicitStyle ? hubStyle == "plate" : hubOffset != "0";
+}
+
+void checkPartScale(const char* what, const std::string& typed, double value, double radius,
+                    Unit u) {
+    if (value <= radius) {
+        return;
+    }
+    const auto at = typed.find_first_not_of("0123456789.+-eE");
+    const std::string number = typed.substr(0, at);
+    throw Error(ErrorCode::InvalidInput,
+                std::string(what) + " " + formatLength(value, u) +
+                    " is larger than the dome's radius (" + formatLength(radius, u) +
+                    "): nothing can be built with it; " + what + " " + number + " (" + number +
+                    " mm: a bare part length is millimetres) may be what was meant");
+}
+
+FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOptions* scad) const {
     FabricationOptions o;
-    o.hubOffset = parseLength(hubOffset, u, "--hub-offset", ranges::kStrutEnd);
-    o.overlap = parseLength(overlap, u, "--overlap", ranges::kStrutEnd);
-    o.panelThickness = parseLength(panelThickness, u, "--panel-thickness", ranges::kPanel);
+    o.hubOffset = parsePartLength(hubOffset, u, "--hub-offset", ranges::kStrutEnd);
+    o.overlap = parsePartLength(overlap, u, "--overlap", ranges::kStrutEnd);
+    o.panelThickness = parsePartLength(panelThickness, u, "--panel-thickness", ranges::kPanel);
     if (!stock.empty()) {
         o.stock = parseLength(stock, u, "--stock", ranges::kStock);
     }
-    o.kerf = parseLength(kerf, u, "--kerf", ranges::kKerf);
+    o.kerf = parsePartLength(kerf, u, "--kerf", ranges::kKerf);
     o.units = u;
+    if (hubStyle != "socket" && hubStyle != "plate") {
+        throw Error(ErrorCode::InvalidInput,
+                    "--hub-style must be socket or plate: got '" + hubStyle + "'");
+    }
+    ScadOptions so;
+    so.strutDiameter = parsePartLength(strutDiameter, u, "--strut-diameter", ranges::kStrut);
+    so.clearance = parsePartLength(clearance, u, "--clearance", ranges::kFit);
+    so.wall = parsePartLength(wall, u, "--wall", ranges::kWall);
+    so.plateHubs = plateHubs();
+    so.panelThickness = o.panelThickness;
+    const double radius = dome.sphere.radius;
+    for (const auto& [what, typed, value] :
+         {std::tuple{"--strut-diameter", strutDiameter, so.strutDiameter},
+          {"--clearance", clearance, so.clearance},
+          {"--wall", wall, so.wall},
+          {"--hub-offset", hubOffset, o.hubOffset},
+          {"--overlap", overlap, o.overlap},
+          {"--panel-thickness", panelThickness, o.panelThickness},
+          {"--kerf", kerf, o.kerf}}) {
+        checkPartScale(what, typed, value, radius, u);
+    }
+    if (!so.plateHubs) {
+        if (o.hubOffset > 0) {
+            throw Error(ErrorCode::InvalidInput, "--hub-offset does not apply to socket hubs, "
+                                                 "whose sockets set it; use --hub-style plate");
+        }
+        o.hubOffset = socketHubOffset(dome, so);
+        const double limit = largestSocketStrutDiameter(dome, so, o.overlap);
+        if (so.strutDiameter >= limit) {
+            double widest = limit; // rounded down to 4 digits, so the number shown fits
+            if (widest > 0) {
+                const double step = std::pow(10.0, std::floor(std::log10(widest)) - 3);
+                widest = std::floor(widest / step) * step;
+            }
+            throw Error(ErrorCode::InvalidInput,
+                        "--strut-diameter " + formatLength(so.strutDiameter, u) +
+                            " is too thick for this dome's socket hubs: the shortest strut would "
+                            "have no length left between them; " +
+                            (widest > 0 ? "at most " + formatLength(widest, u) + " fits"
+                                        : "no diameter fits with this --wall and --clearance") +
+                            " (or use a larger --radius)");
+        }
+    }
+    if (scad) {
+        scad->strutDiameter = so.strutDiameter;
+        scad->clearance = so.clearance;
+        scad->wall = so.wall;
+        scad->plateHubs = so.plateHubs;
+        scad->panelThickness = so.panelThickness;
+    }
     return o;
 }
 

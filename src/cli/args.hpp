@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/core.hpp"
+#include "emit/scad_project.hpp"
 #include "fab/fab.hpp"
 #include "openscad_runner.hpp"
 #include "parse.hpp"
@@ -76,15 +77,29 @@ struct DomeArgs {
     bool given() const;
 };
 
-/// What the cut list takes beyond the polyhedron.
+/// What the cut list takes beyond the polyhedron, the same for info, cutlist, analyze and
+/// build, so that every file of a folder and `info` with the same options give the same cut
+/// lengths and panel types (issue 22): the hubs (socket hubs, the default, set the hub
+/// offset from their own angles and the strut's diameter, clearance and wall; plate hubs
+/// take --hub-offset, and a --hub-offset alone means plate hubs), 3 mm panels by default.
+/// A bare part length is millimetres (parsePartLength); the radius, --riser, --door and
+/// --stock are in the output units.
 struct FabricationArgs {
     DomeArgs shape;
-    std::string units, hubOffset = "0", overlap = "0", panelThickness = "0", stock, kerf = "0";
+    std::string units, hubOffset = "0", overlap = "0", panelThickness = "3mm", stock, kerf = "0",
+                       strutDiameter = "21.3mm", clearance = "0.3mm", wall = "3mm",
+                       hubStyle = "socket";
+    CLI::Option* hubStyleOption = nullptr;
 
     void addTo(CLI::App* cmd);
     Unit outputUnits(const PolyhedronArgs& poly) const;
     DomeOptions dome(Unit u) const { return shape.options(u); }
-    FabricationOptions fabrication(Unit u) const;
+    bool plateHubs() const;
+    /// The cut list's options for this dome, with the hub offset its hubs set; the socket
+    /// sizes (diameter, clearance, wall, plate or socket) go into scad if given. Throws
+    /// Error(InvalidInput) for a strut too thick for its hubs, or a part length larger than
+    /// the dome (both readings of it named).
+    FabricationOptions fabrication(Unit u, const Dome& dome, ScadOptions* scad = nullptr) const;
 };
 
 /// -j and --openscad, for the commands that render.
@@ -121,6 +136,11 @@ struct Analysis {
 };
 Analysis analyze(const Dome& dome, const CutList& cutList, const AnalysisOptions& options,
                  const std::vector<LoadCase>& cases);
+
+/// A part length that no dome of this radius can hold (a 30 m socket on a 2 m dome):
+/// refused with exit 2, naming the reading a bare number would have had (millimetres).
+void checkPartScale(const char* what, const std::string& typed, double value, double radius,
+                    Unit units);
 
 Command addExportCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);

@@ -30,8 +30,7 @@ constexpr std::size_t kAutoNetSheets = 20; // --net auto writes a net on at most
 struct BuildArgs {
     PolyhedronArgs poly;
     FabricationArgs fab;
-    std::string strutDiameter = "21.3mm", clearance = "0.3mm", socketDepth = "30mm", wall = "3mm",
-                boltHole = "0", core = "sphere", hubStyle = "socket", out, sheet, margin = "10mm",
+    std::string socketDepth = "30mm", boltHole = "0", core = "sphere", out, sheet, margin = "10mm",
                 gap = "3mm", tabHeight = "6mm", minTab = "4mm", net = "auto", supportFree = "on";
     std::string from; // a manifest to rebuild from
     bool labels = false, stl = false, tabs = false, force = false;
@@ -50,15 +49,11 @@ struct BuildArgs {
                       "write");
         fab.addTo(cmd);
         analysis.addTo(cmd, false);
-        cmd->add_option("--strut-diameter", strutDiameter, "outer diameter of the struts")
+        cmd->add_option("--socket-depth", socketDepth,
+                        "how far a strut goes into its socket (mm if bare)")
             ->capture_default_str();
-        cmd->add_option("--clearance", clearance, "added to each socket's radius")
-            ->capture_default_str();
-        cmd->add_option("--socket-depth", socketDepth, "how far a strut goes into its socket")
-            ->capture_default_str();
-        cmd->add_option("--wall", wall, "socket wall thickness")->capture_default_str();
         cmd->add_option("--bolt-hole", boltHole,
-                        "diameter of a bolt hole across each socket; 0 for none")
+                        "diameter of a bolt hole across each socket; 0 for none (mm if bare)")
             ->capture_default_str();
         cmd->add_option("--core", core, "hub core: sphere or cylinder")
             ->option_text("sphere|cylinder")
@@ -72,11 +67,6 @@ struct BuildArgs {
             ->capture_default_str();
         cmd->add_flag("--labels", labels,
                       "engrave hub and strut names on the hubs (slower to render)");
-        cmd->add_option("--hub-style", hubStyle,
-                        "socket (printed sockets) or plate (bolted plates, "
-                        "flattened conduit)")
-            ->option_text("socket|plate")
-            ->capture_default_str();
         cmd->add_option("--frame-sides", frameSides, "sides of each strut in the fused frame")
             ->check(CLI::Range(3, 256))
             ->capture_default_str();
@@ -86,11 +76,13 @@ struct BuildArgs {
         cmd->add_option("--sheet", sheet,
                         "sheet size WxH for panel sheets and nets, in mm unless a unit "
                         "follows: 600x400, 24x12in (default 600x400)");
-        cmd->add_option("--margin", margin, "no cut nearer the sheet's edge than this")
+        cmd->add_option("--margin", margin, "no cut nearer the sheet's edge than this (mm if bare)")
             ->capture_default_str();
-        cmd->add_option("--gap", gap, "space between panels on a sheet")->capture_default_str();
+        cmd->add_option("--gap", gap, "space between panels on a sheet (mm if bare)")
+            ->capture_default_str();
         cmd->add_flag("--tabs", tabs, "glue tabs on the net");
-        cmd->add_option("--tab-height", tabHeight, "a glue tab's height where there is room")
+        cmd->add_option("--tab-height", tabHeight,
+                        "a glue tab's height where there is room (mm if bare)")
             ->capture_default_str();
         cmd->add_option("--min-tab", minTab,
                         "no glue tab is lower: where one has no room, the net is cut apart "
@@ -207,11 +199,8 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     }
     const Unit units = b.fab.outputUnits(b.poly);
     ScadOptions so;
-    so.strutDiameter = parseLength(b.strutDiameter, units, "--strut-diameter", ranges::kStrut);
-    so.clearance = parseLength(b.clearance, units, "--clearance", ranges::kFit);
-    so.socketDepth = parseLength(b.socketDepth, units, "--socket-depth", ranges::kStrut);
-    so.wall = parseLength(b.wall, units, "--wall", ranges::kWall);
-    so.boltHole = parseLength(b.boltHole, units, "--bolt-hole", ranges::kFit);
+    so.socketDepth = parsePartLength(b.socketDepth, units, "--socket-depth", ranges::kStrut);
+    so.boltHole = parsePartLength(b.boltHole, units, "--bolt-hole", ranges::kFit);
     so.labels = b.labels;
     if (b.supportFree != "on" && b.supportFree != "off") {
         throw Error(ErrorCode::InvalidInput,
@@ -223,30 +212,22 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                     "--core must be sphere or cylinder: got '" + b.core + "'");
     }
     so.cylinderCore = b.core == "cylinder";
-    if (b.hubStyle != "socket" && b.hubStyle != "plate") {
-        throw Error(ErrorCode::InvalidInput,
-                    "--hub-style must be socket or plate: got '" + b.hubStyle + "'");
-    }
-    so.plateHubs = b.hubStyle == "plate";
     so.frameSides = b.frameSides;
     so.nodeFactor = b.nodeSize;
-    FabricationOptions fo = b.fab.fabrication(units);
-    so.panelThickness =
-        fo.panelThickness > 0 ? fo.panelThickness : parseLength("3mm", units, "--panel-thickness");
-    fo.panelThickness = so.panelThickness;
+    const double kerf = parsePartLength(b.fab.kerf, units, "--kerf", ranges::kKerf);
     SheetOptions sheet;
     const auto [sw, sh] = parseSheet(b.sheet.empty() ? "600x400" : b.sheet, units);
     sheet.width = sw;
     sheet.height = sh;
-    sheet.margin = parseLength(b.margin, units, "--margin", ranges::kSheetSpace);
-    sheet.gap = parseLength(b.gap, units, "--gap", ranges::kSheetSpace);
-    sheet.kerf = fo.kerf;
+    sheet.margin = parsePartLength(b.margin, units, "--margin", ranges::kSheetSpace);
+    sheet.gap = parsePartLength(b.gap, units, "--gap", ranges::kSheetSpace);
+    sheet.kerf = kerf;
     sheet.units = units;
     NetOptions netOptions;
     netOptions.sheet = sheet;
     netOptions.tabs = b.tabs;
-    netOptions.tabHeight = parseLength(b.tabHeight, units, "--tab-height", ranges::kTab);
-    netOptions.minTabHeight = parseLength(b.minTab, units, "--min-tab", ranges::kTab);
+    netOptions.tabHeight = parsePartLength(b.tabHeight, units, "--tab-height", ranges::kTab);
+    netOptions.minTabHeight = parsePartLength(b.minTab, units, "--min-tab", ranges::kTab);
     if (!(netOptions.tabHeight > 0)) {
         throw Error(ErrorCode::InvalidInput, "--tab-height must be a length > 0");
     }
@@ -282,28 +263,10 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
 
     const Polyhedron p = b.poly.build(units);
     const Dome dome = makeDome(p, b.fab.dome(units));
-    if (!so.plateHubs) {
-        if (fo.hubOffset > 0) {
-            throw Error(ErrorCode::InvalidInput, "--hub-offset does not apply to socket hubs, "
-                                                 "whose sockets set it; use --hub-style plate");
-        }
-        fo.hubOffset = socketHubOffset(dome, so);
-        const double limit = largestSocketStrutDiameter(dome, so, fo.overlap);
-        if (so.strutDiameter >= limit) {
-            double widest = limit; // rounded down to 4 digits, so the number shown fits
-            if (widest > 0) {
-                const double step = std::pow(10.0, std::floor(std::log10(widest)) - 3);
-                widest = std::floor(widest / step) * step;
-            }
-            throw Error(ErrorCode::InvalidInput,
-                        "--strut-diameter " + formatLength(so.strutDiameter, units) +
-                            " is too thick for this dome's socket hubs: the shortest strut would "
-                            "have no length left between them; " +
-                            (widest > 0 ? "at most " + formatLength(widest, units) + " fits"
-                                        : "no diameter fits with this --wall and --clearance") +
-                            " (or use a larger --radius)");
-        }
-    }
+    // The cut list's options, as info and cutlist make them: the hubs set the hub offset.
+    const FabricationOptions fo = b.fab.fabrication(units, dome, &so);
+    checkPartScale("--socket-depth", b.socketDepth, so.socketDepth, p.radius, units);
+    checkPartScale("--bolt-hole", b.boltHole, so.boltHole, p.radius, units);
     const CutList cl = makeCutList(dome, fo);
     const CutListView view{dome, cl, units};
     const ScadProject project = makeScadProject(view, so);

@@ -17,7 +17,7 @@ void runCutlist(const CutlistArgs& a) {
     const Unit units = a.fab.outputUnits(a.poly);
     const Polyhedron p = a.poly.build(units);
     const Dome dome = makeDome(p, a.fab.dome(units));
-    const CutList cl = makeCutList(dome, a.fab.fabrication(units));
+    const CutList cl = makeCutList(dome, a.fab.fabrication(units, dome));
     writeOutput(a.out, cutListJson({dome, cl, units}).dump(2) + "\n");
 }
 

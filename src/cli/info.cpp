@@ -71,7 +71,7 @@ void runInfo(const InfoArgs& a) {
     const Unit units = a.fab.outputUnits(a.poly);
     const Polyhedron p = a.poly.build(units);
     const Dome dome = makeDome(p, a.fab.dome(units));
-    const CutList cl = makeCutList(dome, a.fab.fabrication(units));
+    const CutList cl = makeCutList(dome, a.fab.fabrication(units, dome));
     const CutListView view{dome, cl, units};
     if (!a.csvDir.empty()) {
         writeCsvFiles(a.csvDir, view);

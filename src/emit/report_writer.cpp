@@ -283,6 +283,7 @@ std::string reportHtml(const ReportView& r) {
         st.push_back({{"name", cl.struts[t].name},
                       {"count", cl.struts[t].count},
                       {"length", cl.struts[t].length},
+                      {"cutLength", cl.struts[t].cutLength},
                       {"role", strutRoleName(cl.struts[t].role)},
                       {"colour", reportColour(t)}});
     }

@@ -106,16 +106,36 @@ double parseLength(std::string_view text, Unit units, std::string_view what, Len
 double parsePartLength(std::string_view text, Unit units, std::string_view what,
                        LengthRange range) {
     const double v = parseLength(text, Unit::Millimetre, what);
-    const bool bare = !text.empty() && text.find_first_of("abcdfghijklmnopqrstuvwxyzABCDFGHIJKLMNOPQRSTUVWXYZ") ==
-                                           std::string_view::npos;
+    const bool bare =
+        !text.empty() && text.find_first_of("abcdfghijklmnopqrstuvwxyzABCDFGHIJKLMNOPQRSTUVWXYZ") ==
+                             std::string_view::npos;
     if (bare && v != 0 && std::abs(v) < 0.1) {
-        throw Error(ErrorCode::InvalidInput,
-                    std::string(what) + " " + std::string(text) + " is read as " +
-                        std::string(text) + " mm (a bare part length is millimetres), which "
-                        "nothing can be cut to; for " + formatLength(v, Unit::Metre) +
-                        " write " + std::string(text) + "m, or give the millimetres");
+        throw Error(ErrorCode::InvalidInput, std::string(what) + " " + std::string(text) +
+                                                 " is read as " + std::string(text) +
+                                                 " mm (a bare part length is millimetres), which "
+                                                 "nothing can be cut to; for " +
+                                                 formatLength(v, Unit::Metre) + " write " +
+                                                 std::string(text) + "m, or give the millimetres");
     }
-    return parseLength(bare ? std::string(text) + "mm" : std::string(text), units, what, range);
+    if (bare) {
+        return parseLength(std::string(text) + "mm", units, what, range);
+    }
+    try {
+        return parseLength(text, units, what, range);
+    } catch (const Error& e) {
+        // "--socket-depth 30m" out of range, where "30" (millimetres) is in it: say so.
+        const std::string number(text.substr(0, text.find_first_not_of("0123456789.+-eE")));
+        double mm = 0;
+        const auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), mm);
+        if (ec == std::errc() && ptr == number.data() + number.size() && mm >= range.least &&
+            mm <= range.most) {
+            throw Error(ErrorCode::InvalidInput,
+                        std::string(e.what()) + "; " + std::string(what) + " " + number + " (" +
+                            number + " mm: a bare part length is millimetres) may be what was "
+                                     "meant");
+        }
+        throw;
+    }
 }
 
 std::string formatLength(double value, Unit units) {

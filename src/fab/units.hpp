@@ -36,8 +36,7 @@ double parseLength(std::string_view text, Unit units, std::string_view what, Len
 /// output units, as --sheet and --section read it; a unit suffix says otherwise. Converted
 /// to `units` and checked against range. A bare number under 0.1 mm (not 0) is refused with
 /// both readings, since it was written in another unit ("--kerf 0.003": 3 mm was meant).
-double parsePartLength(std::string_view text, Unit units, std::string_view what,
-                       LengthRange range);
+double parsePartLength(std::string_view text, Unit units, std::string_view what, LengthRange range);
 
 /// A length in `units` for a message, to 4 significant digits with its unit: "6.181 m",
 /// "10 mm" (metric lengths under a metre in mm), "96 in".

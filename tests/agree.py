@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""Every file of a build folder describes the same dome (issue 22).
+
+For each example dome and a walk-in greenhouse: `build` into a folder, `cutlist` and
+`info --csv` with the same dome and part options, then every number that stands in more than
+one place is compared: the cut list against the cutlist command's (byte for byte), the CSVs,
+parts.csv, dome_data.scad, the report page's data, dome.glb's names, the schematic's labels,
+info's own summary and, where there is one, analysis.json.
+
+    agree.py GEODOME SCRATCH
+"""
+import json
+import re
+import shutil
+import struct
+import subprocess
+import sys
+from pathlib import Path
+
+GEODOME, SCRATCH = sys.argv[1], Path(sys.argv[2])
+
+# (name, the dome's and the parts' options, build's own options)
+DOMES = [
+    ("hub-dome-3v", "gd 3 0 --cut 5/8 --radius 2m --strut-diameter 21.3mm", ""),
+    ("lamp-gp21", "gp 2 1 --radius 150mm --strut-diameter 4mm --panel-thickness 3mm --kerf 0.15mm",
+     "--tabs"),
+    ("paper-gd52", "gd 5 2 --radius 120mm --strut-diameter 2mm", "--sheet 8.5x11in --tabs"),
+    ("plate-conduit", "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --stock 3m --kerf 3mm",
+     "--bolt-hole 6mm"),
+    ("shelter", "gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m --strut-diameter 29.54mm",
+     "--section emt-1 --material steel --load self+snow=1kPa"),
+    ("greenhouse", "gd 4 0 --cut 5/8 --radius 3m --riser 0.8m --door 2m", ""),
+]
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+
+
+def run(args):
+    r = subprocess.run([GEODOME] + args.split(), capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"geodome {args}: exit {r.returncode}: {r.stderr.strip()}")
+    return r.stdout
+
+
+def close(a, b, rel=1e-6):
+    return abs(a - b) <= rel * max(1.0, abs(a), abs(b))
+
+
+def csv_rows(path):
+    lines = path.read_text().splitlines()
+    head = lines[0].split(",")
+    return [dict(zip(head, line.split(","))) for line in lines[1:]]
+
+
+for name, dome, extra in DOMES:
+    where = SCRATCH / name
+    shutil.rmtree(where, ignore_errors=True)
+    build, csvs = where / "build", where / "csv"
+    run(f"build {dome} {extra} -o {build}")
+    info = run(f"info {dome} --csv {csvs}")
+    cut_cmd = run(f"cutlist {dome}")
+    cutlist_text = (build / "cutlist.json").read_text()
+    j = json.loads(cutlist_text)
+    tag = lambda what: f"{name}: {what}"
+
+    # The cut list: build's and the cutlist command's are one.
+    check(cutlist_text == cut_cmd, tag("cutlist.json differs from `geodome cutlist`"))
+    struts = {s["type"]: s for s in j["struts"]}
+    hubs = {h["type"]: h for h in j["hubs"]}
+    panels = {p["type"]: p for p in j["panels"]}
+
+    # struts.csv: type, count, length and cut length of each strut.
+    seen = set()
+    for row in csv_rows(csvs / "struts.csv"):
+        s = struts.get(row["type"])
+        check(s is not None, tag(f"struts.csv has {row['type']}, the cut list has not"))
+        if s is None:
+            continue
+        seen.add(row["type"])
+        check(int(row["count"]) == s["count"], tag(f"strut {row['type']} count"))
+        check(close(float(row["length"]), s["length"]), tag(f"strut {row['type']} length"))
+        check(close(float(row["cut_length"]), s["cutLength"]),
+              tag(f"strut {row['type']} cut length: {row['cut_length']} in struts.csv, "
+                  f"{s['cutLength']} in cutlist.json"))
+    check(seen == set(struts), tag("struts.csv and cutlist.json list other strut types"))
+
+    # hubs.csv: a row per socket; type, valence, count, base, ground, door.
+    by_hub = {}
+    for row in csv_rows(csvs / "hubs.csv"):
+        by_hub.setdefault(row["type"], []).append(row)
+    check(set(by_hub) == set(hubs), tag("hubs.csv and cutlist.json list other hub types"))
+    for t, rows in by_hub.items():
+        h = hubs.get(t, {})
+        check(len(rows) == h.get("valence"), tag(f"hub {t}: sockets"))
+        check(int(rows[0]["count"]) == h.get("count"), tag(f"hub {t}: count"))
+        for key in ("base", "ground", "door"):
+            check((rows[0][key] == "yes") == bool(h.get(key)), tag(f"hub {t}: {key}"))
+        check([r["strut"] for r in rows] == [x["strut"] for x in h.get("struts", [])],
+              tag(f"hub {t}: its struts"))
+
+    # panels.csv: a row per edge; type, sides, count.
+    by_panel = {}
+    for row in csv_rows(csvs / "panels.csv"):
+        by_panel.setdefault(row["type"], []).append(row)
+    check(set(by_panel) == set(panels), tag("panels.csv and cutlist.json list other panel types"))
+    for t, rows in by_panel.items():
+        p = panels.get(t, {})
+        check(len(rows) == p.get("sides") and int(rows[0]["count"]) == p.get("count"),
+              tag(f"panel {t}: sides or count"))
+
+    # footing.csv: the same file from info and from build.
+    if (build / "footing.csv").exists():
+        check((build / "footing.csv").read_text() == (csvs / "footing.csv").read_text(),
+              tag("footing.csv differs between info and build"))
+
+    # info's summary line: "N struts, M hubs, K panels".
+    m = re.search(r"(\d+) struts, (\d+) hubs, (\d+) panels", info)
+    check(m is not None, tag("info prints no count line"))
+    if m:
+        check([int(g) for g in m.groups()] ==
+              [j["counts"]["struts"], j["counts"]["hubs"], j["counts"]["panels"]],
+              tag(f"info's counts {m.groups()} against the cut list's {j['counts']}"))
+
+    # parts.csv: a part per hub and panel type, with its count (struts are cut, not printed).
+    parts = {(r["kind"], r["name"]): int(r["count"]) for r in csv_rows(build / "parts.csv")}
+    check(sum(1 for k in parts if k[0] == "strut") == 0, tag("parts.csv lists a strut to print"))
+    for kind, types in (("hub", hubs), ("panel", panels)):
+        for t, x in types.items():
+            if kind == "panel" and x.get("door"):
+                continue
+            check(parts.get((kind, t)) == x["count"], tag(f"parts.csv: {kind} {t}"))
+
+    # dome_data.scad: each strut type's chord in mm, each hub type's count.
+    scad = (build / "dome_data.scad").read_text()
+    mm = {"mm": 1, "cm": 10, "m": 1000, "in": 25.4, "ft": 304.8}[j["units"]]
+    chords = dict(re.findall(r'\["([A-Z]+)",([0-9.e+-]+)\]', scad.split("strut_types = ")[1]
+                             .split(";")[0]))
+    check(set(chords) == set(struts), tag("dome_data.scad's strut types"))
+    for t, c in chords.items():
+        check(close(float(c), struts[t]["length"] * mm), tag(f"dome_data.scad: chord of {t}"))
+    for t, count in re.findall(r'\["(H[0-9]+)",([0-9]+),', scad.split("hub_types = ")[1]
+                               .split(";")[0]):
+        check(int(count) == hubs[t]["count"], tag(f"dome_data.scad: count of {t}"))
+
+    # The report page's data: every type with its count, length and cut length.
+    page = (build / "index.html").read_text()
+    island = json.loads(re.search(r'<script type="application/json" id="geodome-data"[^>]*>'
+                                  r'(.*?)</script>', page, re.S).group(1))
+    for s in island["strutTypes"]:
+        c = struts[s["name"]]
+        check(s["count"] == c["count"] and close(s["length"], c["length"]) and
+              close(s["cutLength"], c["cutLength"]), tag(f"report: strut {s['name']}"))
+    check({h["name"]: h["count"] for h in island["hubTypes"]} ==
+          {t: h["count"] for t, h in hubs.items()}, tag("report: hub types"))
+    check({p["name"]: p["count"] for p in island["panelTypes"]} ==
+          {t: p["count"] for t, p in panels.items()}, tag("report: panel types"))
+    check(island["totals"] == {k: j["counts"][k] for k in ("struts", "hubs", "panels")},
+          tag("report: totals"))
+
+    # dome.glb: one node per strut, named by its type.
+    glb = (build / "dome.glb").read_bytes()
+    gltf = json.loads(glb[20:20 + struct.unpack("<I", glb[12:16])[0]])
+    nodes = {}
+    for n in gltf["nodes"]:
+        if n.get("name", "").startswith("strut "):
+            t = n["name"][6:]
+            nodes[t] = nodes.get(t, 0) + 1
+    check(nodes == {t: s["count"] for t, s in struts.items()},
+          tag(f"dome.glb's strut nodes {nodes}"))
+
+    # schematic.svg: its labels name only the cut list's types.
+    svg = (build / "schematic.svg").read_text()
+    for label in set(re.findall(r">([A-Z]{1,2}|H[0-9]+)<", svg)):
+        check(label in struts or label in hubs, tag(f"schematic.svg labels {label}"))
+
+    # analysis.json: one member per strut, of its type; one node per hub, of its type.
+    if (build / "analysis.json").exists():
+        a = json.loads((build / "analysis.json").read_text())
+        check(len(a["members"]) == j["counts"]["struts"], tag("analysis.json: members"))
+        check(len(a["nodes"]) == j["counts"]["hubs"], tag("analysis.json: nodes"))
+        member_types = {}
+        for t in a["strutTypes"]:
+            member_types[t] = member_types.get(t, 0) + 1
+        check(member_types == {t: s["count"] for t, s in struts.items()},
+              tag("analysis.json: the members' strut types"))
+        node_types = {}
+        for t in a["hubTypes"]:
+            node_types[t] = node_types.get(t, 0) + 1
+        check(node_types == {t: h["count"] for t, h in hubs.items()},
+              tag("analysis.json: the nodes' hub types"))
+
+    print(f"{name}: {len(struts)} strut, {len(hubs)} hub, {len(panels)} panel types agree"
+          if not failures else f"{name}: checked")
+
+for f in failures:
+    print("DISAGREE:", f)
+sys.exit(1 if failures else 0)
