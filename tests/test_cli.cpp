@@ -90,7 +90,8 @@ TEST_CASE("bad input: one clear line, a non-zero exit, no output file") {
     checkRejected("export gd 2 -3 --format off", 2, "whole numbers >= 0");
     checkRejected("export gd x 2 --format off", 2, "got m=x");
     checkRejected("export gd 2.5 2 --format off", 2, "got m=2.5");
-    checkRejected("export gd 3 0 --radius 0 --format off", 2, "--radius must be from 1 mm to 1000 m");
+    checkRejected("export gd 3 0 --radius 0 --format off", 2,
+                  "--radius must be from 1 mm to 1000 m");
     checkRejected("export gd 3 0 --radius -2 --format off", 2, "radius");
     checkRejected("export gd 3 0 --radius inf --format off", 2, "radius");
     checkRejected("export gd 3 0 --radius nan --format off", 2, "radius");
@@ -221,7 +222,8 @@ TEST_CASE("bad cut-list input: one clear line and a non-zero exit") {
     rejected("gd 3 0 --cut 5/0", "zero denominator");
     rejected("gd 3 0 --cut half", "--cut must be a fraction");
     rejected("gd 3 0 --radius 2.5m --stock 0.5m", "shorter than the longest strut");
-    rejected("gd 3 0 --radius 2.5m --stock 6m --kerf -3mm", "--kerf must be 0 or from 0.001 mm to 1 m");
+    rejected("gd 3 0 --radius 2.5m --stock 6m --kerf -3mm",
+             "--kerf must be 0 or from 0.001 mm to 1 m");
     rejected("gd 3 0 --radius 2.5m --hub-offset 600mm", "with no length");
     rejected("gd 3 0 --radius 2.5m --units furlong", "--units must be mm, cm, m, in or ft");
     rejected("gd 3 0 --radius 2.5furlong", "unknown unit 'furlong'");
@@ -243,8 +245,8 @@ TEST_CASE("messages a maker can act on") {
     // Lengths carry units and four digits. The longest strut of a 3V 5/8 dome of radius 2 m
     // is C, chord factor 0.41241 (the published table): 824.8 mm, cut to its full chord by
     // plate hubs with no hub offset.
-    const Run stock = runGeodome(
-        "info gd 3 0 --cut 5/8 --radius 2m --units m --stock 10mm --hub-style plate");
+    const Run stock =
+        runGeodome("info gd 3 0 --cut 5/8 --radius 2m --units m --stock 10mm --hub-style plate");
     CHECK(stock.code == 2);
     CHECK(stock.err.find("--stock 10 mm is shorter than the longest strut plus kerf (824.8 mm)") !=
           std::string::npos);
@@ -369,9 +371,9 @@ TEST_CASE("one unit rule: a bare part length is millimetres, whatever the radius
     // always says what it says: 1.2in is 30.48 mm.
     const fs::path inches = scratch() / "units-in";
     fs::remove_all(inches);
-    REQUIRE(runGeodome("build gd 3 0 --cut 5/8 --radius 2 --socket-depth 1.2in -o " +
-                       inches.string())
-                .code == 0);
+    REQUIRE(
+        runGeodome("build gd 3 0 --cut 5/8 --radius 2 --socket-depth 1.2in -o " + inches.string())
+            .code == 0);
     const std::string inData = slurp(inches / "dome_data.scad");
     const auto depth = inData.find("socket_depth = ");
     REQUIRE(depth != std::string::npos);

@@ -480,3 +480,34 @@ TEST_CASE("the shelter's frame renders as one closed shell; its vertical sockets
     }
     CHECK(checked == 30); // a vertical at each of 15 base hubs and 15 ground hubs
 }
+
+TEST_CASE("the raised door hub is a door hub; the base is the dome's base ring") {
+    // Issue 22: the raised hub was flagged base, and the base hubs on top of a riser were not.
+    for (const std::string& args :
+         {std::string("gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m"),
+          std::string("gd 4 0 --cut 5/8 --radius 3m --riser 0.8m --door 2m"),
+          std::string("gd 3 0 --cut 5/8 --radius 3m --door 1.8m")}) {
+        INFO(args);
+        const Run r = runGeodome("cutlist " + args);
+        REQUIRE(r.code == 0);
+        const auto j = nlohmann::json::parse(r.out);
+        const bool riser = !j["riser"].is_null();
+        long base = 0, ground = 0;
+        for (const auto& h : j["hubs"]) {
+            const long n = h["count"].get<long>();
+            base += h["base"].get<bool>() ? n : 0;
+            ground += h["ground"].get<bool>() ? n : 0;
+            if (h["type"] == j["door"]["hub"]) {
+                CHECK(h["door"] == true);
+                CHECK(h["base"] == false);
+                CHECK(h["ground"] == false);
+            }
+            // The ring on top of a riser is the base; the ring at its foot, the ground.
+            CHECK(!(h["base"].get<bool>() && h["ground"].get<bool>()));
+        }
+        // One base hub per anchor: over each ground hub (a riser's verticals), or on the
+        // ground itself; no ground ring without a riser.
+        CHECK(base == static_cast<long>(j["anchors"].size()));
+        CHECK(ground == (riser ? base : 0));
+    }
+}

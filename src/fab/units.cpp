@@ -131,8 +131,9 @@ double parsePartLength(std::string_view text, Unit units, std::string_view what,
             mm <= range.most) {
             throw Error(ErrorCode::InvalidInput,
                         std::string(e.what()) + "; " + std::string(what) + " " + number + " (" +
-                            number + " mm: a bare part length is millimetres) may be what was "
-                                     "meant");
+                            number +
+                            " mm: a bare part length is millimetres) may be what was "
+                            "meant");
         }
         throw;
     }

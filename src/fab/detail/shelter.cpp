@@ -304,7 +304,8 @@ void finishShelter(Dome& d, const DomeOptions& o) {
     }
 
     std::uint32_t doorHub = door ? door->hub : 0, doorPanel = door ? door->panel : 0;
-    std::vector<std::uint32_t> ground = ring; // the hubs on the ground, per base hub
+    std::vector<std::uint32_t> ground = ring;   // the hubs on the ground, per base hub
+    std::vector<std::uint32_t> domeBase = ring; // the dome's base ring, on top of any riser
     if (o.riser) {
         const Polyhedron& s = d.sphere;
         Polyhedron q;
@@ -323,6 +324,7 @@ void finishShelter(Dome& d, const DomeOptions& o) {
             const Vec3 b = s.positions[ring[i]];
             q.positions.push_back({b.x, b.y, groundZ});
             ground[i] = firstGround + static_cast<std::uint32_t>(i);
+            domeBase[i] = newId[ring[i]];
         }
         std::vector<std::uint8_t> kept;
         auto addFace = [&](std::initializer_list<std::uint32_t> corners, bool keep) {
@@ -384,6 +386,12 @@ void finishShelter(Dome& d, const DomeOptions& o) {
     }
     keepByPanels(d);
     d.groundHubs = ground;
+    // Base hubs are the dome's base ring (issue 22): on the ground, or on top of the riser;
+    // not the edges of the door's opening, nor the raised door hub, which is a door hub.
+    std::fill(d.baseHub.begin(), d.baseHub.end(), 0);
+    for (std::uint32_t v : domeBase) {
+        d.baseHub[v] = d.hubKept[v];
+    }
 
     if (door) {
         const Adjacency& adj = d.adjacency;
