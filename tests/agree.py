@@ -25,8 +25,8 @@ DOMES = [
     ("lamp-gp21", "gp 2 1 --radius 150mm --strut-diameter 4mm --panel-thickness 3mm --kerf 0.15mm",
      "--tabs"),
     ("paper-gd52", "gd 5 2 --radius 120mm --strut-diameter 2mm", "--sheet 8.5x11in --tabs"),
-    ("plate-conduit", "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --stock 3m --kerf 3mm",
-     "--bolt-hole 6mm"),
+    ("plate-conduit", "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --bolt-hole 6mm "
+     "--stock 3m --kerf 3mm", ""),
     ("shelter", "gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m --strut-diameter 29.54mm",
      "--section emt-1 --material steel --load self+snow=1kPa"),
     ("greenhouse", "gd 4 0 --cut 5/8 --radius 3m --riser 0.8m --door 2m", ""),
@@ -84,6 +84,13 @@ for name, dome, extra in DOMES:
         seen.add(row["type"])
         check(int(row["count"]) == s["count"], tag(f"strut {row['type']} count"))
         check(close(float(row["length"]), s["length"]), tag(f"strut {row['type']} length"))
+        if s.get("plateEnd"):
+            check(close(float(row["hole_from_end"]), s["plateEnd"]["holeFromEnd"]) and
+                  close(float(row["flat_length"]), s["plateEnd"]["flatLength"]),
+                  tag(f"strut {row['type']}: where to drill and flatten"))
+        else:
+            check(row["hole_from_end"] == "" and row["flat_length"] == "",
+                  tag(f"strut {row['type']}: a hole to drill for a socket hub"))
         check(close(float(row["cut_length"]), s["cutLength"]),
               tag(f"strut {row['type']} cut length: {row['cut_length']} in struts.csv, "
                   f"{s['cutLength']} in cutlist.json"))

@@ -404,3 +404,48 @@ TEST_CASE("one unit rule: a bare part length is millimetres, whatever the radius
     const Run wall = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 2m --wall 5m");
     CHECK(wall.err.find("--wall") == wall.err.find("geodome: error: ") + 16);
 }
+
+TEST_CASE("plate hubs: --bolt-hole and --bolt-circle, and where to drill and flatten each end") {
+    // By hand: the strut ends at hub offset - overlap = 10 - 20 = -10 mm from the hub centre
+    // (past it), so the hole on the 40 mm circle is 40 + 10 = 50 mm from the strut's end; the
+    // end is flattened one and a half holes past it, 50 + 1.5 x 6 = 59 mm.
+    const std::string dome = "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --hub-offset 10 "
+                             "--overlap 20 --bolt-hole 6 --bolt-circle 40";
+    const Run r = runGeodome("cutlist " + dome);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["options"]["boltCircle"].get<double>() == doctest::Approx(0.040));
+    for (const auto& s : j["struts"]) {
+        CHECK(s["plateEnd"]["holeFromEnd"].get<double>() == doctest::Approx(0.050));
+        CHECK(s["plateEnd"]["flatLength"].get<double>() == doctest::Approx(0.059));
+        CHECK(s["plateEnd"]["boltHole"].get<double>() == doctest::Approx(0.006));
+        // The cut length is the chord less the offsets plus the overlaps: + 20 mm.
+        CHECK(s["cutLength"].get<double>() ==
+              doctest::Approx(s["length"].get<double>() + 0.020).epsilon(1e-12));
+    }
+    // The plates get the same holes on the same circle.
+    const fs::path dir = scratch() / "plates";
+    fs::remove_all(dir);
+    REQUIRE(runGeodome("build " + dome + " -o " + dir.string()).code == 0);
+    const std::string data = slurp(dir / "dome_data.scad");
+    CHECK(data.find("plate_bolt = 6.0;") != std::string::npos);
+    CHECK(data.find("plate_bolt_circle = 40.0;") != std::string::npos);
+    // And the same in info's table and struts.csv.
+    const fs::path csv = scratch() / "plates-csv";
+    fs::remove_all(csv);
+    const Run info = runGeodome("info " + dome + " --units mm --csv " + csv.string());
+    CHECK(info.out.find("STRUT ENDS on plate hubs (mm): at each end, drill a 6 mm hole") !=
+          std::string::npos);
+    CHECK(slurp(csv / "struts.csv").find(",50.000000,59.000000\n") != std::string::npos);
+    // A hole with less than its own width of strut before the end is refused, saying how.
+    const Run tight = runGeodome(
+        "cutlist gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --bolt-hole 6 --bolt-circle 5");
+    CHECK(tight.code == 2);
+    CHECK(lines(tight.err) == 1);
+    CHECK(tight.err.find("change --bolt-circle, --hub-offset or --overlap") != std::string::npos);
+    // Socket hubs have nothing to drill.
+    const auto sockets =
+        nlohmann::json::parse(runGeodome("cutlist gd 2 0 --cut 1/2 --radius 1.5m").out);
+    CHECK(sockets["struts"][0]["plateEnd"].is_null());
+}

@@ -222,6 +222,13 @@ void FabricationArgs::addTo(CLI::App* cmd) {
     cmd->add_option("--clearance", clearance, "added to each socket's radius (mm if bare)")
         ->capture_default_str();
     cmd->add_option("--wall", wall, "socket wall thickness (mm if bare)")->capture_default_str();
+    cmd->add_option("--bolt-hole", boltHole,
+                    "socket hubs: a bolt hole across each socket, 0 for none; plate hubs: the "
+                    "bolt holes in the plates and the struts, 0 for 6.5 mm (mm if bare)")
+        ->capture_default_str();
+    cmd->add_option("--bolt-circle", boltCircle,
+                    "plate hubs: the bolt holes' distance from the hub centre (mm if bare)")
+        ->capture_default_str();
     cmd->add_option("--hub-offset", hubOffset,
                     "plate hubs: length taken off each strut end (mm if bare)")
         ->capture_default_str();
@@ -288,6 +295,13 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     so.wall = parsePartLength(wall, u, "--wall", ranges::kWall);
     so.plateHubs = plateHubs();
     so.panelThickness = o.panelThickness;
+    so.boltHole = parsePartLength(boltHole, u, "--bolt-hole", ranges::kFit);
+    so.boltCircle = parsePartLength(boltCircle, u, "--bolt-circle", ranges::kWall);
+    if (so.plateHubs) {
+        o.boltHole = so.boltHole > 0 ? so.boltHole : 6.5 / millimetresPer(u);
+        o.boltCircle = so.boltCircle;
+        o.strutDiameter = so.strutDiameter;
+    }
     const double radius = dome.sphere.radius;
     for (const auto& [what, typed, value] :
          {std::tuple{"--strut-diameter", strutDiameter, so.strutDiameter},
@@ -296,7 +310,9 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
           {"--hub-offset", hubOffset, o.hubOffset},
           {"--overlap", overlap, o.overlap},
           {"--panel-thickness", panelThickness, o.panelThickness},
-          {"--kerf", kerf, o.kerf}}) {
+          {"--kerf", kerf, o.kerf},
+          {"--bolt-hole", boltHole, so.boltHole},
+          {"--bolt-circle", boltCircle, so.boltCircle}}) {
         checkPartScale(what, typed, value, radius, u);
     }
     if (!so.plateHubs) {
@@ -326,6 +342,8 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
         scad->clearance = so.clearance;
         scad->wall = so.wall;
         scad->plateHubs = so.plateHubs;
+        scad->boltHole = so.boltHole;
+        scad->boltCircle = so.boltCircle;
         scad->panelThickness = so.panelThickness;
     }
     return o;

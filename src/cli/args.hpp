@@ -88,7 +88,7 @@ struct FabricationArgs {
     DomeArgs shape;
     std::string units, hubOffset = "0", overlap = "0", panelThickness = "3mm", stock, kerf = "0",
                        strutDiameter = "21.3mm", clearance = "0.3mm", wall = "3mm",
-                       hubStyle = "socket";
+                       hubStyle = "socket", boltHole = "0", boltCircle = "45mm";
     CLI::Option* hubStyleOption = nullptr;
 
     void addTo(CLI::App* cmd);

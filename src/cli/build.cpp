@@ -30,8 +30,8 @@ constexpr std::size_t kAutoNetSheets = 20; // --net auto writes a net on at most
 struct BuildArgs {
     PolyhedronArgs poly;
     FabricationArgs fab;
-    std::string socketDepth = "30mm", boltHole = "0", core = "sphere", out, sheet, margin = "10mm",
-                gap = "3mm", tabHeight = "6mm", minTab = "4mm", net = "auto", supportFree = "on";
+    std::string socketDepth = "30mm", core = "sphere", out, sheet, margin = "10mm", gap = "3mm",
+                tabHeight = "6mm", minTab = "4mm", net = "auto", supportFree = "on";
     std::string from; // a manifest to rebuild from
     bool labels = false, stl = false, tabs = false, force = false;
     int frameSides = 16;
@@ -51,9 +51,6 @@ struct BuildArgs {
         analysis.addTo(cmd, false);
         cmd->add_option("--socket-depth", socketDepth,
                         "how far a strut goes into its socket (mm if bare)")
-            ->capture_default_str();
-        cmd->add_option("--bolt-hole", boltHole,
-                        "diameter of a bolt hole across each socket; 0 for none (mm if bare)")
             ->capture_default_str();
         cmd->add_option("--core", core, "hub core: sphere or cylinder")
             ->option_text("sphere|cylinder")
@@ -200,7 +197,6 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     const Unit units = b.fab.outputUnits(b.poly);
     ScadOptions so;
     so.socketDepth = parsePartLength(b.socketDepth, units, "--socket-depth", ranges::kStrut);
-    so.boltHole = parsePartLength(b.boltHole, units, "--bolt-hole", ranges::kFit);
     so.labels = b.labels;
     if (b.supportFree != "on" && b.supportFree != "off") {
         throw Error(ErrorCode::InvalidInput,
@@ -266,7 +262,6 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     // The cut list's options, as info and cutlist make them: the hubs set the hub offset.
     const FabricationOptions fo = b.fab.fabrication(units, dome, &so);
     checkPartScale("--socket-depth", b.socketDepth, so.socketDepth, p.radius, units);
-    checkPartScale("--bolt-hole", b.boltHole, so.boltHole, p.radius, units);
     const CutList cl = makeCutList(dome, fo);
     const CutListView view{dome, cl, units};
     const ScadProject project = makeScadProject(view, so);
@@ -439,6 +434,7 @@ constexpr ManifestOption kManifestOptions[] = {
     {"--socket-depth", ValueShape::Length},
     {"--wall", ValueShape::Length},
     {"--bolt-hole", ValueShape::Length},
+    {"--bolt-circle", ValueShape::Length},
     {"--core", ValueShape::Word},
     {"--support-free", ValueShape::Word},
     {"--labels", ValueShape::Flag},

@@ -180,17 +180,25 @@ Json cutListJson(const CutListView& v) {
                            {"toNext", a.toNext}});
     }
     j["anchors"] = std::move(anchors);
-    j["options"] = {{"hubOffset", cl.options.hubOffset},
-                    {"overlap", cl.options.overlap},
-                    {"panelThickness", cl.options.panelThickness},
-                    {"stock", optionalNumber(cl.options.stock)},
-                    {"kerf", cl.options.kerf}};
+    j["options"] = {
+        {"hubOffset", cl.options.hubOffset},
+        {"overlap", cl.options.overlap},
+        {"panelThickness", cl.options.panelThickness},
+        {"stock", optionalNumber(cl.options.stock)},
+        {"kerf", cl.options.kerf},
+        {"boltCircle", cl.options.boltCircle > 0 ? Json(cl.options.boltCircle) : Json(nullptr)}};
     j["counts"] = {{"struts", v.dome.struts.size()},
                    {"hubs", v.dome.hubs.size()},
                    {"panels", v.dome.panels.size()}};
 
     Json struts = Json::array();
     for (const StrutType& s : cl.struts) {
+        Json plate = nullptr;
+        if (s.plateEnd) {
+            plate = {{"holeFromEnd", s.plateEnd->holeFromEnd},
+                     {"flatLength", s.plateEnd->flatLength},
+                     {"boltHole", cl.options.boltHole}};
+        }
         struts.push_back(
             {{"type", s.name},
              {"role", strutRoleName(s.role)},
@@ -202,7 +210,8 @@ Json cutListJson(const CutListView& v) {
              {"bend", {s.bend[0], s.bend[1]}},
              {"axial", {s.axial[0], s.axial[1]}},
              {"dihedral",
-              {{"min", optionalNumber(s.dihedralMin)}, {"max", optionalNumber(s.dihedralMax)}}}});
+              {{"min", optionalNumber(s.dihedralMin)}, {"max", optionalNumber(s.dihedralMax)}}},
+             {"plateEnd", std::move(plate)}});
     }
     j["struts"] = std::move(struts);
 
@@ -334,6 +343,16 @@ std::string cutListTables(const CutListView& v) {
             fmt::format("{:.2f} {:.2f}", t.axial[0], t.axial[1]), dihedralText(t), where);
     }
 
+    if (!cl.struts.empty() && cl.struts.front().plateEnd) {
+        s += fmt::format("\nSTRUT ENDS on plate hubs ({}): at each end, drill a {} hole this far "
+                         "from the end; flatten conduit this far\n{:<5}{:>14}{:>14}\n",
+                         u, formatLength(cl.options.boltHole, v.units), "type", "hole", "flatten");
+        for (const StrutType& t : cl.struts) {
+            s += fmt::format("{:<5}{:>14}{:>14}\n", t.name, len(t.plateEnd->holeFromEnd),
+                             len(t.plateEnd->flatLength));
+        }
+    }
+
     s += "\nHUBS (struts counter-clockwise from outside: type azimuth/elevation in degrees)\n";
     s += fmt::format("{:<5}{:>8}{:>6}{:>6}  {}\n", "type", "valence", "count", "base", "struts");
     for (const HubType& h : cl.hubs) {
@@ -384,14 +403,17 @@ std::string cutListTables(const CutListView& v) {
 std::string strutsCsv(const CutListView& v) {
     std::string s =
         "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
-        "dihedral_max,units,role,door\n";
+        "dihedral_max,units,role,door,hole_from_end,flat_length\n";
     for (const StrutType& t : v.cutList.struts) {
-        s += fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{}\n",
+        s += fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},"
+                         "{}\n",
                          t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0],
                          t.bend[1], t.axial[0], t.axial[1],
                          t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
                          t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "",
-                         unitName(v.units), strutRoleName(t.role), t.door ? "yes" : "no");
+                         unitName(v.units), strutRoleName(t.role), t.door ? "yes" : "no",
+                         t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeFromEnd) : "",
+                         t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->flatLength) : "");
     }
     return s;
 }

@@ -124,18 +124,29 @@ std::string reportHtml(const ReportView& r) {
 
     // Tables; every count cell is marked so a reader (and the test) can add them up.
     std::vector<std::string> rows;
+    // Plate hubs: where to drill each end and how far to flatten it, as the cut list says.
+    const bool plates = !cl.struts.empty() && cl.struts.front().plateEnd.has_value();
     for (std::size_t t = 0; t < cl.struts.size(); ++t) {
         const StrutType& s = cl.struts[t];
+        const std::string ends =
+            plates ? fmt::format("<td>{} hole {} from each end, flat {}</td>",
+                                 len(cl.options.boltHole), len(s.plateEnd->holeFromEnd),
+                                 len(s.plateEnd->flatLength))
+                   : "";
         rows.push_back(fmt::format(
             "<tr data-kind=\"strut\" data-type=\"{}\"><td><span class=\"swatch\" "
             "style=\"background:{}\"></span>{}</td><td class=\"count\">{}</td><td>{}</td><td>{}"
-            "</td><td>{:.2f} / {:.2f}</td><td>{}</td></tr>",
+            "</td><td>{:.2f} / {:.2f}</td>{}<td>{}</td></tr>",
             s.name, reportColour(t), s.name, s.count, len(s.length), len(s.cutLength), s.bend[0],
-            s.bend[1], s.role == StrutRole::Dome ? (s.door ? "door" : "") : strutRoleName(s.role)));
+            s.bend[1], ends,
+            s.role == StrutRole::Dome ? (s.door ? "door" : "") : strutRoleName(s.role)));
     }
-    std::string tables =
-        table("struts", fmt::format("Struts ({})", u),
-              {"type", "count", "length", "cut length", "bends (deg)", "where"}, rows);
+    std::vector<std::string> heads = {"type", "count", "length", "cut length", "bends (deg)"};
+    if (plates) {
+        heads.push_back("drill and flatten (plate hubs)");
+    }
+    heads.push_back("where");
+    std::string tables = table("struts", fmt::format("Struts ({})", u), heads, rows);
     rows.clear();
     for (const HubType& h : cl.hubs) {
         std::string angles;

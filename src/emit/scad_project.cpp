@@ -48,7 +48,7 @@ void checkOptions(const ScadOptions& o) {
     positive(o.panelThickness, "--panel-thickness");
     nonNegative(o.clearance, "--clearance");
     nonNegative(o.boltHole, "--bolt-hole");
-    if (o.boltHole >= o.socketDepth) {
+    if (!o.plateHubs && o.boltHole >= o.socketDepth) {
         throw Error(ErrorCode::InvalidInput, "--bolt-hole must be smaller than --socket-depth");
     }
 }
@@ -231,7 +231,9 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
               {"CLEARANCE", number(o.clearance * mm)},
               {"SOCKET_DEPTH", number(o.socketDepth * mm)},
               {"WALL", number(o.wall * mm)},
-              {"BOLT_HOLE", number(o.boltHole * mm)},
+              {"BOLT_HOLE", number(o.plateHubs ? 0 : o.boltHole * mm)},
+              {"PLATE_BOLT", number(o.plateHubs && o.boltHole > 0 ? o.boltHole * mm : 6.5)},
+              {"PLATE_BOLT_CIRCLE", number(o.boltCircle > 0 ? o.boltCircle * mm : 45)},
               {"CORE", Json(o.cylinderCore ? "cylinder" : "sphere").dump()},
               {"LABELS", o.labels ? "true" : "false"},
               {"SUPPORT_FREE", o.supportFree ? "true" : "false"},

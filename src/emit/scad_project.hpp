@@ -17,7 +17,8 @@ struct ScadOptions {
     double clearance = 0;      // added to each socket's radius
     double socketDepth = 0;    // how far a strut goes into its socket, > 0
     double wall = 0;           // socket wall, > 0
-    double boltHole = 0;       // bolt across each socket; 0 for none
+    double boltHole = 0;       // bolt across each socket (0: none), or the plates' (0: 6.5 mm)
+    double boltCircle = 0;     // plate hubs: the bolt holes' distance from the hub centre
     double panelThickness = 0; // > 0
     bool labels = false;       // engrave hub and strut names
     bool cylinderCore = false; // a puck instead of a ball at the hub's centre

@@ -190,6 +190,24 @@ void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
                             t.name + " (" + formatLength(t.length, o.units) +
                             " hub to hub) with no length");
         }
+        if (o.boltCircle > 0) {
+            PlateEnd end;
+            end.holeFromEnd = o.boltCircle - (o.hubOffset - o.overlap);
+            end.flatLength = end.holeFromEnd + 1.5 * o.boltHole;
+            // The hole needs a hole's width of strut between it and the end, and must lie
+            // on the strut.
+            if (end.holeFromEnd < o.boltHole || end.flatLength > t.cutLength / 2) {
+                throw Error(ErrorCode::InvalidInput,
+                            "--bolt-circle " + formatLength(o.boltCircle, o.units) +
+                                " puts strut " + t.name + "'s bolt hole " +
+                                formatLength(end.holeFromEnd, o.units) +
+                                " from its end, which needs from " +
+                                formatLength(o.boltHole, o.units) + " (a hole's width) to " +
+                                formatLength(t.cutLength / 2 - 1.5 * o.boltHole, o.units) +
+                                "; change --bolt-circle, --hub-offset or --overlap");
+            }
+            t.plateEnd = end;
+        }
     }
 }
 

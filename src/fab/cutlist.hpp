@@ -20,6 +20,19 @@ struct FabricationOptions {
     std::optional<double> stock; // stock length to cut struts from; none: no plan
     double kerf = 0;             // saw kerf per cut, >= 0
     Unit units = Unit::Metre;    // the unit of these lengths and the radius, for messages
+    /// Plate hubs: each strut end is bolted to its hub's plate through a hole on this
+    /// circle round the hub centre (0: not plate hubs, nothing to drill), the hole this wide.
+    double boltCircle = 0;
+    double boltHole = 0;
+    double strutDiameter = 0; // for the flattened length of a conduit end
+};
+
+/// Where to drill and flatten a strut end bolted to a plate hub (flattened conduit): the
+/// bolt hole's centre this far from the strut's end, and the end flattened this far, to one
+/// and a half hole widths past the hole (the flat carries the bolt's load past it).
+struct PlateEnd {
+    double holeFromEnd = 0; // boltCircle - (hubOffset - overlap)
+    double flatLength = 0;  // holeFromEnd + 1.5 boltHole
 };
 
 /// Where a strut is: in the dome's shell, or in the riser wall.
@@ -36,9 +49,10 @@ struct StrutType {
     StrutRole role = StrutRole::Dome;
     bool door = false; // at the raised door hub
     std::size_t count = 0;
-    double length = 0;      // chord, hub centre to hub centre
-    double chordFactor = 0; // length / radius
-    double cutLength = 0;   // length - 2 hubOffset + 2 overlap
+    double length = 0;                // chord, hub centre to hub centre
+    double chordFactor = 0;           // length / radius
+    double cutLength = 0;             // length - 2 hubOffset + 2 overlap
+    std::optional<PlateEnd> plateEnd; // with plate hubs: the same at both ends
     /// At each end, smaller first: the angle between the strut and the hub's tangent plane
     /// (the bend for flattened conduit; asin(chord / 2R) on a sphere), and the angle
     /// between the strut and the hub's radius line (90 degrees minus the bend).
