@@ -156,6 +156,10 @@ for name, dome, extra in DOMES:
 
     # The report page's data: every type with its count, length and cut length.
     page = (build / "index.html").read_text()
+    door = re.search(r"door clear opening: (.*)", info)
+    check((door is None) == (j["door"] is None), tag("info's door clear opening"))
+    if door:
+        check(door.group(1) in page, tag("the report's door clear opening is not info's"))
     island = json.loads(re.search(r'<script type="application/json" id="geodome-data"[^>]*>'
                                   r'(.*?)</script>', page, re.S).group(1))
     for s in island["strutTypes"]:

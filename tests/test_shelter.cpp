@@ -511,3 +511,38 @@ TEST_CASE("the raised door hub is a door hub; the base is the dome's base ring")
         CHECK(ground == (riser ? base : 0));
     }
 }
+
+TEST_CASE("the door's clear opening: the largest upright rectangle and the width at head heights") {
+    // By hand: without a riser the opening is the door panel, a triangle on the threshold
+    // (width W at the ground, on a flat base) with its apex, the raised hub, H above it. Its
+    // width at height z is W (1 - z/H), so the rectangle of height h has area h W (1 - h/H),
+    // largest at h = H/2: W/2 wide and H/2 high. At 1.0, 1.5 and 1.8 m: W (1 - z/H).
+    const Run r = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 3m --flat-base --door 1.8m");
+    REQUIRE(r.code == 0);
+    const auto door = nlohmann::json::parse(r.out)["door"];
+    const double w = door["width"].get<double>(), h = door["height"].get<double>();
+    CHECK(h == doctest::Approx(1.8));
+    CHECK(door["clear"]["width"].get<double>() == doctest::Approx(w / 2).epsilon(1e-3));
+    CHECK(door["clear"]["height"].get<double>() == doctest::Approx(h / 2).epsilon(1e-3));
+    const double heights[] = {1.0, 1.5, 1.8};
+    for (int k = 0; k < 3; ++k) {
+        const auto& at = door["widthAt"][static_cast<std::size_t>(k)];
+        CHECK(at["height"].get<double>() == doctest::Approx(heights[k]));
+        CHECK(at["width"].get<double>() ==
+              doctest::Approx(w * (1 - heights[k] / h)).epsilon(1e-9).scale(w));
+    }
+    // With a riser the opening is the bay (upright sides) under the panel: the issue's
+    // greenhouse narrows to 0.41 m at 1.5 m and 0.16 m at 1.8 m between strut centres. The
+    // bay is as wide as the threshold W up to the riser's top; above it the triangle to the
+    // apex at 2 m narrows as W (2 - z) / (2 - top), so the best rectangle is 1 m high.
+    const Run g = runGeodome("cutlist gd 4 0 --cut 5/8 --radius 3m --riser 0.8m --door 2m");
+    REQUIRE(g.code == 0);
+    const auto gd = nlohmann::json::parse(g.out)["door"];
+    CHECK(gd["widthAt"][1]["width"].get<double>() == doctest::Approx(0.41).epsilon(0.02));
+    CHECK(gd["widthAt"][2]["width"].get<double>() == doctest::Approx(0.16).epsilon(0.03));
+    CHECK(gd["clear"]["height"].get<double>() == doctest::Approx(1.0).epsilon(1e-3));
+    // info says it in words, and so does the report (the same text).
+    const Run info = runGeodome("info gd 4 0 --cut 5/8 --radius 3m --riser 0.8m --door 2m");
+    CHECK(info.out.find("door clear opening: 812.3 mm wide x 1 m high") != std::string::npos);
+    CHECK(info.out.find("406.1 mm at 1.5 m, 162.5 mm at 1.8 m") != std::string::npos);
+}

@@ -119,6 +119,18 @@ std::string humanLength(double value, Unit units) {
     return fmt::format("{}", value);
 }
 
+std::string doorClearText(const DoorReport& r, Unit units) {
+    std::string at;
+    for (std::size_t k = 0; k < kDoorCheckHeights.size(); ++k) {
+        at += fmt::format(
+            "{}{}{} at {}", k ? ", " : "", formatLength(r.widthAt[k], units), k ? "" : " wide",
+            formatLength(kDoorCheckHeights[k] * 1000.0 / millimetresPer(units), units));
+    }
+    return fmt::format("{} wide x {} high, the largest upright rectangle between the strut "
+                       "centres; the opening is {}",
+                       formatLength(r.clearWidth, units), formatLength(r.clearHeight, units), at);
+}
+
 Json cutListJson(const CutListView& v) {
     const Polyhedron& p = v.dome.sphere;
     const CutList& cl = v.cutList;
@@ -166,7 +178,14 @@ Json cutListJson(const CutListView& v) {
                      {"azimuth", r.azimuth},
                      {"hub", hubType(r.hub)},
                      {"width", r.width},
-                     {"between", {hubType(r.left), hubType(r.right)}}};
+                     {"between", {hubType(r.left), hubType(r.right)}},
+                     {"clear", {{"width", r.clearWidth}, {"height", r.clearHeight}}},
+                     {"widthAt", Json::array()}};
+        for (std::size_t k = 0; k < kDoorCheckHeights.size(); ++k) {
+            j["door"]["widthAt"].push_back(
+                {{"height", kDoorCheckHeights[k] * 1000.0 / millimetresPer(v.units)},
+                 {"width", r.widthAt[k]}});
+        }
     }
     Json anchors = Json::array();
     for (const Anchor& a : anchorPlan(v.dome, cl)) {
@@ -322,6 +341,7 @@ std::string cutListTables(const CutListView& v) {
                          cl.hubs[static_cast<std::size_t>(cl.hubTypeOfVertex[r.hub])].name,
                          r.azimuth, lenU(r.raisedFrom), lenU(r.height), lenU(r.maxHeight),
                          lenU(r.width));
+        s += "door clear opening: " + doorClearText(r, v.units) + "\n";
     }
     s += fmt::format("{} struts, {} hubs, {} panels\n\n", v.dome.struts.size(), v.dome.hubs.size(),
                      v.dome.panels.size());

@@ -115,8 +115,9 @@ std::string reportHtml(const ReportView& r) {
                                d.riser->braced ? "braced" : "not braced");
     }
     if (d.door) {
-        summary += fmt::format(" A door {} {} high, {} {} wide at the ground.", len(d.door->height),
-                               u, len(d.door->width), u);
+        summary += fmt::format(" A door {} {} high, {} {} wide at the ground; clear opening {}.",
+                               len(d.door->height), u, len(d.door->width), u,
+                               doorClearText(*d.door, v.units));
     }
     if (!r.sheets.empty()) {
         summary += " " + r.sheets;

@@ -5,6 +5,7 @@
 #include "core/polyhedron.hpp"
 #include "units.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -53,7 +54,15 @@ struct DoorReport {
     std::uint32_t panel = 0;           // the entrance panel, removed (a face of Dome::sphere)
     std::uint32_t left = 0, right = 0; // the ground hubs either side of the opening
     double width = 0;                  // between them, centre to centre
+    /// The opening between the strut centres (the door panel, and with a riser the bay
+    /// under it), seen square on from outside: the largest upright rectangle standing on the
+    /// ground that fits in it (largest by area), and its width at kDoorCheckHeights.
+    double clearWidth = 0, clearHeight = 0;
+    std::array<double, 3> widthAt{}; // 0 where the opening ends below that height
 };
+
+/// The heights, in metres, a door's width is given at: a stoop, a shoulder, a head.
+inline constexpr std::array<double, 3> kDoorCheckHeights = {1.0, 1.5, 1.8};
 
 struct CutReport {
     double requested = 0;  // the fraction asked for

@@ -206,6 +206,61 @@ void raiseDoorHub(Dome& d, const DoorChoice& c, double groundZ, double height, c
     place(target);
 }
 
+// The clear opening of a door (DoorReport): the polygon between the strut centres, put in the
+// vertical plane through the threshold (u along it from the left ground hub, z above the
+// ground), sliced every 1/2000 of its height. A rectangle standing on the ground of height h
+// has the width that every slice up to h shares; the largest by area is the clear opening.
+void clearOpening(const std::vector<Vec3>& corners, double groundZ, Unit units, DoorReport& r) {
+    const Vec3 origin = corners[0];
+    Vec3 along = corners[1] - corners[0];
+    along.z = 0;
+    along = along / norm(along);
+    std::vector<std::array<double, 2>> poly;
+    double top = 0, bottom = INFINITY; // the threshold may stand above an uneven base's ground
+    for (const Vec3& c : corners) {
+        poly.push_back({dot(c - origin, along), c.z - groundZ});
+        top = std::max(top, c.z - groundZ);
+        bottom = std::min(bottom, c.z - groundZ);
+    }
+    // The polygon's extent along u at height z (it is convex: a panel and the bay under it).
+    auto slice = [&](double z) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const auto& a = poly[i];
+            const auto& b = poly[(i + 1) % poly.size()];
+            if ((a[1] - z) * (b[1] - z) > 0 || a[1] == b[1]) {
+                if (a[1] == z) {
+                    lo = std::min(lo, a[0]);
+                    hi = std::max(hi, a[0]);
+                }
+                continue;
+            }
+            const double u = a[0] + (b[0] - a[0]) * (z - a[1]) / (b[1] - a[1]);
+            lo = std::min(lo, u);
+            hi = std::max(hi, u);
+        }
+        return std::array<double, 2>{lo, hi};
+    };
+    constexpr int kSteps = 2000;
+    double left = -INFINITY, right = INFINITY, best = 0;
+    for (int i = 0; i <= kSteps; ++i) {
+        const double z = bottom + (top - bottom) * i / kSteps;
+        const auto s = slice(z);
+        left = std::max(left, s[0]);
+        right = std::min(right, s[1]);
+        if (right > left && z * (right - left) > best) {
+            best = z * (right - left);
+            r.clearWidth = right - left;
+            r.clearHeight = z;
+        }
+    }
+    for (std::size_t k = 0; k < kDoorCheckHeights.size(); ++k) {
+        const double z = kDoorCheckHeights[k] * 1000.0 / millimetresPer(units);
+        const auto s = slice(z);
+        r.widthAt[k] = z <= top && s[1] > s[0] ? s[1] - s[0] : 0;
+    }
+}
+
 // Struts where a kept panel is, hubs where a kept strut is, base where a strut has one.
 void keepByPanels(Dome& d) {
     const Adjacency& adj = d.adjacency;
@@ -411,6 +466,19 @@ void finishShelter(Dome& d, const DomeOptions& o) {
         r.right = ground[(doorBay + 1) % k];
         d.doorHub[r.left] = d.doorHub[r.right] = 1; // they lose a strut (and a panel)
         r.width = norm(d.sphere.positions[r.right] - d.sphere.positions[r.left]);
+        // The opening's outline, counter-clockwise seen from outside: the ground hubs, up
+        // the riser's verticals (if any) to the base hubs, and the raised hub.
+        const auto& at = d.sphere.positions;
+        std::vector<Vec3> corners{at[r.left], at[r.right]};
+        const std::uint32_t baseLeft = domeBase[doorBay], baseRight = domeBase[(doorBay + 1) % k];
+        if (o.riser) {
+            corners.push_back(at[baseRight]);
+        }
+        corners.push_back(at[doorHub]);
+        if (o.riser) {
+            corners.push_back(at[baseLeft]);
+        }
+        clearOpening(corners, groundZ, o.units, r);
     }
 }
 
