@@ -204,6 +204,31 @@ for name, dome, extra in DOMES:
             node_types[t] = node_types.get(t, 0) + 1
         check(node_types == {t: h["count"] for t, h in hubs.items()},
               tag("analysis.json: the nodes' hub types"))
+        # What the analysis found is on the report, by the same hub numbers as footing.csv
+        # and the schematic.
+        worst = a["maxDisplacement"]
+        check(f"Largest deflection {worst['value'] * 1000:.3f} mm at hub {worst['node']}" in page,
+              tag("the report's largest deflection"))
+        check(f">{worst['node']}<" in svg, tag("the schematic does not number the hub"))
+        first = re.search(r'<table id="worst">.*?<tbody>\s*<tr><td>([^<]*)</td><td>(\d+)-(\d+)<',
+                          page, re.S)
+        check(first is not None and [int(first.group(2)), int(first.group(3))] ==
+              a["worst"]["hubs"] and first.group(1) == a["worst"]["type"],
+              tag("the report's most used strut is not analysis.json's"))
+        table = re.search(r'<table id="reactions">(.*?)</table>', page, re.S).group(1)
+        rows = re.findall(r"<tr><td>(\d+)</td><td>(\d+)</td><td>[^<]*</td><td>([0-9.]+)</td>"
+                          r"<td>([0-9.]+)</td><td>([0-9.]+)</td></tr>", table)
+        footing = {int(r["number"]): int(r["hub"]) for r in csv_rows(build / "footing.csv")}
+        check(len(rows) == len(a["supports"]) == len(footing), tag("the report's anchors"))
+        for number, hub, down, up, side in rows:
+            check(footing[int(number)] == int(hub), tag(f"anchor {number}'s hub"))
+            k = a["supports"].index(int(hub))
+            fz = [c["reactions"][k][2] for c in a["cases"]]
+            fxy = [(c["reactions"][k][0] ** 2 + c["reactions"][k][1] ** 2) ** 0.5
+                   for c in a["cases"]]
+            check(abs(float(down) - max(0, max(fz))) < 0.06 and
+                  abs(float(up) - max(0, -min(fz))) < 0.06 and
+                  abs(float(side) - max(fxy)) < 0.06, tag(f"anchor {number}'s reactions"))
 
     print(f"{name}: {len(struts)} strut, {len(hubs)} hub, {len(panels)} panel types agree"
           if not failures else f"{name}: checked")

@@ -286,7 +286,7 @@ TEST_CASE("the shelter example: export as built, anchor plan and schematic agree
     std::istringstream csv(slurp(dir / "footing.csv"));
     std::string row;
     std::getline(csv, row);
-    CHECK(row == "number,hub_type,x,y,height,distance,azimuth,to_next,units");
+    CHECK(row == "number,hub_type,x,y,height,distance,azimuth,to_next,units,hub");
     std::size_t rows = 0;
     double lastAzimuth = -1;
     while (std::getline(csv, row)) {
@@ -295,7 +295,7 @@ TEST_CASE("the shelter example: export as built, anchor plan and schematic agree
         for (std::string x; std::getline(ss, x, ',');) {
             f.push_back(x);
         }
-        REQUIRE(f.size() == 9);
+        REQUIRE(f.size() == 10);
         CHECK(std::stoul(f[0]) == ++rows);
         const double x = std::stod(f[2]), y = std::stod(f[3]), az = std::stod(f[6]);
         double nearest = INFINITY;

@@ -471,11 +471,14 @@ std::string panelsCsv(const CutListView& v) {
 }
 
 std::string footingCsv(const CutListView& v) {
-    std::string s = "number,hub_type,x,y,height,distance,azimuth,to_next,units\n";
+    // hub: the hub's number, as the analysis, the schematic and the 3D view name hubs.
+    std::string s = "number,hub_type,x,y,height,distance,azimuth,to_next,units,hub\n";
     for (const Anchor& a : anchorPlan(v.dome, v.cutList)) {
-        s +=
-            fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.6f},{}\n", a.number, a.hubType,
-                        a.x, a.y, a.height, a.distance, a.azimuth, a.toNext, unitName(v.units));
+        const auto hub = std::lower_bound(v.dome.hubs.begin(), v.dome.hubs.end(), a.vertex) -
+                         v.dome.hubs.begin();
+        s += fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.6f},{},{}\n", a.number,
+                         a.hubType, a.x, a.y, a.height, a.distance, a.azimuth, a.toNext,
+                         unitName(v.units), hub);
     }
     return s;
 }

@@ -37,6 +37,77 @@ std::string escape(const std::string& s) {
 }
 
 std::string table(const std::string& id, const std::string& caption,
+                  const std::vector<std::string>& head, const std::vector<std::string>& rows);
+
+// What the analysis found, where it found it (issue 22): the largest deflection and its hub,
+// the most used struts with their hubs, and each anchor's reactions, by the hub numbers
+// the schematic and the 3D view show.
+std::string analysisFindings(const AnalysisView& a, const AnalysisSummary& s) {
+    std::string out =
+        fmt::format("<p id=\"deflection\">Largest deflection {:.3f} mm at hub {}{}.</p>",
+                    s.deflection * 1000, s.deflectionNode,
+                    a.cases.size() > 1 ? " under " + escape(a.cases[s.deflectionCase].name) : "");
+    // The most used members over every case, most first.
+    struct Use {
+        double u;
+        std::size_t member, c;
+    };
+    std::vector<Use> uses;
+    for (std::size_t m = 0; m < a.model.members.size(); ++m) {
+        Use best{-1, m, 0};
+        for (std::size_t c = 0; c < a.cases.size(); ++c) {
+            if (a.cases[c].utilization[m] > best.u) {
+                best = {a.cases[c].utilization[m], m, c};
+            }
+        }
+        uses.push_back(best);
+    }
+    std::stable_sort(uses.begin(), uses.end(),
+                     [](const Use& x, const Use& y) { return x.u > y.u; });
+    std::vector<std::string> rows;
+    for (std::size_t i = 0; i < std::min<std::size_t>(5, uses.size()); ++i) {
+        const Use& w = uses[i];
+        const auto& ends = a.model.members[w.member];
+        rows.push_back(fmt::format(
+            "<tr><td>{}</td><td>{}-{}</td><td>{}</td><td>{:.1f}</td><td class=\"{}\">{:.3f}</td>"
+            "<td>{}</td></tr>",
+            escape(a.model.memberTypes[w.member]), ends[0], ends[1], escape(a.cases[w.c].name),
+            a.cases[w.c].forces[w.member], w.u <= 1 ? "ok" : "fails", w.u,
+            escape(a.cases[w.c].modes[w.member])));
+    }
+    out += table("worst", "The most used struts (force in N, tension positive)",
+                 {"strut", "hubs", "case", "force", "utilization", "governs"}, rows);
+    // Each anchor: the hub it holds, and over every case the most it is pushed down, pulled
+    // up and pushed sideways (the reaction on the dome: +z holds it up).
+    // In the anchor plan's order and numbers (footing.svg, footing.csv).
+    rows.clear();
+    const std::vector<std::uint32_t>& hubs = a.dome.dome.hubs;
+    for (const Anchor& anchor : anchorPlan(a.dome.dome, a.dome.cutList)) {
+        const auto node = static_cast<std::uint32_t>(
+            std::lower_bound(hubs.begin(), hubs.end(), anchor.vertex) - hubs.begin());
+        const auto k = static_cast<std::size_t>(
+            std::lower_bound(a.model.supports.begin(), a.model.supports.end(), node) -
+            a.model.supports.begin());
+        if (k >= a.model.supports.size() || a.model.supports[k] != node) {
+            continue;
+        }
+        double down = 0, up = 0, side = 0;
+        for (const CaseResult& c : a.cases) {
+            const Vec3 f = c.reactions[k];
+            down = std::max(down, f.z);
+            up = std::max(up, -f.z);
+            side = std::max(side, std::hypot(f.x, f.y));
+        }
+        rows.push_back(fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1f}</td>"
+                                   "<td>{:.1f}</td><td>{:.1f}</td></tr>",
+                                   anchor.number, node, escape(anchor.hubType), down, up, side));
+    }
+    out += table("reactions", "Anchor reactions over every case (N)",
+                 {"anchor", "hub", "type", "bears (down)", "uplift", "sideways"}, rows);
+    return out;
+}
+
+std::string table(const std::string& id, const std::string& caption,
                   const std::vector<std::string>& head, const std::vector<std::string>& rows) {
     std::string s = fmt::format("<table id=\"{}\"><caption>{}</caption><thead><tr>", id, caption);
     for (const std::string& h : head) {
@@ -263,6 +334,7 @@ std::string reportHtml(const ReportView& r) {
         }
         analysis += table("forces", "Strut forces over every case (N, tension positive)",
                           {"type", "tension", "compression", "utilization", "governs"}, forceRows);
+        analysis += analysisFindings(*r.analysis, s);
     }
 
     // The data island for the 3D view: positions in the dome's units, z up.

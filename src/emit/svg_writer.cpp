@@ -324,11 +324,19 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
                                 {"COLOR", kColours[t % 12]},
                                 {"TEXT", cl.struts[t].name}});
     }
-    for (std::uint32_t h : d.hubs) {
+    for (std::size_t number = 0; number < d.hubs.size(); ++number) {
+        const std::uint32_t h = d.hubs[number];
         if (!shown[h]) {
             continue;
         }
         const auto t = static_cast<std::size_t>(cl.hubTypeOfVertex[h]);
+        // The hub's number, as the analysis and the 3D view name hubs ("hub 29"), under it.
+        labels += fillTemplate(templateText("svg_schematic_label.in"),
+                               {{"X", X(at[h].x)},
+                                {"Y", num(cy - at[h].y * scale + 9 * stroke)},
+                                {"SIZE", num(std::clamp(3 * stroke, 0.8, 4.0))},
+                                {"COLOR", "#777777"},
+                                {"TEXT", std::to_string(number)}});
         hubs += fillTemplate(templateText("svg_schematic_hub.in"), {{"TYPE", cl.hubs[t].name},
                                                                     {"X", X(at[h].x)},
                                                                     {"Y", Y(at[h].y)},
