@@ -14,10 +14,19 @@
       tr.querySelector("td.time").textContent = p.print_time || "";
       tr.querySelector("td.filament").textContent = p.filament_cm3 >= 0 ? p.filament_cm3.toFixed(1) : "";
     });
+    // What does not fit the bed is a model to look at, named once with its size.
+    const big = printed.tooBig || [];
+    big.forEach(function (b) {
+      const tr = document.querySelector('#print tbody tr[data-stl="' + b.stl + '"]');
+      if (tr) tr.querySelector("td.mass").textContent = "too big for the bed";
+    });
     const t = printed.total;
     document.getElementById("print-total").textContent = "The hubs: " + t.count + " parts, " +
       (t.mass_g / 1000).toFixed(2) + " kg of " + printed.filament.toUpperCase() +
-      (t.print_time ? ", " + t.print_time + " of printing (PrusaSlicer's estimate)" : "") + ".";
+      (t.print_time ? ", " + t.print_time + " of printing (PrusaSlicer's estimate)"
+                    : " if printed solid (slice with --slice for the filament a print uses)") + "." +
+      (big.length ? " Too big for the " + printed.bed.join(" x ") + " mm bed: " +
+        big.map(function (b) { return b.stl + " (" + b.size_mm + " mm)"; }).join(", ") + "." : "");
   }
   const data = JSON.parse(document.getElementById("geodome-data").textContent);
   const canvas = document.getElementById("dome");

@@ -573,3 +573,33 @@ TEST_CASE("smaller ones: formulas in print-list.csv, a folder named '-', the int
     CHECK(rendered.code == 0);
     CHECK(fs::file_size(box / "-" / "hub_H1.stl") > 84);
 }
+
+TEST_CASE("a print bed: the print list holds what fits, and names the rest once with its size") {
+    // Issue 22. By hand: the 1V icosahedron of radius 100 mm has edges of 1.05146 x 100 =
+    // 105.1 mm, so its panel is a triangle 105 mm wide and 105.1 x sqrt(3)/2 = 91 mm deep.
+    const fs::path d = fresh("bed");
+    const Run small = runGeodome(kTiny + d.string() + " --stl --bed 60x60x60");
+    INFO(small.err);
+    REQUIRE(small.code == 0);
+    CHECK(small.out.find("too big for the 60 x 60 x 60 mm bed") != std::string::npos);
+    CHECK(small.out.find("panel_P1.stl (105 x 91 x 3 mm)") != std::string::npos);
+    const std::string list = slurp(d / "print-list.csv");
+    CHECK(list.find("panel_P1.stl,") == std::string::npos);
+    CHECK(list.find("frame.stl,") == std::string::npos);
+    CHECK(list.find("\ntotal,") != std::string::npos);
+    // On a bed that holds them all, every part is listed, its mass said to be of a solid.
+    const Run big = runGeodome("render " + d.string() + " --bed 300x300x300");
+    REQUIRE(big.code == 0);
+    CHECK(big.out.find("too big") == std::string::npos);
+    const std::string all = slurp(d / "print-list.csv");
+    CHECK(all.find("\npanel_P1.stl,panel,P1,20,") != std::string::npos);
+    CHECK(all.find(",solid,105 x 91 x 3\n") != std::string::npos);
+    // --only renders a subset; a name that is no part is refused, naming the parts.
+    const Run only = runGeodome("render " + d.string() + " --only panels");
+    CHECK(only.code == 0);
+    CHECK(only.out.find("[1/1] panel_P1.stl") != std::string::npos);
+    const Run none = runGeodome("render " + d.string() + " --only H9");
+    CHECK(none.code == 2);
+    CHECK(none.err.find("(H1, P1, frame)") != std::string::npos);
+    CHECK(runGeodome("render " + d.string() + " --bed 250x210").code == 2);
+}

@@ -363,6 +363,13 @@ void RenderArgs::addTo(CLI::App* cmd) {
                   "filament in print-list.csv");
     cmd->add_option("--layer-height", layerHeight, "layer height for --slice, in mm")
         ->capture_default_str();
+    cmd->add_option("--bed", bed,
+                    "the print bed WxDxH, in mm unless a unit follows: the print list holds the "
+                    "parts that fit it in their print orientation, and names the rest once")
+        ->capture_default_str();
+    cmd->add_option("--only", only,
+                    "render only these parts: hubs, panels, frame, or one part by name (H3)")
+        ->option_text("hubs|panels|frame|NAME");
     cmd->add_flag("--wait", wait,
                   "if another geodome is writing the folder, wait for it (else exit 7 at once)");
     cmd->add_flag("--no-sandbox", noSandbox,
@@ -388,7 +395,37 @@ RenderOptions RenderArgs::options() const {
         throw Error(ErrorCode::InvalidInput,
                     fmt::format("--layer-height must be from 0.05 to 0.6 mm: got {}", layerHeight));
     }
-    return {openscad, jobs, filament, slice, layerHeight, !noSandbox};
+    RenderOptions o{openscad, jobs, filament, slice, layerHeight, !noSandbox};
+    // WxDxH: each side a length in mm unless a unit follows the last (10x8x8in).
+    std::vector<std::string> sides;
+    for (std::size_t from = 0;;) {
+        const std::size_t x = bed.find('x', from);
+        sides.push_back(bed.substr(from, x - from));
+        if (x == std::string::npos) {
+            break;
+        }
+        from = x + 1;
+    }
+    const std::string shape =
+        "--bed must be WxDxH, like 250x210x210 or 10x8x8in: got '" + bed + "'";
+    if (sides.size() != 3) {
+        throw Error(ErrorCode::InvalidInput, shape);
+    }
+    const auto at = sides[2].find_first_not_of("0123456789.");
+    const std::string unit = at == std::string::npos ? "mm" : sides[2].substr(at);
+    sides[2] = sides[2].substr(0, at);
+    double side[3];
+    for (int i = 0; i < 3; ++i) {
+        if (sides[i].empty() || sides[i].find_first_not_of("0123456789.") != std::string::npos) {
+            throw Error(ErrorCode::InvalidInput, shape);
+        }
+        side[i] = parseLength(sides[i] + unit, Unit::Millimetre, "--bed", ranges::kSheetSide);
+    }
+    const double w = side[0], d = side[1], h = side[2];
+    o.bedWidth = w;
+    o.bedDepth = d;
+    o.bedHeight = h;
+    return o;
 }
 
 } // namespace geodome::cli

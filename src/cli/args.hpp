@@ -110,8 +110,10 @@ struct RenderArgs {
     std::string filament = "pla";
     bool slice = false;
     double layerHeight = 0.2;
-    bool wait = false;      // --wait: for another geodome writing the folder
-    bool noSandbox = false; // --no-sandbox: run openscad and prusa-slicer unconfined
+    std::string bed = "250x210x210"; // --bed WxDxH, mm unless a unit follows
+    std::string only;                // --only hubs|panels|frame|NAME
+    bool wait = false;               // --wait: for another geodome writing the folder
+    bool noSandbox = false;          // --no-sandbox: run openscad and prusa-slicer unconfined
 
     void addTo(CLI::App* cmd);
     RenderOptions options() const;

@@ -104,7 +104,7 @@ bool isWhereOrHow(const CLI::Option* o) {
     const std::string n = o->get_name();
     return n == "--help" || n == "--output" || n == "--force" || n == "--from" || n == "--jobs" ||
            n == "--openscad" || n == "--stl" || n == "--slice" || n == "--wait" ||
-           n == "--no-sandbox";
+           n == "--no-sandbox" || n == "--only";
 }
 
 // For the manifest's "command", which people paste into a shell: quoted as needed, and a
@@ -265,6 +265,11 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     const CutList cl = makeCutList(dome, fo);
     const CutListView view{dome, cl, units};
     const ScadProject project = makeScadProject(view, so);
+    if (b.stl) {
+        selectParts(project.parts, b.render.only); // a bad --only, before a file is written
+    } else if (!b.render.only.empty()) {
+        throw Error(ErrorCode::InvalidInput, "--only picks the parts --stl renders: add --stl");
+    }
     const std::string cutJson = cutListJson(view).dump(2) + "\n";
     // Panel sheets and nets need panels that fit the sheet: a --sheet that is too small is an
     // error; the default sheet is only skipped, with a note, for a dome too big to cut from it.
@@ -395,7 +400,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     }
     std::fflush(stdout);
     if (b.stl) {
-        renderParts(dir, project.parts, ro, std::cout,
+        renderParts(dir, selectParts(project.parts, b.render.only), ro, std::cout,
                     [&](const std::string& name, const std::string& bytes) {
                         manifest.record(name, bytes);
                         writeManifest(dir, manifest);
@@ -435,6 +440,7 @@ constexpr ManifestOption kManifestOptions[] = {
     {"--wall", ValueShape::Length},
     {"--bolt-hole", ValueShape::Length},
     {"--bolt-circle", ValueShape::Length},
+    {"--bed", ValueShape::Sheet},
     {"--core", ValueShape::Word},
     {"--support-free", ValueShape::Word},
     {"--labels", ValueShape::Flag},

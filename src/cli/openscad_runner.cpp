@@ -91,6 +91,7 @@ std::string csvText(const std::string& s) {
 // What print-list.csv says of a part.
 struct PrintFacts {
     double volume = 0;    // mm^3, from the STL
+    Vec3 size{};          // mm, the STL's bounding box as written (hubs: print orientation)
     std::string matrix;   // hubs: the print matrix, 16 numbers row by row
     double seconds = -1;  // sliced: the estimated print time
     double filament = -1; // sliced: mm^3 of filament
@@ -147,6 +148,7 @@ std::string judge(int status, const Running& r, const Folder& temp, std::string&
         return "the STL has its faces turned inside out";
     }
     facts.volume = c.volume;
+    facts.size = c.max - c.min;
     if (auto canonical = canonicalBinaryStl(stl)) {
         stl = std::move(*canonical);
     }
@@ -264,6 +266,30 @@ void sliceHub(const Sandbox& sandbox, const std::string& slicer, const Folder& d
 }
 
 } // namespace
+
+std::vector<ProjectPart> selectParts(const std::vector<ProjectPart>& parts,
+                                     const std::string& only) {
+    if (only.empty()) {
+        return parts;
+    }
+    std::vector<ProjectPart> out;
+    for (const ProjectPart& p : parts) {
+        if ((only == "hubs" && p.kind == "hub") || (only == "panels" && p.kind == "panel") ||
+            (only == "frame" && p.kind == "frame") || only == p.name || only == p.stl) {
+            out.push_back(p);
+        }
+    }
+    if (out.empty()) {
+        std::string names;
+        for (const ProjectPart& p : parts) {
+            names += (names.empty() ? "" : ", ") + p.name;
+        }
+        throw Error(ErrorCode::InvalidInput,
+                    "--only must be hubs, panels, frame or a part's name (" + names + "): got '" +
+                        only + "'");
+    }
+    return out;
+}
 
 double filamentDensity(const std::string& f) {
     return f == "pla" ? 1.24 : f == "petg" ? 1.27 : f == "abs" ? 1.04 : f == "asa" ? 1.07 : 0;
@@ -467,27 +493,46 @@ void renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
                  << std::flush;
     }
     // print-list.csv, and the same for the report page, which reads it as a script beside
-    // it (file:// pages cannot read a CSV).
+    // it (file:// pages cannot read a CSV). Only what fits the bed; the rest named once.
     const double density = filamentDensity(options.filament);
     std::string list = fmt::format("stl,kind,name,count,volume_cm3,{}_g,print_time,print_s,"
-                                   "filament_cm3,print_matrix\n",
+                                   "filament_cm3,print_matrix,mass_from,size_mm\n",
                                    options.filament);
-    nlohmann::json js{{"filament", options.filament}, {"parts", nlohmann::json::object()}};
+    nlohmann::json js{{"filament", options.filament},
+                      {"parts", nlohmann::json::object()},
+                      {"bed", {options.bedWidth, options.bedDepth, options.bedHeight}},
+                      {"tooBig", nlohmann::json::array()}};
     double count = 0, volume = 0, mass = 0, seconds = 0, filament = 0;
+    std::string tooBig;
     for (std::size_t i = 0; i < parts.size(); ++i) {
         const ProjectPart& p = parts[i];
         const PrintFacts& f = facts[i];
+        const std::string size =
+            fmt::format("{:.0f} x {:.0f} x {:.0f}", f.size.x, f.size.y, f.size.z);
+        const bool fits = f.size.z <= options.bedHeight &&
+                          ((f.size.x <= options.bedWidth && f.size.y <= options.bedDepth) ||
+                           (f.size.y <= options.bedWidth && f.size.x <= options.bedDepth));
+        if (!fits) {
+            js["tooBig"].push_back({{"stl", p.stl}, {"kind", p.kind}, {"size_mm", size}});
+            tooBig += (tooBig.empty() ? "" : ", ") + p.stl + " (" + size + " mm)";
+            continue;
+        }
         const double n = static_cast<double>(p.count);
         // The mass of what the slicer lays down when sliced, else of the solid part.
         const double grams = density * (f.filament >= 0 ? f.filament : f.volume) / 1000;
-        list +=
-            fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{}\n", csvText(p.stl), csvText(p.kind),
-                        csvText(p.name), p.count, f.volume / 1000, grams,
-                        f.seconds >= 0 ? clock(f.seconds) : "",
-                        f.seconds >= 0 ? fmt::format("{:.0f}", f.seconds) : "",
-                        f.filament >= 0 ? fmt::format("{:.2f}", f.filament / 1000) : "", f.matrix);
+        // Sliced: the filament the slicer lays down; else the part as if solid, which a print
+        // with infill does not use (issue 22: the column says which).
+        const char* from = f.filament >= 0 ? "sliced" : "solid";
+        list += fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{},{},{}\n", csvText(p.stl),
+                            csvText(p.kind), csvText(p.name), p.count, f.volume / 1000, grams,
+                            f.seconds >= 0 ? clock(f.seconds) : "",
+                            f.seconds >= 0 ? fmt::format("{:.0f}", f.seconds) : "",
+                            f.filament >= 0 ? fmt::format("{:.2f}", f.filament / 1000) : "",
+                            f.matrix, from, size);
         nlohmann::json row{{"volume_cm3", f.volume / 1000},
                            {"mass_g", grams},
+                           {"mass_from", from},
+                           {"size_mm", size},
                            {"filament_cm3", f.filament >= 0 ? f.filament / 1000 : -1.0}};
         if (f.seconds >= 0) {
             row["print_time"] = clock(f.seconds);
@@ -505,10 +550,16 @@ void renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
             filament += n * f.filament / 1000;
         }
     }
-    list += fmt::format("total,,,{:.0f},{:.2f},{:.1f},{},{},{},\n", count, volume, mass,
-                        options.slice ? clock(seconds) : "",
-                        options.slice ? fmt::format("{:.0f}", seconds) : "",
-                        options.slice ? fmt::format("{:.2f}", filament) : "");
+    list += fmt::format(
+        "total,,,{:.0f},{:.2f},{:.1f},{},{},{},,{},\n", count, volume, mass,
+        options.slice ? clock(seconds) : "", options.slice ? fmt::format("{:.0f}", seconds) : "",
+        options.slice ? fmt::format("{:.2f}", filament) : "", options.slice ? "sliced" : "solid");
+    if (!tooBig.empty()) {
+        progress << fmt::format("too big for the {:.0f} x {:.0f} x {:.0f} mm bed (--bed), so not "
+                                "in print-list.csv; models to look at: {}\n",
+                                options.bedWidth, options.bedDepth, options.bedHeight, tooBig)
+                 << std::flush;
+    }
     dir.write("print-list.csv", list);
     if (placed) {
         placed("print-list.csv", list);

@@ -27,7 +27,15 @@ struct RenderOptions {
     bool slice = false;           // slice each hub with prusa-slicer (found on PATH)
     double layerHeight = 0.2;     // mm, for slicing
     bool sandbox = true;          // run openscad and prusa-slicer confined (child.hpp)
+    /// The print bed, mm: a part fits in its print orientation (turned about z if need be).
+    /// The print list holds what fits; what does not is named once, with its size.
+    double bedWidth = 250, bedDepth = 210, bedHeight = 210;
 };
+
+/// The parts --only names: hubs, panels, frame, or one part by name (H3, P2) or STL.
+/// Throws Error(InvalidInput) naming what there is.
+std::vector<ProjectPart> selectParts(const std::vector<ProjectPart>& parts,
+                                     const std::string& only);
 
 /// g/cm^3 of a filament named as --filament takes it; 0 for an unknown name.
 double filamentDensity(const std::string& filament);

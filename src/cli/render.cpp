@@ -28,7 +28,7 @@ void runRender(const RenderCommandArgs& a) {
     }
     // A folder with a manifest keeps it true: each STL is recorded as it lands.
     std::optional<Manifest> manifest = readManifest(dir);
-    renderParts(dir, parsePartsCsv(*text), options, std::cout,
+    renderParts(dir, selectParts(parsePartsCsv(*text), a.render.only), options, std::cout,
                 [&](const std::string& name, const std::string& bytes) {
                     if (manifest) {
                         manifest->record(name, bytes);
