@@ -40,4 +40,22 @@ std::size_t lines(const std::string& s) {
     return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
 }
 
+void writeFile(const fs::path& file, const std::string& text) {
+    std::ofstream(file, std::ios::binary) << text;
+}
+
+std::map<std::string, std::string> snapshot(const fs::path& root) {
+    std::map<std::string, std::string> out;
+    if (!fs::exists(fs::symlink_status(root))) {
+        return out;
+    }
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
+        const std::string rel = fs::relative(e.path(), root).string();
+        out[rel] = e.is_symlink()        ? "-> " + fs::read_symlink(e.path()).string()
+                   : e.is_regular_file() ? slurp(e.path())
+                                         : std::string("<folder>");
+    }
+    return out;
+}
+
 } // namespace geodome::test

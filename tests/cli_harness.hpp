@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <map>
 #include <string>
 
 namespace geodome::test {
@@ -23,5 +24,12 @@ std::string slurp(const std::filesystem::path& file);
 
 /// Newlines in s.
 std::size_t lines(const std::string& s);
+
+/// Writes text to file (for setting up a folder as a maker or an attacker would).
+void writeFile(const std::filesystem::path& file, const std::string& text);
+
+/// Every entry below root (links as links, "-> target"; folders as "<folder>"), with its
+/// bytes: a snapshot to compare; empty if root is not there.
+std::map<std::string, std::string> snapshot(const std::filesystem::path& root);
 
 } // namespace geodome::test

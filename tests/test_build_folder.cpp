@@ -25,26 +25,6 @@ using namespace geodome::test;
 
 namespace {
 
-// Every file below root (links as links), with its bytes: a snapshot to compare.
-std::map<std::string, std::string> snapshot(const fs::path& root) {
-    std::map<std::string, std::string> out;
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-        const std::string rel = fs::relative(e.path(), root).string();
-        if (e.is_symlink()) {
-            out[rel] = "-> " + fs::read_symlink(e.path()).string();
-        } else if (e.is_regular_file()) {
-            out[rel] = slurp(e.path());
-        } else {
-            out[rel] = "<folder>";
-        }
-    }
-    return out;
-}
-
-void write(const fs::path& file, const std::string& text) {
-    std::ofstream(file, std::ios::binary) << text;
-}
-
 // coreutils' SHA-256 of a file: a second opinion on the manifest's hashes.
 std::string sha256sumOf(const fs::path& file) {
     const fs::path out = scratch() / "sha256sum.out";
@@ -75,9 +55,9 @@ void checkRefused(const std::string& label, const std::string& partsCsv,
     fs::remove_all(box);
     fs::create_directories(box);
     fs::copy(builtFolder(), box / "dome", fs::copy_options::recursive);
-    write(box / "victim.txt", "keep me\n");
-    write(box / "outside.scad", "cube(1);\n");
-    write(box / "dome" / "parts.csv", partsCsv);
+    writeFile(box / "victim.txt", "keep me\n");
+    writeFile(box / "outside.scad", "cube(1);\n");
+    writeFile(box / "dome" / "parts.csv", partsCsv);
     if (setUp) {
         setUp(box);
     }
@@ -139,7 +119,7 @@ TEST_CASE("render never follows a symbolic link out of the folder") {
         fs::create_symlink(box / "victim.txt", box / "dome" / "print-list.csv");
     });
     checkRefused("parts-link", row, "parts.csv", [](const fs::path& box) {
-        write(box / "parts-real.csv", kHeader + "hub_H1.scad,hub_H1.stl,hub,H1,5\n");
+        writeFile(box / "parts-real.csv", kHeader + "hub_H1.scad,hub_H1.stl,hub,H1,5\n");
         fs::remove(box / "dome" / "parts.csv");
         fs::create_symlink(box / "parts-real.csv", box / "dome" / "parts.csv");
     });
@@ -150,7 +130,7 @@ TEST_CASE("a plain parts.csv still renders, and leaves no temporary behind") {
     fs::remove_all(box);
     fs::create_directories(box);
     fs::copy(builtFolder(), box / "dome", fs::copy_options::recursive);
-    write(box / "dome" / "parts.csv", kHeader + "hub_H1.scad,hub_H1.stl,hub,H1,5\r\n");
+    writeFile(box / "dome" / "parts.csv", kHeader + "hub_H1.scad,hub_H1.stl,hub,H1,5\r\n");
     const Run r = runGeodome("render " + (box / "dome").string());
     CHECK(r.code == 0);
     CHECK(fs::file_size(box / "dome" / "hub_H1.stl") > 84);
@@ -256,7 +236,7 @@ TEST_CASE("a rebuild removes the previous build's files and leaves the maker's a
     fs::remove_all(d);
     REQUIRE(runGeodome(kLarge + d.string()).code == 0);
     const auto large = namesIn(d);
-    write(d / "notes.txt", "my notes\n");
+    writeFile(d / "notes.txt", "my notes\n");
     const Run r = runGeodome(kSmall + d.string());
     CHECK(r.code == 0);
     CHECK(r.out.find("removed") != std::string::npos);
@@ -304,7 +284,7 @@ TEST_CASE("into a folder without a manifest, a build overwrites nothing unless -
     const fs::path d = scratch() / "foreign";
     fs::remove_all(d);
     fs::create_directories(d);
-    write(d / "cutlist.json", "{\"mine\": true}\n");
+    writeFile(d / "cutlist.json", "{\"mine\": true}\n");
     const auto before = snapshot(d);
     const Run r = runGeodome(kSmall + d.string());
     CHECK(r.code == 2);
@@ -313,19 +293,20 @@ TEST_CASE("into a folder without a manifest, a build overwrites nothing unless -
     CHECK(snapshot(d) == before);
     // Unrelated files: the build goes ahead beside them.
     fs::remove(d / "cutlist.json");
-    write(d / "photo.jpg", "jpeg");
+    writeFile(d / "photo.jpg", "jpeg");
     CHECK(runGeodome(kSmall + d.string()).code == 0);
     CHECK(slurp(d / "photo.jpg") == "jpeg");
     // A broken manifest is not trusted.
-    write(d / "geodome.json", "{\"schema\": \"something else\"}");
+    writeFile(d / "geodome.json", "{\"schema\": \"something else\"}");
     const Run broken = runGeodome(kSmall + d.string());
     CHECK(broken.code == 2);
     CHECK(broken.err.find("geodome.json is not a geodome build manifest") != std::string::npos);
     // Nor one that lists a path out of the folder.
-    write(d / "geodome.json", "{\"schema\": \"geodome.build/1\", \"geodome\": \"0\", \"command\": "
-                              "\"\", \"arguments\": [], \"files\": [{\"name\": \"../photo.jpg\", "
-                              "\"sha256\": \"" +
-                                  std::string(64, '0') + "\"}]}");
+    writeFile(d / "geodome.json",
+              "{\"schema\": \"geodome.build/1\", \"geodome\": \"0\", \"command\": "
+              "\"\", \"arguments\": [], \"files\": [{\"name\": \"../photo.jpg\", "
+              "\"sha256\": \"" +
+                  std::string(64, '0') + "\"}]}");
     const Run escape = runGeodome(kSmall + d.string());
     CHECK(escape.code == 2);
     CHECK(escape.err.find("is a path") != std::string::npos);

@@ -26,25 +26,6 @@ using namespace geodome::test;
 
 namespace {
 
-void write(const fs::path& file, const std::string& text) {
-    std::ofstream(file, std::ios::binary) << text;
-}
-
-// Every entry below root (links as links), with its bytes.
-std::map<std::string, std::string> snapshot(const fs::path& root) {
-    std::map<std::string, std::string> out;
-    if (!fs::exists(root)) {
-        return out;
-    }
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-        const std::string rel = fs::relative(e.path(), root).string();
-        out[rel] = e.is_symlink()        ? "-> " + fs::read_symlink(e.path()).string()
-                   : e.is_regular_file() ? slurp(e.path())
-                                         : std::string("<folder>");
-    }
-    return out;
-}
-
 const std::string kSmall = "build gd 2 0 --cut 1/2 --radius 250mm --strut-diameter 4mm -o ";
 const std::string kLarge = "build gd 3 0 --cut 5/8 --radius 250mm --strut-diameter 4mm -o ";
 // The smallest folder that renders: a 1V icosahedron, one hub, one panel, the frame.
@@ -73,7 +54,7 @@ void checkManifestTrue(const fs::path& dir) {
 void setArguments(const fs::path& dir, const std::vector<std::string>& args) {
     auto m = nlohmann::json::parse(slurp(dir / "geodome.json"));
     m["arguments"] = args;
-    write(dir / "geodome.json", m.dump(2) + "\n");
+    writeFile(dir / "geodome.json", m.dump(2) + "\n");
 }
 
 // A program started in the background with its output in files; stop() signals it and
@@ -149,7 +130,7 @@ TEST_CASE("build --from takes only the dome's and the parts' options from a mani
                           .get<std::vector<std::string>>();
     // A program the manifest names, which would leave a mark if it ran.
     const fs::path evil = scratch() / "evil.sh", mark = scratch() / "evil-ran";
-    write(evil, "#!/bin/sh\ntouch " + mark.string() + "\n");
+    writeFile(evil, "#!/bin/sh\ntouch " + mark.string() + "\n");
     fs::permissions(evil, fs::perms::owner_all);
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
         {{"--stl", "--openscad", evil.string()}, "--stl"},
@@ -210,7 +191,7 @@ TEST_CASE("a shared manifest cannot carry --force into the maker's folder") {
     std::ofstream(mine / "hub_H1.scad", std::ios::app) << "// mine\n";
     auto m = nlohmann::json::parse(slurp(shared / "geodome.json"));
     m["arguments"] = {"gd", "1", "0", "--force"};
-    write(shared / "geodome.json", m.dump(2));
+    writeFile(shared / "geodome.json", m.dump(2));
     const auto before = snapshot(mine);
     const Run r =
         runGeodome("build --from " + (shared / "geodome.json").string() + " -o " + mine.string());
@@ -224,7 +205,7 @@ TEST_CASE("no edit is lost: the refusal names every changed file, --force moves 
     REQUIRE(runGeodome(kLarge + d.string()).code == 0);
     std::ofstream(d / "hub_H1.scad", std::ios::app) << "// edit one\n";
     std::ofstream(d / "hub_H6.scad", std::ios::app) << "// edit six\n"; // the small dome has no H6
-    write(d / "notes.txt", "mine\n");
+    writeFile(d / "notes.txt", "mine\n");
     const auto before = snapshot(d);
     const Run refused = runGeodome(kSmall + d.string());
     CHECK(refused.code == 2);
@@ -254,7 +235,7 @@ TEST_CASE("no edit is lost: the refusal names every changed file, --force moves 
     CHECK(!fs::exists(d / "hub_H6.scad"));
     CHECK(slurp(d / "notes.txt") == "mine\n");
     // A file of the maker's where the build writes goes aside too, with --force.
-    write(d / "frame.scad", "// my frame\n");
+    writeFile(d / "frame.scad", "// my frame\n");
     fs::remove(d / "geodome.json");
     CHECK(runGeodome(kSmall + d.string()).code == 2);
     const Run again = runGeodome(kSmall + d.string() + " --force");
@@ -268,7 +249,7 @@ TEST_CASE("no edit is lost: the refusal names every changed file, --force moves 
 
 TEST_CASE("a folder swapped under geodome is never written outside (inotify race)") {
     const fs::path victim = scratch() / "race-victim.txt";
-    write(victim, "keep me\n");
+    writeFile(victim, "keep me\n");
     long refusedRounds = 0, cleanRounds = 0;
     for (int round = 0; round < 12; ++round) {
         const fs::path d = fresh("race");
@@ -475,7 +456,7 @@ TEST_CASE("any bytes in a path: a folder whose name is not UTF-8 builds, its man
           std::string::npos);
     CHECK(runGeodome("build --from '" + (d / "geodome.json").string() + "'").code == 0);
     // A parts.csv name that is not UTF-8 is refused before any render.
-    write(d / "parts.csv", "scad,stl,kind,name,count\nhub_H1.scad,hub_\xff\xfe.stl,hub,H1,5\n");
+    writeFile(d / "parts.csv", "scad,stl,kind,name,count\nhub_H1.scad,hub_\xff\xfe.stl,hub,H1,5\n");
     const Run bad = runGeodome("render '" + d.string() + "'");
     CHECK(bad.code == 2);
     CHECK(bad.err.find("not UTF-8") != std::string::npos);
@@ -528,8 +509,8 @@ TEST_CASE("openscad runs confined: a .scad cannot read a file outside the folder
     const fs::path d = fresh("import"), secret = scratch() / "private.stl";
     REQUIRE(runGeodome(kTiny + d.string()).code == 0);
     // A real solid, so that an unconfined openscad would render it into the folder.
-    write(secret, "solid s\nfacet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\n"
-                  "vertex 1 0 0\nendloop\nendfacet\nendsolid s\n");
+    writeFile(secret, "solid s\nfacet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\n"
+                      "vertex 1 0 0\nendloop\nendfacet\nendsolid s\n");
     std::ofstream(d / "hub_H1.scad", std::ios::app) << "import(\"" << secret.string() << "\");\n";
     const Run r = runGeodome("render " + d.string());
     CHECK(r.code == 5);
@@ -558,7 +539,7 @@ TEST_CASE("smaller ones: formulas in print-list.csv, a folder named '-', the int
     const auto at = parts.find(",hub,H1,");
     REQUIRE(at != std::string::npos);
     parts.replace(at, 8, ",hub,=HYPERLINK(1),");
-    write(d / "parts.csv", parts);
+    writeFile(d / "parts.csv", parts);
     REQUIRE(runGeodome("render " + d.string()).code == 0);
     const std::string list = slurp(d / "print-list.csv");
     CHECK(list.find(",'=HYPERLINK(1),") != std::string::npos);
