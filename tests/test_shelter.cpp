@@ -546,3 +546,31 @@ TEST_CASE("the door's clear opening: the largest upright rectangle and the width
     CHECK(info.out.find("door clear opening: 812.3 mm wide x 1 m high") != std::string::npos);
     CHECK(info.out.find("406.1 mm at 1.5 m, 162.5 mm at 1.8 m") != std::string::npos);
 }
+
+TEST_CASE("--door-clear raises the door hub as little as lets the rectangle stand in the opening") {
+    // By hand: the triangle's width at z is W (1 - z/Hd) (see above), so a w x h rectangle
+    // stands in it once the door hub stands Hd = h / (1 - w/W) above the ground.
+    const Run r =
+        runGeodome("cutlist gd 3 0 --cut 5/8 --radius 3m --flat-base --door-clear 0.3x1.2m");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const auto door = nlohmann::json::parse(r.out)["door"];
+    const double w = door["width"].get<double>();
+    CHECK(door["height"].get<double>() == doctest::Approx(1.2 / (1 - 0.3 / w)).epsilon(1e-9));
+    // Millimetres unless a unit follows, like --sheet.
+    const auto mm = nlohmann::json::parse(
+        runGeodome("cutlist gd 3 0 --cut 5/8 --radius 3m --flat-base --door-clear 300x1200").out);
+    CHECK(mm["door"]["height"].get<double>() == doctest::Approx(door["height"].get<double>()));
+    // One that no door of this dome holds: refused, with the best there is and what helps.
+    const Run no =
+        runGeodome("cutlist gd 4 0 --cut 5/8 --radius 3m --riser 0.8m --door-clear 0.8x1.9m");
+    CHECK(no.code == 2);
+    CHECK(lines(no.err) == 1);
+    CHECK(no.err.find("does not fit") != std::string::npos);
+    CHECK(no.err.find("at best 792.1 mm x 1.04 m") != std::string::npos);
+    CHECK(no.err.find("a higher --riser") != std::string::npos);
+    const Run both =
+        runGeodome("cutlist gd 3 0 --cut 5/8 --radius 3m --door 1.8m --door-clear 0.3x1.2m");
+    CHECK(both.code == 2);
+    CHECK(both.err.find("not both") != std::string::npos);
+}

@@ -161,6 +161,10 @@ void DomeArgs::addTo(CLI::App* cmd) {
     cmd->add_option("--door", door,
                     "GD: raise the highest hub over the base until it stands this high above "
                     "the ground, and open the panel under it as a door (needs --cut)");
+    cmd->add_option("--door-clear", doorClear,
+                    "instead of --door: raise the door hub as little as lets an upright "
+                    "rectangle WxH stand in the opening, in mm unless a unit follows (800x1900, "
+                    "0.8x1.9m)");
     cmd->add_option("--door-azimuth", doorAzimuth,
                     "degrees from +x, counter-clockwise from above: the door nearest it");
 }
@@ -187,6 +191,10 @@ DomeOptions DomeArgs::options(Unit units) const {
     if (!door.empty()) {
         o.door = parseLength(door, units, "--door", ranges::kWalkIn);
     }
+    if (!doorClear.empty()) {
+        const auto [w, h] = parseSheet(doorClear, units);
+        o.doorClear = std::array<double, 2>{w, h};
+    }
     if (!doorAzimuth.empty()) {
         double deg = 0;
         const auto* end = doorAzimuth.data() + doorAzimuth.size();
@@ -202,7 +210,7 @@ DomeOptions DomeArgs::options(Unit units) const {
 
 bool DomeArgs::given() const {
     return !cut.empty() || flatBase || (upOption && upOption->count() > 0) || !riser.empty() ||
-           !door.empty();
+           !door.empty() || !doorClear.empty();
 }
 
 void FabricationArgs::addTo(CLI::App* cmd) {

@@ -65,7 +65,7 @@ struct PolyhedronArgs {
 /// How the polyhedron stands and is cut: --up, --cut, --flat-base; the walk-in parts:
 /// --riser, --riser-bracing, --door, --door-azimuth.
 struct DomeArgs {
-    std::string up = "vertex", cut, riser, riserBracing = "diagonal", door, doorAzimuth;
+    std::string up = "vertex", cut, riser, riserBracing = "diagonal", door, doorAzimuth, doorClear;
     bool flatBase = false;
     CLI::Option* upOption = nullptr;
     CLI::Option* bracingOption = nullptr;

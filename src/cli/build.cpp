@@ -440,6 +440,7 @@ constexpr ManifestOption kManifestOptions[] = {
     {"--wall", ValueShape::Length},
     {"--bolt-hole", ValueShape::Length},
     {"--bolt-circle", ValueShape::Length},
+    {"--door-clear", ValueShape::Sheet},
     {"--bed", ValueShape::Sheet},
     {"--core", ValueShape::Word},
     {"--support-free", ValueShape::Word},

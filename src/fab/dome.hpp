@@ -34,7 +34,10 @@ struct DomeOptions {
     /// until it stands this high above the ground, and open the panel below it as a door.
     std::optional<double> door;
     std::optional<double> doorAzimuth; // degrees: among the highest, the one nearest
-    Unit units = Unit::Metre;          // the lengths' unit, for messages
+    /// Instead of --door's height: raise the door hub as little as lets an upright rectangle
+    /// this wide and high (width, height) stand in the opening (DoorReport::clear...).
+    std::optional<std::array<double, 2>> doorClear;
+    Unit units = Unit::Metre; // the lengths' unit, for messages
 };
 
 struct RiserReport {
@@ -59,7 +62,13 @@ struct DoorReport {
     /// ground that fits in it (largest by area), and its width at kDoorCheckHeights.
     double clearWidth = 0, clearHeight = 0;
     std::array<double, 3> widthAt{}; // 0 where the opening ends below that height
+    /// The opening's outline, seen square on: (along the threshold, above the ground).
+    std::vector<std::array<double, 2>> opening;
 };
+
+/// The width of the widest upright rectangle of this height standing on the ground in the
+/// door's opening; 0 if none.
+double clearWidthAt(const DoorReport& door, double height);
 
 /// The heights, in metres, a door's width is given at: a stoop, a shoulder, a head.
 inline constexpr std::array<double, 3> kDoorCheckHeights = {1.0, 1.5, 1.8};

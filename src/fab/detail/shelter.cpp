@@ -210,42 +210,52 @@ void raiseDoorHub(Dome& d, const DoorChoice& c, double groundZ, double height, c
 // vertical plane through the threshold (u along it from the left ground hub, z above the
 // ground), sliced every 1/2000 of its height. A rectangle standing on the ground of height h
 // has the width that every slice up to h shares; the largest by area is the clear opening.
+// The polygon's extent along u at height z (it is convex: a panel and the bay under it).
+std::array<double, 2> openingSlice(const std::vector<std::array<double, 2>>& poly, double z) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const auto& a = poly[i];
+        const auto& b = poly[(i + 1) % poly.size()];
+        if ((a[1] - z) * (b[1] - z) > 0 || a[1] == b[1]) {
+            if (a[1] == z) {
+                lo = std::min(lo, a[0]);
+                hi = std::max(hi, a[0]);
+            }
+            continue;
+        }
+        const double u = a[0] + (b[0] - a[0]) * (z - a[1]) / (b[1] - a[1]);
+        lo = std::min(lo, u);
+        hi = std::max(hi, u);
+    }
+    return {lo, hi};
+}
+
+constexpr int kOpeningSteps = 2000;
+
+// The opening's lowest and highest points above the ground.
+std::array<double, 2> openingSpan(const std::vector<std::array<double, 2>>& poly) {
+    double bottom = INFINITY, top = -INFINITY; // the threshold may stand above an uneven base
+    for (const auto& p : poly) {
+        bottom = std::min(bottom, p[1]);
+        top = std::max(top, p[1]);
+    }
+    return {bottom, top};
+}
+
 void clearOpening(const std::vector<Vec3>& corners, double groundZ, Unit units, DoorReport& r) {
     const Vec3 origin = corners[0];
     Vec3 along = corners[1] - corners[0];
     along.z = 0;
     along = along / norm(along);
-    std::vector<std::array<double, 2>> poly;
-    double top = 0, bottom = INFINITY; // the threshold may stand above an uneven base's ground
+    r.opening.clear();
     for (const Vec3& c : corners) {
-        poly.push_back({dot(c - origin, along), c.z - groundZ});
-        top = std::max(top, c.z - groundZ);
-        bottom = std::min(bottom, c.z - groundZ);
+        r.opening.push_back({dot(c - origin, along), c.z - groundZ});
     }
-    // The polygon's extent along u at height z (it is convex: a panel and the bay under it).
-    auto slice = [&](double z) {
-        double lo = INFINITY, hi = -INFINITY;
-        for (std::size_t i = 0; i < poly.size(); ++i) {
-            const auto& a = poly[i];
-            const auto& b = poly[(i + 1) % poly.size()];
-            if ((a[1] - z) * (b[1] - z) > 0 || a[1] == b[1]) {
-                if (a[1] == z) {
-                    lo = std::min(lo, a[0]);
-                    hi = std::max(hi, a[0]);
-                }
-                continue;
-            }
-            const double u = a[0] + (b[0] - a[0]) * (z - a[1]) / (b[1] - a[1]);
-            lo = std::min(lo, u);
-            hi = std::max(hi, u);
-        }
-        return std::array<double, 2>{lo, hi};
-    };
-    constexpr int kSteps = 2000;
+    const auto [bottom, top] = openingSpan(r.opening);
     double left = -INFINITY, right = INFINITY, best = 0;
-    for (int i = 0; i <= kSteps; ++i) {
-        const double z = bottom + (top - bottom) * i / kSteps;
-        const auto s = slice(z);
+    for (int i = 0; i <= kOpeningSteps; ++i) {
+        const double z = bottom + (top - bottom) * i / kOpeningSteps;
+        const auto s = openingSlice(r.opening, z);
         left = std::max(left, s[0]);
         right = std::min(right, s[1]);
         if (right > left && z * (right - left) > best) {
@@ -256,7 +266,7 @@ void clearOpening(const std::vector<Vec3>& corners, double groundZ, Unit units, 
     }
     for (std::size_t k = 0; k < kDoorCheckHeights.size(); ++k) {
         const double z = kDoorCheckHeights[k] * 1000.0 / millimetresPer(units);
-        const auto s = slice(z);
+        const auto s = openingSlice(r.opening, z);
         r.widthAt[k] = z <= top && s[1] > s[0] ? s[1] - s[0] : 0;
     }
 }
@@ -318,7 +328,7 @@ void checkShelterOptions(const Polyhedron& p, const DomeOptions& o) {
         throw Error(ErrorCode::InvalidInput, "--door raises a hub, which would bend GP panels out "
                                              "of flat; it is for GD domes");
     }
-    if (o.doorAzimuth && !o.door) {
+    if (o.doorAzimuth && !o.door && !o.doorClear) {
         throw Error(ErrorCode::InvalidInput, "--door-azimuth needs a --door");
     }
     if (o.doorAzimuth && !std::isfinite(*o.doorAzimuth)) {
@@ -326,7 +336,13 @@ void checkShelterOptions(const Polyhedron& p, const DomeOptions& o) {
     }
 }
 
+void finishShelterForClearDoor(Dome& d, const DomeOptions& o);
+
 void finishShelter(Dome& d, const DomeOptions& o) {
+    if (o.doorClear) {
+        finishShelterForClearDoor(d, o);
+        return;
+    }
     if (!d.cut || d.cut->baseHubs == 0) {
         if (o.riser || o.door) {
             throw Error(ErrorCode::InvalidInput,
@@ -482,4 +498,82 @@ void finishShelter(Dome& d, const DomeOptions& o) {
     }
 }
 
+// --door-clear WxH: the lowest door hub height whose opening holds the rectangle. The hub's
+// range comes from a first try (raiseDoorHub reports it before refusing a height), and the
+// opening only widens as the hub rises, so the height is bisected.
+void finishShelterForClearDoor(Dome& d, const DomeOptions& o) {
+    const auto [w, h] = *o.doorClear;
+    if (o.door) {
+        throw Error(
+            ErrorCode::InvalidInput,
+            "give --door (the door hub's height) or --door-clear (the opening's), not both");
+    }
+    DomeOptions q = o;
+    q.doorClear.reset();
+    const Dome base = d;
+    auto attempt = [&](double height, Dome& out) {
+        out = base;
+        q.door = height;
+        try {
+            finishShelter(out, q);
+            return true;
+        } catch (const Error&) {
+            return false;
+        }
+    };
+    Dome probe;
+    attempt(0, probe); // refused, having reported the hub's range
+    if (!probe.door) {
+        d = base;
+        q.door = 1;
+        finishShelter(d, q); // no door here at all: the refusal --door gets
+        throw Error(ErrorCode::InvalidInput, "this dome has no door for --door-clear");
+    }
+    const double from = probe.door->raisedFrom, to = probe.door->maxHeight;
+    Dome t;
+    const auto holds = [&](double height) {
+        return attempt(height, t) && clearWidthAt(*t.door, h) >= w;
+    };
+    if (!holds(to)) {
+        attempt(to, t);
+        throw Error(ErrorCode::InvalidInput,
+                    "--door-clear " + formatLength(w, o.units) + " x " + formatLength(h, o.units) +
+                        " does not fit: at its highest (" + formatLength(to, o.units) +
+                        ") the door hub leaves an opening that holds " +
+                        formatLength(t.door ? clearWidthAt(*t.door, h) : 0, o.units) +
+                        " wide at that height, and at best " +
+                        formatLength(t.door ? t.door->clearWidth : 0, o.units) + " x " +
+                        formatLength(t.door ? t.door->clearHeight : 0, o.units) +
+                        "; a higher --riser (its height is the opening's upright sides), a "
+                        "higher frequency or a larger --radius makes room");
+    }
+    double lo = from, hi = to;
+    for (int i = 0; i < 50; ++i) {
+        const double mid = (lo + hi) / 2;
+        (holds(mid) ? hi : lo) = mid;
+    }
+    if (!attempt(hi, d)) {
+        finishShelter(d, q); // its own refusal, as --door would give it
+    }
+}
+
 } // namespace geodome::detail
+
+namespace geodome {
+
+double clearWidthAt(const DoorReport& door, double height) {
+    const auto [bottom, top] = detail::openingSpan(door.opening);
+    if (door.opening.empty() || height > top || height <= bottom) {
+        return 0;
+    }
+    double left = -INFINITY, right = INFINITY;
+    for (int i = 0; i <= detail::kOpeningSteps; ++i) {
+        const auto s = detail::openingSlice(door.opening,
+                                            bottom + (height - bottom) * i / detail::kOpeningSteps);
+        left = std::max(left, s[0]);
+        right = std::min(right, s[1]);
+    }
+    return std::max(0.0, right - left);
+}
+
+} // namespace geodome
