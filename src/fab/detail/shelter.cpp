@@ -502,7 +502,7 @@ void finishShelter(Dome& d, const DomeOptions& o) {
 // range comes from a first try (raiseDoorHub reports it before refusing a height), and the
 // opening only widens as the hub rises, so the height is bisected.
 void finishShelterForClearDoor(Dome& d, const DomeOptions& o) {
-    const auto [w, h] = *o.doorClear;
+    const double w = (*o.doorClear)[0], h = (*o.doorClear)[1];
     if (o.door) {
         throw Error(
             ErrorCode::InvalidInput,
