@@ -84,22 +84,49 @@ double parseFraction(const std::string& text) {
     return number(std::string_view(text).substr(0, slash)) / den;
 }
 
+namespace {
+
+// Sizes as makers write them, side x side (x side): plain numbers, in mm unless a unit
+// follows the last (24x12in). `shape` completes "OPTION must be ..." for a malformed one;
+// `sides` name each side for a range error ("--sheet width").
+std::vector<double> parseSizes(const std::string& text, Unit units, const std::string& option,
+                               const std::string& shape, const std::vector<std::string>& sides) {
+    std::vector<std::string> parts;
+    for (std::size_t from = 0;;) {
+        const std::size_t x = text.find('x', from);
+        parts.push_back(text.substr(from, x - from));
+        if (x == std::string::npos) {
+            break;
+        }
+        from = x + 1;
+    }
+    const auto malformed = [&] {
+        return Error(ErrorCode::InvalidInput,
+                     option + " must be " + shape + ": got '" + text + "'");
+    };
+    if (parts.size() != sides.size()) {
+        throw malformed();
+    }
+    const auto at = parts.back().find_first_not_of("0123456789.");
+    const std::string unit = at == std::string::npos ? "mm" : parts.back().substr(at);
+    parts.back() = parts.back().substr(0, at);
+    std::vector<double> out;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        if (parts[i].empty() || parts[i].find_first_not_of("0123456789.") != std::string::npos) {
+            throw malformed();
+        }
+        out.push_back(
+            parseLength(parts[i] + unit, units, option + " " + sides[i], ranges::kSheetSide));
+    }
+    return out;
+}
+
+} // namespace
+
 std::pair<double, double> parseSheet(const std::string& text, Unit units) {
-    const auto x = text.find('x');
-    if (x == std::string::npos) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--sheet must be WxH, like 600x400 or 24x12in: got '" + text + "'");
-    }
-    std::string w = text.substr(0, x), h = text.substr(x + 1);
-    const auto at = h.find_first_not_of("0123456789.");
-    const std::string unit = at == std::string::npos ? "mm" : h.substr(at);
-    if (w.empty() || w.find_first_not_of("0123456789.") != std::string::npos) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--sheet must be WxH, like 600x400 or 24x12in: got '" + text + "'");
-    }
-    h = h.substr(0, at);
-    return {parseLength(w + unit, units, "--sheet width", ranges::kSheetSide),
-            parseLength(h + unit, units, "--sheet height", ranges::kSheetSide)};
+    const auto v =
+        parseSizes(text, units, "--sheet", "WxH, like 600x400 or 24x12in", {"width", "height"});
+    return {v[0], v[1]};
 }
 
 void PolyhedronArgs::addTo(CLI::App* cmd, bool required) {
@@ -192,8 +219,9 @@ DomeOptions DomeArgs::options(Unit units) const {
         o.door = parseLength(door, units, "--door", ranges::kWalkIn);
     }
     if (!doorClear.empty()) {
-        const auto [w, h] = parseSheet(doorClear, units);
-        o.doorClear = std::array<double, 2>{w, h};
+        const auto v = parseSizes(doorClear, units, "--door-clear",
+                                  "WxH, like 800x1900 or 0.8x1.9m", {"width", "height"});
+        o.doorClear = std::array<double, 2>{v[0], v[1]};
     }
     if (!doorAzimuth.empty()) {
         double deg = 0;
@@ -297,7 +325,8 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
         throw Error(ErrorCode::InvalidInput,
                     "--hub-style must be socket or plate: got '" + hubStyle + "'");
     }
-    ScadOptions so;
+    ScadOptions local; // the socket sizes go into scad, when given
+    ScadOptions& so = scad ? *scad : local;
     so.strutDiameter = parsePartLength(strutDiameter, u, "--strut-diameter", ranges::kStrut);
     so.clearance = parsePartLength(clearance, u, "--clearance", ranges::kFit);
     so.wall = parsePartLength(wall, u, "--wall", ranges::kWall);
@@ -344,15 +373,6 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
                                         : "no diameter fits with this --wall and --clearance") +
                             " (or use a larger --radius)");
         }
-    }
-    if (scad) {
-        scad->strutDiameter = so.strutDiameter;
-        scad->clearance = so.clearance;
-        scad->wall = so.wall;
-        scad->plateHubs = so.plateHubs;
-        scad->boltHole = so.boltHole;
-        scad->boltCircle = so.boltCircle;
-        scad->panelThickness = so.panelThickness;
     }
     return o;
 }
@@ -404,32 +424,10 @@ RenderOptions RenderArgs::options() const {
                     fmt::format("--layer-height must be from 0.05 to 0.6 mm: got {}", layerHeight));
     }
     RenderOptions o{openscad, jobs, filament, slice, layerHeight, !noSandbox};
-    // WxDxH: each side a length in mm unless a unit follows the last (10x8x8in).
-    std::vector<std::string> sides;
-    for (std::size_t from = 0;;) {
-        const std::size_t x = bed.find('x', from);
-        sides.push_back(bed.substr(from, x - from));
-        if (x == std::string::npos) {
-            break;
-        }
-        from = x + 1;
-    }
-    const std::string shape =
-        "--bed must be WxDxH, like 250x210x210 or 10x8x8in: got '" + bed + "'";
-    if (sides.size() != 3) {
-        throw Error(ErrorCode::InvalidInput, shape);
-    }
-    const auto at = sides[2].find_first_not_of("0123456789.");
-    const std::string unit = at == std::string::npos ? "mm" : sides[2].substr(at);
-    sides[2] = sides[2].substr(0, at);
-    double side[3];
-    for (int i = 0; i < 3; ++i) {
-        if (sides[i].empty() || sides[i].find_first_not_of("0123456789.") != std::string::npos) {
-            throw Error(ErrorCode::InvalidInput, shape);
-        }
-        side[i] = parseLength(sides[i] + unit, Unit::Millimetre, "--bed", ranges::kSheetSide);
-    }
-    const double w = side[0], d = side[1], h = side[2];
+    const auto bedSides =
+        parseSizes(bed, Unit::Millimetre, "--bed", "WxDxH, like 250x210x210 or 10x8x8in",
+                   {"width", "depth", "height"});
+    const double w = bedSides[0], d = bedSides[1], h = bedSides[2];
     o.bedWidth = w;
     o.bedDepth = d;
     o.bedHeight = h;
