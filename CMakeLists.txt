@@ -71,7 +71,7 @@ target_include_directories(geodome_core PUBLIC src)
 target_link_libraries(geodome_core PRIVATE geodome::options)
 
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
-add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/fit.cpp src/fab/frame_mesh.cpp
+add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/fit.cpp src/fab/flat_plate.cpp src/fab/frame_mesh.cpp
   src/fab/layout.cpp src/fab/net.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp
   src/fab/detail/occupied.cpp src/fab/detail/row_grouper.cpp src/fab/detail/shelter.cpp)
 add_library(geodome::fab ALIAS geodome_fab)

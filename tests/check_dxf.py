@@ -7,7 +7,8 @@ For each NAME.dxf: ezdxf.readfile (strict), then audit() with no errors and no f
 AutoCAD 2000 (AC1015), $INSUNITS 4 (mm); layers CUT ACI 1, SCORE ACI 5, LABEL ACI 7; every
 path of NAME.svg (outside <defs>) is one LWPOLYLINE with the same points (y turned up, to
 1e-6 mm), closed where the path is, on CUT inside the SVG's cut group, SCORE inside score;
-every <text> is a TEXT on LABEL with the same string. Exits 1 naming the first difference.
+every <circle> (a hub plate's hole) is a CIRCLE on its layer with the same centre and
+radius; every <text> is a TEXT on LABEL with the same string. Exits 1 naming the first difference.
 """
 import glob
 import os
@@ -29,7 +30,7 @@ def svg_shapes(path):
     root = ET.parse(path).getroot()
     box = [float(v) for v in root.get("viewBox").split()]
     height = box[3]
-    paths, texts = [], []
+    paths, texts, circles = [], [], []
 
     def walk(node, layer):
         for child in node:
@@ -45,10 +46,13 @@ def svg_shapes(path):
                            for x, y in re.findall(r"(-?[0-9.]+),(-?[0-9.]+)", sub)]
                     if len(pts) >= 2:
                         paths.append((layer, sub.strip().endswith("Z"), pts))
+            elif tag == "circle":
+                circles.append((layer, float(child.get("cx")), height - float(child.get("cy")),
+                                float(child.get("r"))))
             elif tag == "text":
                 texts.append("".join(child.itertext()))
     walk(root, "LABEL")
-    return paths, texts
+    return paths, texts, circles
 
 
 def check(dxf_path):
@@ -75,7 +79,17 @@ def check(dxf_path):
     polylines = [(e.dxf.layer, e.closed, [(p[0], p[1]) for p in e.get_points("xy")])
                  for e in msp.query("LWPOLYLINE")]
     texts = [e.dxf.text for e in msp.query("TEXT")]
-    paths, svg_texts = svg_shapes(svg_path)
+    paths, svg_texts, svg_circles = svg_shapes(svg_path)
+    dxf_circles = [(e.dxf.layer, e.dxf.center[0], e.dxf.center[1], e.dxf.radius)
+                   for e in msp.query("CIRCLE")]
+    if len(dxf_circles) < len(svg_circles):
+        fail("%s: %d CIRCLEs for the SVG's %d circles" % (
+            dxf_path, len(dxf_circles), len(svg_circles)))
+    for want in svg_circles:
+        if not any(got[0] == want[0] and all(abs(a - b) < 1e-6 for a, b in zip(got[1:], want[1:]))
+                   for got in dxf_circles):
+            fail("%s: no CIRCLE on %s at (%.3f, %.3f) r %.3f, as the SVG has" % ((dxf_path,) +
+                                                                                 want))
     # Our paths in order; the DXF may add rectangles (legend swatches), after or among them.
     it = iter(polylines)
     for layer, closed, pts in paths:

@@ -171,6 +171,8 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
         "gd 2 2 --cut 3/8 --up edge --hub-offset 10mm --overlap 20mm",
         "gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m",
         "gp 2 1 --cut 1/2 --riser 0.2 --riser-bracing none --strut-diameter 10mm",
+        "gd 3 0 --cut 5/8 --radius 3m --hub-style flat-plate --strut-section rect:38x89",
+        "gd 2 0 --cut 1/2 --radius 2m --hub-style flat-plate --plate-thickness 3mm",
     };
     std::string files;
     int i = 0;
@@ -188,7 +190,7 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
     const int status = std::system(cmd.c_str());
     INFO(slurp(scratch() / "schema.log"));
     CHECK(status == 0);
-    CHECK(slurp(scratch() / "schema.log") == "8 valid\n");
+    CHECK(slurp(scratch() / "schema.log") == "10 valid\n");
 }
 
 TEST_CASE("info prints the cut list as tables, inches to 1/16, and writes CSV") {
@@ -691,4 +693,68 @@ TEST_CASE("the bill of materials: counts, bolt lengths and costs by hand (issue 
     const Run bad = runGeodome("info gd 2 0 --cut 1/2 --prices " + prices.string());
     CHECK(bad.code == 2);
     CHECK(bad.err.find("--prices line 2") != std::string::npos);
+}
+
+TEST_CASE("flat hub plates in every file: cut list, sheets, DXF, SCAD, bill, report (issue 25)") {
+    const fs::path out = scratch() / "flat";
+    const std::string dome = "gd 2 0 --cut 1/2 --radius 1m --hub-style flat-plate "
+                             "--strut-section rect:38x89 --units mm";
+    const Run r = runGeodome("build " + dome + " --sheet 1220x610mm -o " + out.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("hub types (flat plates, cut from sheet)") != std::string::npos);
+    // 2V 1/2: 26 hubs, so 52 plates, each drawn on a sheet, with a DXF beside it.
+    std::size_t drawn = 0, holes = 0;
+    for (int s = 1; fs::exists(out / ("plates-" + std::to_string(s) + ".svg")); ++s) {
+        const std::string svg = slurp(out / ("plates-" + std::to_string(s) + ".svg"));
+        CHECK(fs::exists(out / ("plates-" + std::to_string(s) + ".dxf")));
+        for (std::size_t at = 0; (at = svg.find("<path id=\"plate-", at)) != std::string::npos;
+             ++at) {
+            ++drawn;
+        }
+        for (std::size_t at = 0; (at = svg.find("data-hole=\"", at)) != std::string::npos; ++at) {
+            ++holes;
+        }
+    }
+    CHECK(drawn == 52);
+    // A bolt and two screws at each of the 65 struts' two ends, in each plate.
+    CHECK(holes == 2 * 65 * 3 * 2);
+    // No printed hubs; a SCAD plate for each hub type.
+    CHECK_FALSE(fs::exists(out / "hub_H1.scad"));
+    CHECK(slurp(out / "plate_H1.scad").find("linear_extrude(height = 12.0)") != std::string::npos);
+    const std::string bom = slurp(out / "bom.csv");
+    CHECK(bom.find("plate H1,plate,") != std::string::npos);
+    CHECK(bom.find("plate sheet 1220.0 x 610.0 mm x 12.0 mm,plate sheet,") != std::string::npos);
+    CHECK(bom.find("screw 5 x ") != std::string::npos);
+    CHECK(bom.find("filament") == std::string::npos);
+    // Four screws at each end: 65 struts, 130 ends, 520 and 10% spare.
+    CHECK(bom.find(",screw,572,pcs,") != std::string::npos);
+    const std::string html = slurp(out / "index.html");
+    CHECK(html.find("id=\"plates\"") != std::string::npos);
+    CHECK(html.find("plates-1.dxf") != std::string::npos);
+    const Run info = runGeodome("info " + dome);
+    CHECK(info.out.find("PLATES (mm; two a hub") != std::string::npos);
+    CHECK(info.out.find("STRUT ENDS on flat plates") != std::string::npos);
+    // The cut list's cut lengths and the plates' radii are the same in every file.
+    const std::string json = slurp(out / "cutlist.json");
+    CHECK(json.find("\"plates\": {") != std::string::npos);
+
+    // What flat plates refuse, each in one line.
+    const std::pair<std::string, std::string> bad[] = {
+        {"--hub-style flat-plate --bolt-circle 50mm", "--bolt-circle does not apply"},
+        {"--hub-style flat-plate --hub-offset 20mm", "--hub-offset does not apply"},
+        {"--strut-section rect:38x89", "add --hub-style flat-plate"},
+        {"--hub-style flat-plate --strut-section rect:38", "rect takes WxH"},
+        {"--hub-style flat-plate --strut-section square", "must be round or rect:WxH"},
+        {"--hub-style flat-plate --strut-section rect:20x89", "needs struts at least 30 mm"},
+        {"--hub-style flat-plate --strut-section rect:38x89 --cut 5/8 --riser 0.5m",
+         "fall too steeply over its plates"},
+    };
+    for (const auto& [opts, words] : bad) {
+        const Run b = runGeodome("info gd 3 0 --radius 3m " + opts);
+        INFO(opts << ": " << b.err);
+        CHECK(b.code != 0);
+        CHECK(b.err.find(words) != std::string::npos);
+        CHECK(lines(b.err) == 1);
+    }
 }

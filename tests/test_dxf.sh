@@ -17,14 +17,16 @@ py=/usr/bin/python3
 "$geodome" build gd 3 0 --cut 5/8 --radius 2m --riser 0.78m --door 2m --section emt-1 \
   --material steel --load self+snow=1kPa --sheet 1220x2440 --net off \
   -o "$work/shelter" >/dev/null
-$py "$src/tests/check_dxf.py" "$work/lamp" "$work/shelter"
+"$geodome" build gd 2 0 --cut 1/2 --radius 1m --hub-style flat-plate --strut-section rect:38x89 \
+  --sheet 1220x610mm --kerf 0.2mm --net off -o "$work/plates" >/dev/null
+$py "$src/tests/check_dxf.py" "$work/lamp" "$work/shelter" "$work/plates"
 for f in "$work"/lamp/*.dxf; do
   cmp -s "$f" "$work/again/$(basename "$f")" || fail "$(basename "$f") differs between two builds"
 done
 # One of each kind, drawn by LibreCAD from the DXF and by librsvg from the SVG (its
 # hairlines made visible by tools/preview.css).
 mkdir "$work/draw"
-for d in lamp/panels-1 lamp/net-1 shelter/footing shelter/schematic shelter/forces; do
+for d in lamp/panels-1 lamp/net-1 shelter/footing shelter/schematic shelter/forces plates/plates-1; do
   name="$(basename "$d")"
   cp "$work/$d.dxf" "$work/draw/$name.dxf"
   (cd "$work/draw" && QT_QPA_PLATFORM=offscreen librecad dxf2pdf -a "$name.dxf" >/dev/null 2>&1) ||

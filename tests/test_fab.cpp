@@ -686,3 +686,189 @@ TEST_CASE("fit to stock: the radius where struts fill a stick exactly, by hand f
     CHECK_THROWS_AS(fitRadius(v2, 3048, 0, 3000, 2000, 0.1, 5), Error);
     CHECK_THROWS_AS(fitRadius(v2, 1000, 0, 2000, 3000, 0.1, 5), Error); // B never fits
 }
+
+namespace {
+
+struct FlatDome {
+    Dome dome;
+    CutList cutList;
+};
+
+// A 3V 5/8 dome of radius 3000 mm with flat plates: 2x4 timber on edge (38 x 89 mm) and
+// 5 mm screws, or a 21.3 mm tube flattened; M6 bolts in 6.5 mm holes, 0.3 mm between ends.
+FlatDome flatDome(bool timber) {
+    FlatDome f{gdDome(3, 0, 0.625, 3000), {}};
+    FlatPlateOptions fp;
+    fp.timber = timber;
+    fp.width = timber ? 38 : kPi * 21.3 / 2;
+    fp.depth = timber ? 89 : 0;
+    fp.boltHole = 6.5;
+    fp.screw = timber ? 5 : 0;
+    fp.thickness = 12;
+    fp.gap = 0.3;
+    fp.units = Unit::Millimetre;
+    FabricationOptions o;
+    o.units = Unit::Millimetre;
+    f.cutList = makeCutList(f.dome, withFlatPlates(o, f.dome, fp));
+    return f;
+}
+
+} // namespace
+
+TEST_CASE("flat hub plates (issue 25): ends as close in as the angles allow, by hand") {
+    const FlatDome f = flatDome(true);
+    const CutList& cl = f.cutList;
+    checkBookkeeping(f.dome, cl);
+    const double w = 38, gap = 0.3;
+    // The fixings, EN 1995-1-1 along the grain: screws at 12 d and 17 d (60, 85 mm), the
+    // bolt at max(7 d, 80 mm, 85 + 5 x 6.5) = 117.5 mm, the plate's edge 3 x 6.5 past it.
+    const PlateFixings fx = plateFixings(*cl.options.flatPlates);
+    CHECK(fx.screws == std::vector<double>{60, 85});
+    CHECK(fx.bolt == doctest::Approx(117.5));
+    CHECK(fx.reach == doctest::Approx(137));
+    for (const StrutType& t : cl.struts) {
+        REQUIRE(t.plateEnd);
+        CHECK(t.plateEnd->holeFromEnd == doctest::Approx(117.5));
+        CHECK(t.plateEnd->seat);
+    }
+    const std::vector<FlatPlate> plates = flatPlates(cl);
+    REQUIRE(plates.size() == cl.hubs.size());
+    for (const FlatPlate& p : plates) {
+        const HubType& h = cl.hubs[p.hub];
+        INFO(h.name);
+        // The smallest step between two struts' azimuths sets where the ends are: a
+        // pentagonal hub (72 deg) 19 / tan 36 + 0.3 / (2 sin 36) = 26.41 -> 26.5 mm.
+        std::vector<double> az;
+        for (const HubStrut& s : h.struts) {
+            az.push_back(s.azimuth);
+        }
+        double step = 360 - az.back() + az.front();
+        for (std::size_t i = 1; i < az.size(); ++i) {
+            step = std::min(step, az[i] - az[i - 1]);
+        }
+        const double t = step * kPi / 360;
+        const double need = w / 2 / std::tan(t) + gap / (2 * std::sin(t));
+        CHECK(p.endRadius >= need);
+        CHECK(p.endRadius < need + 0.5);
+        CHECK(std::fmod(p.endRadius, 0.5) == doctest::Approx(0).epsilon(1e-9));
+        if (h.valence == 5 && !h.base) {
+            CHECK(p.endRadius == 26.5);
+        }
+        // Every hole on the plate, clear of its edge by 1.5 diameters, and of each other.
+        for (const PlateHole& a : p.holes) {
+            for (std::size_t i = 0; i < p.outline.size(); ++i) {
+                const Vec2 e0 = p.outline[i], e1 = p.outline[(i + 1) % p.outline.size()];
+                const double inside = cross(e1 - e0, a.at - e0) / norm(e1 - e0);
+                CHECK(inside >= 1.5 * a.diameter - 1e-9);
+            }
+            for (const PlateHole& b : p.holes) {
+                if (&a != &b) {
+                    CHECK(norm(a.at - b.at) > (a.diameter + b.diameter) / 2);
+                }
+            }
+        }
+        CHECK(p.holes.size() == 3 * h.valence);
+        // The seat, by hand where every strut falls alike (e = asin(chord / 2R)): the
+        // plates are H / cos e - (r1 - r0) tan e apart, and each face loses (r1 - r0) tan e
+        // at its deep end.
+        const double e = h.struts.front().elevation * kPi / 180;
+        const bool alike = std::all_of(h.struts.begin(), h.struts.end(), [&](const HubStrut& s) {
+            return std::abs(s.elevation - h.struts.front().elevation) < 1e-9;
+        });
+        if (alike) {
+            CHECK(p.seatThickness == doctest::Approx(89 / std::cos(e) - 137 * std::tan(e)));
+            for (const PlateSeat& s : p.seats) {
+                CHECK(s.outerAtEnd == doctest::Approx(137 * std::tan(e)));
+                CHECK(s.innerAtReach == doctest::Approx(137 * std::tan(e)));
+            }
+        }
+    }
+    // A strut's cut length at its centre line: the chord less r0 / cos e at each end. Strut
+    // A of the 3V dome (chord 0.348615 R, e = 10.04 deg) joins a pentagonal hub (26.5 mm)
+    // and a hexagonal one whose narrowest step is 55.69 deg: 19 / tan 27.845 + 0.3 /
+    // (2 sin 27.845) = 36.28 -> 36.5 mm; 1045.85 - 63.0 / cos 10.04 = 981.87 mm.
+    const StrutType& a = cl.struts.front();
+    const double ea = std::asin(a.length / 6000);
+    CHECK(a.bend[0] == doctest::Approx(ea * 180 / kPi));
+    CHECK(a.cutLength == doctest::Approx(a.length - (26.5 + 36.5) / std::cos(ea)));
+    CHECK(a.cutLength == doctest::Approx(981.87).epsilon(1e-4));
+}
+
+TEST_CASE("flat plates for a flattened tube: bent flat at the plate's edge, by hand") {
+    const FlatDome f = flatDome(false);
+    const CutList& cl = f.cutList;
+    checkBookkeeping(f.dome, cl);
+    // One bolt 1.5 holes from the end and the plate's edge 1.5 holes past it.
+    for (const StrutType& t : cl.struts) {
+        REQUIRE(t.plateEnd);
+        CHECK(t.plateEnd->holeFromEnd == doctest::Approx(9.75));
+        CHECK(t.plateEnd->flatLength == doctest::Approx(19.5));
+        CHECK_FALSE(t.plateEnd->seat);
+    }
+    // Flat from r0 to r1 in the plates' plane, then straight: the cut length is the chord
+    // less r1 cos e at each end, plus the two flats r1 - r0. Strut A: pentagonal hub 16.73 / tan 36
+    // + 0.3 / (2 sin 36) = 23.28 -> 23.5 mm, the hexagonal one 16.73 / tan 27.845 + 0.32 = 32.0 mm;
+    // r1 = r0 + 19.5.
+    const StrutType& a = cl.struts.front();
+    const double e = std::asin(a.length / 6000);
+    const double w2 = kPi * 21.3 / 4;
+    CHECK(std::ceil(2 * (w2 / std::tan(36 * kPi / 180) + 0.3 / (2 * std::sin(36 * kPi / 180)))) /
+              2 ==
+          23.5);
+    const double straight = a.length - (23.5 + 19.5) * std::cos(e) - (32.0 + 19.5) * std::cos(e);
+    CHECK(a.cutLength == doctest::Approx(straight + 2 * 19.5).epsilon(1e-9));
+    const std::vector<FlatPlate> plates = flatPlates(cl);
+    for (const FlatPlate& p : plates) {
+        CHECK(p.seatThickness == 0);
+        CHECK(p.seats.empty());
+        CHECK(p.holes.size() == cl.hubs[p.hub].valence);
+    }
+}
+
+TEST_CASE("hub plates nest without overlap, both plates of every hub") {
+    const FlatDome f = flatDome(true);
+    const std::vector<FlatPlate> plates = flatPlates(f.cutList);
+    std::vector<Polygon2> outlines;
+    std::vector<std::size_t> counts;
+    std::vector<std::string> names;
+    std::size_t hubs = 0;
+    for (const FlatPlate& p : plates) {
+        outlines.push_back(p.outline);
+        counts.push_back(f.cutList.hubs[p.hub].count);
+        names.push_back(f.cutList.hubs[p.hub].name);
+        hubs += counts.back();
+    }
+    SheetOptions so;
+    so.width = 2440;
+    so.height = 1220;
+    so.gap = 3;
+    so.kerf = 0.2;
+    const PlateLayout layout = layOutPlates(outlines, counts, names, so);
+    CHECK(layout.plates.size() == 2 * hubs);
+    CHECK(hubs == f.dome.hubs.size());
+    std::size_t inner = 0;
+    for (const PlacedPlate& a : layout.plates) {
+        inner += a.inner;
+        CHECK(area(a.outline) == doctest::Approx(area(outlines[a.plate])));
+        for (const Vec2& c : a.cut) {
+            CHECK(c.x >= so.margin - 1e-9);
+            CHECK(c.y >= so.margin - 1e-9);
+            CHECK(c.x <= so.width - so.margin + 1e-9);
+            CHECK(c.y <= so.height - so.margin + 1e-9);
+        }
+        // An inner plate is the outer one mirrored: its first hole is where the mirror puts it.
+        const Vec2 h = plates[a.plate].holes.front().at;
+        const Vec2 placed = a.place(h);
+        const Vec2 back = transformed({a.inner ? Vec2{h.x, -h.y} : h}, a.angle, a.shift).front();
+        CHECK(norm(placed - back) < 1e-9);
+        for (const PlacedPlate& b : layout.plates) {
+            if (&a < &b && a.sheet == b.sheet) {
+                CHECK_FALSE(convexOverlap(a.cut, b.cut, 1e-9));
+            }
+        }
+    }
+    CHECK(inner == hubs);
+    SheetOptions small = so;
+    small.width = small.height = 200;
+    CHECK_THROWS_AS(layOutPlates(outlines, counts, names, small), Error);
+}

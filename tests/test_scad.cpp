@@ -623,3 +623,44 @@ TEST_CASE("plate hubs and struts render: bolt holes at the hub angles, struts at
           doctest::Approx(strut["cutLength"].get<double>() * mm).epsilon(1e-6));
     CHECK(c.max.x - c.min.x == doctest::Approx(kStrut).epsilon(1e-3));
 }
+
+TEST_CASE("flat hub plates render in openscad to the plate the cut list and the sheets cut") {
+    const fs::path dir = scratch() / "flat_plates";
+    const Run r = runGeodome("build gd 2 0 --cut 1/2 --radius 1m --units mm --hub-style "
+                             "flat-plate --strut-section rect:38x89 --plate-thickness 18mm -o " +
+                             dir.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const nlohmann::json cut = nlohmann::json::parse(slurp(dir / "cutlist.json"));
+    REQUIRE(cut["plates"]["hubs"].size() == cut["hubs"].size());
+    for (const auto& plate : cut["plates"]["hubs"]) {
+        const std::string name = plate["hub"];
+        INFO(name);
+        const fs::path stl = scratch() / ("plate_" + name + ".stl");
+        const std::string cmd = "openscad -o " + stl.string() + " " +
+                                (dir / ("plate_" + name + ".scad")).string() + " > /dev/null 2>&1";
+        REQUIRE(std::system(cmd.c_str()) == 0);
+        const MeshCheck c = checkMesh(readStl(stl));
+        CHECK(c.closed());
+        CHECK(c.shells == 1);
+        // A plate with a hole for each fixing: genus = holes, so V - E + F = 2 - 2 holes.
+        const auto holes = static_cast<long long>(plate["holes"].size());
+        CHECK(c.euler() == 2 - 2 * holes);
+        // Its volume: the outline's area less the holes' (32-gons), times 18 mm.
+        double area = 0;
+        const auto& o = plate["outline"];
+        for (std::size_t i = 0; i < o.size(); ++i) {
+            const auto& a = o[i];
+            const auto& b = o[(i + 1) % o.size()];
+            area += (a[0].get<double>() * b[1].get<double>() -
+                     b[0].get<double>() * a[1].get<double>()) /
+                    2;
+        }
+        for (const auto& h : plate["holes"]) {
+            const double d = h["diameter"];
+            area -= 32 * d * d / 8 * std::sin(2 * kPi / 32);
+        }
+        CHECK(c.volume == doctest::Approx(18 * area).epsilon(1e-4));
+        CHECK(c.max.z - c.min.z == doctest::Approx(18));
+    }
+}

@@ -294,9 +294,11 @@ void FabricationArgs::addTo(CLI::App* cmd) {
     shape.addTo(cmd);
     hubStyleOption = cmd->add_option("--hub-style", hubStyle,
                                      "socket (printed sockets, which set where each strut "
-                                     "ends) or plate (bolted plates, flattened conduit: "
-                                     "--hub-offset sets it); a --hub-offset alone means plate")
-                         ->option_text("socket|plate")
+                                     "ends), plate (a printed bolted plate, flattened conduit: "
+                                     "--hub-offset sets it; a --hub-offset alone means plate) "
+                                     "or flat-plate (two plates cut from sheet, the strut ends "
+                                     "between them, as close in as their angles allow)")
+                         ->option_text("socket|plate|flat-plate")
                          ->capture_default_str();
     cmd->add_option("--strut-diameter", strutDiameter,
                     "outer diameter of the struts (a bare number is mm)")
@@ -308,9 +310,22 @@ void FabricationArgs::addTo(CLI::App* cmd) {
                     "socket hubs: a bolt hole across each socket, 0 for none; plate hubs: the "
                     "bolt holes in the plates and the struts, 0 for 6.5 mm (mm if bare)")
         ->capture_default_str();
-    cmd->add_option("--bolt-circle", boltCircle,
-                    "plate hubs: the bolt holes' distance from the hub centre (mm if bare)")
+    cmd->add_option("--strut-section", strutSection,
+                    "flat-plate hubs: round (a tube of --strut-diameter, flattened between the "
+                    "plates) or rect:WxH (timber, W across the plates and H between them; a "
+                    "bare number is mm)")
+        ->option_text("round|rect:WxH");
+    cmd->add_option("--plate-thickness", plateThickness,
+                    "flat-plate hubs: each plate's thickness (mm if bare)")
         ->capture_default_str();
+    cmd->add_option("--screw", screw,
+                    "flat-plate hubs on rect struts: the screws' diameter, two a plate at "
+                    "each strut end, 0 for none (mm if bare)")
+        ->capture_default_str();
+    boltCircleOption =
+        cmd->add_option("--bolt-circle", boltCircle,
+                        "plate hubs: the bolt holes' distance from the hub centre (mm if bare)")
+            ->capture_default_str();
     cmd->add_option("--hub-offset", hubOffset,
                     "plate hubs: length taken off each strut end (mm if bare)")
         ->capture_default_str();
@@ -357,6 +372,53 @@ void checkPartScale(const char* what, const std::string& typed, double value, do
                     " mm: a bare part length is millimetres) may be what was meant");
 }
 
+void FabricationArgs::flatPlateOptions(FabricationOptions& o, ScadOptions& so, const Dome& dome,
+                                       Unit u) const {
+    for (const auto& [given, what] :
+         {std::pair{o.hubOffset > 0, "--hub-offset"},
+          {o.overlap > 0, "--overlap"},
+          {boltCircleOption && boltCircleOption->count() > 0, "--bolt-circle"}}) {
+        if (given) {
+            throw Error(ErrorCode::InvalidInput,
+                        std::string(what) + " does not apply to flat-plate hubs: their struts "
+                                            "end as close in as their angles allow, and are "
+                                            "drilled from their ends");
+        }
+    }
+    FlatPlateOptions fp;
+    fp.units = u;
+    fp.boltHole = so.boltHole > 0 ? so.boltHole : 6.5 / millimetresPer(u);
+    fp.thickness = parsePartLength(plateThickness, u, "--plate-thickness", ranges::kWall);
+    fp.gap = so.clearance;
+    if (strutSection.empty() || strutSection == "round") {
+        fp.width = 3.14159265358979323846 * so.strutDiameter / 2; // flattened: half the girth
+    } else if (strutSection.rfind("rect:", 0) == 0) {
+        const std::string wh = strutSection.substr(5);
+        const auto x = wh.find_first_of("xX");
+        if (x == std::string::npos) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--strut-section rect takes WxH, as rect:38x89: got '" + strutSection +
+                            "'");
+        }
+        fp.timber = true;
+        fp.width = parsePartLength(wh.substr(0, x), u, "--strut-section width", ranges::kStrut);
+        fp.depth = parsePartLength(wh.substr(x + 1), u, "--strut-section depth", ranges::kStrut);
+        fp.screw = parsePartLength(screw, u, "--screw", ranges::kFit);
+        if (fp.screw > 0 && fp.width < 6 * fp.screw) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--screw " + formatLength(fp.screw, u) + " needs struts at least " +
+                            formatLength(6 * fp.screw, u) +
+                            " wide (3 diameters each side, EN 1995-1-1 Table 8.2); use a "
+                            "thinner --screw, or 0 for none");
+        }
+    } else {
+        throw Error(ErrorCode::InvalidInput,
+                    "--strut-section must be round or rect:WxH: got '" + strutSection + "'");
+    }
+    o.strutDiameter = so.strutDiameter;
+    o = withFlatPlates(o, dome, fp);
+}
+
 FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOptions* scad) const {
     FabricationOptions o;
     o.hubOffset = parsePartLength(hubOffset, u, "--hub-offset", ranges::kStrutEnd);
@@ -367,9 +429,16 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     }
     o.kerf = parsePartLength(kerf, u, "--kerf", ranges::kKerf);
     o.units = u;
-    if (hubStyle != "socket" && hubStyle != "plate") {
+    if (hubStyle != "socket" && hubStyle != "plate" && hubStyle != "flat-plate") {
         throw Error(ErrorCode::InvalidInput,
-                    "--hub-style must be socket or plate: got '" + hubStyle + "'");
+                    "--hub-style must be socket, plate or flat-plate: got '" + hubStyle + "'");
+    }
+    if (!flatPlates() && (!strutSection.empty() || plateThickness != "12mm" || screw != "5mm")) {
+        throw Error(ErrorCode::InvalidInput,
+                    std::string(!strutSection.empty()      ? "--strut-section"
+                                : plateThickness != "12mm" ? "--plate-thickness"
+                                                           : "--screw") +
+                        " is for flat plates: add --hub-style flat-plate");
     }
     ScadOptions local; // the socket sizes go into scad, when given
     ScadOptions& so = scad ? *scad : local;
@@ -398,7 +467,9 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
           {"--bolt-circle", boltCircle, so.boltCircle}}) {
         checkPartScale(what, typed, value, radius, u);
     }
-    if (!so.plateHubs) {
+    if (flatPlates()) {
+        flatPlateOptions(o, so, dome, u);
+    } else if (!so.plateHubs) {
         if (o.hubOffset > 0) {
             throw Error(ErrorCode::InvalidInput, "--hub-offset does not apply to socket hubs, "
                                                  "whose sockets set it; use --hub-style plate");

@@ -89,18 +89,24 @@ struct FabricationArgs {
     DomeArgs shape;
     std::string units, hubOffset = "0", overlap = "0", panelThickness = "3mm", stock, kerf = "0",
                        strutDiameter = "21.3mm", clearance = "0.3mm", wall = "3mm",
-                       hubStyle = "socket", boltHole = "0", boltCircle = "45mm";
+                       hubStyle = "socket", boltHole = "0", boltCircle = "45mm", strutSection,
+                       plateThickness = "12mm", screw = "5mm";
     CLI::Option* hubStyleOption = nullptr;
+    CLI::Option* boltCircleOption = nullptr;
 
     void addTo(CLI::App* cmd);
     Unit outputUnits(const PolyhedronArgs& poly) const;
     DomeOptions dome(Unit u) const { return shape.options(u); }
     bool plateHubs() const;
+    bool flatPlates() const { return hubStyle == "flat-plate"; }
     /// The cut list's options for this dome, with the hub offset its hubs set; the socket
     /// sizes (diameter, clearance, wall, plate or socket) go into scad if given. Throws
     /// Error(InvalidInput) for a strut too thick for its hubs, or a part length larger than
     /// the dome (both readings of it named).
     FabricationOptions fabrication(Unit u, const Dome& dome, ScadOptions* scad = nullptr) const;
+
+  private:
+    void flatPlateOptions(FabricationOptions& o, ScadOptions& so, const Dome& dome, Unit u) const;
 };
 
 /// -j and --openscad, for the commands that render.

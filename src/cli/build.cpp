@@ -324,6 +324,33 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                   "(set --sheet)";
     }
 
+    // Flat hub plates, both of every hub, on the sheet as the panels.
+    if (cl.options.flatPlates) {
+        const std::vector<FlatPlate> plates = flatPlates(cl);
+        std::vector<Polygon2> outlines;
+        std::vector<std::size_t> counts;
+        std::vector<std::string> names;
+        for (const FlatPlate& pl : plates) {
+            outlines.push_back(pl.outline);
+            counts.push_back(cl.hubs[pl.hub].count);
+            names.push_back(cl.hubs[pl.hub].name);
+        }
+        try {
+            const PlateLayout layout = layOutPlates(outlines, counts, names, sheet);
+            for (SvgFile& f : plateSheetsSvg(view, plates, layout, sheet)) {
+                svgs.push_back(std::move(f));
+            }
+            svgNote += fmt::format("; {} hub plate sheet(s), {:.0f}% of their area used",
+                                   layout.sheetCount, 100 * layout.usedFraction);
+        } catch (const Error& e) {
+            if (!b.sheet.empty()) {
+                throw;
+            }
+            svgNote += "; no hub plate sheets: the plates do not fit the default 600x400 mm "
+                       "sheet (set --sheet)";
+        }
+    }
+
     // The anchor plan, for a dome with a ground ring, on the sheet as the rest.
     if (!dome.groundHubs.empty()) {
         try {
@@ -359,6 +386,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     bomIn.scad = so;
     for (const SvgFile& f : svgs) {
         bomIn.sheets += f.name.rfind("panels-", 0) == 0;
+        bomIn.plateSheets += f.name.rfind("plates-", 0) == 0;
     }
     bomIn.sheetWidth = sw;
     bomIn.sheetHeight = sh;
@@ -416,9 +444,11 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
         cl.hubs.empty() || nearest == furthest
             ? humanLengthWithUnit(furthest, units)
             : humanLength(nearest, units) + " to " + humanLengthWithUnit(furthest, units);
-    fmt::print("wrote {} files to {}: {} hub types, {} panel types, {} strut types, the frame; "
+    fmt::print("wrote {} files to {}: {} hub types{}, {} panel types, {} strut types, the frame; "
                "struts end {} from hub centres{}\n",
-               files.size() + 1, dir.path(), hubs, panels, cl.struts.size(), ends, svgNote);
+               files.size() + 1, dir.path(), cl.options.flatPlates ? cl.hubs.size() : hubs,
+               cl.options.flatPlates ? " (flat plates, cut from sheet)" : "", panels,
+               cl.struts.size(), ends, svgNote);
     if (!analysisNote.empty()) {
         fmt::print("analysis.json, forces.svg: {}\n", analysisNote.substr(1));
     }

@@ -150,6 +150,9 @@ std::string manPage(const CLI::App& app, const std::string& version) {
                                           "\\-\\-bed"},
         {"schematic.svg", "the assembly map seen from above"},
         {"panels-N.svg", "laser-cut panel sheets of \\-\\-sheet"},
+        {"plates-N.svg, plate_H*.scad", "with \\-\\-hub\\-style flat\\-plate: both flat "
+                                        "plates of every hub to cut, with their bolt and screw "
+                                        "holes, and each plate extruded"},
         {"net-N.svg", "the foldable net's sheets, with glue tabs (\\-\\-net)"},
         {"footing.svg, footing.csv", "the anchor plan of the ground hubs, and each anchor's "
                                      "position and, with \\-\\-load, what it must hold"},
@@ -164,6 +167,10 @@ std::string manPage(const CLI::App& app, const std::string& version) {
     }
     s += ".SH EXAMPLES\n";
     const char* examples[][2] = {
+        {"geodome build gd 2 0 \\-\\-cut 1/2 \\-\\-hub\\-style flat\\-plate "
+         "\\-\\-strut\\-section rect:38x89 \\-o timber",
+         "A timber dome of 2x4s on edge between plywood hub plates: the plates to cut "
+         "(plates-N.svg and .dxf), each strut's seat and where to drill it."},
         {"geodome build gd 3 0 \\-\\-cut 5/8 \\-\\-radius 2m \\-o dome \\-\\-stl",
          "A 3V 5/8 dome of radius 2 m: its OpenSCAD project, cut list, assembly map and "
          "printable hubs in dome/."},

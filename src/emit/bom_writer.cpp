@@ -48,6 +48,146 @@ std::string csvField(const std::string& s) {
     return out + "\"";
 }
 
+// The ISO 4017 length for a bolt through `stack` mm, with two washers, a nut and two
+// threads past it; the rounded-up need when it is longer than any.
+std::string boltLength(const Metric& bolt, double stack, double* need) {
+    *need = stack + 2 * bolt.washer + bolt.nut + 2 * bolt.pitch;
+    const int* len = std::find_if(std::begin(kLengths), std::end(kLengths),
+                                  [&](int l) { return l >= *need - 1e-9; });
+    return len == std::end(kLengths) ? fmt::format("{:.0f}", std::ceil(*need))
+                                     : fmt::format("{}", *len);
+}
+
+// Flat plates: the plates, their sheets or area, and the bolts and screws through them,
+// each bolt as long as its own hub's stack.
+void flatPlateLines(const CutListView& v, const BomInputs& in, std::vector<BomLine>& out) {
+    const CutList& cl = v.cutList;
+    const FlatPlateOptions& fp = *cl.options.flatPlates;
+    const double mm = millimetresPer(v.units);
+    const std::vector<FlatPlate> plates = flatPlates(cl);
+    double plateArea = 0;
+    for (const FlatPlate& p : plates) {
+        const HubType& h = cl.hubs[p.hub];
+        plateArea += 2 * static_cast<double>(h.count) * area(p.outline);
+        out.push_back({"plate " + h.name,
+                       "plate",
+                       2 * static_cast<double>(h.count),
+                       "pcs",
+                       fmt::format("{} outer and {} inner, {} thick", h.count, h.count,
+                                   humanLengthWithUnit(fp.thickness, v.units)),
+                       {}});
+    }
+    if (in.plateSheets > 0) {
+        out.push_back({"plate sheet " + humanLength(in.sheetWidth, v.units) + " x " +
+                           humanLengthWithUnit(in.sheetHeight, v.units) + " x " +
+                           humanLengthWithUnit(fp.thickness, v.units),
+                       "plate sheet",
+                       static_cast<double>(in.plateSheets),
+                       "pcs",
+                       "the hub plates, plates-N.svg and .dxf",
+                       {}});
+    } else {
+        out.push_back({"plate stock",
+                       "plate stock",
+                       plateArea,
+                       std::string(unitName(v.units)) + "^2",
+                       "the hub plates' area; give --sheet to lay them out",
+                       {}});
+    }
+    const std::optional<Metric> bolt = boltFor(fp.boltHole * mm);
+    if (!bolt) {
+        return;
+    }
+    std::map<std::string, std::pair<std::size_t, std::string>> bolts; // length -> count, note
+    std::size_t ends = 0;
+    for (const FlatPlate& p : plates) {
+        const HubType& h = cl.hubs[p.hub];
+        const std::size_t n = h.count * h.valence;
+        ends += n;
+        std::optional<double> between; // mm between the plates
+        if (fp.timber) {
+            between = p.seatThickness * mm;
+        } else if (in.strutWall) {
+            between = 2 * *in.strutWall * 1000;
+        }
+        if (!between) {
+            bolts["?"].first += n;
+            continue;
+        }
+        double need = 0;
+        const std::string len = boltLength(*bolt, 2 * fp.thickness * mm + *between, &need);
+        auto& [count, note] = bolts[len];
+        count += n;
+        note += fmt::format("{}{} ({:.1f} mm)", note.empty() ? "" : ", ", h.name, need);
+    }
+    for (const auto& [len, entry] : bolts) {
+        const auto& [count, hubs] = entry;
+        if (len == "?") {
+            out.push_back({fmt::format("bolt M{}", bolt->size),
+                           "bolt",
+                           static_cast<double>(withSpares(count)),
+                           "pcs",
+                           "through two plates and the flattened end: give a tube --section for "
+                           "its wall, and so the length",
+                           {}});
+            continue;
+        }
+        out.push_back({fmt::format("bolt M{} x {}", bolt->size, len),
+                       "bolt",
+                       static_cast<double>(withSpares(count)),
+                       "pcs",
+                       fmt::format("through two plates and the strut end, two washers, a nut and "
+                                   "two threads: {}; {} strut ends and {:.0f}% spare",
+                                   hubs, count, 100 * kSpareShare),
+                       {}});
+    }
+    out.push_back({fmt::format("nut M{}", bolt->size),
+                   "nut",
+                   static_cast<double>(withSpares(ends)),
+                   "pcs",
+                   fmt::format("one a bolt, {:.0f}% spare", 100 * kSpareShare),
+                   {}});
+    out.push_back({fmt::format("washer M{}", bolt->size),
+                   "washer",
+                   static_cast<double>(withSpares(2 * ends)),
+                   "pcs",
+                   fmt::format("two a bolt, {:.0f}% spare", 100 * kSpareShare),
+                   {}});
+    if (fp.timber && fp.screw > 0) {
+        // As long as fits without meeting the screw from the other plate, half the thinnest
+        // seat less a millimetre, in a stocked length.
+        constexpr int kScrewLengths[] = {16, 20, 25, 30, 35, 40, 45, 50, 60, 70, 80, 90, 100};
+        double seat = INFINITY;
+        for (const FlatPlate& p : plates) {
+            seat = std::min(seat, p.seatThickness * mm);
+        }
+        const double most = fp.thickness * mm + seat / 2 - 1;
+        int len = 0;
+        for (int l : kScrewLengths) {
+            if (l <= most + 1e-9) {
+                len = l;
+            }
+        }
+        const double d = fp.screw * mm;
+        out.push_back(
+            {fmt::format("screw {:.4g} x {}", d, len > 0 ? std::to_string(len) : "?"),
+             "screw",
+             static_cast<double>(withSpares(4 * ends)),
+             "pcs",
+             fmt::format("two a plate at each strut end; at most {:.1f} mm (the plate and "
+                         "half the thinnest seat less 1 mm), {:.1f} mm into the strut"
+                         "{}; {:.0f}% spare",
+                         most, len - fp.thickness * mm,
+                         len - fp.thickness * mm < 4 * d
+                             ? fmt::format(", less than the 4 d = {:.0f} mm it needs: "
+                                           "use thinner plates or deeper struts",
+                                           4 * d)
+                             : "",
+                         100 * kSpareShare),
+             {}});
+    }
+}
+
 } // namespace
 
 std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) {
@@ -96,14 +236,19 @@ std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) 
                        static_cast<double>(h.count),
                        "pcs",
                        fmt::format("{} struts, {}", h.valence,
-                                   in.scad.plateHubs ? "plate hub" : "printed socket hub"),
+                                   cl.options.flatPlates ? "two flat plates"
+                                   : in.scad.plateHubs   ? "plate hub"
+                                                         : "printed socket hub"),
                        {}});
+    }
+    if (cl.options.flatPlates) {
+        flatPlateLines(v, in, out);
     }
     // Bolts: one per strut end, across a socket or through a plate and the flattened end.
     const double hole = (in.scad.plateHubs ? (in.scad.boltHole > 0 ? in.scad.boltHole : 6.5 / mm)
                                            : in.scad.boltHole) *
                         mm;
-    if (hole > 0) {
+    if (hole > 0 && !cl.options.flatPlates) {
         const std::optional<Metric> bolt = boltFor(hole);
         std::optional<double> stack; // what the bolt clamps, mm
         std::string stackNote;
@@ -187,7 +332,7 @@ std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) 
                        fmt::format("the panels' area and {:.0f}% for seams", 100 * kSeamAllowance),
                        {}});
     }
-    if (!in.scad.plateHubs) {
+    if (!in.scad.plateHubs && !cl.options.flatPlates) {
         out.push_back({"filament",
                        "filament",
                        0,

@@ -222,6 +222,9 @@ Json cutListJson(const CutListView& v) {
             plate = {{"holeFromEnd", s.plateEnd->holeFromEnd},
                      {"flatLength", s.plateEnd->flatLength},
                      {"boltHole", cl.options.boltHole}};
+            if (cl.options.flatPlates) {
+                plate["seat"] = s.plateEnd->seat;
+            }
         }
         struts.push_back(
             {{"type", s.name},
@@ -259,6 +262,44 @@ Json cutListJson(const CutListView& v) {
                         {"neighbourAngles", h.neighbourAngles}});
     }
     j["hubs"] = std::move(hubs);
+    if (const auto& fp = cl.options.flatPlates) {
+        Json plates = Json::array();
+        for (const FlatPlate& plate : flatPlates(cl)) {
+            const HubType& h = cl.hubs[plate.hub];
+            Json outline = Json::array(), holes = Json::array(), seats = Json::array();
+            for (const Vec2& c : plate.outline) {
+                outline.push_back({c.x, c.y});
+            }
+            for (const PlateHole& o : plate.holes) {
+                holes.push_back({{"x", o.at.x},
+                                 {"y", o.at.y},
+                                 {"diameter", o.diameter},
+                                 {"kind", o.bolt ? "bolt" : "screw"}});
+            }
+            for (std::size_t i = 0; i < plate.seats.size(); ++i) {
+                seats.push_back({{"strut", cl.struts[h.struts[i].strutType].name},
+                                 {"outerAtEnd", plate.seats[i].outerAtEnd},
+                                 {"innerAtReach", plate.seats[i].innerAtReach}});
+            }
+            plates.push_back(
+                {{"hub", h.name},
+                 {"count", 2 * h.count},
+                 {"endRadius", plate.endRadius},
+                 {"boltRadius", plate.boltRadius},
+                 {"reachRadius", plate.reachRadius},
+                 {"seatThickness", fp->timber ? Json(plate.seatThickness) : Json(nullptr)},
+                 {"outline", std::move(outline)},
+                 {"holes", std::move(holes)},
+                 {"seats", fp->timber ? std::move(seats) : Json(nullptr)}});
+        }
+        j["plates"] = {{"strut", fp->timber ? "rect" : "round"},
+                       {"width", fp->width},
+                       {"depth", fp->timber ? Json(fp->depth) : Json(nullptr)},
+                       {"thickness", fp->thickness},
+                       {"boltHole", fp->boltHole},
+                       {"screw", fp->timber && fp->screw > 0 ? Json(fp->screw) : Json(nullptr)},
+                       {"hubs", std::move(plates)}};
+    }
 
     Json panels = Json::array();
     for (const PanelType& t : cl.panels) {
@@ -375,7 +416,21 @@ std::string cutListTables(const CutListView& v) {
                          where);
     }
 
-    if (!cl.struts.empty() && cl.struts.front().plateEnd) {
+    if (const auto& fp = cl.options.flatPlates) {
+        s += fmt::format(
+            "\nSTRUT ENDS on flat plates ({}): at each end, drill a {} bolt hole this far from "
+            "the end; {}\n{:<5}{:>14}{:>14}\n",
+            u, formatLength(cl.options.boltHole, v.units),
+            fp->timber ? "the end is cut parallel to the hub's axis, and its seat between the "
+                         "plates runs this far (PLATES)"
+                       : "flatten the end this far and bend it by the strut's bend where it "
+                         "leaves the plates",
+            "type", "hole", fp->timber ? "seat" : "flatten");
+        for (const StrutType& t : cl.struts) {
+            s += fmt::format("{:<5}{:>14}{:>14}\n", t.name, len(t.plateEnd->holeFromEnd),
+                             len(t.plateEnd->flatLength));
+        }
+    } else if (!cl.struts.empty() && cl.struts.front().plateEnd) {
         s += fmt::format("\nSTRUT ENDS on plate hubs ({}): at each end, drill a {} hole this far "
                          "from the end; flatten conduit this far\n{:<5}{:>14}{:>14}\n",
                          u, formatLength(cl.options.boltHole, v.units), "type", "hole", "flatten");
@@ -399,6 +454,10 @@ std::string cutListTables(const CutListView& v) {
         s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}  {}{}{}\n", h.name, h.valence, h.count,
                          h.base ? "yes" : "", len(h.hubOffset), st,
                          h.ground ? "  (ground, axis level)" : "", h.door ? "  door" : "");
+    }
+
+    if (cl.options.flatPlates) {
+        s += flatPlatesText(v);
     }
 
     s += fmt::format("\nPANELS ({}; edges: strut length{}, corner angles in degrees)\n", u,
@@ -431,6 +490,46 @@ std::string cutListTables(const CutListView& v) {
             s += fmt::format("{:>5} x  {}   offcut {}\n", count, letters(cl, piece->cuts),
                              lenU(piece->offcut));
         }
+    }
+    return s;
+}
+
+std::string flatPlatesText(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const FlatPlateOptions& fp = *cl.options.flatPlates;
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    const std::string u(unitName(v.units));
+    std::string s = fmt::format(
+        "\nPLATES ({}; two a hub, outer and inner, {} thick, cut as plates-N.svg and .dxf; "
+        "radii from the hub centre in the plates' plane: where the struts end, the bolt "
+        "circle, where they leave the plates)\n",
+        u, humanLengthWithUnit(fp.thickness, v.units));
+    if (fp.timber) {
+        s += fmt::format(
+            "Struts {} x {}: each end cut parallel to the hub's axis; over the plates "
+            "both faces cut parallel to them (the seat), taking off, measured "
+            "parallel to the hub's axis, 'outer' at the end and 'inner' where the strut leaves the "
+            "plates.{}\n",
+            len(fp.width), len(fp.depth),
+            fp.screw > 0 ? fmt::format(" Two {} screws a plate at each end.",
+                                       humanLengthWithUnit(fp.screw, v.units))
+                         : std::string());
+    }
+    s += fmt::format("{:<5}{:>7}{:>10}{:>10}{:>10}{:>18}{}\n", "hub", "plates", "end", "bolts",
+                     "reach", "size", fp.timber ? "      seat  strut outer/inner" : "");
+    for (const FlatPlate& p : flatPlates(cl)) {
+        const HubType& h = cl.hubs[p.hub];
+        const Box2 b = bounds(p.outline);
+        std::string seats;
+        for (std::size_t i = 0; i < p.seats.size(); ++i) {
+            seats += fmt::format("{}{} {}/{}", seats.empty() ? "" : ", ",
+                                 cl.struts[h.struts[i].strutType].name, len(p.seats[i].outerAtEnd),
+                                 len(p.seats[i].innerAtReach));
+        }
+        s += fmt::format("{:<5}{:>7}{:>10}{:>10}{:>10}{:>18}{}\n", h.name, 2 * h.count,
+                         len(p.endRadius), len(p.boltRadius), len(p.reachRadius),
+                         len(b.max.x - b.min.x) + " x " + len(b.max.y - b.min.y),
+                         fp.timber ? fmt::format("{:>10}  {}", len(p.seatThickness), seats) : "");
     }
     return s;
 }

@@ -25,6 +25,8 @@ std::string cutListTables(const CutListView& v);
 
 /// struts.csv, hubs.csv, panels.csv: one row per strut type, per hub strut, per panel edge.
 std::string strutsCsv(const CutListView& v);
+/// The PLATES section of cutListTables, for a cut list with flat plates.
+std::string flatPlatesText(const CutListView& v);
 std::string hubsCsv(const CutListView& v);
 std::string panelsCsv(const CutListView& v);
 /// footing.csv: per ground hub (anchorPlan), the tape-measure numbers for its anchor.

@@ -245,9 +245,9 @@ std::string reportHtml(const ReportView& r) {
     for (std::size_t t = 0; t < cl.struts.size(); ++t) {
         const StrutType& s = cl.struts[t];
         const std::string ends =
-            plates ? fmt::format("<td>{} hole {} from each end, flat {}</td>",
+            plates ? fmt::format("<td>{} hole {} from each end, {} {}</td>",
                                  len(cl.options.boltHole), len(s.plateEnd->holeFromEnd),
-                                 len(s.plateEnd->flatLength))
+                                 s.plateEnd->seat ? "seat" : "flat", len(s.plateEnd->flatLength))
                    : "";
         rows.push_back(fmt::format(
             "<tr data-kind=\"strut\" data-type=\"{}\"><td><span class=\"swatch\" "
@@ -259,7 +259,9 @@ std::string reportHtml(const ReportView& r) {
     }
     std::vector<std::string> heads = {"type", "count", "length", "cut length", "bends (deg)"};
     if (plates) {
-        heads.push_back("drill and flatten (plate hubs)");
+        heads.push_back(cl.options.flatPlates && cl.options.flatPlates->timber
+                            ? "drill and seat (flat plates)"
+                            : "drill and flatten (plate hubs)");
     }
     heads.push_back("where");
     std::string tables = table("struts", fmt::format("Struts ({})", u), heads, rows);
@@ -285,6 +287,33 @@ std::string reportHtml(const ReportView& r) {
                                 u),
                     {"type", "count", "struts", "offset", "where", "sockets"}, rows);
     rows.clear();
+    if (const auto& fp = cl.options.flatPlates) {
+        for (const FlatPlate& plate : flatPlates(cl)) {
+            const HubType& h = cl.hubs[plate.hub];
+            const Box2 b = bounds(plate.outline);
+            std::string seats;
+            for (std::size_t i = 0; i < plate.seats.size(); ++i) {
+                seats += fmt::format(
+                    "{}{} {}/{}", seats.empty() ? "" : ", ", cl.struts[h.struts[i].strutType].name,
+                    len(plate.seats[i].outerAtEnd), len(plate.seats[i].innerAtReach));
+            }
+            rows.push_back(fmt::format(
+                "<tr data-kind=\"plate\" data-type=\"{}\"><td>{}</td><td class=\"count\">{}"
+                "</td><td>{}</td><td>{}</td><td>{}</td><td>{} x {}</td><td>{}</td></tr>",
+                h.name, h.name, 2 * h.count, len(plate.endRadius), len(plate.boltRadius),
+                len(plate.reachRadius), len(b.max.x - b.min.x), len(b.max.y - b.min.y),
+                fp->timber ? len(plate.seatThickness) + ": " + seats
+                           : std::string("flattened end")));
+        }
+        tables += table(
+            "plates",
+            fmt::format("Hub plates ({}; two a hub, {} thick, cut from plates-N.svg or .dxf; "
+                        "radii from the hub centre; seat: between the plates, then what comes "
+                        "off each strut's outer face at its end / inner face at the plate's edge)",
+                        u, lenU(fp->thickness)),
+            {"hub", "plates", "struts end", "bolt circle", "plate edge", "size", "seat"}, rows);
+        rows.clear();
+    }
     for (const PanelType& t : cl.panels) {
         std::string edges;
         for (const PanelEdge& e : t.edges) {

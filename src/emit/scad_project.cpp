@@ -280,7 +280,35 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
             project.parts.push_back({stem + ".scad", stem + ".stl", kind, name, count});
         }
     };
+    const std::vector<FlatPlate> plates = flatPlates(cl);
+    for (const FlatPlate& fp : plates) {
+        const HubType& h = cl.hubs[fp.hub];
+        std::string outline, holes;
+        for (const Vec2& c : fp.outline) {
+            outline += fmt::format("{}[{}, {}]", outline.empty() ? "" : ", ", number(c.x * mm),
+                                   number(c.y * mm));
+        }
+        for (const PlateHole& hole : fp.holes) {
+            holes +=
+                fmt::format("{}[{}, {}, {}]", holes.empty() ? "" : ", ", number(hole.at.x * mm),
+                            number(hole.at.y * mm), number(hole.diameter * mm));
+        }
+        const std::string stem = "plate_" + h.name;
+        project.files.push_back(
+            {stem + ".scad",
+             fillTemplate(templateText("part_flat_plate.scad.in"),
+                          {{"NAME", h.name},
+                           {"DOME", dome},
+                           {"COUNT", std::to_string(2 * h.count)},
+                           {"STEM", stem},
+                           {"THICKNESS", number(cl.options.flatPlates->thickness * mm)},
+                           {"OUTLINE", "[" + outline + "]"},
+                           {"HOLES", "[" + holes + "]"}})});
+    }
     for (const HubType& h : cl.hubs) {
+        if (!plates.empty()) {
+            continue; // cut from sheet, not printed
+        }
         if (o.plateHubs) {
             part("part_hub_plate.scad.in", "hub_" + h.name, "hub", h.name, h.count, true);
         } else {

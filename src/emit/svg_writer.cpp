@@ -175,6 +175,76 @@ std::vector<SvgFile> panelSheetsSvg(const CutListView& v, const SheetLayout& lay
     return out;
 }
 
+std::vector<SvgFile> plateSheetsSvg(const CutListView& v, const std::vector<FlatPlate>& plates,
+                                    const PlateLayout& layout, const SheetOptions& o) {
+    const double mm = millimetresPer(v.units);
+    const Page pg{mm, o.height * mm};
+    const CutList& cl = v.cutList;
+    std::vector<std::string> cut(layout.sheetCount), engrave(layout.sheetCount);
+    std::vector<std::size_t> count(layout.sheetCount, 0);
+    for (const PlacedPlate& p : layout.plates) {
+        const FlatPlate& plate = plates[p.plate];
+        const HubType& h = cl.hubs[plate.hub];
+        const std::string side = p.inner ? "inner" : "outer";
+        const std::map<std::string, std::string> id{
+            {"HUB", h.name}, {"SIDE", side}, {"SERIAL", std::to_string(p.serial)}};
+        auto with = [&](std::map<std::string, std::string> m) {
+            m.insert(id.begin(), id.end());
+            return m;
+        };
+        cut[p.sheet] +=
+            fillTemplate(templateText("svg_plate_cut.in"), with({{"D", pg.path(p.cut, true)}}));
+        for (const PlateHole& hole : plate.holes) {
+            const Vec2 c = p.place(hole.at);
+            cut[p.sheet] += fillTemplate(templateText("svg_plate_hole.in"),
+                                         with({{"KIND", hole.bolt ? "bolt" : "screw"},
+                                               {"X", pg.x(c.x)},
+                                               {"Y", pg.y(c.y)},
+                                               {"R", num((hole.diameter - o.kerf) / 2 * mm)}}));
+        }
+        ++count[p.sheet];
+        // The name in the middle, inside where the struts end; each arm's strut type between
+        // the strut's end and its first fixing, or inside the end where that is too tight.
+        const double big = std::clamp(0.45 * plate.endRadius, 3 / mm, 12 / mm);
+        const Vec2 middle = p.place({0, 0});
+        engrave[p.sheet] += text(pg, middle + Vec2{0, 0.3 * big}, {1, 0}, 0.8 * big, h.name);
+        engrave[p.sheet] += text(pg, middle - Vec2{0, 0.5 * big}, {1, 0}, 0.5 * big, side);
+        double first = plate.boltRadius;
+        for (const PlateHole& hole : plate.holes) {
+            first = std::min(first, norm(hole.at) - hole.diameter / 2);
+        }
+        const double room = first - plate.endRadius;
+        const double small = std::clamp(0.5 * room, 3 / mm, 8 / mm);
+        for (std::size_t i = 0; i < h.struts.size(); ++i) {
+            const Vec2 dir = (1 / norm(plate.armEnds[i])) * plate.armEnds[i];
+            const double r = room >= 1.6 * small ? plate.endRadius + room / 2
+                                                 : std::max(plate.endRadius - small, 1.2 * big);
+            const Vec2 along = p.place(dir) - p.place({0, 0});
+            engrave[p.sheet] += text(pg, p.place(r * dir), {-along.y, along.x}, small,
+                                     cl.struts[h.struts[i].strutType].name);
+        }
+    }
+    std::vector<SvgFile> out;
+    for (std::size_t s = 0; s < layout.sheetCount; ++s) {
+        out.push_back(
+            {fmt::format("plates-{}.svg", s + 1),
+             document("svg_sheet.svg.in", o.width * mm, o.height * mm,
+                      fmt::format("{}: hub plate sheet {} of {}", domeTitle(v), s + 1,
+                                  layout.sheetCount),
+                      fmt::format("{} hub plates, {} thick; each arm names the strut it takes; "
+                                  "kerf {} mm",
+                                  count[s],
+                                  humanLengthWithUnit(cl.options.flatPlates->thickness, v.units),
+                                  num(o.kerf * mm)),
+                      {{"DEFS", ""},
+                       {"CUT", cut[s]},
+                       {"SCORE", ""},
+                       {"DASH", "2,1"},
+                       {"ENGRAVE", engrave[s]}})});
+    }
+    return out;
+}
+
 std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptions& o) {
     const double mm = millimetresPer(v.units);
     const Page pg{mm, o.sheet.height * mm};

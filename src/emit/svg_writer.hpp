@@ -24,6 +24,13 @@ struct SvgFile {
 std::vector<SvgFile> panelSheetsSvg(const CutListView& view, const SheetLayout& layout,
                                     const SheetOptions& sheet);
 
+/// plates-1.svg, plates-2.svg, ...: both flat plates of every hub, cut (kerf-offset outward,
+/// holes inward), the hub type and outer or inner engraved in the middle and on each arm the
+/// strut type it takes. The inner plates are mirrored, so that their engraving faces into the
+/// dome.
+std::vector<SvgFile> plateSheetsSvg(const CutListView& view, const std::vector<FlatPlate>& plates,
+                                    const PlateLayout& layout, const SheetOptions& sheet);
+
 /// net-1.svg, ...: the unfolded pieces; folds dashed blue, cuts red, each cut edge's number
 /// on both sides, tabs if any.
 std::vector<SvgFile> netSvg(const CutListView& view, const Net& net, const NetOptions& options);

@@ -140,10 +140,20 @@ struct StrutKey {
     double length, bendMin, bendMax, offsetMin, offsetMax;
 };
 
+// Where a strut ends along itself, from the hub centre, at a hub where it bends by `bend`.
+double endOffset(const FabricationOptions& o, std::uint32_t v, double bend) {
+    const double end = hubOffsetAt(o, v);
+    if (o.plateReach.empty()) {
+        return end;
+    }
+    const double c = std::cos(bend * 3.14159265358979323846 / 180);
+    return o.flatPlates->timber ? end / c : end - o.plateReach[v] * (1 - c);
+}
+
 StrutKey strutKey(const Dome& d, const FabricationOptions& o, std::uint32_t e) {
     const auto [a, b] = d.adjacency.edgeVertices[e];
     const StrutEnds s = strutEnds(d, a, b);
-    const double oa = hubOffsetAt(o, a), ob = hubOffsetAt(o, b);
+    const double oa = endOffset(o, a, s.bendA), ob = endOffset(o, b, s.bendB);
     return {norm(d.sphere.positions[b] - d.sphere.positions[a]), std::min(s.bendA, s.bendB),
             std::max(s.bendA, s.bendB), std::min(oa, ob), std::max(oa, ob)};
 }
@@ -204,7 +214,16 @@ void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
                                                      formatLength(t.length, o.units) +
                                                      " hub to hub) with no length");
         }
-        if (o.boltCircle > 0) {
+        if (o.flatPlateEnd) {
+            if (o.flatPlateEnd->flatLength > t.cutLength / 2) {
+                throw Error(ErrorCode::InvalidInput,
+                            "strut " + t.name + " (cut to " + formatLength(t.cutLength, o.units) +
+                                ") is too short for flat plates at both ends, which hold " +
+                                formatLength(o.flatPlateEnd->flatLength, o.units) +
+                                " of each end; use a larger --radius or a smaller --bolt-hole");
+            }
+            t.plateEnd = o.flatPlateEnd;
+        } else if (o.boltCircle > 0) {
             // Plate hubs have one offset, so both ends are drilled alike.
             PlateEnd end;
             end.holeFromEnd = o.boltCircle - (t.hubOffsets[1] - o.overlap);

@@ -13,6 +13,27 @@
 
 namespace geodome {
 
+/// Where to drill and flatten a strut end bolted to a plate hub (flattened conduit): the
+/// bolt hole's centre this far from the strut's end, and the end flattened this far, to one
+/// and a half hole widths past the hole (the flat carries the bolt's load past it).
+struct PlateEnd {
+    double holeFromEnd = 0; // boltCircle - (the hub's offset - overlap)
+    double flatLength = 0;  // holeFromEnd + 1.5 boltHole
+    bool seat = false;      // flat plates, timber: flatLength is the seat's length
+};
+
+/// Flat-plate hubs (flat_plate.hpp): the struts and the plates' fixings.
+struct FlatPlateOptions {
+    bool timber = false;  // rect:WxH; else a flattened tube
+    double width = 0;     // across the plates: W, or a flattened tube's pi d / 2
+    double depth = 0;     // timber: H, square to the plates before the seat is cut
+    double boltHole = 0;  // one bolt a strut end, through both plates
+    double screw = 0;     // timber: the screws' diameter (0: none)
+    double thickness = 0; // each plate
+    double gap = 0;       // between neighbouring strut ends at the hub
+    Unit units = Unit::Metre;
+};
+
 struct FabricationOptions {
     double hubOffset = 0; // subtracted from each strut end (hub centre to strut end), >= 0
     /// Per sphere vertex, each hub's own offset (socket hubs: what its own struts' angles
@@ -28,14 +49,14 @@ struct FabricationOptions {
     double boltCircle = 0;
     double boltHole = 0;
     double strutDiameter = 0; // for the flattened length of a conduit end
-};
-
-/// Where to drill and flatten a strut end bolted to a plate hub (flattened conduit): the
-/// bolt hole's centre this far from the strut's end, and the end flattened this far, to one
-/// and a half hole widths past the hole (the flat carries the bolt's load past it).
-struct PlateEnd {
-    double holeFromEnd = 0; // boltCircle - (the hub's offset - overlap)
-    double flatLength = 0;  // holeFromEnd + 1.5 boltHole
+    /// Flat-plate hubs (flat_plate.hpp): per sphere vertex, where its struts leave the
+    /// plates, in the plates' plane; hubOffsets then holds where they end, in the same
+    /// plane. A strut end's offset along the strut follows from its bend b there:
+    /// end / cos(b) for a timber strut cut parallel to the hub's axis, else
+    /// end - reach (1 - cos b) for a tube flat between the plates and bent at their edge.
+    std::optional<FlatPlateOptions> flatPlates;
+    std::vector<double> plateReach;
+    std::optional<PlateEnd> flatPlateEnd; // flat plates: where every strut end is drilled
 };
 
 /// Where a strut is: in the dome's shell, or in the riser wall.

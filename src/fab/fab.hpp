@@ -9,6 +9,7 @@
 #include "cutlist.hpp"
 #include "dome.hpp"
 #include "fit.hpp"
+#include "flat_plate.hpp"
 #include "frame_mesh.hpp"
 #include "layout.hpp"
 #include "units.hpp"

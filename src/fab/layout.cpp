@@ -170,4 +170,82 @@ SheetLayout layOutPanels(const Dome& dome, const CutList& cl, const SheetOptions
     return layout;
 }
 
+Vec2 PlacedPlate::place(Vec2 p) const {
+    const Polygon2 one = transformed({inner ? Vec2{p.x, -p.y} : p}, angle, shift);
+    return one.front();
+}
+
+PlateLayout layOutPlates(const std::vector<Polygon2>& outlines,
+                         const std::vector<std::size_t>& counts,
+                         const std::vector<std::string>& names, const SheetOptions& o) {
+    checkSheetOptions(o);
+    struct Copy {
+        std::size_t plate, serial;
+        bool inner;
+    };
+    std::vector<Copy> order;
+    for (std::size_t i = 0; i < outlines.size(); ++i) {
+        for (std::size_t k = 0; k < 2 * counts[i]; ++k) {
+            order.push_back({i, k + 1, k >= counts[i]});
+        }
+    }
+    std::stable_sort(order.begin(), order.end(), [&](const Copy& a, const Copy& b) {
+        return area(outlines[a.plate]) > area(outlines[b.plate]) + 1e-12;
+    });
+    std::vector<Occupied> sheets;
+    std::vector<std::set<std::size_t>> failed; // per sheet, the plates that did not fit
+    PlateLayout layout;
+    double used = 0;
+    for (const Copy& c : order) {
+        Polygon2 outline = outlines[c.plate];
+        if (c.inner) { // mirrored, still counter-clockwise
+            for (Vec2& v : outline) {
+                v.y = -v.y;
+            }
+            std::reverse(outline.begin(), outline.end());
+        }
+        Placement pl;
+        std::size_t s = sheets.size() > kOpenSheets ? sheets.size() - kOpenSheets : 0;
+        for (; s < sheets.size() && !pl.found; ++s) {
+            if (!failed[s].count(c.plate)) {
+                pl = placeOn(sheets[s], outline, o);
+                if (!pl.found) {
+                    failed[s].insert(c.plate);
+                }
+            }
+        }
+        if (!pl.found) {
+            sheets.emplace_back();
+            failed.emplace_back();
+            s = sheets.size();
+            pl = placeOn(sheets.back(), outline, o);
+            if (!pl.found) {
+                const Box2 b = bounds(outline);
+                throw Error(ErrorCode::InvalidInput,
+                            "the sheet (" + formatLength(o.width, o.units) + " x " +
+                                formatLength(o.height, o.units) + ", margin " +
+                                formatLength(o.margin, o.units) + ") is smaller than hub plate " +
+                                names[c.plate] + " (" + formatLength(b.max.x - b.min.x, o.units) +
+                                " x " + formatLength(b.max.y - b.min.y, o.units) + ")");
+            }
+        }
+        PlacedPlate p;
+        p.plate = c.plate;
+        p.serial = c.serial;
+        p.inner = c.inner;
+        p.sheet = s - 1;
+        p.angle = pl.angle;
+        p.shift = pl.shift;
+        p.outline = transformed(outline, pl.angle, pl.shift);
+        p.cut = offsetConvex(p.outline, o.kerf / 2);
+        sheets[p.sheet].add(o.gap > 0 ? offsetConvex(p.cut, o.gap / 2) : p.cut);
+        used += area(outline);
+        layout.plates.push_back(std::move(p));
+    }
+    layout.sheetCount = sheets.size();
+    layout.usedFraction =
+        used / (static_cast<double>(std::max<std::size_t>(1, sheets.size())) * o.width * o.height);
+    return layout;
+}
+
 } // namespace geodome

@@ -8,6 +8,7 @@
 #include "units.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace geodome {
@@ -43,6 +44,31 @@ void checkSheetOptions(const SheetOptions& options);
 /// up). Throws Error(InvalidInput) for a negative kerf or gap, or a sheet too small for a
 /// panel.
 SheetLayout layOutPanels(const Dome& dome, const CutList& cutList, const SheetOptions& options);
+
+/// A flat hub plate on a sheet: its outline in the plate's own frame, mirrored first for the
+/// inner plate (y to -y), then turned by `angle` and moved by `shift`.
+struct PlacedPlate {
+    std::size_t plate = 0;  // index into the outlines given
+    std::size_t serial = 0; // 1-based among that plate's copies: outer ones first
+    bool inner = false;
+    std::size_t sheet = 0; // 0-based
+    double angle = 0;
+    Vec2 shift;
+    Polygon2 outline, cut;    // placed; the cut path moved out by kerf / 2
+    Vec2 place(Vec2 p) const; // a point of the plate's frame, placed
+};
+
+struct PlateLayout {
+    std::vector<PlacedPlate> plates; // largest first, then by plate and serial
+    std::size_t sheetCount = 0;
+    double usedFraction = 0;
+};
+
+/// Nests counts[i] outer and counts[i] inner copies of each convex outline, as
+/// layOutPanels does. Throws Error(InvalidInput) as it does, naming the plate.
+PlateLayout layOutPlates(const std::vector<Polygon2>& outlines,
+                         const std::vector<std::size_t>& counts,
+                         const std::vector<std::string>& names, const SheetOptions& options);
 
 /// Serial number of each kept face (1-based), 0 for the others.
 std::vector<std::size_t> panelSerials(const Dome& dome);
