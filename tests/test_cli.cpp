@@ -649,6 +649,27 @@ TEST_CASE("fit: the radius that wastes least stock, listed and built (issue 25)"
     CHECK(runGeodome("fit gd 2 0 --cut 1/2 --radius 2m..3m").code == 2);
     CHECK(runGeodome("fit gd 2 0 --cut 1/2 --stock 1m --radius 2m..3m").code == 2);
     CHECK(runGeodome("fit gd 2 0 --cut 1/2 --stock 10ft --radius 3m..2m").code == 2);
+
+    // Or the hub offset at one radius: at 2500 mm, two B (0.618034 R = 1545.085 mm) fill a
+    // 10 ft stick at an offset of (1545.085 - 1524) / 2 = 10.54 mm, shown and built rounded
+    // up to 10.6 mm so that no strut is cut too long.
+    const fs::path off = scratch() / "fit-offset";
+    fs::remove_all(off);
+    const Run o = runGeodome("fit gd 2 0 --cut 1/2 --radius 2500mm --units mm --stock 10ft "
+                             "--hub-offset 0..40 --bolt-circle 60mm --apply -o " +
+                             off.string());
+    INFO(o.err);
+    REQUIRE(o.code == 0);
+    CHECK(o.out.find("\n10.6 mm            33") != std::string::npos);
+    const auto oc = nlohmann::json::parse(slurp(off / "cutlist.json"));
+    CHECK(oc["options"]["hubOffset"].get<double>() == doctest::Approx(10.6).epsilon(1e-12));
+    CHECK(oc["plan"]["pieces"].get<std::size_t>() == 33);
+    CHECK(oc["struts"][1]["cutLength"].get<double>() ==
+          doctest::Approx(2500 * 2 * std::sin(18 * 3.14159265358979323846 / 180) - 21.2));
+    CHECK(runGeodome("fit gd 2 0 --cut 1/2 --stock 10ft --radius 2m..3m --hub-offset 0..40").code ==
+          2);
+    CHECK(runGeodome("fit gd 2 0 --cut 1/2 --stock 10ft --radius 2m --hub-offset 40..10").code ==
+          2);
 }
 
 TEST_CASE("the bill of materials: counts, bolt lengths and costs by hand (issue 25)") {

@@ -169,5 +169,7 @@ Command addAnalyzeCommand(CLI::App& app);
 Command addFitCommand(CLI::App& app);
 /// After fit --apply: the best radius, for the build that follows (empty otherwise).
 std::string fitAppliedRadius();
+/// After fit --apply with a --hub-offset range: the offset to build with; else empty.
+std::string fitAppliedOffset();
 
 } // namespace geodome::cli

@@ -17,6 +17,7 @@ struct FitArgs {
 };
 
 std::string fitRadiusText; // --apply: the radius that build is run with, as typed
+std::string fitOffsetText; // --apply with a --hub-offset range: the offset
 
 // "2m..3m", "7ft..9ft": two lengths; a bare side takes the other's unit.
 std::pair<double, double> parseRange(const std::string& text, Unit units) {
@@ -68,10 +69,87 @@ std::string sticksText(const CuttingPlan& plan, const CutList& cl) {
     return text;
 }
 
+// fit --radius R --hub-offset LO..HI: plate hubs at one radius, the offset searched. Each
+// cut is chord - 2 offset + 2 overlap, affine in the offset with slope -2; fitRadius takes
+// slopes > 0 over positive values, so it searches x = HI + step - offset, and an x rounded
+// down is an offset rounded up (a strut never cut too long).
+void runOffsetFit(const FitArgs& a) {
+    const Unit units = a.fab.outputUnits(a.poly);
+    const std::size_t dots = a.fab.hubOffset.find("..");
+    const std::string loText = a.fab.hubOffset.substr(0, dots),
+                      hiText = a.fab.hubOffset.substr(dots + 2);
+    const double lo = parsePartLength(loText, units, "--hub-offset", ranges::kStrutEnd);
+    const double hi = parsePartLength(hiText, units, "--hub-offset", ranges::kStrutEnd);
+    if (!(hi > lo)) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--hub-offset LO..HI must run from the smaller offset to the larger: got '" +
+                        a.fab.hubOffset + "'");
+    }
+    FitArgs probe = a;
+    probe.fab.hubOffset = fmt::format("{:.17g}{}", hi, unitName(units));
+    probe.fab.stock.clear();
+    const Polyhedron p = probe.poly.build(units);
+    const Dome dome = makeDome(p, probe.fab.dome(units));
+    const CutList cl = makeCutList(dome, probe.fab.fabrication(units, dome));
+    double step = 0.1 / millimetresPer(units);
+    if (units == Unit::Inch || units == Unit::Foot) {
+        step = 25.4 / 64 / millimetresPer(units);
+    }
+    if (!a.step.empty()) {
+        step = parseLength(a.step, units, "--step", {1e-3, 1e4});
+    }
+    const double top = std::ceil(hi / step - 1e-9) * step + step;
+    std::vector<AffineStrut> struts;
+    for (const StrutType& t : cl.struts) {
+        // At offset hi the cut is t.cutLength; at x = top - offset it is 2 x + (cut - 2 (top -
+        // hi)).
+        struts.push_back({2.0, t.cutLength - 2 * (top - hi), t.count});
+    }
+    probe.fab.stock = a.fab.stock;
+    const FabricationOptions fo = probe.fab.fabrication(units, dome);
+    const double stock = *fo.stock, kerf = fo.kerf;
+    const std::vector<RadiusFit> fits =
+        fitRadius(struts, stock, kerf, top - hi, top - lo, step, a.best);
+    std::size_t pieces = 0;
+    for (const AffineStrut& s : struts) {
+        pieces += s.count;
+    }
+    fmt::print("{}({},{}) radius {}: {} struts of {} types from {} stock, kerf {}; hub offset {} "
+               "to {}\n",
+               p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n,
+               humanLengthWithUnit(p.radius, units), pieces, struts.size(),
+               humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
+               humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units));
+    fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "hub offset", "sticks", "waste", "waste%");
+    for (const RadiusFit& f : fits) {
+        const double total = stock * static_cast<double>(f.plan.pieces.size());
+        fmt::print("{:<14} {:>6} {:>14} {:>6.1f}%  {}\n",
+                   humanLengthWithUnit(top - f.radius, units), f.plan.pieces.size(),
+                   humanLengthWithUnit(f.plan.waste, units), 100 * f.plan.waste / total,
+                   sticksText(f.plan, cl));
+    }
+    if (a.apply) {
+        if (a.out.empty()) {
+            throw Error(ErrorCode::InvalidInput, "--apply builds the best offset: give -o DIR");
+        }
+        fitOffsetText = fmt::format("{:.12g}{}", top - fits.front().radius, unitName(units));
+        fmt::print("building the best, hub offset {}, in {}\n",
+                   humanLengthWithUnit(top - fits.front().radius, units), a.out);
+    }
+}
+
 void runFit(const FitArgs& a) {
     if (a.fab.stock.empty()) {
         throw Error(ErrorCode::InvalidInput,
                     "fit needs the --stock length the struts are cut from, like --stock 10ft");
+    }
+    if (a.fab.hubOffset.find("..") != std::string::npos) {
+        if (a.poly.radius.find("..") != std::string::npos) {
+            throw Error(ErrorCode::InvalidInput,
+                        "fit searches the radius or the hub offset, not both: give one --radius");
+        }
+        runOffsetFit(a);
+        return;
     }
     FitArgs probe = a;
     const Unit units = a.fab.units.empty() ? rangeUnit(a.poly.radius).value_or(Unit::Metre)
@@ -129,6 +207,10 @@ std::string fitAppliedRadius() {
     return fitRadiusText;
 }
 
+std::string fitAppliedOffset() {
+    return fitOffsetText;
+}
+
 Command addFitCommand(CLI::App& app) {
     auto a = std::make_shared<FitArgs>();
     CLI::App* cmd = app.add_subcommand(
@@ -137,7 +219,11 @@ Command addFitCommand(CLI::App& app) {
     a->poly.addTo(cmd);
     a->fab.addTo(cmd);
     cmd->get_option("--radius")
-        ->description("the range of radii to search, LO..HI, like 2m..3m or 7ft..9ft");
+        ->description("the range of radii to search, LO..HI, like 2m..3m or 7ft..9ft; or one "
+                      "radius, with a --hub-offset range");
+    cmd->get_option("--hub-offset")
+        ->description("plate hubs: with one --radius, the range of offsets to search, LO..HI, "
+                      "like 20mm..60mm (mm if bare)");
     cmd->add_option("--best", a->best, "how many radii to list, the least waste first")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();

@@ -278,25 +278,28 @@ int run(const std::vector<std::string>& argv) {
             c.run();
         }
     }
-    // fit --apply: the same options, as build, at the radius fit found.
-    if (const std::string radius = fitAppliedRadius(); first == "fit" && !radius.empty()) {
+    // fit --apply: the same options, as build, at the radius (or hub offset) fit found.
+    const std::string radius = fitAppliedRadius(), offset = fitAppliedOffset();
+    if (first == "fit" && (!radius.empty() || !offset.empty())) {
+        const std::string searched = radius.empty() ? "--hub-offset" : "--radius";
         std::vector<std::string> build{args[0], "build"};
         for (std::size_t i = 2; i < args.size(); ++i) {
             const std::string& a = args[i];
             if (a == "--apply") {
                 continue;
             }
-            if (a == "--best" || a == "--step" || a == "--radius" || a == "-r") {
+            if (a == "--best" || a == "--step" || a == searched ||
+                (searched == "--radius" && a == "-r")) {
                 ++i; // and its value
                 continue;
             }
             if (a.rfind("--best=", 0) == 0 || a.rfind("--step=", 0) == 0 ||
-                a.rfind("--radius=", 0) == 0) {
+                a.rfind(searched + "=", 0) == 0) {
                 continue;
             }
             build.push_back(a);
         }
-        build.insert(build.end(), {"--radius", radius});
+        build.insert(build.end(), {searched, radius.empty() ? offset : radius});
         std::fflush(stdout);
         return run(build);
     }
