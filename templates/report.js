@@ -22,6 +22,25 @@
       if (tr) tr.querySelector("td.mass").textContent = "too big for the bed";
     });
     const t = printed.total;
+    // The bill of materials' filament line, as bom.csv has it after the render.
+    const fil = document.querySelector('#bom tr[data-kind="filament"]');
+    if (fil) {
+      const td = fil.querySelectorAll("td");
+      td[1].textContent = String(Number(t.filament_cm3.toPrecision(4)));
+      td[2].textContent = "cm3";
+      if (fil.dataset.price) {
+        td[3].textContent = (Number(fil.dataset.price) * t.filament_cm3).toFixed(2);
+        // The total, as bom.csv's: the sum of the costs the lines show.
+        let sum = 0;
+        document.querySelectorAll("#bom tbody tr[data-price]").forEach(function (tr) {
+          sum += Number(tr.querySelectorAll("td")[3].textContent);
+        });
+        const total = document.querySelector('#bom tr[data-kind="total"]');
+        if (total) total.querySelectorAll("td")[3].textContent = sum.toFixed(2);
+      }
+      td[4].textContent = Math.round(t.mass_g) + " g of " + printed.filament + ", " +
+        (t.print_time ? "sliced by prusa-slicer" : "estimated") + " for the hubs as print-list.csv counts them";
+    }
     document.getElementById("print-total").textContent = "The hubs: " + t.count + " parts, " +
       (t.mass_g / 1000).toFixed(2) + " kg of " + printed.filament.toUpperCase() +
       (t.print_time ? ", " + t.print_time + " of printing (PrusaSlicer's estimate)"

@@ -1,6 +1,7 @@
 // The fabrication layer against the published dome tables, exact formulas and its own
 // bookkeeping.
 #include "core/core.hpp"
+#include "emit/bom_writer.hpp"
 #include "emit/cutlist_writer.hpp"
 #include "fab/detail/row_grouper.hpp"
 #include "fab/fab.hpp"
@@ -871,4 +872,24 @@ TEST_CASE("hub plates nest without overlap, both plates of every hub") {
     SheetOptions small = so;
     small.width = small.height = 200;
     CHECK_THROWS_AS(layOutPlates(outlines, counts, names, small), Error);
+}
+
+TEST_CASE("the bill's filament line takes a render's total; every other line stays as it was") {
+    std::vector<BomLine> bom{{"strut stock", "length", 185.4321, "m", "cut lengths", 2.5},
+                             {"bolt M6 x 40", "bolt", 363, "pcs", "two washers, a nut", 0.1},
+                             {"filament", "filament", 0, "", "filled in when rendered", 0.03}};
+    const std::string csv = bomCsv(bom);
+    // Cost by hand: 185.4321 x 2.50 + 363 x 0.10 = 463.58 + 36.30 = 499.88, filament 0.
+    REQUIRE(csv.find("total,,,,,,499.88\n") != std::string::npos);
+    const auto with = bomCsvWithFilament(csv, 412.5, 511.5, "pla", false, 1);
+    REQUIRE(with);
+    // 412.5 cm3 at 0.03 a cm3 is 12.375, so the total is 512.26 (499.8803 + 12.375).
+    CHECK(with->find("filament,filament,412.5,cm3,\"512 g of pla, estimated for the hubs as "
+                     "print-list.csv counts them; 1 part(s) too big for --bed not counted\","
+                     "0.03,12.38\n") != std::string::npos);
+    CHECK(with->find("total,,,,,,512.26\n") != std::string::npos);
+    // The other lines, byte for byte (the stock's cost is not recomputed from 185.4).
+    CHECK(with->substr(0, csv.find("filament,")) == csv.substr(0, csv.find("filament,")));
+    CHECK_FALSE(bomCsvWithFilament("item,kind\nx,y\n", 1, 1, "pla", false, 0));
+    CHECK_FALSE(bomCsvWithFilament(csv + "a stray line\n", 1, 1, "pla", false, 0));
 }

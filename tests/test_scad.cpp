@@ -294,6 +294,27 @@ TEST_CASE("render --slice: prusa-slicer's print time and filament per hub in pri
     // a copy of the folder sliced.
     const Project& readme = project("gd30", "gd 3 0 --cut 5/8 --radius 2m");
     const auto estimated = printList(readme.dir);
+    // build --stl rendered every part: the bill of materials carries the print list's total.
+    {
+        REQUIRE(estimated.count("total") == 1);
+        const std::string bom = slurp(readme.dir / "bom.csv");
+        const std::size_t at = bom.find("\nfilament,filament,");
+        REQUIRE(at != std::string::npos);
+        const std::string line = bom.substr(at + 1, bom.find('\n', at + 1) - at - 1);
+        INFO(line);
+        const std::size_t q = std::string("filament,filament,").size();
+        const double cm3 = std::stod(line.substr(q, line.find(',', q) - q));
+        CHECK(cm3 == doctest::Approx(estimated.at("total").filament).epsilon(1e-3));
+        CHECK(line.find(",cm3,") != std::string::npos);
+        CHECK(line.find(" g of pla, estimated") != std::string::npos);
+        // And the manifest knows it: the folder is geodome's as it stands.
+        const fs::path sum = scratch() / "bom.sha256";
+        const std::string cmd =
+            "sha256sum " + (readme.dir / "bom.csv").string() + " > " + sum.string();
+        REQUIRE(std::system(cmd.c_str()) == 0);
+        const std::string hash = slurp(sum).substr(0, 64);
+        CHECK(slurp(readme.dir / "geodome.json").find(hash) != std::string::npos);
+    }
     const fs::path dir = scratch() / "slice";
     fs::remove_all(dir);
     fs::copy(readme.dir, dir, fs::copy_options::recursive);

@@ -467,11 +467,16 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     }
     std::fflush(stdout);
     if (b.stl) {
-        renderParts(dir, selectParts(project.parts, b.render.only), ro, std::cout,
-                    [&](const std::string& name, const std::string& bytes) {
-                        manifest.record(name, bytes);
-                        writeManifest(dir, manifest);
-                    });
+        const PrintTotals t =
+            renderParts(dir, selectParts(project.parts, b.render.only), ro, std::cout,
+                        [&](const std::string& name, const std::string& bytes) {
+                            manifest.record(name, bytes);
+                            writeManifest(dir, manifest);
+                        });
+        if (b.render.only.empty()) { // every part: the bill of materials gets its filament
+            updateBomFilament(dir, manifest, t.filament, t.mass, t.material, t.sliced, t.tooBig,
+                              std::cout);
+        }
     }
 }
 

@@ -1,6 +1,7 @@
 #include "build_folder.hpp"
 
 #include "core/error.hpp"
+#include "emit/bom_writer.hpp"
 #include "interrupt.hpp"
 
 #include <algorithm>
@@ -146,6 +147,27 @@ std::string writeBuild(const Folder& dir, const std::vector<ProjectFile>& files,
 
 void writeManifest(const Folder& dir, const Manifest& manifest) {
     dir.write(kManifestName, manifestText(manifest));
+}
+
+void updateBomFilament(const Folder& dir, Manifest& manifest, double cm3, double grams,
+                       const std::string& material, bool sliced, std::size_t tooBig,
+                       std::ostream& progress) {
+    const ManifestFile* recorded = manifest.find("bom.csv");
+    const std::optional<std::string> text = dir.read("bom.csv", kMaxManifest * 64);
+    if (!recorded || !text) {
+        return;
+    }
+    std::optional<std::string> csv;
+    if (sha256Hex(*text) == recorded->sha256) {
+        csv = bomCsvWithFilament(*text, cm3, grams, material, sliced, tooBig);
+    }
+    if (!csv) {
+        progress << "bom.csv was changed after the build: its filament line is left as it is\n";
+        return;
+    }
+    dir.write("bom.csv", *csv);
+    manifest.record("bom.csv", *csv);
+    writeManifest(dir, manifest);
 }
 
 } // namespace geodome::cli

@@ -51,4 +51,11 @@ std::string writeBuild(const Folder& dir, const std::vector<ProjectFile>& files,
 /// Writes manifest as dir/geodome.json, atomically.
 void writeManifest(const Folder& dir, const Manifest& manifest);
 
+/// After a render of every part: bom.csv's filament line set to the print list's total, the
+/// manifest kept true. Left alone (and says so on `progress`) when bom.csv is not as the
+/// manifest records it: an edit is never lost.
+void updateBomFilament(const Folder& dir, Manifest& manifest, double cm3, double grams,
+                       const std::string& material, bool sliced, std::size_t tooBig,
+                       std::ostream& progress);
+
 } // namespace geodome::cli

@@ -143,7 +143,8 @@ std::string manPage(const CLI::App& app, const std::string& version) {
          ".stl beside it"},
         {"parts.csv", "every part, its count and its file"},
         {"bom.csv", "the bill of materials: stock, struts, hubs, bolts with their length, nuts "
-                    "and washers with 10% spare, anchors, panels and sheets; costed with "
+                    "and washers with 10% spare, anchors, panels and sheets, and the filament once "
+                    "every part is rendered; costed with "
                     "\\-\\-prices"},
         {"print-list.csv, print-list.js", "with STLs: what to print, each part's size, "
                                           "filament and mass, and the parts too large for "

@@ -368,8 +368,9 @@ void checkPartFiles(const Folder& dir, const std::vector<ProjectPart>& parts) {
     }
 }
 
-void renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
-                 const RenderOptions& options, std::ostream& progress, const PlacedFile& placed) {
+PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
+                        const RenderOptions& options, std::ostream& progress,
+                        const PlacedFile& placed) {
     const std::string openscad = findOpenscad(options.openscad);
     const std::string slicer = options.slice ? findSlicer() : std::string();
     const Sandbox sandbox = findSandbox(options.sandbox);
@@ -588,6 +589,7 @@ void renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
     if (placed) {
         placed("print-list.js", script);
     }
+    return {filament, mass, options.slice, options.filament, js["tooBig"].size()};
 }
 
 } // namespace geodome::cli

@@ -56,12 +56,21 @@ using PlacedFile = std::function<void(const std::string& name, const std::string
 /// a symbolic link, a folder. Checked before any render starts.
 void checkPartFiles(const Folder& dir, const std::vector<ProjectPart>& parts);
 
+/// What print-list.csv totals: the hubs that fit the bed, as many as the dome needs.
+struct PrintTotals {
+    double filament = 0; // cm^3
+    double mass = 0;     // g
+    bool sliced = false; // else estimated
+    std::string material;
+    std::size_t tooBig = 0; // parts left out, too big for the bed
+};
+
 /// Renders parts (their .scad files in dir) to their .stl, printing a progress line per
-/// part to progress; writes print-list.csv. Throws ToolError on the first failure, after
-/// stopping the other renders and removing their temporaries; on SIGINT, SIGTERM or SIGHUP
-/// does the same and throws Interrupted.
-void renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
-                 const RenderOptions& options, std::ostream& progress,
-                 const PlacedFile& placed = {});
+/// part to progress; writes print-list.csv and returns its total. Throws ToolError on the
+/// first failure, after stopping the other renders and removing their temporaries; on
+/// SIGINT, SIGTERM or SIGHUP does the same and throws Interrupted.
+PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
+                        const RenderOptions& options, std::ostream& progress,
+                        const PlacedFile& placed = {});
 
 } // namespace geodome::cli

@@ -28,13 +28,18 @@ void runRender(const RenderCommandArgs& a) {
     }
     // A folder with a manifest keeps it true: each STL is recorded as it lands.
     std::optional<Manifest> manifest = readManifest(dir);
-    renderParts(dir, selectParts(parsePartsCsv(*text), a.render.only), options, std::cout,
-                [&](const std::string& name, const std::string& bytes) {
-                    if (manifest) {
-                        manifest->record(name, bytes);
-                        writeManifest(dir, *manifest);
-                    }
-                });
+    const PrintTotals t =
+        renderParts(dir, selectParts(parsePartsCsv(*text), a.render.only), options, std::cout,
+                    [&](const std::string& name, const std::string& bytes) {
+                        if (manifest) {
+                            manifest->record(name, bytes);
+                            writeManifest(dir, *manifest);
+                        }
+                    });
+    if (manifest && a.render.only.empty()) { // every part: the bill gets its filament
+        updateBomFilament(dir, *manifest, t.filament, t.mass, t.material, t.sliced, t.tooBig,
+                          std::cout);
+    }
 }
 
 } // namespace

@@ -337,8 +337,8 @@ std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) 
                        "filament",
                        0,
                        "",
-                       "the hubs' filament and mass are in print-list.csv once they are "
-                       "rendered (geodome render DIR)",
+                       "filled in from print-list.csv when every part is rendered (build "
+                       "--stl, or geodome render DIR)",
                        {}});
     }
     for (BomLine& l : out) {
@@ -413,6 +413,118 @@ std::string bomCsv(const std::vector<BomLine>& bom) {
         s += fmt::format("total,,,,,,{:.2f}\n", *total);
     }
     return s;
+}
+
+std::optional<std::vector<BomLine>> parseBomCsv(const std::string& csv) {
+    std::vector<BomLine> out;
+    std::size_t at = 0;
+    bool header = true;
+    while (at < csv.size()) {
+        std::vector<std::string> fields{""};
+        bool quoted = false;
+        for (; at < csv.size(); ++at) {
+            const char c = csv[at];
+            if (quoted) {
+                if (c == '"' && at + 1 < csv.size() && csv[at + 1] == '"') {
+                    fields.back() += '"';
+                    ++at;
+                } else if (c == '"') {
+                    quoted = false;
+                } else {
+                    fields.back() += c;
+                }
+            } else if (c == '"') {
+                quoted = true;
+            } else if (c == ',') {
+                fields.emplace_back();
+            } else if (c == '\n') {
+                ++at;
+                break;
+            } else {
+                fields.back() += c;
+            }
+        }
+        if (quoted || fields.size() != 7) {
+            return std::nullopt;
+        }
+        if (header) {
+            if (fields[0] != "item" || fields[6] != "cost") {
+                return std::nullopt;
+            }
+            header = false;
+            continue;
+        }
+        if (fields[0] == "total" && fields[1].empty()) {
+            continue;
+        }
+        BomLine l{fields[0], fields[1], 0, fields[3], fields[4], {}};
+        auto number = [](const std::string& t, double& v) {
+            const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+            return ec == std::errc() && p == t.data() + t.size();
+        };
+        if (!fields[2].empty() && !number(fields[2], l.quantity)) {
+            return std::nullopt;
+        }
+        if (!fields[5].empty()) {
+            double price = 0;
+            if (!number(fields[5], price)) {
+                return std::nullopt;
+            }
+            l.price = price;
+        }
+        out.push_back(std::move(l));
+    }
+    if (header) {
+        return std::nullopt;
+    }
+    return out;
+}
+
+std::optional<std::string> bomCsvWithFilament(const std::string& csv, double cm3, double grams,
+                                              const std::string& material, bool sliced,
+                                              std::size_t tooBig) {
+    std::optional<std::vector<BomLine>> bom = parseBomCsv(csv);
+    if (!bom) {
+        return std::nullopt;
+    }
+    std::vector<std::string> lines;
+    for (std::size_t at = 0; at < csv.size();) {
+        const std::size_t end = csv.find('\n', at);
+        lines.push_back(csv.substr(at, end == std::string::npos ? end : end + 1 - at));
+        at = end == std::string::npos ? csv.size() : end + 1;
+    }
+    if (lines.size() != bom->size() + 1 + (bomTotal(*bom) ? 1 : 0)) {
+        return std::nullopt;
+    }
+    // The total is the sum of the costs as the lines show them.
+    std::string out = lines.front();
+    double total = 0;
+    for (std::size_t i = 0; i < bom->size(); ++i) {
+        BomLine& l = (*bom)[i];
+        std::string line = lines[i + 1];
+        if (l.kind == "filament") {
+            l.quantity = cm3;
+            l.unit = "cm3";
+            l.note = fmt::format("{:.0f} g of {}, {} for the hubs as print-list.csv counts them{}",
+                                 grams, material, sliced ? "sliced by prusa-slicer" : "estimated",
+                                 tooBig > 0 ? fmt::format("; {} part(s) too big for --bed not "
+                                                          "counted",
+                                                          tooBig)
+                                            : std::string());
+            const std::string one = bomCsv({l});
+            const std::size_t first = one.find('\n') + 1;
+            line = one.substr(first, one.find('\n', first) + 1 - first);
+        }
+        out += line;
+        if (l.price) {
+            const std::size_t comma = line.rfind(',');
+            total += std::stod(line.substr(comma + 1));
+        }
+    }
+    if (bomTotal(*bom)) {
+        out += fmt::format("total,,,,,,{:.2f}\n", total);
+    }
+    return out;
 }
 
 std::string bomTable(const std::vector<BomLine>& bom) {

@@ -46,6 +46,17 @@ std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in);
 /// the line for anything else.
 std::map<std::string, double> parsePrices(const std::string& csv);
 
+/// bomCsv's text read back, its total line left out; nullopt for anything else.
+std::optional<std::vector<BomLine>> parseBomCsv(const std::string& csv);
+
+/// bomCsv's text with its filament line (kind "filament") set to what a render's print
+/// list totals: cm^3 of it, and its mass in grams of `material`, sliced or estimated,
+/// `tooBig` parts left out; its cost and the total follow a price. Every other line is kept
+/// byte for byte. nullopt when csv is not bomCsv's.
+std::optional<std::string> bomCsvWithFilament(const std::string& csv, double cm3, double grams,
+                                              const std::string& material, bool sliced,
+                                              std::size_t tooBig);
+
 /// A line's quantity as shown: whole pieces, a length or area to 4 digits, nothing
 /// without a unit.
 std::string bomQuantityText(const BomLine& line);

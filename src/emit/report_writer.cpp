@@ -349,14 +349,19 @@ std::string reportHtml(const ReportView& r) {
     if (r.bom) {
         rows.clear();
         for (const BomLine& l : *r.bom) {
+            // The filament row is filled in by report.js from print-list.js once rendered.
             rows.push_back(fmt::format(
-                "<tr><td>{}</td><td class=\"count\">{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                "<tr data-kind=\"{}\"{}><td>{}</td><td class=\"count\">{}</td><td>{}</td><td>{}"
+                "</td><td>{}</td></tr>",
+                escape(l.kind), l.price ? fmt::format(" data-price=\"{:.2f}\"", *l.price) : "",
                 escape(l.item), bomQuantityText(l), escape(l.unit),
                 l.price ? fmt::format("{:.2f}", *l.price * l.quantity) : "", escape(l.note)));
         }
         if (const auto total = bomTotal(*r.bom)) {
             rows.push_back(fmt::format(
-                "<tr><td>total</td><td></td><td></td><td>{:.2f}</td><td></td></tr>", *total));
+                "<tr data-kind=\"total\"><td>total</td><td></td><td></td><td>{:.2f}</td><td></td>"
+                "</tr>",
+                *total));
         }
         tables += table("bom", "Bill of materials: <a href=\"bom.csv\">bom.csv</a>",
                         {"item", "quantity", "unit", "cost", "note"}, rows);

@@ -172,6 +172,17 @@ async function checkPage(browser, dir, cut) {
     check(kg !== null && Math.abs(Number(kg[1]) - grams / 1000) < 0.011,
           "the print total '" + measured.total + "' is the hubs' " + (grams / 1000).toFixed(2) + " kg");
     check(/of printing/.test(measured.total), "the print total names the print time: " + measured.total);
+    // The bill of materials' filament line: render wrote it into bom.csv, and the page shows
+    // the same figure from print-list.js.
+    const bomLine = fs.readFileSync(path.join(dir, "bom.csv"), "utf8").split("\n")
+      .find(function (l) { return l.startsWith("filament,filament,"); });
+    const shown = await page.evaluate(function () {
+      const tr = document.querySelector('#bom tr[data-kind="filament"]');
+      return tr ? [tr.cells[1].textContent, tr.cells[2].textContent, tr.cells[4].textContent] : null;
+    });
+    check(bomLine && shown && bomLine.split(",")[2] === shown[0] && shown[1] === "cm3" &&
+          / sliced by prusa-slicer/.test(bomLine) && / sliced by prusa-slicer/.test(shown[2]),
+          "the bill's filament line '" + bomLine + "' is the page's " + JSON.stringify(shown));
   } else {
     measured.rows.forEach(function (r) { check(r.time === "", "an unrendered part shows no print time"); });
     check(measured.total === "", "an unrendered folder shows no print total");
