@@ -779,3 +779,47 @@ TEST_CASE("flat hub plates in every file: cut list, sheets, DXF, SCAD, bill, rep
         CHECK(lines(b.err) == 1);
     }
 }
+
+TEST_CASE("a render fills the bill's filament line, and leaves an edited bill alone") {
+    const fs::path dir = scratch() / "tiny-bom";
+    fs::remove_all(dir);
+    Run r = runGeodome("build gd 1 0 --radius 60mm --strut-diameter 3mm --wall 1.5mm -o " +
+                       dir.string());
+    REQUIRE(r.code == 0);
+    const std::string built = slurp(dir / "bom.csv");
+    CHECK(built.find("filament,filament,,,") != std::string::npos);
+    // Edited by the user: render keeps the edit and says so.
+    const std::string edited = built + "glue,glue,1,pcs,my own line,,\n";
+    writeFile(dir / "bom.csv", edited);
+    r = runGeodome("render " + dir.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("bom.csv was changed after the build") != std::string::npos);
+    CHECK(slurp(dir / "bom.csv") == edited);
+    // As built: the line takes print-list.csv's total.
+    writeFile(dir / "bom.csv", built);
+    r = runGeodome("render " + dir.string());
+    REQUIRE(r.code == 0);
+    const std::string bom = slurp(dir / "bom.csv");
+    const std::string list = slurp(dir / "print-list.csv");
+    const std::string total = list.substr(list.find("\ntotal,") + 1);
+    std::vector<std::string> f;
+    for (std::size_t at = 0;;) {
+        const std::size_t c = total.find(',', at);
+        f.push_back(total.substr(at, c == std::string::npos ? c : c - at));
+        if (c == std::string::npos) {
+            break;
+        }
+        at = c + 1;
+    }
+    REQUIRE(f.size() > 8);
+    const double cm3 = std::stod(f[8]);
+    const std::size_t at = bom.find("\nfilament,filament,");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(bom.substr(at + 19)) == doctest::Approx(cm3).epsilon(1e-3));
+    // And the folder is still geodome's: a rebuild moves nothing aside.
+    r = runGeodome("build gd 1 0 --radius 60mm --strut-diameter 3mm --wall 1.5mm -o " +
+                   dir.string());
+    CHECK(r.code == 0);
+    CHECK(r.out.find("that were changed or not geodome's") == std::string::npos);
+}
