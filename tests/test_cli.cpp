@@ -771,7 +771,9 @@ TEST_CASE("flat hub plates in every file: cut list, sheets, DXF, SCAD, bill, rep
         {"--hub-style flat-plate --strut-section rect:38x89 --cut 5/8 --riser 0.5m",
          "fall too steeply over its plates"},
     };
-    for (const auto& [opts, words] : bad) {
+    for (const auto& bad1 : bad) {
+        const std::string& opts = bad1.first;
+        const std::string& words = bad1.second;
         const Run b = runGeodome("info gd 3 0 --radius 3m " + opts);
         INFO(opts << ": " << b.err);
         CHECK(b.code != 0);
