@@ -474,7 +474,7 @@ TabCount checkTabs(const Build& b, double radiusMm, double minTab) {
         }
         for (const auto& t : layer(svg, "engrave").children("text")) {
             const std::string words = t.text().get();
-            if (words.size() > 1 && words[0] == 'P') {
+            if (words.size() > 1 && words[0] == 'N') {
                 ++labels[words.substr(1)];
             }
         }
@@ -654,6 +654,42 @@ TEST_CASE("nets a paper modeller can glue: a tab of at least 4 mm on every seam"
         const TabCount t = checkTabs(b, c.radius, 4.0);
         CHECK(t.pairs > 0);
         CHECK(t.tabbed == t.pairs);
+    }
+}
+
+TEST_CASE("nets in gluing order, named N, no text under 2 mm (issue 24)") {
+    for (const auto& c : std::vector<std::pair<std::string, std::string>>{
+             {"order52", "gd 5 2 --radius 120mm --strut-diameter 2mm --sheet 8.5x11in --tabs"},
+             {"order21", "gp 2 1 --radius 100mm --strut-diameter 2mm --sheet A4 --tabs"},
+             {"order30", "gd 3 0 --cut 5/8 --radius 250mm --sheet 210x297 --tabs --net on"}}) {
+        INFO(c.first);
+        const Build b = build(c.first, c.second);
+        std::size_t last = 0, pieces = 0;
+        for (int k = 1; fs::exists(b.dir / ("net-" + std::to_string(k) + ".svg")); ++k) {
+            const std::string svg = slurp(b.dir / ("net-" + std::to_string(k) + ".svg"));
+            // Every piece on this sheet comes after every piece on the sheets before.
+            std::size_t least = SIZE_MAX, most = 0;
+            for (std::size_t at = 0; (at = svg.find("data-piece=\"", at)) != std::string::npos;) {
+                at += 12;
+                const std::size_t n = std::stoul(svg.substr(at));
+                least = std::min(least, n);
+                most = std::max(most, n);
+            }
+            CHECK(least > last);
+            pieces = std::max(pieces, most);
+            last = most;
+            // Text: at least 2 mm high; piece names N1, N2, ... (P is the panel types).
+            for (std::size_t at = 0; (at = svg.find("<text ", at)) != std::string::npos; ++at) {
+                const std::size_t fs = svg.find("font-size=\"", at) + 11;
+                CHECK(std::stod(svg.substr(fs)) >= 2 - 1e-9);
+                const std::size_t body = svg.find('>', at) + 1;
+                const std::string words = svg.substr(body, svg.find('<', body) - body);
+                CHECK(words.find('P') == std::string::npos);
+            }
+            CHECK((svg.find(">N1<") == std::string::npos || k == 1));
+        }
+        CHECK(pieces > 0);
+        CHECK(slurp(b.dir / "net-1.svg").find(">N1<") != std::string::npos);
     }
 }
 

@@ -299,7 +299,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                 svgNote += fmt::format("; a net on {} sheet(s) in {} piece(s)", net.sheetCount,
                                        net.pieces.size());
                 sheetsSentence = fmt::format(
-                    "The net: {} pieces on {} sheets{}; glue them in number order, P1 first.",
+                    "The net: {} pieces on {} sheets{}; glue them in number order, N1 first.",
                     net.pieces.size(), net.sheetCount,
                     netOptions.tabs
                         ? fmt::format(", a tab on each of its {} glued pairs", net.gluedPairs)

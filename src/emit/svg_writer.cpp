@@ -13,6 +13,7 @@ namespace geodome {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kLeastText = 2; // mm: the smallest text a net prints (issue 24)
 
 // Sheet coordinates (y up, dome units) to SVG (y down, mm).
 struct Page {
@@ -274,16 +275,17 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
         // The piece's number in its first face, and the pieces it is glued onto.
         {
             const Polygon2& root = piece.faces.front().outline;
-            const double size = std::clamp(0.3 * inradius(root), 0.8 / mm, 8 / mm);
+            // Never under kLeastText (issue 24: legible at 100%), the "on" line included.
+            const double size = std::clamp(0.3 * inradius(root), 2 * kLeastText / mm, 8 / mm);
             const Vec2 c = centroid(root), e = root[1] - root[0];
             const Vec2 up = (1 / norm(e)) * Vec2{-e.y, e.x};
             const bool below = !piece.joins.empty();
             engrave[s] += text(pg, below ? c + (0.35 * size) * up : c, e, size,
-                               "P" + std::to_string(piece.number));
+                               "N" + std::to_string(piece.number));
             if (below) {
-                std::string onto = "on P" + std::to_string(piece.joins[0]);
+                std::string onto = "on N" + std::to_string(piece.joins[0]);
                 for (std::size_t j = 1; j < std::min<std::size_t>(piece.joins.size(), 3); ++j) {
-                    onto += " P" + std::to_string(piece.joins[j]);
+                    onto += " N" + std::to_string(piece.joins[j]);
                 }
                 onto += piece.joins.size() > 3 ? " ..." : "";
                 engrave[s] += text(pg, c - (0.55 * size) * up, e, 0.5 * size, onto);
@@ -318,7 +320,7 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
                                         {"D", pg.path({a, b}, false)}});
             }
             if (c.number > 0) {
-                const double size = std::clamp(0.25 * inradius(outline), 0.6 / mm, 5 / mm);
+                const double size = std::clamp(0.25 * inradius(outline), kLeastText / mm, 5 / mm);
                 engrave[s] += text(pg, edgeLabelAt(outline, c.side, 0.9 * size), b - a, size,
                                    std::to_string(c.number));
             }
@@ -331,7 +333,7 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
              document("svg_sheet.svg.in", o.sheet.width * mm, o.sheet.height * mm,
                       fmt::format("{}: net sheet {} of {}", domeTitle(v), s + 1, net.sheetCount),
                       "fold along the dashed blue lines, glue edges with equal numbers; glue "
-                      "the pieces in number order, P1 first, each onto the pieces it names",
+                      "the pieces in number order, N1 first, each onto the pieces it names",
                       {{"DEFS", defs[s]},
                        {"CUT", cut[s]},
                        {"SCORE", score[s]},

@@ -424,59 +424,75 @@ class Unfolder {
         net_.pieces = std::move(pieces);
     }
 
-    // Pieces onto sheets, shelf by shelf, tallest first.
+    // Pieces onto sheets in gluing order (issue 24): each sheet takes the next pieces by
+    // number, as many as fit it when packed shelf by shelf, tallest first. So piece n is
+    // never on a later sheet than piece n + 1.
     void placeOnSheets() {
-        std::vector<Box2> boxes;
-        for (const NetPiece& piece : net_.pieces) {
-            Box2 b;
-            for (const NetFace& f : piece.faces) {
-                b = unite(b, bounds(f.outline));
+        const std::size_t n = net_.pieces.size();
+        std::vector<Box2> boxes(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            for (const NetFace& f : net_.pieces[i].faces) {
+                boxes[i] = unite(boxes[i], bounds(f.outline));
             }
-            for (const NetTab& t : piece.tabs) {
-                b = unite(b, bounds(t.outline));
+            for (const NetTab& t : net_.pieces[i].tabs) {
+                boxes[i] = unite(boxes[i], bounds(t.outline));
             }
-            boxes.push_back(b);
         }
-        std::vector<std::size_t> order(net_.pieces.size());
-        for (std::size_t i = 0; i < order.size(); ++i) {
-            order[i] = i;
-        }
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            return boxes[a].max.y - boxes[a].min.y > boxes[b].max.y - boxes[b].min.y;
-        });
         const double m = o_.sheet.margin, gap = std::max(o_.sheet.gap, o_.tabs ? 2.0 : 0.0);
-        double x = m, shelfTop = o_.sheet.height - m, shelfHeight = 0;
+        // Pieces [from, to) on one sheet, tallest first: each one's shift, or none when they
+        // do not all fit.
+        std::vector<std::size_t> order;
+        std::vector<Vec2> shift(n);
+        auto pack = [&](std::size_t from, std::size_t to) {
+            order.clear();
+            for (std::size_t i = from; i < to; ++i) {
+                order.push_back(i);
+            }
+            std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+                return boxes[a].max.y - boxes[a].min.y > boxes[b].max.y - boxes[b].min.y;
+            });
+            double x = m, shelfTop = o_.sheet.height - m, shelfHeight = 0;
+            for (std::size_t i : order) {
+                const double w = boxes[i].max.x - boxes[i].min.x,
+                             h = boxes[i].max.y - boxes[i].min.y;
+                if (x + w > o_.sheet.width - m && x > m) { // next shelf
+                    x = m;
+                    shelfTop -= shelfHeight + gap;
+                    shelfHeight = 0;
+                }
+                if (shelfTop - h < m && shelfTop < o_.sheet.height - m) {
+                    return false;
+                }
+                shift[i] = {x - boxes[i].min.x, shelfTop - boxes[i].max.y};
+                x += w + gap;
+                shelfHeight = std::max(shelfHeight, h);
+            }
+            return true;
+        };
         std::size_t sheet = 0;
-        for (std::size_t i : order) {
-            const double w = boxes[i].max.x - boxes[i].min.x, h = boxes[i].max.y - boxes[i].min.y;
-            if (x + w > o_.sheet.width - m) { // next shelf
-                x = m;
-                shelfTop -= shelfHeight + gap;
-                shelfHeight = 0;
+        for (std::size_t from = 0; from < n; ++sheet) {
+            std::size_t to = from + 1; // a piece always fits a sheet of its own
+            while (to < n && pack(from, to + 1)) {
+                ++to;
             }
-            if (shelfTop - h < m) { // next sheet
-                ++sheet;
-                x = m;
-                shelfTop = o_.sheet.height - m;
-                shelfHeight = 0;
+            pack(from, to);
+            for (std::size_t i = from; i < to; ++i) {
+                NetPiece& piece = net_.pieces[i];
+                piece.sheet = sheet;
+                for (NetFace& f : piece.faces) {
+                    f.outline = moved(f.outline, shift[i]);
+                }
+                for (NetTab& t : piece.tabs) {
+                    t.outline = moved(t.outline, shift[i]);
+                }
+                for (NetFold& f : piece.folds) {
+                    f.p = f.p + shift[i];
+                    f.q = f.q + shift[i];
+                }
             }
-            const Vec2 shift{x - boxes[i].min.x, shelfTop - boxes[i].max.y};
-            NetPiece& piece = net_.pieces[i];
-            piece.sheet = sheet;
-            for (NetFace& f : piece.faces) {
-                f.outline = moved(f.outline, shift);
-            }
-            for (NetTab& t : piece.tabs) {
-                t.outline = moved(t.outline, shift);
-            }
-            for (NetFold& f : piece.folds) {
-                f.p = f.p + shift;
-                f.q = f.q + shift;
-            }
-            x += w + gap;
-            shelfHeight = std::max(shelfHeight, h);
+            from = to;
         }
-        net_.sheetCount = net_.pieces.empty() ? 0 : sheet + 1;
+        net_.sheetCount = sheet;
     }
 
     const Dome& d_;
