@@ -119,7 +119,7 @@ set_source_files_properties(${GEODOME_EMBEDDED} PROPERTIES
 add_library(geodome_emit src/emit/analysis_writer.cpp src/emit/gltf_writer.cpp src/emit/report_writer.cpp
   src/emit/mesh_writer.cpp src/emit/cutlist_writer.cpp src/emit/file_names.cpp
   src/emit/scad_project.cpp src/emit/stl.cpp src/emit/svg_writer.cpp src/emit/templates.cpp
-  src/emit/dxf_writer.cpp src/emit/svg_reader.cpp src/emit/bom_writer.cpp
+  src/emit/dxf_writer.cpp src/emit/svg_reader.cpp src/emit/pdf_writer.cpp src/emit/bom_writer.cpp
   ${GEODOME_EMBEDDED})
 target_include_directories(geodome_emit PUBLIC src)
 add_library(geodome::emit ALIAS geodome_emit)

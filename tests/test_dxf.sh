@@ -42,4 +42,28 @@ done
 if $py "$src/tests/compare_drawings.py" "$work/draw/net-1-dxf.pgm" "$work/draw/footing-svg.pgm" 24 0.75 >/dev/null; then
   fail "the drawing comparison does not tell two drawings apart"
 fi
-echo "test_dxf: every DXF read, audited and matched; LibreCAD draws what the SVG shows"
+# The net as one PDF at true size (issue 24): poppler reads it, a page per net sheet of the
+# sheet's size, and draws each page as librsvg draws its SVG.
+"$geodome" build gd 2 1 --radius 120mm --strut-diameter 2mm --sheet Letter --tabs -o "$work/paper" >/dev/null
+for folder in lamp paper; do
+  pdf="$work/$folder/net.pdf"
+  sheets=$(ls "$work/$folder"/net-*.svg | wc -l)
+  pdfinfo "$pdf" >"$work/info.txt" 2>&1 || fail "pdfinfo cannot read $folder/net.pdf: $(cat "$work/info.txt")"
+  pages=$(sed -n 's/^Pages: *//p' "$work/info.txt")
+  [ "$pages" = "$sheets" ] || fail "$folder/net.pdf has $pages pages for $sheets net sheets"
+  size=$(sed -n 's/^Page size: *//p' "$work/info.txt")
+  case $folder in
+    lamp) want="1700.79 x 1133.86 pts" ;; # the default 600 x 400 mm sheet
+    paper) want="612 x 792 pts (letter)" ;;
+  esac
+  [ "$size" = "$want" ] || fail "$folder/net.pdf's pages are $size, not $want"
+  for k in $(seq 1 "$sheets"); do
+    pdftoppm -r 30 -gray -singlefile -f "$k" -l "$k" "$pdf" "$work/draw/$folder-pdf-$k"
+    rsvg-convert -s "$src/tools/preview.css" -f pdf "$work/$folder/net-$k.svg" -o "$work/draw/$folder-svg-$k.pdf"
+    pdftoppm -r 30 -gray -singlefile "$work/draw/$folder-svg-$k.pdf" "$work/draw/$folder-svg-$k"
+    $py "$src/tests/compare_drawings.py" "$work/draw/$folder-pdf-$k.pgm" "$work/draw/$folder-svg-$k.pgm" 24 0.75 ||
+      fail "page $k of $folder/net.pdf is not net-$k.svg"
+  done
+done
+cmp -s "$work/lamp/net.pdf" "$work/again/net.pdf" || fail "net.pdf differs between two builds"
+echo "test_dxf: every DXF read, audited and matched; LibreCAD draws what the SVG shows; net.pdf is the net at true size"

@@ -8,6 +8,7 @@
 #include "emit/dxf_writer.hpp"
 #include "emit/file_names.hpp"
 #include "emit/gltf_writer.hpp"
+#include "emit/pdf_writer.hpp"
 #include "emit/report_writer.hpp"
 #include "emit/scad_project.hpp"
 #include "emit/svg_writer.hpp"
@@ -299,7 +300,9 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                 svgNote += fmt::format("; a net on {} sheet(s) in {} piece(s)", net.sheetCount,
                                        net.pieces.size());
                 sheetsSentence = fmt::format(
-                    "The net: {} pieces on {} sheets{}; glue them in number order, N1 first.",
+                    "The net: {} pieces on {} sheets{} (net.pdf: print it at 100%); glue them in "
+                    "number "
+                    "order, N1 first.",
                     net.pieces.size(), net.sheetCount,
                     netOptions.tabs
                         ? fmt::format(", a tab on each of its {} glued pairs", net.gluedPairs)
@@ -419,6 +422,20 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     if (!dome.groundHubs.empty()) {
         files.push_back(
             {"footing.csv", analysisView ? footingCsv(*analysisView) : footingCsv(view)});
+    }
+    // The net as one PDF to print at 100%, its sheets in order (issue 24).
+    std::vector<std::string> netSheets;
+    for (const SvgFile& f : svgs) {
+        if (f.name.rfind("net-", 0) == 0) {
+            netSheets.push_back(f.text);
+        }
+    }
+    if (!netSheets.empty()) {
+        files.push_back(
+            {"net.pdf",
+             pdfFromSvgs(netSheets,
+                         fmt::format("{}({},{}) net",
+                                     p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n))});
     }
     for (SvgFile& f : svgs) {
         files.push_back({f.name.substr(0, f.name.size() - 4) + ".dxf", dxfFromSvg(f.text)});

@@ -154,7 +154,9 @@ std::string manPage(const CLI::App& app, const std::string& version) {
         {"plates-N.svg, plate_H*.scad", "with \\-\\-hub\\-style flat\\-plate: both flat "
                                         "plates of every hub to cut, with their bolt and screw "
                                         "holes, and each plate extruded"},
-        {"net-N.svg", "the foldable net's sheets, with glue tabs (\\-\\-net)"},
+        {"net-N.svg, net.pdf", "the foldable net's sheets, with glue tabs (\\-\\-net); "
+                               "net.pdf has them all, a page each at true size: print it at "
+                               "100%"},
         {"footing.svg, footing.csv", "the anchor plan of the ground hubs, and each anchor's "
                                      "position and, with \\-\\-load, what it must hold"},
         {"analysis.json, forces.svg", "with \\-\\-load, the structural check"},
