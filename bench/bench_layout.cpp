@@ -5,6 +5,9 @@
 // figures, not a test: the last columns, microseconds per panel, should stay about flat
 // (n log n), since each placement asks the spatial index only about its neighbours.
 //
+// Then the paper models of issue 24, as `geodome paper` makes them: pieces, one-face pieces,
+// sheets, the share of each sheet's area the pieces' boxes cover, and the time.
+//
 //   build/geodome_bench_layout
 #include "core/core.hpp"
 #include "fab/fab.hpp"
@@ -54,5 +57,38 @@ int main() {
             m, "", m < 10 ? 3 : 2, d.panels.size(), layout.sheetCount, seconds(t0, t1),
             net.sheetCount, net.pieces.size(), seconds(t1, t2), 1e6 * seconds(t0, t1) / panels,
             1e6 * seconds(t1, t2) / panels);
+    }
+    struct Paper {
+        const char* name;
+        PolyhedronKind kind;
+        int m, n;
+        double radius, width, height; // mm
+    };
+    fmt::print("\npaper model                 faces  pieces  one-face  sheets  net s\n");
+    for (const Paper& c :
+         {Paper{"GD(5,2) r 120 Letter", PolyhedronKind::Geodesic, 5, 2, 120, 215.9, 279.4},
+          Paper{"GP(2,1) r 100 A4", PolyhedronKind::Goldberg, 2, 1, 100, 210, 297},
+          Paper{"GD(15,0) r 300 A3", PolyhedronKind::Geodesic, 15, 0, 300, 297, 420}}) {
+        GeodesicOptions g;
+        g.radius = c.radius;
+        GoldbergOptions gp;
+        gp.radius = c.radius;
+        const Polyhedron p = c.kind == PolyhedronKind::Geodesic ? buildGeodesic(c.m, c.n, g)
+                                                                : buildGoldberg(c.m, c.n, gp);
+        const Dome d = makeDome(p, {});
+        NetOptions n;
+        n.sheet.width = c.width;
+        n.sheet.height = c.height;
+        n.sheet.units = Unit::Millimetre;
+        n.tabs = true;
+        const auto t0 = Clock::now();
+        const Net net = unfoldNet(d, n);
+        const auto t1 = Clock::now();
+        std::size_t single = 0;
+        for (const NetPiece& piece : net.pieces) {
+            single += piece.faces.size() == 1;
+        }
+        fmt::print("{:<26}{:>7}{:>8}{:>10}{:>8}{:>7.3f}\n", c.name, d.panels.size(),
+                   net.pieces.size(), single, net.sheetCount, seconds(t0, t1));
     }
 }

@@ -825,3 +825,52 @@ TEST_CASE("a render fills the bill's filament line, and leaves an edited bill al
     CHECK(r.code == 0);
     CHECK(r.out.find("that were changed or not geodome's") == std::string::npos);
 }
+
+TEST_CASE("geodome paper: the net alone, net.pdf to print at 100%, a short page (issue 24)") {
+    const fs::path dir = scratch() / "paper";
+    fs::remove_all(dir);
+    Run r = runGeodome("paper gd 5 2 --radius 120mm --sheet Letter -o " + dir.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("a paper model, 114 pieces on 10 sheets") != std::string::npos);
+    // Only the net: no hubs, struts, SCAD, bill or 3D model.
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        names.insert(e.path().filename().string());
+    }
+    CHECK(names.size() == 2 * 10 + 3);
+    for (int k = 1; k <= 10; ++k) {
+        CHECK(names.count("net-" + std::to_string(k) + ".svg") == 1);
+        CHECK(names.count("net-" + std::to_string(k) + ".dxf") == 1);
+    }
+    CHECK(names.count("net.pdf") == 1);
+    CHECK(names.count("geodome.json") == 1);
+    const std::string page = slurp(dir / "index.html");
+    CHECK(page.find("114 pieces on 10 sheets of 215.9 x 279.4 mm") != std::string::npos);
+    CHECK(page.find("strut") == std::string::npos);
+    CHECK(page.find("hub") == std::string::npos);
+    // poppler reads the PDF: a Letter page per sheet.
+    const fs::path info = scratch() / "paper.pdfinfo";
+    REQUIRE(std::system(
+                ("pdfinfo " + (dir / "net.pdf").string() + " > " + info.string()).c_str()) == 0);
+    const std::string pdf = slurp(info);
+    CHECK(pdf.find("Pages:           10\n") != std::string::npos);
+    CHECK(pdf.find("Page size:       612 x 792 pts (letter)") != std::string::npos);
+    // The manifest rebuilds it as a paper model, byte for byte.
+    const std::string before = slurp(dir / "net.pdf");
+    r = runGeodome("build --from " + (dir / "geodome.json").string());
+    CHECK(r.code == 0);
+    CHECK(r.out.find("a paper model") != std::string::npos);
+    CHECK(slurp(dir / "net.pdf") == before);
+    // What a paper model has no use for is refused in one line.
+    for (const char* opts : {"--strut-diameter 2mm", "--stl", "--hub-style plate", "--net off",
+                             "--load self --section emt-1 --material steel"}) {
+        const Run b = runGeodome(std::string("paper gd 2 1 ") + opts + " -o " +
+                                 (scratch() / "paper-bad").string());
+        INFO(opts << ": " << b.err);
+        CHECK(b.code == 2);
+        CHECK(b.err.find("does not apply to a paper model") != std::string::npos);
+        CHECK(lines(b.err) == 1);
+        CHECK_FALSE(fs::exists(scratch() / "paper-bad"));
+    }
+}

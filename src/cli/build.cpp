@@ -12,6 +12,7 @@
 #include "emit/report_writer.hpp"
 #include "emit/scad_project.hpp"
 #include "emit/svg_writer.hpp"
+#include "emit/templates.hpp"
 #include "folder.hpp"
 #include "openscad_runner.hpp"
 
@@ -37,7 +38,7 @@ struct BuildArgs {
                 tabHeight = "6mm", minTab = "4mm", net = "auto", supportFree = "on";
     std::string from;   // a manifest to rebuild from
     std::string prices; // --prices FILE, for the bill of materials (not in the manifest)
-    bool labels = false, stl = false, tabs = false, force = false;
+    bool labels = false, stl = false, tabs = false, force = false, paper = false;
     int frameSides = 16;
     double nodeSize = 1.25;
     RenderArgs render;
@@ -82,6 +83,10 @@ struct BuildArgs {
             ->capture_default_str();
         cmd->add_option("--gap", gap, "space between panels on a sheet (mm if bare)")
             ->capture_default_str();
+        cmd->add_flag("--paper", paper,
+                      "a paper model (also: geodome paper ...): only the net, with glue tabs, "
+                      "its sheets as SVG and DXF, net.pdf to print, and a short page; no hubs "
+                      "or struts");
         cmd->add_flag("--tabs", tabs, "glue tabs on the net");
         cmd->add_option("--tab-height", tabHeight,
                         "a glue tab's height where there is room (mm if bare)")
@@ -195,12 +200,104 @@ Manifest describe(const CLI::App& cmd, const BuildArgs& b) {
     return m;
 }
 
+// build --paper (geodome paper): a paper model, its net alone (issue 24). The net's sheets
+// as SVG and DXF, net.pdf, and a short page, in a folder kept as build keeps its own.
+void runPaper(const BuildArgs& b, const CLI::App& cmd) {
+    // What makes no sense for paper is refused, not ignored.
+    for (const auto& [given, what] :
+         {std::pair{b.stl, "--stl"},
+          {b.analysis.given() || !b.analysis.section.empty(), "--load and --section"},
+          {b.fab.hubStyleOption && b.fab.hubStyleOption->count() > 0, "--hub-style"},
+          {b.fab.strutDiameter != "21.3mm", "--strut-diameter"},
+          {!b.prices.empty(), "--prices"},
+          {b.net == "off", "--net off"}}) {
+        if (given) {
+            throw Error(ErrorCode::InvalidInput,
+                        std::string(what) + " does not apply to a paper model (--paper), which is "
+                                            "its net alone");
+        }
+    }
+    const Unit units = b.fab.outputUnits(b.poly);
+    SheetOptions sheet;
+    const auto [sw, sh] = parseSheet(b.sheet.empty() ? "A4" : b.sheet, units);
+    sheet.width = sw;
+    sheet.height = sh;
+    sheet.margin = parsePartLength(b.margin, units, "--margin", ranges::kSheetSpace);
+    sheet.gap = parsePartLength(b.gap, units, "--gap", ranges::kSheetSpace);
+    sheet.units = units;
+    NetOptions netOptions;
+    netOptions.sheet = sheet;
+    netOptions.tabs = true;
+    netOptions.tabHeight = parsePartLength(b.tabHeight, units, "--tab-height", ranges::kTab);
+    netOptions.minTabHeight = parsePartLength(b.minTab, units, "--min-tab", ranges::kTab);
+    if (!(netOptions.minTabHeight > 0) || netOptions.minTabHeight > netOptions.tabHeight) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--min-tab must be a length > 0 and at most --tab-height (" +
+                        formatLength(netOptions.tabHeight, units) + ")");
+    }
+    const Polyhedron p = b.poly.build(units);
+    const Dome dome = makeDome(p, b.fab.dome(units));
+    FabricationOptions fo; // paper: no hubs and no offsets, only the faces
+    fo.units = units;
+    const CutList cl = makeCutList(dome, fo);
+    const CutListView view{dome, cl, units};
+    const Net net = unfoldNet(dome, netOptions);
+    std::vector<SvgFile> svgs = netSvg(view, net, netOptions);
+    const std::string name =
+        fmt::format("{}({},{})", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n);
+    std::vector<std::string> sheets;
+    std::string list;
+    for (const SvgFile& f : svgs) {
+        sheets.push_back(f.text);
+        const std::string stem = f.name.substr(0, f.name.size() - 4);
+        list += fmt::format("<h3>{}: <a href=\"{}\">SVG</a>, <a href=\"{}.dxf\">DXF</a></h3>\n"
+                            "<img src=\"{}\" alt=\"net sheet {}\">\n",
+                            stem, f.name, stem, f.name, stem.substr(4));
+    }
+    const std::string summary = fmt::format(
+        "{} of radius {}: {} faces in {} pieces on {} sheets of {} x {}, a glue tab on each of "
+        "its {} glued pairs.",
+        name, humanLengthWithUnit(p.radius, units), dome.panels.size(), net.pieces.size(),
+        net.sheetCount, humanLength(sw, units), humanLengthWithUnit(sh, units), net.gluedPairs);
+    std::vector<ProjectFile> files;
+    files.push_back({"net.pdf", pdfFromSvgs(sheets, name + " net")});
+    files.push_back({"index.html", fillTemplate(templateText("paper.html.in"),
+                                                {{"TITLE", name + ": a paper model"},
+                                                 {"SUMMARY", summary},
+                                                 {"SHEETS", list}})});
+    for (SvgFile& f : svgs) {
+        files.push_back({f.name.substr(0, f.name.size() - 4) + ".dxf", dxfFromSvg(f.text)});
+        files.push_back({std::move(f.name), std::move(f.text)});
+    }
+    Manifest manifest = describe(cmd, b);
+    const Folder dir = Folder::open(b.out, true);
+    dir.lock(b.render.wait);
+    const RebuildPlan plan = planRebuild(dir, files, b.force);
+    const InterruptGuard guard;
+    const std::string aside = writeBuild(dir, files, plan, manifest);
+    fmt::print("wrote {} files to {}: a paper model, {} pieces on {} sheets; print net.pdf at "
+               "100% and glue the pieces in number order, N1 first\n",
+               files.size() + 1, dir.path(), net.pieces.size(), net.sheetCount);
+    if (plan.stale.size() > 0) {
+        fmt::print("removed {} file(s) of the previous build that this one does not make\n",
+                   plan.stale.size());
+    }
+    if (!aside.empty()) {
+        fmt::print("moved {} file(s) that were changed or not geodome's into {}\n",
+                   plan.replaced.size(), dir.shown(aside));
+    }
+}
+
 void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     if (b.poly.kind.empty() || b.poly.m.empty() || b.poly.n.empty()) {
         throw Usage("build needs KIND M N (gd 3 0), or --from DIR/geodome.json");
     }
     if (b.out.empty()) {
         throw Usage("build needs -o DIR, the folder to write");
+    }
+    if (b.paper) {
+        runPaper(b, cmd);
+        return;
     }
     const Unit units = b.fab.outputUnits(b.poly);
     ScadOptions so;
@@ -541,6 +638,7 @@ constexpr ManifestOption kManifestOptions[] = {
     {"--margin", ValueShape::Length},
     {"--gap", ValueShape::Length},
     {"--tabs", ValueShape::Flag},
+    {"--paper", ValueShape::Flag},
     {"--tab-height", ValueShape::Length},
     {"--min-tab", ValueShape::Length},
     {"--net", ValueShape::Word},

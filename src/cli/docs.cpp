@@ -170,6 +170,9 @@ std::string manPage(const CLI::App& app, const std::string& version) {
     }
     s += ".SH EXAMPLES\n";
     const char* examples[][2] = {
+        {"geodome paper gd 5 2 \\-\\-radius 120mm \\-\\-sheet Letter \\-o lamp",
+         "A paper model: the net alone, with glue tabs, as net.pdf to print at 100% and its "
+         "sheets as SVG and DXF."},
         {"geodome build gd 2 0 \\-\\-cut 1/2 \\-\\-hub\\-style flat\\-plate "
          "\\-\\-strut\\-section rect:38x89 \\-o timber",
          "A timber dome of 2x4s on edge between plywood hub plates: the plates to cut "

@@ -194,6 +194,12 @@ std::vector<std::string> joinSplitValues(const std::vector<std::string>& argv) {
 }
 
 int run(const std::vector<std::string>& argv) {
+    // geodome paper ...: build --paper (issue 24), a paper model's net alone.
+    if (argv.size() > 1 && argv[1] == "paper") {
+        std::vector<std::string> build{argv[0], "build", "--paper"};
+        build.insert(build.end(), argv.begin() + 2, argv.end());
+        return run(build);
+    }
     const std::size_t argc = argv.size();
     CLI::App app{"geodome: geodesic domes and Goldberg polyhedra, GD(m,n) and GP(m,n), for "
                  "makers"};
