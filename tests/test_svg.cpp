@@ -690,6 +690,46 @@ TEST_CASE("nets in gluing order, named N, no text under 2 mm (issue 24)") {
         }
         CHECK(pieces > 0);
         CHECK(slurp(b.dir / "net-1.svg").find(">N1<") != std::string::npos);
+        // Each seam between two pieces names the other: "12 N3" beside edge 12 of a piece
+        // glued to N3. Which pieces hold each numbered edge, from the faces' data-piece.
+        std::map<std::string, std::string> pieceOfFace;
+        std::map<int, std::set<std::string>> piecesOfEdge;
+        std::vector<std::pair<int, std::string>> labels;
+        for (int k = 1; fs::exists(b.dir / ("net-" + std::to_string(k) + ".svg")); ++k) {
+            const std::string svg = slurp(b.dir / ("net-" + std::to_string(k) + ".svg"));
+            auto attr = [&](std::size_t at, const std::string& key) {
+                const std::size_t q = svg.find(key + "=\"", at) + key.size() + 2;
+                return svg.substr(q, svg.find('"', q) - q);
+            };
+            for (std::size_t at = 0; (at = svg.find("<path id=\"face-", at)) != std::string::npos;
+                 ++at) {
+                pieceOfFace[attr(at, "data-face")] = attr(at, "data-piece");
+            }
+            for (const std::string key : {"data-face", "data-tab-face"}) { // a cut or a tab
+                for (std::size_t at = 0;
+                     (at = svg.find("<path " + key + "=\"", at)) != std::string::npos; ++at) {
+                    const int number = std::stoi(attr(at, "data-number"));
+                    if (number > 0) {
+                        piecesOfEdge[number].insert(pieceOfFace[attr(at, key)]);
+                    }
+                }
+            }
+            for (std::size_t at = 0; (at = svg.find("<text ", at)) != std::string::npos; ++at) {
+                const std::size_t body = svg.find('>', at) + 1;
+                const std::string words = svg.substr(body, svg.find('<', body) - body);
+                const std::size_t space = words.find(" N");
+                if (space != std::string::npos && words.rfind("on ", 0) != 0) {
+                    labels.push_back({std::stoi(words), words.substr(space + 2)});
+                }
+            }
+        }
+        CHECK(!labels.empty());
+        for (const auto& label : labels) {
+            INFO("edge " << label.first << " names N" << label.second);
+            const auto& holders = piecesOfEdge[label.first];
+            CHECK(holders.size() == 2);
+            CHECK(holders.count(label.second) == 1);
+        }
     }
 }
 

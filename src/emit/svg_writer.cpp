@@ -251,6 +251,14 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
     const Page pg{mm, o.sheet.height * mm};
     std::vector<std::string> defs(net.sheetCount), cut(net.sheetCount), score(net.sheetCount),
         engrave(net.sheetCount);
+    // Each seam names the piece across it when that is another (issue 24): "12 N3".
+    std::map<std::uint32_t, std::size_t> pieceOfFace;
+    for (const NetPiece& piece : net.pieces) {
+        for (const NetFace& f : piece.faces) {
+            pieceOfFace[f.face] = piece.number;
+        }
+    }
+    const Adjacency& adj = v.dome.adjacency;
     for (std::size_t pi = 0; pi < net.pieces.size(); ++pi) {
         const NetPiece& piece = net.pieces[pi];
         const std::size_t s = piece.sheet;
@@ -321,8 +329,15 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
             }
             if (c.number > 0) {
                 const double size = std::clamp(0.25 * inradius(outline), kLeastText / mm, 5 / mm);
-                engrave[s] += text(pg, edgeLabelAt(outline, c.side, 0.9 * size), b - a, size,
-                                   std::to_string(c.number));
+                const auto faces = adj.edgeFaces[c.edge];
+                const std::uint32_t mate =
+                    faces[0] == piece.faces[c.face].face ? faces[1] : faces[0];
+                const auto across = pieceOfFace.find(mate);
+                const bool other = across != pieceOfFace.end() && across->second != piece.number;
+                engrave[s] +=
+                    text(pg, edgeLabelAt(outline, c.side, 0.9 * size), b - a, size,
+                         std::to_string(c.number) +
+                             (other ? " N" + std::to_string(across->second) : std::string()));
             }
         }
     }
