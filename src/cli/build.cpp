@@ -200,6 +200,38 @@ Manifest describe(const CLI::App& cmd, const BuildArgs& b) {
     return m;
 }
 
+// --sheet (else `fallback`), --margin and --gap as the sheet every layout uses.
+SheetOptions sheetOf(const BuildArgs& b, Unit units, const char* fallback, double kerf) {
+    SheetOptions sheet;
+    const auto [sw, sh] = parseSheet(b.sheet.empty() ? fallback : b.sheet, units);
+    sheet.width = sw;
+    sheet.height = sh;
+    sheet.margin = parsePartLength(b.margin, units, "--margin", ranges::kSheetSpace);
+    sheet.gap = parsePartLength(b.gap, units, "--gap", ranges::kSheetSpace);
+    sheet.kerf = kerf;
+    sheet.units = units;
+    return sheet;
+}
+
+// The net's options on `sheet`: --tabs, --tab-height and --min-tab, checked.
+NetOptions netOf(const BuildArgs& b, Unit units, const SheetOptions& sheet) {
+    NetOptions n;
+    n.sheet = sheet;
+    n.tabs = b.tabs || b.paper;
+    n.tabHeight = parsePartLength(b.tabHeight, units, "--tab-height", ranges::kTab);
+    n.minTabHeight = parsePartLength(b.minTab, units, "--min-tab", ranges::kTab);
+    if (!(n.tabHeight > 0)) {
+        throw Error(ErrorCode::InvalidInput, "--tab-height must be a length > 0");
+    }
+    if (!(n.minTabHeight > 0) || n.minTabHeight > n.tabHeight) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--min-tab must be a length > 0 and at most --tab-height (" +
+                        formatLength(n.tabHeight, units) + "): got " +
+                        formatLength(n.minTabHeight, units));
+    }
+    return n;
+}
+
 // build --paper (geodome paper): a paper model, its net alone (issue 24). The net's sheets
 // as SVG and DXF, net.pdf, and a short page, in a folder kept as build keeps its own.
 void runPaper(const BuildArgs& b, const CLI::App& cmd) {
@@ -218,23 +250,8 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
         }
     }
     const Unit units = b.fab.outputUnits(b.poly);
-    SheetOptions sheet;
-    const auto [sw, sh] = parseSheet(b.sheet.empty() ? "A4" : b.sheet, units);
-    sheet.width = sw;
-    sheet.height = sh;
-    sheet.margin = parsePartLength(b.margin, units, "--margin", ranges::kSheetSpace);
-    sheet.gap = parsePartLength(b.gap, units, "--gap", ranges::kSheetSpace);
-    sheet.units = units;
-    NetOptions netOptions;
-    netOptions.sheet = sheet;
-    netOptions.tabs = true;
-    netOptions.tabHeight = parsePartLength(b.tabHeight, units, "--tab-height", ranges::kTab);
-    netOptions.minTabHeight = parsePartLength(b.minTab, units, "--min-tab", ranges::kTab);
-    if (!(netOptions.minTabHeight > 0) || netOptions.minTabHeight > netOptions.tabHeight) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--min-tab must be a length > 0 and at most --tab-height (" +
-                        formatLength(netOptions.tabHeight, units) + ")");
-    }
+    const SheetOptions sheet = sheetOf(b, units, "A4", 0);
+    const NetOptions netOptions = netOf(b, units, sheet);
     const Polyhedron p = b.poly.build(units);
     const Dome dome = makeDome(p, b.fab.dome(units));
     FabricationOptions fo; // paper: no hubs and no offsets, only the faces
@@ -258,7 +275,8 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
         "{} of radius {}: {} faces in {} pieces on {} sheets of {} x {}, a glue tab on each of "
         "its {} glued pairs.",
         name, humanLengthWithUnit(p.radius, units), dome.panels.size(), net.pieces.size(),
-        net.sheetCount, humanLength(sw, units), humanLengthWithUnit(sh, units), net.gluedPairs);
+        net.sheetCount, humanLength(sheet.width, units), humanLengthWithUnit(sheet.height, units),
+        net.gluedPairs);
     std::vector<ProjectFile> files;
     files.push_back({"net.pdf", pdfFromSvgs(sheets, name + " net")});
     files.push_back({"index.html", fillTemplate(templateText("paper.html.in"),
@@ -316,28 +334,9 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     so.frameSides = b.frameSides;
     so.nodeFactor = b.nodeSize;
     const double kerf = parsePartLength(b.fab.kerf, units, "--kerf", ranges::kKerf);
-    SheetOptions sheet;
-    const auto [sw, sh] = parseSheet(b.sheet.empty() ? "600x400" : b.sheet, units);
-    sheet.width = sw;
-    sheet.height = sh;
-    sheet.margin = parsePartLength(b.margin, units, "--margin", ranges::kSheetSpace);
-    sheet.gap = parsePartLength(b.gap, units, "--gap", ranges::kSheetSpace);
-    sheet.kerf = kerf;
-    sheet.units = units;
-    NetOptions netOptions;
-    netOptions.sheet = sheet;
-    netOptions.tabs = b.tabs;
-    netOptions.tabHeight = parsePartLength(b.tabHeight, units, "--tab-height", ranges::kTab);
-    netOptions.minTabHeight = parsePartLength(b.minTab, units, "--min-tab", ranges::kTab);
-    if (!(netOptions.tabHeight > 0)) {
-        throw Error(ErrorCode::InvalidInput, "--tab-height must be a length > 0");
-    }
-    if (!(netOptions.minTabHeight > 0) || netOptions.minTabHeight > netOptions.tabHeight) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--min-tab must be a length > 0 and at most --tab-height (" +
-                        formatLength(netOptions.tabHeight, units) + "): got " +
-                        formatLength(netOptions.minTabHeight, units));
-    }
+    const SheetOptions sheet = sheetOf(b, units, "600x400", kerf);
+    const double sw = sheet.width, sh = sheet.height;
+    const NetOptions netOptions = netOf(b, units, sheet);
     if (b.net != "auto" && b.net != "on" && b.net != "off") {
         throw Error(ErrorCode::InvalidInput, "--net must be auto, on or off: got '" + b.net + "'");
     }

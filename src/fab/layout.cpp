@@ -98,6 +98,39 @@ Placement placeOn(const Occupied& sheet, const Polygon2& outline, const SheetOpt
     return best;
 }
 
+// First fit over the open sheets: the last few, and not one `key` (a panel or plate type)
+// has failed on (a sheet only fills up); else a new sheet. Older sheets are closed, so that
+// a large dome costs each part a few sheets' tries, not every sheet's. Returns the sheet's
+// index; throws Error(InvalidInput) naming `what` when even a fresh sheet is too small.
+std::size_t placeFirstFit(std::vector<Occupied>& sheets, std::vector<std::set<std::size_t>>& failed,
+                          std::size_t key, const Polygon2& outline, const SheetOptions& o,
+                          const std::string& what, Placement& pl) {
+    pl = {};
+    std::size_t s = sheets.size() > kOpenSheets ? sheets.size() - kOpenSheets : 0;
+    for (; s < sheets.size(); ++s) {
+        if (!failed[s].count(key)) {
+            pl = placeOn(sheets[s], outline, o);
+            if (pl.found) {
+                return s;
+            }
+            failed[s].insert(key);
+        }
+    }
+    sheets.emplace_back();
+    failed.emplace_back();
+    pl = placeOn(sheets.back(), outline, o);
+    if (!pl.found) {
+        const Box2 b = bounds(outline);
+        throw Error(ErrorCode::InvalidInput, "the sheet (" + formatLength(o.width, o.units) +
+                                                 " x " + formatLength(o.height, o.units) +
+                                                 ", margin " + formatLength(o.margin, o.units) +
+                                                 ") is smaller than " + what + " (" +
+                                                 formatLength(b.max.x - b.min.x, o.units) + " x " +
+                                                 formatLength(b.max.y - b.min.y, o.units) + ")");
+    }
+    return sheets.size() - 1;
+}
+
 } // namespace
 
 std::vector<std::size_t> panelSerials(const Dome& dome) {
@@ -126,39 +159,14 @@ SheetLayout layOutPanels(const Dome& dome, const CutList& cl, const SheetOptions
         for (const auto& c : t.outline) {
             outline.push_back({c[0], c[1]});
         }
-        // First fit over the open sheets: the last few, and not one this panel's type has
-        // failed on (a sheet only fills up). Older sheets are closed, so that a large dome
-        // costs each panel a few sheets' tries, not every sheet's.
         Placement pl;
-        std::size_t s = sheets.size() > kOpenSheets ? sheets.size() - kOpenSheets : 0;
-        for (; s < sheets.size() && !pl.found; ++s) {
-            if (!failed[s].count(typeOf(f))) {
-                pl = placeOn(sheets[s], outline, o);
-                if (!pl.found) {
-                    failed[s].insert(typeOf(f));
-                }
-            }
-        }
-        if (!pl.found) {
-            sheets.emplace_back();
-            failed.emplace_back();
-            s = sheets.size();
-            pl = placeOn(sheets.back(), outline, o);
-            if (!pl.found) {
-                const Box2 b = bounds(outline);
-                throw Error(ErrorCode::InvalidInput,
-                            "the sheet (" + formatLength(o.width, o.units) + " x " +
-                                formatLength(o.height, o.units) + ", margin " +
-                                formatLength(o.margin, o.units) + ") is smaller than panel " +
-                                t.name + " (" + formatLength(b.max.x - b.min.x, o.units) + " x " +
-                                formatLength(b.max.y - b.min.y, o.units) + ")");
-            }
-        }
+        const std::size_t sheet =
+            placeFirstFit(sheets, failed, typeOf(f), outline, o, "panel " + t.name, pl);
         PlacedPanel& p = layout.panels[serial[f] - 1];
         p.face = f;
         p.type = typeOf(f);
         p.serial = serial[f];
-        p.sheet = s - 1;
+        p.sheet = sheet;
         p.outline = transformed(outline, pl.angle, pl.shift);
         p.cut = offsetConvex(p.outline, o.kerf / 2);
         sheets[p.sheet].add(o.gap > 0 ? offsetConvex(p.cut, o.gap / 2) : p.cut);
@@ -205,35 +213,13 @@ PlateLayout layOutPlates(const std::vector<Polygon2>& outlines,
             std::reverse(outline.begin(), outline.end());
         }
         Placement pl;
-        std::size_t s = sheets.size() > kOpenSheets ? sheets.size() - kOpenSheets : 0;
-        for (; s < sheets.size() && !pl.found; ++s) {
-            if (!failed[s].count(c.plate)) {
-                pl = placeOn(sheets[s], outline, o);
-                if (!pl.found) {
-                    failed[s].insert(c.plate);
-                }
-            }
-        }
-        if (!pl.found) {
-            sheets.emplace_back();
-            failed.emplace_back();
-            s = sheets.size();
-            pl = placeOn(sheets.back(), outline, o);
-            if (!pl.found) {
-                const Box2 b = bounds(outline);
-                throw Error(ErrorCode::InvalidInput,
-                            "the sheet (" + formatLength(o.width, o.units) + " x " +
-                                formatLength(o.height, o.units) + ", margin " +
-                                formatLength(o.margin, o.units) + ") is smaller than hub plate " +
-                                names[c.plate] + " (" + formatLength(b.max.x - b.min.x, o.units) +
-                                " x " + formatLength(b.max.y - b.min.y, o.units) + ")");
-            }
-        }
+        const std::size_t sheet =
+            placeFirstFit(sheets, failed, c.plate, outline, o, "hub plate " + names[c.plate], pl);
         PlacedPlate p;
         p.plate = c.plate;
         p.serial = c.serial;
         p.inner = c.inner;
-        p.sheet = s - 1;
+        p.sheet = sheet;
         p.angle = pl.angle;
         p.shift = pl.shift;
         p.outline = transformed(outline, pl.angle, pl.shift);
