@@ -72,7 +72,10 @@ lintian --fail-on error,warning --tag-display-limit 0 "$deb" >lintian.txt 2>&1 |
 if [ "${GEODOME_TEST_DPKG:-0}" = 1 ]; then
   dpkg -i "$deb" >/dev/null || fail "dpkg -i fails"
   /usr/bin/geodome --version >/dev/null || fail "the packaged geodome does not run"
-  /usr/bin/geodome info gd 3 0 --cut 5/8 | grep -q "165 struts, 61 hubs, 105 panels" ||
+  # Into a file first: grep -q stops reading at the match, and geodome, still writing, would
+  # see a closed pipe (exit 4) and fail the pipeline.
+  /usr/bin/geodome info gd 3 0 --cut 5/8 >packaged-info.txt || fail "the packaged geodome's info fails"
+  grep -q "165 struts, 61 hubs, 105 panels" packaged-info.txt ||
     fail "the packaged geodome gives another 3V 5/8 dome"
   man -w geodome >/dev/null || fail "man geodome is not found after dpkg -i"
   dpkg -r geodome >/dev/null || fail "dpkg -r fails"
