@@ -58,6 +58,22 @@ std::string boltLength(const Metric& bolt, double stack, double* need) {
                                      : fmt::format("{}", *len);
 }
 
+// A nut and two washers for the bolt at each of `ends` strut ends, with the spares.
+void nutsAndWashers(const Metric& bolt, std::size_t ends, std::vector<BomLine>& out) {
+    out.push_back({fmt::format("nut M{}", bolt.size),
+                   "nut",
+                   static_cast<double>(withSpares(ends)),
+                   "pcs",
+                   fmt::format("one a bolt, {:.0f}% spare", 100 * kSpareShare),
+                   {}});
+    out.push_back({fmt::format("washer M{}", bolt.size),
+                   "washer",
+                   static_cast<double>(withSpares(2 * ends)),
+                   "pcs",
+                   fmt::format("two a bolt, {:.0f}% spare", 100 * kSpareShare),
+                   {}});
+}
+
 // Flat plates: the plates, their sheets or area, and the bolts and screws through them,
 // each bolt as long as its own hub's stack.
 void flatPlateLines(const CutListView& v, const BomInputs& in, std::vector<BomLine>& out) {
@@ -141,18 +157,7 @@ void flatPlateLines(const CutListView& v, const BomInputs& in, std::vector<BomLi
                                    hubs, count, 100 * kSpareShare),
                        {}});
     }
-    out.push_back({fmt::format("nut M{}", bolt->size),
-                   "nut",
-                   static_cast<double>(withSpares(ends)),
-                   "pcs",
-                   fmt::format("one a bolt, {:.0f}% spare", 100 * kSpareShare),
-                   {}});
-    out.push_back({fmt::format("washer M{}", bolt->size),
-                   "washer",
-                   static_cast<double>(withSpares(2 * ends)),
-                   "pcs",
-                   fmt::format("two a bolt, {:.0f}% spare", 100 * kSpareShare),
-                   {}});
+    nutsAndWashers(*bolt, ends, out);
     if (fp.timber && fp.screw > 0) {
         // As long as fits without meeting the screw from the other plate, half the thinnest
         // seat less a millimetre, in a stocked length.
@@ -270,27 +275,13 @@ std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) 
             std::string item = fmt::format("bolt M{}", bolt->size);
             std::string note = stackNote;
             if (stack) {
-                const double need = *stack + 2 * bolt->washer + bolt->nut + 2 * bolt->pitch;
-                const int* len = std::find_if(std::begin(kLengths), std::end(kLengths),
-                                              [&](int l) { return l >= need - 1e-9; });
-                item += len == std::end(kLengths) ? fmt::format(" x {:.0f}", std::ceil(need))
-                                                  : fmt::format(" x {}", *len);
+                double need = 0;
+                item += " x " + boltLength(*bolt, *stack, &need);
                 note += fmt::format(", two washers, a nut and two threads: {:.1f} mm", need);
             }
             note += fmt::format("; {} strut ends and {:.0f}% spare", ends, 100 * kSpareShare);
             out.push_back({item, "bolt", static_cast<double>(n), "pcs", note, {}});
-            out.push_back({fmt::format("nut M{}", bolt->size),
-                           "nut",
-                           static_cast<double>(n),
-                           "pcs",
-                           fmt::format("one a bolt, {:.0f}% spare", 100 * kSpareShare),
-                           {}});
-            out.push_back({fmt::format("washer M{}", bolt->size),
-                           "washer",
-                           static_cast<double>(withSpares(2 * ends)),
-                           "pcs",
-                           fmt::format("two a bolt, {:.0f}% spare", 100 * kSpareShare),
-                           {}});
+            nutsAndWashers(*bolt, ends, out);
         } else {
             out.push_back({"bolt",
                            "bolt",
@@ -518,7 +509,13 @@ std::optional<std::string> bomCsvWithFilament(const std::string& csv, double cm3
         out += line;
         if (l.price) {
             const std::size_t comma = line.rfind(',');
-            total += std::stod(line.substr(comma + 1));
+            const std::string cost = line.substr(comma + 1, line.size() - comma - 2);
+            double c = 0;
+            const auto [p, ec] = std::from_chars(cost.data(), cost.data() + cost.size(), c);
+            if (ec != std::errc() || p != cost.data() + cost.size()) {
+                return std::nullopt;
+            }
+            total += c;
         }
     }
     if (bomTotal(*bom)) {

@@ -178,9 +178,8 @@ std::string dxfFromSvg(const std::string& svg) {
             if (!text.empty()) {
                 dxf.writeText(w,
                               DL_TextData(it.x, flip(it.y), 0, it.x, flip(it.y), 0,
-                                          it.size > 0 ? it.size : 2.5, 1.0, 0, it.hAlign,
-                                          it.vAlign, text, "Standard",
-                                          -it.angle * kRadiansPerDegree),
+                                          it.size > 0 ? it.size : 2.5, 1.0, 0, it.hAlign, it.vAlign,
+                                          text, "Standard", -it.angle * kRadiansPerDegree),
                               on);
             }
             break;

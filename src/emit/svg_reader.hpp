@@ -12,7 +12,7 @@ namespace geodome {
 
 struct DrawnItem {
     enum Kind { Polyline, Line, Circle, Text } kind = Polyline;
-    std::string layer; // CUT (group "cut"), SCORE (group "score") or LABEL
+    std::string layer;                         // CUT (group "cut"), SCORE (group "score") or LABEL
     std::vector<std::array<double, 2>> points; // a polyline's, or a line's two ends
     bool closed = false;
     double x = 0, y = 0; // a circle's centre, a label's anchor
