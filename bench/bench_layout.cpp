@@ -64,7 +64,8 @@ int main() {
         int m, n;
         double radius, width, height; // mm
     };
-    fmt::print("\npaper model                 faces  pieces  one-face  sheets  net s\n");
+    fmt::print(
+        "\npaper model                 faces  pieces  one-face  sheets  least used  net s\n");
     for (const Paper& c :
          {Paper{"GD(5,2) r 120 Letter", PolyhedronKind::Geodesic, 5, 2, 120, 215.9, 279.4},
           Paper{"GP(2,1) r 100 A4", PolyhedronKind::Goldberg, 2, 1, 100, 210, 297},
@@ -85,10 +86,22 @@ int main() {
         const Net net = unfoldNet(d, n);
         const auto t1 = Clock::now();
         std::size_t single = 0;
+        std::vector<double> used(net.sheetCount, 0); // faces and tabs, of the printable area
         for (const NetPiece& piece : net.pieces) {
             single += piece.faces.size() == 1;
+            for (const NetFace& f : piece.faces) {
+                used[piece.sheet] += area(f.outline);
+            }
+            for (const NetTab& t : piece.tabs) {
+                used[piece.sheet] += area(t.outline);
+            }
         }
-        fmt::print("{:<26}{:>7}{:>8}{:>10}{:>8}{:>7.3f}\n", c.name, d.panels.size(),
-                   net.pieces.size(), single, net.sheetCount, seconds(t0, t1));
+        const double room = (c.width - 2 * n.sheet.margin) * (c.height - 2 * n.sheet.margin);
+        double least = 1; // the last sheet aside
+        for (std::size_t i = 0; i + 1 < used.size(); ++i) {
+            least = std::min(least, used[i] / room);
+        }
+        fmt::print("{:<26}{:>7}{:>8}{:>10}{:>8}{:>11.0f}%{:>7.3f}\n", c.name, d.panels.size(),
+                   net.pieces.size(), single, net.sheetCount, 100 * least, seconds(t0, t1));
     }
 }

@@ -832,21 +832,30 @@ TEST_CASE("geodome paper: the net alone, net.pdf to print at 100%, a short page 
     Run r = runGeodome("paper gd 5 2 --radius 120mm --sheet Letter -o " + dir.string());
     INFO(r.err);
     REQUIRE(r.code == 0);
-    CHECK(r.out.find("a paper model, 114 pieces on 10 sheets") != std::string::npos);
+    // Issue 24: at most a third of the 114 pieces it took before, on no more than 10 sheets.
+    const std::size_t said = r.out.find("a paper model, ");
+    REQUIRE(said != std::string::npos);
+    const std::size_t pieces = std::stoul(r.out.substr(said + 15));
+    const std::size_t on = r.out.find(" pieces on ", said);
+    REQUIRE(on != std::string::npos);
+    const std::size_t sheets = std::stoul(r.out.substr(on + 11));
+    CHECK(pieces <= 38);
+    CHECK(sheets <= 10);
     // Only the net: no hubs, struts, SCAD, bill or 3D model.
     std::set<std::string> names;
     for (const auto& e : fs::directory_iterator(dir)) {
         names.insert(e.path().filename().string());
     }
-    CHECK(names.size() == 2 * 10 + 3);
-    for (int k = 1; k <= 10; ++k) {
+    CHECK(names.size() == 2 * sheets + 3);
+    for (std::size_t k = 1; k <= sheets; ++k) {
         CHECK(names.count("net-" + std::to_string(k) + ".svg") == 1);
         CHECK(names.count("net-" + std::to_string(k) + ".dxf") == 1);
     }
     CHECK(names.count("net.pdf") == 1);
     CHECK(names.count("geodome.json") == 1);
     const std::string page = slurp(dir / "index.html");
-    CHECK(page.find("114 pieces on 10 sheets of 215.9 x 279.4 mm") != std::string::npos);
+    CHECK(page.find(std::to_string(pieces) + " pieces on " + std::to_string(sheets) +
+                    " sheets of 215.9 x 279.4 mm") != std::string::npos);
     CHECK(page.find("strut") == std::string::npos);
     CHECK(page.find("hub") == std::string::npos);
     // poppler reads the PDF: a Letter page per sheet.
@@ -854,7 +863,7 @@ TEST_CASE("geodome paper: the net alone, net.pdf to print at 100%, a short page 
     REQUIRE(std::system(
                 ("pdfinfo " + (dir / "net.pdf").string() + " > " + info.string()).c_str()) == 0);
     const std::string pdf = slurp(info);
-    CHECK(pdf.find("Pages:           10\n") != std::string::npos);
+    CHECK(pdf.find("Pages:           " + std::to_string(sheets) + "\n") != std::string::npos);
     CHECK(pdf.find("Page size:       612 x 792 pts (letter)") != std::string::npos);
     // The manifest rebuilds it as a paper model, byte for byte.
     const std::string before = slurp(dir / "net.pdf");

@@ -658,12 +658,87 @@ TEST_CASE("nets a paper modeller can glue: a tab of at least 4 mm on every seam"
 }
 
 TEST_CASE("nets in gluing order, named N, no text under 2 mm (issue 24)") {
-    for (const auto& c : std::vector<std::pair<std::string, std::string>>{
-             {"order52", "gd 5 2 --radius 120mm --strut-diameter 2mm --sheet 8.5x11in --tabs"},
-             {"order21", "gp 2 1 --radius 100mm --strut-diameter 2mm --sheet A4 --tabs"},
-             {"order30", "gd 3 0 --cut 5/8 --radius 250mm --sheet 210x297 --tabs --net on"}}) {
+    struct Case {
+        std::string first, second;
+        double radius;
+        std::size_t mostPieces, mostSheets; // the issue's targets, or the count before it
+        bool filled;                        // every sheet but the last at least 40% used
+    };
+    for (const Case& c : std::vector<Case>{
+             // Issue 24: at most a third of the 114 pieces, and no more than 10 sheets.
+             {"order52", "gd 5 2 --radius 120mm --strut-diameter 2mm --sheet 8.5x11in --tabs", 120,
+              38, 10, true},
+             // Not yet the issue's 6 pieces on 5 sheets: no worse than its 15 on 8.
+             {"order21", "gp 2 1 --radius 100mm --strut-diameter 2mm --sheet A4 --tabs", 100, 15, 8,
+              false},
+             {"order30", "gd 3 0 --cut 5/8 --radius 250mm --sheet 210x297 --tabs --net on", 250,
+              SIZE_MAX, SIZE_MAX, false},
+             {"order33", "gd 3 3 --radius 150mm --strut-diameter 3mm --sheet 8.5x11in --tabs", 150,
+              SIZE_MAX, SIZE_MAX, true}}) {
         INFO(c.first);
         const Build b = build(c.first, c.second);
+        {
+            // No piece of one face, and no V-notch: no vertex inside the dome has all its
+            // faces in one piece. Each sheet's faces and tabs cover its printable area.
+            const Dome d = sameDome(b.cut, c.radius);
+            std::map<std::uint32_t, std::string> pieceOf;
+            std::map<std::string, std::size_t> facesOf;
+            std::vector<double> used;
+            for (int k = 1; fs::exists(b.dir / ("net-" + std::to_string(k) + ".svg")); ++k) {
+                Svg svg;
+                loadSvg(b.dir / ("net-" + std::to_string(k) + ".svg"), svg);
+                double area = 0;
+                auto add = [&area](const std::vector<P>& pts) {
+                    const std::vector<Vec2> q = toMm(pts);
+                    for (std::size_t i = 0; i < q.size(); ++i) {
+                        area += 0.5 * cross(q[i], q[(i + 1) % q.size()]);
+                    }
+                };
+                for (const auto& path : svg.doc.child("svg").child("defs").children("path")) {
+                    const auto face =
+                        static_cast<std::uint32_t>(path.attribute("data-face").as_ullong());
+                    pieceOf[face] = path.attribute("data-piece").value();
+                    ++facesOf[pieceOf[face]];
+                    add(parsePoints(path.attribute("d").value()));
+                }
+                for (const auto& path : layer(svg, "cut").children("path")) {
+                    if (!path.attribute("data-tab-face").empty()) {
+                        add(parsePoints(path.attribute("d").value()));
+                    }
+                }
+                used.push_back(std::abs(area) / ((svg.width - 20) * (svg.height - 20)));
+            }
+            CHECK(facesOf.size() <= c.mostPieces);
+            CHECK(used.size() <= c.mostSheets);
+            for (const auto& piece : facesOf) {
+                INFO("N" << piece.first);
+                CHECK(piece.second > 1);
+            }
+            for (std::size_t k = 0; c.filled && k + 1 < used.size(); ++k) {
+                INFO("sheet " << k + 1);
+                CHECK(used[k] >= 0.40);
+            }
+            std::vector<std::set<std::string>> around(d.sphere.positions.size());
+            std::vector<std::size_t> fan(d.sphere.positions.size(), 0), kept = fan;
+            for (std::uint32_t f = 0; f < d.sphere.faceCount(); ++f) {
+                for (const std::uint32_t v : d.sphere.face(f)) {
+                    ++fan[v];
+                    if (d.panelKept[f]) {
+                        ++kept[v];
+                        around[v].insert(pieceOf.at(f));
+                    }
+                }
+            }
+            std::size_t inside = 0;
+            for (std::size_t v = 0; v < fan.size(); ++v) {
+                if (kept[v] == fan[v] && fan[v] > 0) {
+                    ++inside;
+                    INFO("vertex " << v);
+                    CHECK(around[v].size() >= 2);
+                }
+            }
+            CHECK(inside > 0);
+        }
         std::size_t last = 0, pieces = 0;
         for (int k = 1; fs::exists(b.dir / ("net-" + std::to_string(k) + ".svg")); ++k) {
             const std::string svg = slurp(b.dir / ("net-" + std::to_string(k) + ".svg"));
@@ -739,7 +814,11 @@ TEST_CASE("--net auto|on|off and --min-tab") {
                        dir.string());
     REQUIRE(r.code == 0);
     CHECK(filesLike(dir, "net-").empty());
-    CHECK(r.out.find("no net: it would take 26 sheets") != std::string::npos);
+    // A net of more sheets than 20 is left out, saying how many it would take.
+    const std::size_t at = r.out.find("no net: it would take ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stoi(r.out.substr(at + 22)) > 20);
+    CHECK(r.out.find("more than the 20 of --net auto") != std::string::npos);
     r = runGeodome("build gd 2 0 --radius 150mm --net off -o " + (scratch() / "netoff").string());
     REQUIRE(r.code == 0);
     CHECK(filesLike(scratch() / "netoff", "net-").empty());

@@ -17,29 +17,6 @@ constexpr double kEndRadiusStepMm = 0.5; // as socket hubs' offsets, so that nea
 // timber seat would cut most of the strut away.
 constexpr double kMostElevation = 30;
 
-// Andrew's monotone chain: the hull of pts, counter-clockwise, no collinear corners.
-Polygon2 convexHull2(std::vector<Vec2> pts, double tol) {
-    std::sort(pts.begin(), pts.end(),
-              [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    Polygon2 hull(2 * pts.size());
-    std::size_t k = 0;
-    auto turn = [](Vec2 o, Vec2 a, Vec2 b) { return cross(a - o, b - o); };
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        while (k >= 2 && turn(hull[k - 2], hull[k - 1], pts[i]) <= tol) {
-            --k;
-        }
-        hull[k++] = pts[i];
-    }
-    for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
-        while (k >= lower && turn(hull[k - 2], hull[k - 1], pts[i]) <= tol) {
-            --k;
-        }
-        hull[k++] = pts[i];
-    }
-    hull.resize(k - 1);
-    return hull;
-}
-
 } // namespace
 
 PlateFixings plateFixings(const FlatPlateOptions& o) {
@@ -155,7 +132,7 @@ std::vector<FlatPlate> flatPlates(const CutList& cl) {
             }
             p.armEnds.push_back(p.reachRadius * along);
         }
-        p.outline = convexHull2(std::move(pts), 1e-12 * p.reachRadius * p.reachRadius);
+        p.outline = convexHull(std::move(pts), 1e-12 * p.reachRadius * p.reachRadius);
         if (o.timber) {
             // Heights along the hub's axis, from the hub centre; a strut's axis falls by
             // tan(elevation) for each unit out.

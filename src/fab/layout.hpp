@@ -130,12 +130,14 @@ struct Net {
     std::size_t tabsShort = 0;
 };
 
-/// Unfolds the dome's panels: pieces grown breadth-first from the highest face, a face
-/// joining a piece only where it overlaps nothing, the piece still fits a sheet and, with
-/// tabs, each edge it shares with a face already unfolded (in this piece or another) has
-/// room for a tab of at least minTabHeight on one side. A face no piece takes starts a
-/// piece of its own, where its tabs always fit. Pieces are numbered in glue order: the
-/// largest first, then each time the piece glued to most of those before it.
+/// Unfolds the dome's panels into pieces, each a face joining only where it overlaps
+/// nothing, the piece still fits a sheet and, with tabs, each edge it shares with a face
+/// already unfolded (in this piece or another) has room for a tab of at least minTabHeight
+/// on one side. Pieces grow as bands (strips with teeth, or combs of hexagons) so that no
+/// vertex closes inside one; of a few tries, the net with the fewest one-face pieces, then
+/// pieces, is kept. Pieces are numbered in glue order: the largest first, then of those
+/// glued to the pieces before it the one with most seams to them that fits the open sheet,
+/// nested there as its own faces and tabs.
 Net unfoldNet(const Dome& dome, const NetOptions& options);
 
 /// A face's true shape in its own plane: corner 0 at the origin, edge 0 along +x.

@@ -1,24 +1,41 @@
 // The foldable net: the dome's panels unfolded into pieces that overlap nothing, each seam
 // with a glue tab a modeller can use (see layout.hpp, unfoldNet).
 //
-// How a piece grows: breadth-first from the highest face left, across each fold. A face
-// joins only where it overlaps no face or tab of the piece and the piece still fits the
-// sheet. With tabs, every edge the face shares with a face unfolded before (in this piece
-// or an earlier one) is a seam from now on, and it must get a tab of at least minTabHeight
-// on one of its two sides, now: on the new face, else on the old one. A face whose seam
-// has no room either way stays out: that is how a slit (two faces of one piece touching
-// without a fold, with no room between them) never happens. A face no piece takes starts
-// one of its own, and a lone face's tabs always fit: each lies in the wedge its edge's
-// corners leave outside the face, and the wedges of a convex face are apart.
+// When a face may join a piece: across a fold, where it overlaps no face or tab of the
+// piece, and the piece still fits the sheet at its tightest turn (its smallest box, so
+// that pieces lie along a sheet and beside each other). With tabs, every edge the face
+// shares with a face unfolded before (in this piece or an earlier one) is a seam from now
+// on, and it must get a tab of at least minTabHeight on one of its two sides, now: on the
+// new face, else on the old one. A face whose seam has no room either way stays out: that
+// is how a slit or a V-notch (a vertex whose faces all join one piece, closed by a seam
+// with no room for its tab) never happens. A lone face's tabs always fit: each lies in the
+// wedge its edge's corners leave outside the face, and the wedges of a convex face are
+// apart.
+//
+// Which faces are tried, and in what order (issue 24): a piece can only grow where its
+// vertices stay on its boundary, so it grows as a band. Triangles: a straight strip along
+// the row nearest the horizontal through its seed (the highest face left), both ways until
+// the sheet or the pieces around stop it, then the faces beside the strip as teeth. The
+// teeth take half of each neighbouring row, so a strip and its teeth cover two rows, and
+// the next strip's teeth fill the gaps between them. Other faces (hexagons, pentagons): a
+// comb, a spine that turns a sixth of a turn left and right in turn, with teeth. What is
+// left joins a piece beside it where it may, and the rest grow breadth-first. A face left
+// alone is tried again with a face beside it held back for it; and the whole is tried
+// with the "highest" axis tilted a few ways, keeping the fewest lone faces, then pieces.
 #include "core/error.hpp"
 #include "core/measure.hpp"
 #include "detail/occupied.hpp"
 #include "layout.hpp"
+#include "units.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -71,31 +88,83 @@ double cornerAngle(const Polyhedron& p, std::uint32_t f, std::uint32_t v) {
     return std::atan2(norm(cross(a, b)), dot(a, b));
 }
 
-Box2 unite(Box2 a, const Box2& b) {
-    a.min = {std::min(a.min.x, b.min.x), std::min(a.min.y, b.min.y)};
-    a.max = {std::max(a.max.x, b.max.x), std::max(a.max.y, b.max.y)};
-    return a;
-}
+// How the pieces grow, one of the tries unfoldNet makes.
+struct Growth {
+    Vec3 up{0, 0, 1}; // "highest" is along this
+    int seedRule = 0; // strips: 0, a seed has two unplaced neighbours; 2, both along its row
+    // Per sphere face: 1 to keep it out of the strips and of merging (it then starts or
+    // joins a piece of the last pass, with the one-face piece beside it).
+    std::vector<std::uint8_t> reserved;
+};
 
 class Unfolder {
   public:
-    Unfolder(const Dome& d, const NetOptions& o)
+    Unfolder(const Dome& d, const NetOptions& o, Growth g)
         : d_(d), o_(o), p_(d.sphere), adj_(d.adjacency), lift_(1e-6 * p_.radius),
           faceTol_(1e-7 * p_.radius), pieceOf_(p_.faceCount(), -1), indexOf_(p_.faceCount(), 0),
-          folded_(adj_.edgeVertices.size(), 0) {
+          folded_(adj_.edgeVertices.size(), 0), g_(std::move(g)) {
         const double reserve = o.tabs ? o.tabHeight : 0;
         roomW_ = o.sheet.width - 2 * o.sheet.margin - 2 * reserve;
         roomH_ = o.sheet.height - 2 * o.sheet.margin - 2 * reserve;
+        g_.reserved.resize(p_.faceCount(), 0);
     }
 
-    Net run() {
+    // Every kept face into a piece: first as bands (strips with teeth on a triangle dome,
+    // else combs), then what is left joins a piece beside it, then the rest grow pieces
+    // breadth-first.
+    void growAll() {
         std::size_t remaining = d_.panels.size();
+        const bool strips = allTriangles();
+        for (std::int64_t seed = bandSeed(); seed >= 0; seed = bandSeed()) {
+            const auto f = static_cast<std::uint32_t>(seed);
+            remaining -= strips ? startStrip(f) : startComb(f);
+        }
+        remaining -= mergeLeftovers();
+        firstPass_ = false;
         while (remaining > 0) {
             remaining -= startPiece(highestUnplaced());
         }
+    }
+    std::size_t pieceCount() const { return net_.pieces.size(); }
+    // The faces that are pieces of their own.
+    std::vector<std::uint32_t> loneFaces() const {
+        std::vector<std::uint32_t> out;
+        for (const NetPiece& piece : net_.pieces) {
+            if (piece.faces.size() == 1) {
+                out.push_back(piece.faces[0].face);
+            }
+        }
+        return out;
+    }
+    // A face beside lone face c for c to take: a leaf of the largest piece beside it if
+    // there is one, else the face beside it in the largest piece; -1 when it has none.
+    std::int64_t partnerOf(std::uint32_t c) const {
+        std::int64_t best = -1;
+        std::pair<bool, std::size_t> bestKey{false, 0};
+        for (std::size_t side = 0; side < p_.face(c).size(); ++side) {
+            const std::int64_t g = across(c, edgeAt(c, side));
+            if (g < 0 || g_.reserved[static_cast<std::size_t>(g)]) {
+                continue;
+            }
+            const auto gf = static_cast<std::uint32_t>(g);
+            const NetPiece& piece = net_.pieces[static_cast<std::size_t>(pieceOf_[gf])];
+            const bool leaf =
+                std::none_of(piece.faces.begin(), piece.faces.end(), [&](const NetFace& f) {
+                    return f.parent == static_cast<int>(indexOf_[gf]);
+                });
+            const std::pair<bool, std::size_t> key{leaf, piece.faces.size()};
+            if (piece.faces.size() > 1 && (best < 0 || key > bestKey)) {
+                best = g;
+                bestKey = key;
+            }
+        }
+        return best;
+    }
+    const Growth& growth() const { return g_; }
+
+    Net finish() {
         numberCuts();
-        orderPieces();
-        placeOnSheets();
+        orderAndPlace();
         return std::move(net_);
     }
 
@@ -114,22 +183,224 @@ class Unfolder {
         return net_.pieces[static_cast<std::size_t>(pieceOf_[f])].faces[indexOf_[f]].outline;
     }
 
-    std::uint32_t highestUnplaced() const {
-        std::uint32_t seed = 0;
+    bool allTriangles() const {
+        return std::all_of(d_.panels.begin(), d_.panels.end(),
+                           [&](std::uint32_t f) { return p_.face(f).size() == 3; });
+    }
+    std::size_t sideOf(std::uint32_t f, std::uint32_t e) const {
+        const std::size_t k = p_.face(f).size();
+        for (std::size_t side = 0; side < k; ++side) {
+            if (edgeAt(f, side) == e) {
+                return side;
+            }
+        }
+        return k;
+    }
+    double centroidZ(std::uint32_t f) const {
+        double z = 0;
+        for (std::uint32_t v : p_.face(f)) {
+            z += dot(p_.positions[v], up_);
+        }
+        return z / static_cast<double>(p_.face(f).size());
+    }
+    std::size_t unplacedNeighbours(std::uint32_t f) const {
+        std::size_t n = 0;
+        for (std::size_t side = 0; side < p_.face(f).size(); ++side) {
+            const std::int64_t g = across(f, edgeAt(f, side));
+            n += g >= 0 && pieceOf_[static_cast<std::size_t>(g)] < 0;
+        }
+        return n;
+    }
+    // The side of triangle f on its row's edge: the one whose neighbour is highest.
+    std::size_t rowSide(std::uint32_t f) const {
+        const auto c = p_.face(f);
+        std::size_t best = 0;
         double top = -INFINITY;
-        for (std::uint32_t f : d_.panels) {
-            if (pieceOf_[f] < 0) {
-                Vec3 c{};
-                for (std::uint32_t v : p_.face(f)) {
-                    c = c + p_.positions[v];
+        for (std::size_t side = 0; side < 3; ++side) {
+            const std::int64_t g = across(f, edgeAt(f, side));
+            const double z =
+                g >= 0 ? centroidZ(static_cast<std::uint32_t>(g))
+                       : 0.5 * dot(p_.positions[c[side]] + p_.positions[c[(side + 1) % 3]], up_);
+            if (z > top) {
+                top = z;
+                best = side;
+            }
+        }
+        return best;
+    }
+    bool unplacedAcross(std::uint32_t f, std::size_t side) const {
+        const std::int64_t g = across(f, edgeAt(f, side));
+        return g >= 0 && pieceOf_[static_cast<std::size_t>(g)] < 0;
+    }
+    // The highest face that may start a band. A face that may not never may again (its
+    // neighbours only fill up), so the search goes on from where it last stopped.
+    std::int64_t bandSeed() {
+        const auto& order = byHeight();
+        for (; nextSeed_ < order.size(); ++nextSeed_) {
+            const std::uint32_t f = order[nextSeed_];
+            if (pieceOf_[f] >= 0 || g_.reserved[f]) {
+                continue;
+            }
+            bool ok = unplacedNeighbours(f) >= 2;
+            if (g_.seedRule > 0 && p_.face(f).size() == 3) { // rowSide is a triangle's
+                const std::size_t r = rowSide(f);
+                ok = unplacedAcross(f, (r + 1) % 3) + unplacedAcross(f, (r + 2) % 3) >= g_.seedRule;
+            }
+            if (ok) {
+                return f;
+            }
+        }
+        return -1;
+    }
+    // One end of a band as it grows: its last face, the edge out of it, and how the next
+    // face's edge out is found (a strip's pivot corner; a comb's turn).
+    struct BandEnd {
+        std::uint32_t face, exit, pivot = 0;
+        bool left = false;
+    };
+
+    // Grows a band from the seed both ways, a face at each end in turn, while faces join;
+    // `next(end, g)` is the end once g has joined. Then each face beside the band that
+    // may join does, as a tooth. Returns how many faces the piece took.
+    template <class Next>
+    std::size_t growBand(std::size_t pi, std::uint32_t seed, std::array<BandEnd, 2> ends,
+                         Next next) {
+        std::vector<std::uint32_t> band{seed};
+        std::array<bool, 2> open{true, true};
+        for (bool any = true; any;) {
+            any = false;
+            for (std::size_t i = 0; i < 2; ++i) {
+                if (!open[i]) {
+                    continue;
                 }
-                if (c.z > top + 1e-9 * p_.radius) {
-                    top = c.z;
-                    seed = f;
+                const BandEnd& end = ends[i];
+                const std::int64_t g = across(end.face, end.exit);
+                open[i] = g >= 0 && pieceOf_[static_cast<std::size_t>(g)] < 0 &&
+                          tryJoin(pi, end.face, sideOf(end.face, end.exit),
+                                  static_cast<std::uint32_t>(g));
+                if (open[i]) {
+                    band.push_back(static_cast<std::uint32_t>(g));
+                    ends[i] = next(end, static_cast<std::uint32_t>(g));
+                    any = true;
                 }
             }
         }
-        return seed;
+        std::size_t taken = band.size();
+        for (const std::uint32_t f : band) { // teeth
+            for (std::size_t side = 0; side < p_.face(f).size(); ++side) {
+                const std::int64_t g = across(f, edgeAt(f, side));
+                if (g >= 0 && pieceOf_[static_cast<std::size_t>(g)] < 0 &&
+                    tryJoin(pi, f, side, static_cast<std::uint32_t>(g))) {
+                    ++taken;
+                }
+            }
+        }
+        return taken;
+    }
+
+    // A piece grown as a comb: a spine that turns a sixth of a turn left and right in turn
+    // (a face between the last and the next would close a corner), then teeth beside it.
+    std::size_t startComb(std::uint32_t seed) {
+        const std::size_t pi = newPiece(seed);
+        const std::size_t k = p_.face(seed).size();
+        // The seed's two spine sides: two apart, their neighbours as level with it as may be.
+        std::size_t sa = 0;
+        double bestLevel = INFINITY;
+        const double z0 = centroidZ(seed);
+        auto offLevel = [&](std::size_t side) {
+            const std::int64_t g = across(seed, edgeAt(seed, side));
+            return g >= 0 ? std::abs(centroidZ(static_cast<std::uint32_t>(g)) - z0) : 1e9;
+        };
+        for (std::size_t a = 0; a < k; ++a) {
+            const double level = offLevel(a) + offLevel((a + 2) % k);
+            if (level < bestLevel) {
+                bestLevel = level;
+                sa = a;
+            }
+        }
+        const std::array<BandEnd, 2> ends{BandEnd{seed, edgeAt(seed, sa), 0, true},
+                                          BandEnd{seed, edgeAt(seed, (sa + 2) % k), 0, false}};
+        return growBand(pi, seed, ends, [&](const BandEnd& end, std::uint32_t g) {
+            const std::size_t kg = p_.face(g).size(), in = sideOf(g, end.exit);
+            return BandEnd{g, edgeAt(g, end.left ? (in + 2) % kg : (in + kg - 2) % kg), 0,
+                           !end.left};
+        });
+    }
+
+    // A piece grown as a straight triangle strip both ways from the seed, along the row
+    // nearest the horizontal through it, then with the faces beside the strip as teeth.
+    std::size_t startStrip(std::uint32_t seed) {
+        const std::size_t pi = newPiece(seed);
+        const auto c = p_.face(seed);
+        const std::size_t row = rowSide(seed); // the side on the row's edge
+        const std::uint32_t apex = c[(row + 2) % 3];
+        const std::array<BandEnd, 2> ends{BandEnd{seed, edgeAt(seed, (row + 1) % 3), apex},
+                                          BandEnd{seed, edgeAt(seed, (row + 2) % 3), apex}};
+        return growBand(pi, seed, ends, [&](const BandEnd& end, std::uint32_t g) {
+            // Out of g: the edge at the other end of the edge in from its pivot.
+            const auto ev = adj_.edgeVertices[end.exit];
+            const std::uint32_t q = ev[0] == end.pivot ? ev[1] : ev[0];
+            for (std::size_t side = 0; side < 3; ++side) {
+                const std::uint32_t e = edgeAt(g, side);
+                const auto v = adj_.edgeVertices[e];
+                if (e != end.exit && (v[0] == q || v[1] == q)) {
+                    return BandEnd{g, e, q};
+                }
+            }
+            return BandEnd{g, end.exit, q}; // not reached: a triangle has two edges at q
+        });
+    }
+
+    // Faces no band piece took join a piece beside them where they may; returns how many.
+    std::size_t mergeLeftovers() {
+        std::size_t taken = 0;
+        for (bool changed = true; changed;) {
+            changed = false;
+            for (std::uint32_t g : d_.panels) {
+                if (pieceOf_[g] >= 0) {
+                    continue;
+                }
+                const std::size_t k = p_.face(g).size();
+                for (std::size_t side = 0; side < k && pieceOf_[g] < 0; ++side) {
+                    const std::uint32_t e = edgeAt(g, side);
+                    const std::int64_t f = across(g, e);
+                    if (f < 0 || pieceOf_[static_cast<std::size_t>(f)] < 0) {
+                        continue;
+                    }
+                    const auto ff = static_cast<std::uint32_t>(f);
+                    const std::size_t fSide = cornerOf(p_, ff, p_.face(g)[(side + 1) % k]);
+                    const auto pi = static_cast<std::size_t>(pieceOf_[ff]);
+                    if (tryJoin(pi, ff, fSide, g)) {
+                        ++taken;
+                        changed = true;
+                        taken += grow(pi, {g});
+                    }
+                }
+            }
+        }
+        return taken;
+    }
+
+    // The kept faces from the highest down (along up_), made once.
+    const std::vector<std::uint32_t>& byHeight() {
+        if (byHeight_.empty()) {
+            byHeight_ = d_.panels;
+            std::vector<double> z(p_.faceCount(), 0);
+            for (std::uint32_t f : d_.panels) {
+                z[f] = centroidZ(f);
+            }
+            std::stable_sort(byHeight_.begin(), byHeight_.end(),
+                             [&](std::uint32_t a, std::uint32_t b) { return z[a] > z[b]; });
+        }
+        return byHeight_;
+    }
+    // Placed faces stay placed: the search goes on from where it last stopped.
+    std::uint32_t highestUnplaced() {
+        const auto& order = byHeight();
+        while (pieceOf_[order[nextUnplaced_]] >= 0) {
+            ++nextUnplaced_;
+        }
+        return order[nextUnplaced_];
     }
 
     // The tab that face f, at `outline` on the sheet, would carry on its side `side`,
@@ -268,35 +539,76 @@ class Unfolder {
         }
     }
 
+    // Would piece pi with `shape` added still fit the room at some turn? `hull` gets the
+    // grown piece's hull.
+    bool fitsRoom(std::size_t pi, const Polygon2& shape, Polygon2& hull) const {
+        std::vector<Vec2> pts = hull_[pi];
+        pts.insert(pts.end(), shape.begin(), shape.end());
+        hull = convexHull(std::move(pts), 0.0);
+        // At its tightest turn (the smallest box, every 2 degrees over a quarter turn), so
+        // that pieces lie along the sheet and beside each other, not across it.
+        static const std::vector<Vec2> kTurns = [] {
+            std::vector<Vec2> out;
+            for (int i = 0; i < 45; ++i) {
+                const double a = (kPi / 2) * i / 45;
+                out.push_back({std::cos(a), std::sin(a)});
+            }
+            return out;
+        }();
+        double best = INFINITY, bw = 0, bh = 0;
+        for (const Vec2& u : kTurns) {
+            const Vec2 v{-u.y, u.x};
+            double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+            for (const Vec2& q : hull) {
+                lo[0] = std::min(lo[0], dot(q, u));
+                hi[0] = std::max(hi[0], dot(q, u));
+                lo[1] = std::min(lo[1], dot(q, v));
+                hi[1] = std::max(hi[1], dot(q, v));
+            }
+            const double w = hi[0] - lo[0], h = hi[1] - lo[1];
+            if (w * h < best) {
+                best = w * h;
+                bw = std::min(w, h);
+                bh = std::max(w, h);
+            }
+        }
+        return bw <= std::min(roomW_, roomH_) && bh <= std::max(roomW_, roomH_);
+    }
+
     void addFace(std::size_t pi, std::uint32_t f, const Polygon2& shape, int parent) {
         NetPiece& piece = net_.pieces[pi];
         pieceOf_[f] = static_cast<std::int64_t>(pi);
         indexOf_[f] = piece.faces.size();
         piece.faces.push_back({f, shape, parent});
         faces_[pi].add(shape);
-        box_[pi] = unite(box_[pi], bounds(shape));
     }
 
     // A new piece of one face, grown; returns how many faces it took.
     std::size_t startPiece(std::uint32_t seed) {
+        const std::size_t pi = newPiece(seed);
+        return 1 + grow(pi, {seed});
+    }
+    std::size_t newPiece(std::uint32_t seed) {
         const std::size_t pi = net_.pieces.size();
         net_.pieces.emplace_back();
         faces_.emplace_back();
         tabs_.emplace_back();
         zones_.emplace_back();
-        box_.emplace_back();
+        hull_.emplace_back();
         const Polygon2 first = faceShape(p_, seed);
-        const Box2 fb = bounds(first);
-        if (fb.max.x - fb.min.x > roomW_ || fb.max.y - fb.min.y > roomH_) {
+        if (!fitsRoom(pi, first, hull_[pi])) {
             throw Error(ErrorCode::InvalidInput, "the sheet is smaller than a panel of the net");
         }
         addFace(pi, seed, first, -1); // alone, its zones are clear
         seamsOf(pi, seed, UINT32_MAX);
-        return 1 + grow(pi, {seed});
+        return pi;
     }
 
     // Folds g out from f's side fSide into piece pi, if it may join there.
     bool tryJoin(std::size_t pi, std::uint32_t f, std::size_t fSide, std::uint32_t g) {
+        if (firstPass_ && g_.reserved[g]) {
+            return false;
+        }
         const Polygon2 here = outlineOf(f);
         const std::size_t k = here.size();
         const auto fc = p_.face(f);
@@ -307,11 +619,11 @@ class Unfolder {
         const Polygon2 shape =
             alignEdge(local, local[cornerOf(p_, g, v)], local[cornerOf(p_, g, u)],
                       here[(fSide + 1) % k], here[fSide]);
-        const Box2 grown = unite(box_[pi], bounds(shape));
-        if (grown.max.x - grown.min.x > roomW_ || grown.max.y - grown.min.y > roomH_ ||
-            !mayJoin(pi, f, fSide, g, shape, e)) {
+        Polygon2 hull;
+        if (!fitsRoom(pi, shape, hull) || !mayJoin(pi, f, fSide, g, shape, e)) {
             return false;
         }
+        hull_[pi] = std::move(hull);
         const std::size_t parent = indexOf_[f];
         dropZone(f, fSide);
         addFace(pi, g, shape, static_cast<int>(parent));
@@ -368,9 +680,131 @@ class Unfolder {
         }
     }
 
-    // Glue order: the largest piece first, then each time the piece with the most seams to
-    // those before it (ties: the larger, then the first made). Pieces are renumbered so.
-    void orderPieces() {
+    // A piece ready to nest: its faces and tabs, its hull, and the turns worth trying.
+    struct Nestable {
+        std::vector<Polygon2> shapes;
+        Polygon2 hull;
+        std::vector<double> turns;
+        double area = 0; // of its faces and tabs
+    };
+    Nestable nestable(const NetPiece& piece, double roomW, double roomH, double tol) const {
+        Nestable out;
+        std::vector<Vec2> pts;
+        for (const NetFace& f : piece.faces) {
+            out.shapes.push_back(f.outline);
+        }
+        for (const NetTab& t : piece.tabs) {
+            out.shapes.push_back(t.outline);
+        }
+        for (const Polygon2& q : out.shapes) {
+            pts.insert(pts.end(), q.begin(), q.end());
+            out.area += area(q);
+        }
+        out.hull = convexHull(std::move(pts), 0.0);
+        // Every 2 degrees (the turns a piece was grown to fit at), those whose box fits the
+        // room: the smallest box, then its quarter and half turns that fit too.
+        constexpr int kTurns = 180;
+        double best = INFINITY, at = 0;
+        auto fits = [&](double a, double& boxArea) {
+            const Box2 b = bounds(transformed(out.hull, a, {}));
+            boxArea = (b.max.x - b.min.x) * (b.max.y - b.min.y);
+            return b.max.x - b.min.x <= roomW + tol && b.max.y - b.min.y <= roomH + tol;
+        };
+        for (int i = 0; i < kTurns; ++i) {
+            const double a = 2 * kPi * i / kTurns;
+            double boxArea = 0;
+            if (fits(a, boxArea) && boxArea < best) {
+                best = boxArea;
+                at = a;
+            }
+        }
+        if (std::isfinite(best)) {
+            for (int q = 0; q < 4; ++q) {
+                double boxArea = 0;
+                if (fits(at + q * kPi / 2, boxArea)) {
+                    out.turns.push_back(at + q * kPi / 2);
+                }
+            }
+        }
+        return out;
+    }
+
+    // Bottom-left nesting of a piece among the shapes on a sheet: from the top at a row of
+    // starts, dropped and slid left in turn; the placement lowest, then leftmost, wins.
+    bool nest(const detail::Occupied& sheet, const Nestable& p, double gap, bool thorough,
+              double& angle, Vec2& shift) const {
+        const SheetOptions& so = o_.sheet;
+        const double tol = 1e-9 * std::max(so.width, so.height);
+        const double roomW = so.width - 2 * so.margin;
+        double score[2] = {INFINITY, INFINITY};
+        std::vector<double> turns = p.turns;
+        if (thorough) { // and a few degrees either way of each
+            for (const double a : p.turns) {
+                for (const double by : {-4.0, -2.0, 2.0, 4.0}) {
+                    const double b = a + by * kPi / 180;
+                    const Box2 bb = bounds(transformed(p.hull, b, {}));
+                    if (bb.max.x - bb.min.x <= roomW + tol &&
+                        bb.max.y - bb.min.y <= so.height - 2 * so.margin + tol) {
+                        turns.push_back(b);
+                    }
+                }
+            }
+        }
+        for (const double a : turns) {
+            std::vector<Polygon2> feet;
+            for (const Polygon2& q : p.shapes) {
+                feet.push_back(offsetConvex(transformed(q, a, {}), gap / 2));
+            }
+            const Box2 cb = bounds(transformed(p.hull, a, {}));
+            const double w = cb.max.x - cb.min.x;
+            auto hits = [&](Vec2 sh) {
+                return std::any_of(feet.begin(), feet.end(), [&](const Polygon2& q) {
+                    return sheet.hits(moved(q, sh), tol);
+                });
+            };
+            auto travel = [&](Vec2 sh, Vec2 d) {
+                double t = INFINITY;
+                for (const Polygon2& q : feet) {
+                    t = std::min(t, sheet.travel(moved(q, sh), d));
+                }
+                return t;
+            };
+            const int starts = thorough ? 64 : 16;
+            for (int j = 0; j <= starts; ++j) {
+                Vec2 sh{so.margin + std::max(0.0, roomW - w) * j / starts - cb.min.x,
+                        so.height - so.margin - cb.max.y};
+                if (hits(sh)) {
+                    continue;
+                }
+                for (int step = 0; step < 20; ++step) {
+                    const double down = std::min(cb.min.y + sh.y - so.margin, travel(sh, {0, -1}));
+                    sh.y -= std::max(0.0, down);
+                    const double left = std::min(cb.min.x + sh.x - so.margin, travel(sh, {-1, 0}));
+                    sh.x -= std::max(0.0, left);
+                    if (down < tol && left < tol) {
+                        break;
+                    }
+                }
+                const double sc[2] = {cb.max.y + sh.y, cb.min.x + sh.x};
+                if ((sc[0] < score[0] - tol ||
+                     (sc[0] < score[0] + tol && sc[1] < score[1] - tol)) &&
+                    !hits(sh)) {
+                    score[0] = sc[0];
+                    score[1] = sc[1];
+                    angle = a;
+                    shift = sh;
+                }
+            }
+        }
+        return std::isfinite(score[0]);
+    }
+
+    // Glue order and sheets together (issue 24). The largest piece is glued first; then,
+    // of the pieces glued to those before (the most seams to them first, then the larger,
+    // then the first made), the first of the next few that fits the open sheet, nested as
+    // its own faces and tabs; when none fits, a new sheet takes the first of them. Pieces
+    // are renumbered in that order, so piece n is never on a later sheet than piece n + 1.
+    void orderAndPlace() {
         const std::size_t n = net_.pieces.size();
         std::vector<std::map<std::size_t, std::size_t>> seams(n); // piece -> piece -> count
         for (std::size_t pi = 0; pi < n; ++pi) {
@@ -385,26 +819,146 @@ class Unfolder {
                 }
             }
         }
+        const SheetOptions& so = o_.sheet;
+        // Tabs: at least 2 mm between pieces, for the scissors.
+        const double gap = std::max(so.gap, o_.tabs ? 2 / millimetresPer(so.units) : 0.0);
+        const double tol = 1e-9 * std::max(so.width, so.height);
+        const double roomW = so.width - 2 * so.margin, roomH = so.height - 2 * so.margin;
         std::vector<std::size_t> order, score(n, 0);
         std::vector<std::uint8_t> taken(n, 0);
-        for (std::size_t step = 0; step < n; ++step) {
-            std::size_t best = n;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (taken[i]) {
-                    continue;
-                }
-                if (best == n || score[i] > score[best] ||
-                    (score[i] == score[best] &&
-                     net_.pieces[i].faces.size() > net_.pieces[best].faces.size())) {
-                    best = i;
+        std::vector<double> angleOf(n, 0);
+        std::vector<Vec2> shiftOf(n);
+        std::vector<std::size_t> sheetOf(n, 0);
+        std::map<std::size_t, Nestable> ready;
+        auto prepared = [&](std::size_t i) -> const Nestable& {
+            auto it = ready.find(i);
+            if (it == ready.end()) {
+                it = ready.emplace(i, nestable(net_.pieces[i], roomW, roomH, tol)).first;
+                if (it->second.turns.empty()) {
+                    throw Error(ErrorCode::InvalidInput,
+                                "the sheet is smaller than a piece of the net");
                 }
             }
-            taken[best] = 1;
-            order.push_back(best);
-            for (const auto& [j, count] : seams[best]) {
+            return it->second;
+        };
+        detail::Occupied sheet;
+        std::size_t sheetNo = 0;
+        bool empty = true;
+        double free = roomW * roomH;      // the open sheet's room not yet covered
+        constexpr std::size_t kLook = 8;  // candidates tried quickly on the open sheet
+        constexpr double kFull = 0.45;    // a sheet covered less is tried thoroughly
+        constexpr double kLeast = 0.40;   // and one covered less, with every candidate
+        std::size_t thoroughLeft = 4000;  // thorough nests, at most, for a huge net
+        std::vector<std::size_t> onSheet; // the open sheet's pieces
+        for (std::size_t step = 0; step < n; ++step) {
+            std::vector<std::size_t> rank;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!taken[i]) {
+                    rank.push_back(i);
+                }
+            }
+            std::stable_sort(rank.begin(), rank.end(), [&](std::size_t a, std::size_t b) {
+                if (score[a] != score[b]) {
+                    return score[a] > score[b];
+                }
+                return net_.pieces[a].faces.size() > net_.pieces[b].faces.size();
+            });
+            std::size_t chosen = n;
+            double angle = 0;
+            Vec2 shift;
+            // The next few, quickly; then, before a sheet is left less than kFull covered,
+            // more of them, thoroughly.
+            for (const bool thorough : {false, true}) {
+                if (empty || chosen != n || (thorough && free < (1 - kFull) * roomW * roomH)) {
+                    break;
+                }
+                // Under kLeast covered, every candidate while the thorough budget lasts.
+                const bool last = free > (1 - kLeast) * roomW * roomH && thoroughLeft > 0;
+                const std::size_t look = !thorough ? kLook : last ? rank.size() : 4 * kLook;
+                for (std::size_t r = 0; r < rank.size() && r < look; ++r) {
+                    if ((score[rank[r]] > 0 || score[rank[0]] == 0) &&
+                        prepared(rank[r]).area < free) {
+                        thoroughLeft -= thorough && thoroughLeft > 0 ? 1 : 0;
+                        if (nest(sheet, prepared(rank[r]), gap, thorough, angle, shift)) {
+                            chosen = rank[r];
+                            break;
+                        }
+                    }
+                }
+            }
+            // Still under kLeast: the sheet's pieces nested afresh with one more, the
+            // largest first (their order on a sheet is not their gluing order).
+            bool repacked = false;
+            for (std::size_t r = 0; chosen == n && !empty && free > (1 - kLeast) * roomW * roomH &&
+                                    r < rank.size() && r < 4 * kLook && thoroughLeft > 0;
+                 ++r) {
+                if ((score[rank[r]] == 0 && score[rank[0]] > 0) || prepared(rank[r]).area >= free) {
+                    continue;
+                }
+                std::vector<std::size_t> set = onSheet;
+                set.push_back(rank[r]);
+                std::stable_sort(set.begin(), set.end(), [&](std::size_t a, std::size_t b) {
+                    return prepared(a).area > prepared(b).area;
+                });
+                detail::Occupied trial;
+                std::map<std::size_t, std::pair<double, Vec2>> at;
+                bool all = true;
+                for (const std::size_t i : set) {
+                    --thoroughLeft;
+                    double a = 0;
+                    Vec2 sh;
+                    if (!nest(trial, prepared(i), gap, false, a, sh)) {
+                        all = false;
+                        break;
+                    }
+                    at[i] = {a, sh};
+                    for (const Polygon2& q : prepared(i).shapes) {
+                        trial.add(offsetConvex(transformed(q, a, sh), gap / 2));
+                    }
+                }
+                if (all) {
+                    sheet = std::move(trial);
+                    for (const std::size_t i : onSheet) {
+                        angleOf[i] = at[i].first;
+                        shiftOf[i] = at[i].second;
+                    }
+                    chosen = rank[r];
+                    angle = at[chosen].first;
+                    shift = at[chosen].second;
+                    repacked = true;
+                }
+            }
+            if (chosen == n) {
+                if (!empty) {
+                    sheet = detail::Occupied();
+                    ++sheetNo;
+                    free = roomW * roomH;
+                    for (const std::size_t i : onSheet) {
+                        ready.erase(i);
+                    }
+                    onSheet.clear();
+                }
+                chosen = rank[0];
+                nest(sheet, prepared(chosen), gap, false, angle, shift);
+            }
+            empty = false;
+            free -= prepared(chosen).area;
+            if (!repacked) {
+                for (const Polygon2& q : prepared(chosen).shapes) {
+                    sheet.add(offsetConvex(transformed(q, angle, shift), gap / 2));
+                }
+            }
+            onSheet.push_back(chosen);
+            taken[chosen] = 1;
+            order.push_back(chosen);
+            angleOf[chosen] = angle;
+            shiftOf[chosen] = shift;
+            sheetOf[chosen] = sheetNo;
+            for (const auto& [j, count] : seams[chosen]) {
                 score[j] += count;
             }
         }
+        net_.sheetCount = n == 0 ? 0 : sheetNo + 1;
         std::vector<std::size_t> numberOf(n);
         for (std::size_t i = 0; i < n; ++i) {
             numberOf[order[i]] = i + 1;
@@ -419,80 +973,22 @@ class Unfolder {
                 }
             }
             std::sort(piece.joins.begin(), piece.joins.end());
+            const double a = angleOf[i];
+            const Vec2 sh = shiftOf[i];
+            piece.sheet = sheetOf[i];
+            for (NetFace& f : piece.faces) {
+                f.outline = transformed(f.outline, a, sh);
+            }
+            for (NetTab& t : piece.tabs) {
+                t.outline = transformed(t.outline, a, sh);
+            }
+            for (NetFold& f : piece.folds) {
+                f.p = transformed({f.p}, a, sh)[0];
+                f.q = transformed({f.q}, a, sh)[0];
+            }
             pieces.push_back(std::move(piece));
         }
         net_.pieces = std::move(pieces);
-    }
-
-    // Pieces onto sheets in gluing order (issue 24): each sheet takes the next pieces by
-    // number, as many as fit it when packed shelf by shelf, tallest first. So piece n is
-    // never on a later sheet than piece n + 1.
-    void placeOnSheets() {
-        const std::size_t n = net_.pieces.size();
-        std::vector<Box2> boxes(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            for (const NetFace& f : net_.pieces[i].faces) {
-                boxes[i] = unite(boxes[i], bounds(f.outline));
-            }
-            for (const NetTab& t : net_.pieces[i].tabs) {
-                boxes[i] = unite(boxes[i], bounds(t.outline));
-            }
-        }
-        const double m = o_.sheet.margin, gap = std::max(o_.sheet.gap, o_.tabs ? 2.0 : 0.0);
-        // Pieces [from, to) on one sheet, tallest first: each one's shift, or none when they
-        // do not all fit.
-        std::vector<std::size_t> order;
-        std::vector<Vec2> shift(n);
-        auto pack = [&](std::size_t from, std::size_t to) {
-            order.clear();
-            for (std::size_t i = from; i < to; ++i) {
-                order.push_back(i);
-            }
-            std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-                return boxes[a].max.y - boxes[a].min.y > boxes[b].max.y - boxes[b].min.y;
-            });
-            double x = m, shelfTop = o_.sheet.height - m, shelfHeight = 0;
-            for (std::size_t i : order) {
-                const double w = boxes[i].max.x - boxes[i].min.x,
-                             h = boxes[i].max.y - boxes[i].min.y;
-                if (x + w > o_.sheet.width - m && x > m) { // next shelf
-                    x = m;
-                    shelfTop -= shelfHeight + gap;
-                    shelfHeight = 0;
-                }
-                if (shelfTop - h < m && shelfTop < o_.sheet.height - m) {
-                    return false;
-                }
-                shift[i] = {x - boxes[i].min.x, shelfTop - boxes[i].max.y};
-                x += w + gap;
-                shelfHeight = std::max(shelfHeight, h);
-            }
-            return true;
-        };
-        std::size_t sheet = 0;
-        for (std::size_t from = 0; from < n; ++sheet) {
-            std::size_t to = from + 1; // a piece always fits a sheet of its own
-            while (to < n && pack(from, to + 1)) {
-                ++to;
-            }
-            pack(from, to);
-            for (std::size_t i = from; i < to; ++i) {
-                NetPiece& piece = net_.pieces[i];
-                piece.sheet = sheet;
-                for (NetFace& f : piece.faces) {
-                    f.outline = moved(f.outline, shift[i]);
-                }
-                for (NetTab& t : piece.tabs) {
-                    t.outline = moved(t.outline, shift[i]);
-                }
-                for (NetFold& f : piece.folds) {
-                    f.p = f.p + shift[i];
-                    f.q = f.q + shift[i];
-                }
-            }
-            from = to;
-        }
-        net_.sheetCount = sheet;
     }
 
     const Dome& d_;
@@ -508,18 +1004,65 @@ class Unfolder {
     // the least height always fits there. zoneOf_: zoneKey(face, side) -> id in zones_.
     std::vector<Occupied> zones_;
     std::map<std::uint64_t, std::size_t> zoneOf_;
-    std::vector<Box2> box_;             // per piece: its faces' bounds
     std::vector<std::int64_t> pieceOf_; // per sphere face: its piece, -1 before it has one
     std::vector<std::size_t> indexOf_;  // per sphere face: its index in the piece
     std::vector<std::uint8_t> folded_;  // per edge
     std::size_t shortCount_ = 0;
+    std::vector<Polygon2> hull_;
+    Growth g_;
+    const Vec3& up_ = g_.up;
+    bool firstPass_ = true; // reserved faces wait for the last pass
+    std::vector<std::uint32_t> byHeight_;
+    std::size_t nextUnplaced_ = 0, nextSeed_ = 0;
 };
 
 } // namespace
 
 Net unfoldNet(const Dome& d, const NetOptions& o) {
     checkSheetOptions(o.sheet);
-    return Unfolder(d, o).run();
+    // The fewest pieces of a few tries, lone faces first: each "highest" axis (up, then
+    // tilted ones around it) with each strip seed rule.
+    std::unique_ptr<Unfolder> best;
+    std::pair<std::size_t, std::size_t> bestKey{SIZE_MAX, SIZE_MAX};
+    // Each try is grown again while it leaves a face alone, each time with a face beside
+    // each lone one held back for it. A big net has time for fewer: about 50,000 faces
+    // grown in all, but always the upright try with its retries.
+    constexpr double kTilts[] = {0, 40, 70, 23, 55, 90, 10};
+    constexpr int kRetries = 4;
+    const std::size_t faces = std::max<std::size_t>(1, d.panels.size());
+    std::size_t budget = std::max<std::size_t>(50000 / faces, 2 * (kRetries + 1));
+    for (const double tilt : kTilts) {
+        const double t = tilt * kPi / 180, azimuth = tilt * 2.39996; // the golden angle
+        for (const int rule : {0, 2}) {
+            Growth g;
+            g.up = {std::sin(t) * std::cos(azimuth), std::sin(t) * std::sin(azimuth), std::cos(t)};
+            g.seedRule = rule;
+            g.reserved.assign(d.sphere.faceCount(), 0);
+            for (int retry = 0; budget > 0; ++retry) {
+                --budget;
+                auto u = std::make_unique<Unfolder>(d, o, g);
+                u->growAll();
+                const auto lone = u->loneFaces();
+                bool more = false;
+                for (std::size_t i = 0; i < lone.size() && retry < kRetries; ++i) {
+                    const std::int64_t partner = u->partnerOf(lone[i]);
+                    if (partner >= 0 && !g.reserved[static_cast<std::size_t>(partner)]) {
+                        g.reserved[static_cast<std::size_t>(partner)] = 1;
+                        more = true;
+                    }
+                }
+                const std::pair<std::size_t, std::size_t> key{lone.size(), u->pieceCount()};
+                if (key < bestKey) {
+                    bestKey = key;
+                    best = std::move(u);
+                }
+                if (!more) {
+                    break;
+                }
+            }
+        }
+    }
+    return best->finish();
 }
 
 } // namespace geodome

@@ -104,4 +104,27 @@ double travelUntilContact(const Polygon2& a, const Polygon2& b, Vec2 d) {
     return best;
 }
 
+// Andrew's monotone chain.
+Polygon2 convexHull(std::vector<Vec2> pts, double tol) {
+    std::sort(pts.begin(), pts.end(),
+              [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    Polygon2 hull(2 * pts.size());
+    std::size_t k = 0;
+    auto turn = [](Vec2 o, Vec2 a, Vec2 b) { return cross(a - o, b - o); };
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        while (k >= 2 && turn(hull[k - 2], hull[k - 1], pts[i]) <= tol) {
+            --k;
+        }
+        hull[k++] = pts[i];
+    }
+    for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
+        while (k >= lower && turn(hull[k - 2], hull[k - 1], pts[i]) <= tol) {
+            --k;
+        }
+        hull[k++] = pts[i];
+    }
+    hull.resize(k - 1);
+    return hull;
+}
+
 } // namespace geodome

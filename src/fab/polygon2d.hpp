@@ -46,4 +46,7 @@ bool convexOverlap(const Polygon2& a, const Polygon2& b, double tol);
 /// INFINITY if never.
 double travelUntilContact(const Polygon2& a, const Polygon2& b, Vec2 d);
 
+/// The convex hull of pts, counter-clockwise, without corners that turn by tol or less.
+Polygon2 convexHull(std::vector<Vec2> pts, double tol);
+
 } // namespace geodome
