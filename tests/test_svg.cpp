@@ -810,7 +810,7 @@ TEST_CASE("nets in gluing order, named N, no text under 2 mm (issue 24)") {
 
 TEST_CASE("--net auto|on|off and --min-tab") {
     const fs::path dir = scratch() / "netauto";
-    Run r = runGeodome("build gd 3 0 --cut 5/8 --radius 250mm --sheet 210x297 --tabs -o " +
+    Run r = runGeodome("build gd 3 0 --cut 5/8 --radius 300mm --sheet 210x297 --tabs -o " +
                        dir.string());
     REQUIRE(r.code == 0);
     CHECK(filesLike(dir, "net-").empty());

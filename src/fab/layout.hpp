@@ -135,9 +135,9 @@ struct Net {
 /// already unfolded (in this piece or another) has room for a tab of at least minTabHeight
 /// on one side. Pieces grow as bands (strips with teeth, or combs of hexagons) so that no
 /// vertex closes inside one; of a few tries, the net with the fewest one-face pieces, then
-/// pieces, is kept. Pieces are numbered in glue order: the largest first, then of those
-/// glued to the pieces before it the one with most seams to them that fits the open sheet,
-/// nested there as its own faces and tabs.
+/// pieces (then, for up to 2,000 faces, sheets among the three best), is kept. Pieces are numbered
+/// in glue order: the largest first, then of those glued to the pieces before it the one with most
+/// seams to them that fits the open sheet, nested there as its own faces and tabs.
 Net unfoldNet(const Dome& dome, const NetOptions& options);
 
 /// A face's true shape in its own plane: corner 0 at the origin, edge 0 along +x.

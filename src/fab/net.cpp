@@ -21,7 +21,8 @@
 // comb, a spine that turns a sixth of a turn left and right in turn, with teeth. What is
 // left joins a piece beside it where it may, and the rest grow breadth-first. A face left
 // alone is tried again with a face beside it held back for it; and the whole is tried
-// with the "highest" axis tilted a few ways, keeping the fewest lone faces, then pieces.
+// with the "highest" axis tilted a few ways, keeping the fewest lone faces, then pieces
+// (a small net: of its three best, the one that nests on fewest sheets).
 #include "core/error.hpp"
 #include "core/measure.hpp"
 #include "detail/occupied.hpp"
@@ -31,8 +32,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <map>
 #include <memory>
@@ -91,7 +90,9 @@ double cornerAngle(const Polyhedron& p, std::uint32_t f, std::uint32_t v) {
 // How the pieces grow, one of the tries unfoldNet makes.
 struct Growth {
     Vec3 up{0, 0, 1}; // "highest" is along this
-    int seedRule = 0; // strips: 0, a seed has two unplaced neighbours; 2, both along its row
+    // 0: a band's seed has two unplaced neighbours; 2: a strip's seed has both along its
+    // row, and a comb turns the other way first.
+    int seedRule = 0;
     // Per sphere face: 1 to keep it out of the strips and of merging (it then starts or
     // joins a piece of the last pass, with the one-face piece beside it).
     std::vector<std::uint8_t> reserved;
@@ -318,8 +319,10 @@ class Unfolder {
                 sa = a;
             }
         }
-        const std::array<BandEnd, 2> ends{BandEnd{seed, edgeAt(seed, sa), 0, true},
-                                          BandEnd{seed, edgeAt(seed, (sa + 2) % k), 0, false}};
+        // Seed rule 2 turns the other way first.
+        const bool left = g_.seedRule != 2;
+        const std::array<BandEnd, 2> ends{BandEnd{seed, edgeAt(seed, sa), 0, left},
+                                          BandEnd{seed, edgeAt(seed, (sa + 2) % k), 0, !left}};
         return growBand(pi, seed, ends, [&](const BandEnd& end, std::uint32_t g) {
             const std::size_t kg = p_.face(g).size(), in = sideOf(g, end.exit);
             return BandEnd{g, edgeAt(g, end.left ? (in + 2) % kg : (in + kg - 2) % kg), 0,
@@ -1021,17 +1024,19 @@ class Unfolder {
 Net unfoldNet(const Dome& d, const NetOptions& o) {
     checkSheetOptions(o.sheet);
     // The fewest pieces of a few tries, lone faces first: each "highest" axis (up, then
-    // tilted ones around it) with each strip seed rule.
-    std::unique_ptr<Unfolder> best;
-    std::pair<std::size_t, std::size_t> bestKey{SIZE_MAX, SIZE_MAX};
+    // tilted ones around it) with each seed rule. The few best so far, best first:
+    constexpr std::size_t kKept = 3;
+    std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::unique_ptr<Unfolder>>> kept;
     // Each try is grown again while it leaves a face alone, each time with a face beside
     // each lone one held back for it. A big net has time for fewer: about 50,000 faces
-    // grown in all, but always the upright try with its retries.
+    // grown in all, but always the upright try with its retries (both seed rules).
     constexpr double kTilts[] = {0, 40, 70, 23, 55, 90, 10};
     constexpr int kRetries = 4;
     const std::size_t faces = std::max<std::size_t>(1, d.panels.size());
     std::size_t budget = std::max<std::size_t>(50000 / faces, 2 * (kRetries + 1));
-    for (const double tilt : kTilts) {
+    // Then, while the budget lasts, more tilts spread by the golden angle.
+    for (std::size_t i = 0; budget > 0 && i < 64; ++i) {
+        const double tilt = i < std::size(kTilts) ? kTilts[i] : std::fmod(137.508 * i, 180.0);
         const double t = tilt * kPi / 180, azimuth = tilt * 2.39996; // the golden angle
         for (const int rule : {0, 2}) {
             Growth g;
@@ -1044,17 +1049,19 @@ Net unfoldNet(const Dome& d, const NetOptions& o) {
                 u->growAll();
                 const auto lone = u->loneFaces();
                 bool more = false;
-                for (std::size_t i = 0; i < lone.size() && retry < kRetries; ++i) {
-                    const std::int64_t partner = u->partnerOf(lone[i]);
+                for (std::size_t j = 0; j < lone.size() && retry < kRetries; ++j) {
+                    const std::int64_t partner = u->partnerOf(lone[j]);
                     if (partner >= 0 && !g.reserved[static_cast<std::size_t>(partner)]) {
                         g.reserved[static_cast<std::size_t>(partner)] = 1;
                         more = true;
                     }
                 }
                 const std::pair<std::size_t, std::size_t> key{lone.size(), u->pieceCount()};
-                if (key < bestKey) {
-                    bestKey = key;
-                    best = std::move(u);
+                const auto at = std::find_if(kept.begin(), kept.end(),
+                                             [&](const auto& k) { return key < k.first; });
+                if (at - kept.begin() < static_cast<std::ptrdiff_t>(kKept)) {
+                    kept.insert(at, {key, std::move(u)});
+                    kept.resize(std::min(kept.size(), kKept));
                 }
                 if (!more) {
                     break;
@@ -1062,7 +1069,20 @@ Net unfoldNet(const Dome& d, const NetOptions& o) {
             }
         }
     }
-    return best->finish();
+    // A small net has time to nest each of them: the fewest sheets, then pieces, of those
+    // with as few lone faces as the best.
+    std::optional<Net> best;
+    std::pair<std::size_t, std::size_t> bestSheets{SIZE_MAX, SIZE_MAX};
+    const std::size_t nested = faces <= 2000 ? kept.size() : 1;
+    for (std::size_t i = 0; i < nested && kept[i].first.first == kept[0].first.first; ++i) {
+        Net net = kept[i].second->finish();
+        const std::pair<std::size_t, std::size_t> key{net.sheetCount, net.pieces.size()};
+        if (key < bestSheets) {
+            bestSheets = key;
+            best = std::move(net);
+        }
+    }
+    return std::move(*best);
 }
 
 } // namespace geodome
