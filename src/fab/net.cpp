@@ -1028,12 +1028,13 @@ Net unfoldNet(const Dome& d, const NetOptions& o) {
     constexpr std::size_t kKept = 3;
     std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::unique_ptr<Unfolder>>> kept;
     // Each try is grown again while it leaves a face alone, each time with a face beside
-    // each lone one held back for it. A big net has time for fewer: about 50,000 faces
-    // grown in all, but always the upright try with its retries (both seed rules).
+    // each lone one held back for it. About 30,000 faces grown in all and at most 120
+    // growths, so a big net has time for fewer; but always the upright try with its
+    // retries (both seed rules).
     constexpr double kTilts[] = {0, 40, 70, 23, 55, 90, 10};
     constexpr int kRetries = 4;
     const std::size_t faces = std::max<std::size_t>(1, d.panels.size());
-    std::size_t budget = std::max<std::size_t>(50000 / faces, 2 * (kRetries + 1));
+    std::size_t budget = std::clamp<std::size_t>(30000 / faces, 2 * (kRetries + 1), 120);
     // Then, while the budget lasts, more tilts spread by the golden angle.
     for (std::size_t i = 0; budget > 0 && i < 64; ++i) {
         const double tilt = i < std::size(kTilts) ? kTilts[i] : std::fmod(137.508 * i, 180.0);
