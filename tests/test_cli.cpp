@@ -1,6 +1,7 @@
 // The geodome program as a user runs it: real process, real files.
 #include "cli_harness.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -824,6 +825,63 @@ TEST_CASE("a render fills the bill's filament line, and leaves an edited bill al
                    dir.string());
     CHECK(r.code == 0);
     CHECK(r.out.find("that were changed or not geodome's") == std::string::npos);
+}
+
+TEST_CASE("--method equal-arc reaches every output; flat stays the default (issue 27)") {
+    // The full 3V sphere at radius 1 m: Antiprism's equal-arc struts (issue 27),
+    // 0.366959 x 90, 0.404194 x 120 and 0.424063 x 60 hub to hub.
+    const fs::path out = scratch() / "equalarc";
+    const std::string dome = "gd 3 0 --radius 1m --method equal-arc --strut-diameter 20mm";
+    Run r = runGeodome("build " + dome + " --sheet 1220x610mm -o " + out.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const nlohmann::json cl = nlohmann::json::parse(slurp(out / "cutlist.json"));
+    CHECK(cl["polyhedron"]["method"] == "equal-arc");
+    // By length (two types may share one: their ends differ).
+    std::vector<std::pair<double, int>> struts;
+    for (const auto& s : cl["struts"]) {
+        const double l = s["length"].get<double>();
+        const auto same = std::find_if(struts.begin(), struts.end(),
+                                       [&](const auto& x) { return std::abs(x.first - l) < 1e-9; });
+        if (same == struts.end()) {
+            struts.push_back({l, s["count"].get<int>()});
+        } else {
+            same->second += s["count"].get<int>();
+        }
+    }
+    std::sort(struts.begin(), struts.end());
+    REQUIRE(struts.size() == 3);
+    const std::pair<double, int> want[] = {{0.366959, 90}, {0.404194, 120}, {0.424063, 60}};
+    for (std::size_t i = 0; i < 3; ++i) {
+        CHECK(std::abs(struts[i].first - want[i].first) < 5e-7);
+        CHECK(struts[i].second == want[i].second);
+    }
+    // Named so in the report, the SCAD project, the net and the export.
+    CHECK(slurp(out / "index.html").find("GD(3,0) equal-arc sphere") != std::string::npos);
+    CHECK(slurp(out / "dome_data.scad").find("GD(3,0) equal-arc") != std::string::npos);
+    r = runGeodome("export gd 3 0 --radius 1m --method equal-arc --format json");
+    CHECK(r.out.find("\"method\":\"equal-arc\"") != std::string::npos);
+    r = runGeodome("export gd 3 0 --format json");
+    CHECK(r.out.find("\"method\"") == std::string::npos);
+    // info puts the two methods side by side, so a maker can choose.
+    r = runGeodome("info gd 6 0 --strut-diameter 2mm");
+    CHECK(r.out.find("method    flat (--method): 9 lengths, longest/shortest 1.3325; "
+                     "equal-arc: 10 lengths, longest/shortest 1.1706") != std::string::npos);
+    // The analysis takes it too: the struts, so their weight, differ from flat's.
+    auto selfWeight = [](const std::string& method) {
+        const Run a = runGeodome("analyze gd 3 0 --cut 1/2 --radius 3m --method " + method +
+                                 " --section emt-1 --material steel --load self");
+        CHECK(a.code == 0);
+        const std::size_t at = a.out.find("loads sum to (0, 0, ");
+        REQUIRE(at != std::string::npos);
+        return std::stod(a.out.substr(at + 20));
+    };
+    const double arcs = selfWeight("equal-arc"), flat = selfWeight("flat");
+    CHECK(arcs < 0);
+    CHECK(std::abs(arcs - flat) > 1);
+    r = runGeodome("info gd 3 0 --method spherical");
+    CHECK(r.code == 2);
+    CHECK(r.err == "geodome: error: --method must be flat or equal-arc: got 'spherical'\n");
 }
 
 TEST_CASE("geodome paper: the net alone, net.pdf to print at 100%, a short page (issue 24)") {

@@ -6,8 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <doctest/doctest.h>
+#include <fstream>
+#include <map>
 #include <numeric>
 #include <set>
+#include <sstream>
+#include <string>
 #include <vector>
 
 using namespace geodome;
@@ -119,6 +123,87 @@ TEST_CASE("published Class I chord factors and strut counts (radius 1)") {
     const Polyhedron gd2 = buildGeodesic(2, 0);
     const auto l2 = lengthClasses(edgeLengths(gd2, computeAdjacency(gd2)), 1e-9);
     CHECK(l2[1].value == doctest::Approx(2.0 / (1.0 + std::sqrt(5.0))).epsilon(1e-13));
+}
+
+TEST_CASE("equal-arc: the 3V sphere's published struts (issue 27)") {
+    // Issue 27, from Antiprism's geodesic -M s -c 3,0 ico on the unit sphere.
+    const Polyhedron gd = buildGeodesic(3, 0, {1.0, Subdivision::EqualArc});
+    CHECK(gd.method == Subdivision::EqualArc);
+    const auto got = lengthClasses(edgeLengths(gd, computeAdjacency(gd)), 1e-9);
+    const std::vector<LengthClass> want{{0.366959, 90}, {0.404194, 120}, {0.424063, 60}};
+    REQUIRE(got.size() == want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+        CHECK(std::abs(got[i].value - want[i].value) < 5e-7);
+        CHECK(got[i].count == want[i].count);
+    }
+    // Equal angles along each icosahedron edge: the edge-only struts of GD(3,0) all span
+    // a third of the icosahedron's central angle, 2 sin(atan(2) / 6).
+    CHECK(got[0].value == doctest::Approx(2 * std::sin(std::atan(2.0) / 6)).epsilon(1e-12));
+    // The flat subdivision is unchanged (Method 1's published chords above).
+    const Polyhedron flat = buildGeodesic(3, 0);
+    CHECK(flat.method == Subdivision::Flat);
+    CHECK(lengthClasses(edgeLengths(flat, computeAdjacency(flat)), 1e-9)[0].value ==
+          doctest::Approx(0.34862).epsilon(2e-5));
+}
+
+TEST_CASE("both subdivisions match Antiprism 0.32.99 for every m + n <= 10 (issue 27)") {
+    // tests/reference/antiprism-icosahedron.txt: counts and edge length classes made by
+    // Antiprism itself (the commands are in the file's header).
+    std::ifstream in(std::string(GEODOME_SOURCE_DIR) +
+                     "/tests/reference/antiprism-icosahedron.txt");
+    REQUIRE(in.good());
+    std::size_t rows = 0;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') {
+            continue;
+        }
+        std::istringstream row(line);
+        std::string method;
+        int m = 0, n = 0;
+        std::size_t vertices = 0, edges = 0;
+        row >> method >> m >> n >> vertices >> edges;
+        std::vector<LengthClass> want;
+        for (std::string item; row >> item;) {
+            const std::size_t colon = item.find(':');
+            want.push_back({std::stod(item.substr(0, colon)),
+                            static_cast<std::size_t>(std::stoul(item.substr(colon + 1)))});
+        }
+        const Subdivision how = method == "s" ? Subdivision::EqualArc : Subdivision::Flat;
+        const Polyhedron gd = buildGeodesic(m, n, {1.0, how});
+        const Adjacency adj = computeAdjacency(gd);
+        INFO("-M " << method << " -c " << m << "," << n);
+        CHECK(gd.vertexCount() == vertices);
+        CHECK(adj.edgeVertices.size() == edges);
+        const auto got = lengthClasses(edgeLengths(gd, adj), 1e-9);
+        REQUIRE(got.size() == want.size());
+        for (std::size_t i = 0; i < got.size(); ++i) {
+            CHECK(std::abs(got[i].value - want[i].value) < 1e-7);
+            CHECK(got[i].count == want[i].count);
+        }
+        checkInvariants(gd);
+        ++rows;
+    }
+    CHECK(rows == 2 * 35); // m >= n >= 0, 1 <= m + n <= 10, both methods
+}
+
+TEST_CASE("equal-arc keeps the longest/shortest strut near 1.16 where flat grows (issue 27)") {
+    // Issue 27: Method 2 keeps the spread near 1.16-1.17 at every frequency, against 1.18
+    // (3V) to 1.38 (8V) for Method 1.
+    for (int f = 3; f <= 8; ++f) {
+        auto spread = [f](Subdivision how) {
+            const Polyhedron gd = buildGeodesic(f, 0, {1.0, how});
+            const auto l = edgeLengths(gd, computeAdjacency(gd));
+            return *std::max_element(l.begin(), l.end()) / *std::min_element(l.begin(), l.end());
+        };
+        INFO(f << "V");
+        CHECK(spread(Subdivision::EqualArc) < 1.18);
+        CHECK(spread(Subdivision::Flat) > 1.18 - 1e-3);
+        CHECK(spread(Subdivision::EqualArc) < spread(Subdivision::Flat));
+    }
+    // GP follows its GD: the same method, and the dual of the equal-arc GD.
+    const Polyhedron gp = buildGoldberg(3, 1, {1.0, DualMode::Planar, Subdivision::EqualArc});
+    CHECK(gp.method == Subdivision::EqualArc);
+    checkInvariants(gp);
 }
 
 TEST_CASE("GD(n,m) is the mirror image of GD(m,n), and Class III is chiral") {

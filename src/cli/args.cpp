@@ -24,14 +24,28 @@ PolyhedronKind parseKind(const std::string& text) {
                 "the kind must be gd (geodesic) or gp (Goldberg): got '" + text + "'");
 }
 
+// One of two words for an option: the first's value, or the second's, or an error.
+template <class T>
+T parseEither(const std::string& text, const char* option, std::pair<const char*, T> a,
+              std::pair<const char*, T> b) {
+    if (text == a.first) {
+        return a.second;
+    }
+    if (text == b.first) {
+        return b.second;
+    }
+    throw Error(ErrorCode::InvalidInput, std::string(option) + " must be " + a.first + " or " +
+                                             b.first + ": got '" + text + "'");
+}
+
 DualMode parseDual(const std::string& text) {
-    if (text == "planar") {
-        return DualMode::Planar;
-    }
-    if (text == "centroid") {
-        return DualMode::Centroid;
-    }
-    throw Error(ErrorCode::InvalidInput, "--dual must be planar or centroid: got '" + text + "'");
+    return parseEither(text, "--dual", std::pair{"planar", DualMode::Planar},
+                       std::pair{"centroid", DualMode::Centroid});
+}
+
+Subdivision parseMethod(const std::string& text) {
+    return parseEither(text, "--method", std::pair{"flat", Subdivision::Flat},
+                       std::pair{"equal-arc", Subdivision::EqualArc});
 }
 
 Up parseUp(const std::string& text) {
@@ -197,6 +211,12 @@ void PolyhedronArgs::addTo(CLI::App* cmd, bool required) {
                     "(vertices on the sphere)")
         ->option_text("planar|centroid")
         ->capture_default_str();
+    cmd->add_option("--method", method,
+                    "how each icosahedron face is divided: flat (the lattice laid on the face, "
+                    "then projected; Method 1) or equal-arc (each edge in equal angles, the "
+                    "points inside where great circles cross; Method 2)")
+        ->option_text("flat|equal-arc")
+        ->capture_default_str();
 }
 
 std::optional<Unit> PolyhedronArgs::radiusUnit() const {
@@ -208,11 +228,12 @@ Polyhedron PolyhedronArgs::build(Unit units) const {
     const std::int64_t mi = parseIndex("m", m), ni = parseIndex("n", n);
     checkIndices(mi, ni);
     const DualMode d = parseDual(dual);
+    const Subdivision how = parseMethod(method);
     const double r = parseLength(radius, units, "--radius", ranges::kRadius);
     if (k == PolyhedronKind::Geodesic) {
-        return buildGeodesic(static_cast<int>(mi), static_cast<int>(ni), {r});
+        return buildGeodesic(static_cast<int>(mi), static_cast<int>(ni), {r, how});
     }
-    return buildGoldberg(static_cast<int>(mi), static_cast<int>(ni), {r, d});
+    return buildGoldberg(static_cast<int>(mi), static_cast<int>(ni), {r, d, how});
 }
 
 void DomeArgs::addTo(CLI::App* cmd) {

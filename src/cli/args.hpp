@@ -53,6 +53,7 @@ struct PolyhedronArgs {
     std::string kind, m, n;
     std::string radius = "1";
     std::string dual = "planar";
+    std::string method = "flat";
 
     void addTo(CLI::App* cmd, bool required = true);
     /// The unit the radius was typed in, if any ("2.5m" -> m).

@@ -260,8 +260,7 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
     const CutListView view{dome, cl, units};
     const Net net = unfoldNet(dome, netOptions);
     std::vector<SvgFile> svgs = netSvg(view, net, netOptions);
-    const std::string name =
-        fmt::format("{}({},{})", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n);
+    const std::string name = polyhedronName(p);
     std::vector<std::string> sheets;
     std::string list;
     for (const SvgFile& f : svgs) {
@@ -527,11 +526,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
         }
     }
     if (!netSheets.empty()) {
-        files.push_back(
-            {"net.pdf",
-             pdfFromSvgs(netSheets,
-                         fmt::format("{}({},{}) net",
-                                     p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n))});
+        files.push_back({"net.pdf", pdfFromSvgs(netSheets, polyhedronName(p) + " net")});
     }
     for (SvgFile& f : svgs) {
         files.push_back({f.name.substr(0, f.name.size() - 4) + ".dxf", dxfFromSvg(f.text)});
@@ -606,6 +601,7 @@ struct ManifestOption {
 constexpr ManifestOption kManifestOptions[] = {
     {"--radius", ValueShape::Length},
     {"--dual", ValueShape::Word},
+    {"--method", ValueShape::Word},
     {"--units", ValueShape::Word},
     {"--up", ValueShape::Word},
     {"--cut", ValueShape::Fraction},

@@ -114,10 +114,9 @@ void runOffsetFit(const FitArgs& a) {
     for (const AffineStrut& s : struts) {
         pieces += s.count;
     }
-    fmt::print("{}({},{}) radius {}: {} struts of {} types from {} stock, kerf {}; hub offset {} "
+    fmt::print("{} radius {}: {} struts of {} types from {} stock, kerf {}; hub offset {} "
                "to {}\n",
-               p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n,
-               humanLengthWithUnit(p.radius, units), pieces, struts.size(),
+               polyhedronName(p), humanLengthWithUnit(p.radius, units), pieces, struts.size(),
                humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
                humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units));
     fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "hub offset", "sticks", "waste", "waste%");
@@ -180,10 +179,10 @@ void runFit(const FitArgs& a) {
     for (const AffineStrut& s : struts) {
         pieces += s.count;
     }
-    fmt::print("{}({},{}): {} struts of {} types from {} stock, kerf {}; radius {} to {}\n",
-               p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n, pieces, struts.size(),
-               humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
-               humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units));
+    fmt::print("{}: {} struts of {} types from {} stock, kerf {}; radius {} to {}\n",
+               polyhedronName(p), pieces, struts.size(), humanLengthWithUnit(stock, units),
+               humanLengthWithUnit(kerf, units), humanLengthWithUnit(lo, units),
+               humanLengthWithUnit(hi, units));
     fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "radius", "sticks", "waste", "waste%");
     for (const RadiusFit& f : fits) {
         const double total = stock * static_cast<double>(f.plan.pieces.size());

@@ -20,8 +20,7 @@ struct InfoArgs {
 
 void printSummary(const Polyhedron& p) {
     const Adjacency adj = computeAdjacency(p);
-    const char* kind = p.kind == PolyhedronKind::Geodesic ? "GD" : "GP";
-    fmt::print("{}({},{})  class {}  T = {}\n", kind, p.m, p.n, polyhedronClass(p.m, p.n),
+    fmt::print("{}  class {}  T = {}\n", polyhedronName(p), polyhedronClass(p.m, p.n),
                p.triangulationNumber());
     std::map<std::size_t, std::size_t> valences, sides;
     for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
@@ -49,6 +48,24 @@ void printSummary(const Polyhedron& p) {
                "longest/shortest {:.6f}\n",
                p.radius, classes.size(), classes.front().value, classes.back().value,
                classes.back().value / classes.front().value);
+    // Both subdivisions side by side (issue 27), so a maker can choose: the other one is
+    // built too, up to T = 250,000.
+    auto spreadOf = [](const Polyhedron& q) {
+        const auto c = lengthClasses(edgeLengths(q, computeAdjacency(q)), 1e-9 * q.radius);
+        return fmt::format("{} lengths, longest/shortest {:.4f}", c.size(),
+                           c.back().value / c.front().value);
+    };
+    constexpr std::int64_t kMostCompared = 250'000;
+    const bool flat = p.method == Subdivision::Flat;
+    std::string other = "not built above T = 250,000";
+    if (p.triangulationNumber() <= kMostCompared) {
+        const Subdivision how = flat ? Subdivision::EqualArc : Subdivision::Flat;
+        other = spreadOf(p.kind == PolyhedronKind::Geodesic
+                             ? buildGeodesic(p.m, p.n, {p.radius, how})
+                             : buildGoldberg(p.m, p.n, {p.radius, p.dual, how}));
+    }
+    fmt::print("method    {} (--method): {}; {}: {}\n", flat ? "flat" : "equal-arc", spreadOf(p),
+               flat ? "equal-arc" : "flat", other);
     if (p.kind == PolyhedronKind::Goldberg) {
         fmt::print("faces {} ({} dual): largest corner distance from a face's plane {:.3g}\n",
                    p.dual == DualMode::Planar ? "planar" : "not planar",

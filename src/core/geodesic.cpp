@@ -94,8 +94,47 @@ Vec3 mapToFace(const PrimaryTriangle& t, IsoVec p, Vec3 o1, Vec3 a1, Vec3 b1) {
     return o1 + (alpha * (a1 - o1) + beta * (b1 - o1)) / tn;
 }
 
+// The point at fraction k / n of the great-circle arc from unit p to unit q (not opposite).
+Vec3 alongArc(Vec3 p, Vec3 q, std::int64_t k, std::int64_t n) {
+    const double w = std::atan2(norm(cross(p, q)), dot(p, q));
+    const double t = static_cast<double>(k) / static_cast<double>(n);
+    return (std::sin((1 - t) * w) * p + std::sin(t * w) * q) / std::sin(w);
+}
+
+// Equal-arc (issue 27): the point of face (o, a, b) (unit corners) with integer weights
+// wo + wa + wb = n, all > 0. Through it run three great circles, each joining the points
+// of two edges at the same weight of one corner; the pairwise crossings on this face's
+// side, normalised and summed, give it. In Class I these are the classic Method 2's lines.
+Vec3 equalArcPoint(Vec3 o, Vec3 a, Vec3 b, std::int64_t wo, std::int64_t wa, std::int64_t wb,
+                   std::int64_t n) {
+    // The circle of weight w at corner c, between its edges to d and e: its normal.
+    auto circle = [n](Vec3 c, Vec3 d, Vec3 e, std::int64_t w) {
+        return cross(alongArc(c, d, n - w, n), alongArc(c, e, n - w, n));
+    };
+    const Vec3 lines[3] = {circle(o, a, b, wo), circle(a, b, o, wa), circle(b, o, a, wb)};
+    const Vec3 centre = o + a + b;
+    Vec3 sum{};
+    for (int k = 0; k < 3; ++k) {
+        Vec3 x = normalized(cross(lines[k], lines[(k + 1) % 3]));
+        sum = sum + (dot(x, centre) < 0 ? -1.0 : 1.0) * x;
+    }
+    return normalized(sum);
+}
+
+// Lattice point x i + y j of face (O1, A1, B1), equal-arc: its weights at A1 and B1 are
+// mapToFace's alpha and beta, over T; all are multiples of the HCF g, so over T / g.
+Vec3 equalArcAt(const PrimaryTriangle& t, IsoVec p, Vec3 o1, Vec3 a1, Vec3 b1) {
+    const std::int64_t m = t.m(), n = t.n(), g = t.hcf();
+    const std::int64_t alpha = (m + n) * p.x + n * p.y, beta = m * p.y - n * p.x;
+    const std::int64_t tn = t.triangulationNumber();
+    return equalArcPoint(normalized(o1), normalized(a1), normalized(b1), (tn - alpha - beta) / g,
+                         alpha / g, beta / g, tn / g);
+}
+
 std::vector<Vec3> placeVertices(const PrimaryTriangle& t, const IcosahedronNet& net,
-                                const VertexNumbering& numbering, double radius) {
+                                const VertexNumbering& numbering, double radius,
+                                Subdivision method) {
+    const bool arcs = method == Subdivision::EqualArc;
     std::vector<Vec3> out(static_cast<std::size_t>(numbering.total()));
     for (int v = 0; v < IcosahedronNet::kVertices; ++v) {
         out[static_cast<std::size_t>(v)] = onSphere(net.position(v), radius);
@@ -104,8 +143,10 @@ std::vector<Vec3> placeVertices(const PrimaryTriangle& t, const IcosahedronNet& 
     for (int e = 0; e < IcosahedronNet::kEdges; ++e) {
         const auto [u, v] = net.edgeVertices(e);
         for (std::int64_t k = 1; k < g; ++k) {
-            const Vec3 p = (static_cast<double>(g - k) * net.position(u) +
-                            static_cast<double>(k) * net.position(v)) /
+            const Vec3 p =
+                arcs ? alongArc(normalized(net.position(u)), normalized(net.position(v)), k, g)
+                     : (static_cast<double>(g - k) * net.position(u) +
+                        static_cast<double>(k) * net.position(v)) /
                            static_cast<double>(g);
             out[static_cast<std::size_t>(numbering.edgeBase() + e * (g - 1) + k - 1)] =
                 onSphere(p, radius);
@@ -120,7 +161,9 @@ std::vector<Vec3> placeVertices(const PrimaryTriangle& t, const IcosahedronNet& 
             for (std::int64_t x = row.lo; x <= row.hi; ++x) {
                 const Site s = t.classify({x, y});
                 if (s.kind == Site::Kind::Interior) {
-                    out[numbering.id(f, s)] = onSphere(mapToFace(t, {x, y}, o1, a1, b1), radius);
+                    out[numbering.id(f, s)] = onSphere(arcs ? equalArcAt(t, {x, y}, o1, a1, b1)
+                                                            : mapToFace(t, {x, y}, o1, a1, b1),
+                                                       radius);
                 }
             }
         }
@@ -218,7 +261,8 @@ Polyhedron buildGeodesic(int m, int n, const GeodesicOptions& options) {
     p.m = m;
     p.n = n;
     p.radius = options.radius;
-    p.positions = placeVertices(t, net, numbering, options.radius);
+    p.method = options.method;
+    p.positions = placeVertices(t, net, numbering, options.radius, options.method);
     const auto faces = static_cast<std::size_t>(20 * t.triangulationNumber());
     p.faceVertices.reserve(3 * faces);
     collectFacets(t, net, numbering, p.faceVertices);
@@ -237,6 +281,7 @@ Polyhedron goldbergFromGeodesic(const Polyhedron& gd, const Adjacency& adj, Dual
     gp.n = gd.n;
     gp.radius = gd.radius;
     gp.dual = dual;
+    gp.method = gd.method;
     gp.positions.resize(gd.faceCount());
     const double r = gd.radius;
     for (std::size_t f = 0; f < gd.faceCount(); ++f) {
@@ -257,7 +302,7 @@ Polyhedron goldbergFromGeodesic(const Polyhedron& gd, const Adjacency& adj, Dual
 }
 
 Polyhedron buildGoldberg(int m, int n, const GoldbergOptions& options) {
-    const Polyhedron gd = buildGeodesic(m, n, {options.radius});
+    const Polyhedron gd = buildGeodesic(m, n, {options.radius, options.method});
     return goldbergFromGeodesic(gd, computeAdjacency(gd), options.dual);
 }
 

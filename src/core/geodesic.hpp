@@ -17,6 +17,7 @@ void checkIndices(std::int64_t m, std::int64_t n);
 
 struct GeodesicOptions {
     double radius = 1.0; // every vertex lies on the sphere of this radius; finite, > 0
+    Subdivision method = Subdivision::Flat;
 };
 
 /// GD(m,n) for any m, n >= 0 not both 0. GD(n,m) is the mirror image of GD(m,n). Vertex B
@@ -30,6 +31,7 @@ struct GoldbergOptions {
     /// on it. Finite, > 0.
     double radius = 1.0;
     DualMode dual = DualMode::Planar;
+    Subdivision method = Subdivision::Flat; // of the GD it is the dual of
 };
 
 /// GP(m,n), the dual of GD(m,n): face v is GD vertex v, vertex f is GD face f.

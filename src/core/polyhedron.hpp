@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace geodome {
@@ -16,6 +17,17 @@ namespace geodome {
 enum class PolyhedronKind : std::uint8_t {
     Geodesic, // GD(m,n): triangles, vertices on the sphere
     Goldberg, // GP(m,n): 12 pentagons and 10(T-1) hexagons, the dual of GD(m,n)
+};
+
+/// How each icosahedron face is divided (issue 27).
+enum class Subdivision : std::uint8_t {
+    /// Method 1: the lattice laid flat on the face, then projected radially (Antiprism
+    /// `geodesic -M p` then `off_util -S`).
+    Flat,
+    /// Method 2: each face edge in equal angles at the centre, each point inside the
+    /// normalised sum of the three pairwise crossings of the great circles through its
+    /// matching edge points (Antiprism `geodesic -M s`).
+    EqualArc,
 };
 
 /// How GP(m,n) is made from GD(m,n).
@@ -32,6 +44,7 @@ struct Polyhedron {
     /// every face touches the sphere of this radius, so its corners stand outside it.
     double radius = 1.0;
     DualMode dual = DualMode::Planar; // GP only
+    Subdivision method = Subdivision::Flat;
 
     std::vector<Vec3> positions; // length vertexCount()
     /// Face f's corners are faceVertices[faceStart[f] .. faceStart[f + 1]), 0-based vertex
@@ -52,6 +65,13 @@ struct Polyhedron {
         return std::int64_t{m} * m + std::int64_t{m} * n + std::int64_t{n} * n;
     }
 };
+
+/// "GD(3,0)", or "GD(3,0) equal-arc": what every output calls the polyhedron.
+inline std::string polyhedronName(const Polyhedron& p) {
+    return std::string(p.kind == PolyhedronKind::Geodesic ? "GD(" : "GP(") + std::to_string(p.m) +
+           "," + std::to_string(p.n) + ")" +
+           (p.method == Subdivision::EqualArc ? " equal-arc" : "");
+}
 
 /// "I" (m or n is 0), "II" (m = n) or "III".
 inline const char* polyhedronClass(int m, int n) {

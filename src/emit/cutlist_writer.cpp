@@ -34,7 +34,7 @@ Json points(const std::vector<std::array<double, 2>>& pts) {
 }
 
 std::string kindText(const Polyhedron& p) {
-    return fmt::format("{}({},{})", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n);
+    return polyhedronName(p);
 }
 
 std::string dihedralText(const StrutType& s) {
@@ -148,6 +148,9 @@ Json cutListJson(const CutListView& v) {
                        {"dual", p.kind == PolyhedronKind::Goldberg
                                     ? Json(p.dual == DualMode::Planar ? "planar" : "centroid")
                                     : Json(nullptr)}};
+    if (p.method == Subdivision::EqualArc) { // flat, the default, leaves the key out
+        j["polyhedron"]["method"] = "equal-arc";
+    }
     j["radius"] = p.radius;
     j["units"] = std::string(unitName(v.units));
     j["up"] = upName(v.dome.up);

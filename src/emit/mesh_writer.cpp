@@ -68,8 +68,7 @@ void writeOff(ChunkedWriter& w, const Polyhedron& p, std::size_t edges) {
 }
 
 void writeObj(ChunkedWriter& w, const Polyhedron& p) {
-    w << "# geodome " << kindName(p) << "(" << std::uint64_t(p.m) << "," << std::uint64_t(p.n)
-      << ")\n";
+    w << "# geodome " << polyhedronName(p) << "\n";
     for (const Vec3& v : p.positions) {
         w << "v " << v.x << " " << v.y << " " << v.z << "\n";
     }
@@ -89,6 +88,9 @@ void writeJson(ChunkedWriter& w, const Polyhedron& p,
       << ",\"n\":" << std::uint64_t(p.n) << ",\"radius\":" << p.radius;
     if (p.kind == PolyhedronKind::Goldberg) {
         w << ",\"dual\":\"" << (p.dual == DualMode::Planar ? "planar" : "centroid") << "\"";
+    }
+    if (p.method == Subdivision::EqualArc) {
+        w << ",\"method\":\"equal-arc\"";
     }
     w << ",\"vertices\":[";
     for (std::size_t i = 0; i < p.vertexCount(); ++i) {

@@ -195,8 +195,7 @@ std::string reportHtml(const ReportView& r) {
     const std::string u(unitName(v.units));
     auto len = [&](double x) { return humanLength(x, v.units); };
     auto lenU = [&](double x) { return humanLengthWithUnit(x, v.units); };
-    const std::string kind = p.kind == PolyhedronKind::Geodesic ? "GD" : "GP";
-    const std::string title = fmt::format("{}({},{}) {}, radius {}", kind, p.m, p.n,
+    const std::string title = fmt::format("{} {}, radius {}", polyhedronName(p),
                                           d.cut ? "dome" : "sphere", lenU(p.radius));
 
     // The dome in one paragraph.
@@ -211,9 +210,9 @@ std::string reportHtml(const ReportView& r) {
     }
     floorRadius = d.groundHubs.empty() ? 0 : floorRadius / static_cast<double>(d.groundHubs.size());
     std::string summary = fmt::format(
-        "A {} polyhedron {}({},{}), class {}, T = {}, radius {}, {}: {} struts of {} types, {} "
+        "A {} polyhedron {}, class {}, T = {}, radius {}, {}: {} struts of {} types, {} "
         "hubs of {} types, {} panels of {} types. Height {}",
-        p.kind == PolyhedronKind::Geodesic ? "geodesic" : "Goldberg", kind, p.m, p.n,
+        p.kind == PolyhedronKind::Geodesic ? "geodesic" : "Goldberg", polyhedronName(p),
         polyhedronClass(p.m, p.n), p.triangulationNumber(), lenU(p.radius),
         d.cut ? fmt::format("{:.4f} of the sphere's height kept", d.cut->kept) : "the whole sphere",
         d.struts.size(), cl.struts.size(), d.hubs.size(), cl.hubs.size(), d.panels.size(),

@@ -23,8 +23,7 @@ std::string number(double x) {
 
 std::string domeName(const Dome& d) {
     const Polyhedron& p = d.sphere;
-    std::string s =
-        fmt::format("{}({},{})", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m, p.n);
+    std::string s = polyhedronName(p);
     if (d.cut) {
         s += fmt::format(", {:.4f} of the height", d.cut->kept);
     }

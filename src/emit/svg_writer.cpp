@@ -114,8 +114,7 @@ struct Legend {
 
 std::string domeTitle(const CutListView& v) {
     const Polyhedron& p = v.dome.sphere;
-    return fmt::format("{}({},{}) radius {}", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP", p.m,
-                       p.n, humanLengthWithUnit(p.radius, v.units));
+    return fmt::format("{} radius {}", polyhedronName(p), humanLengthWithUnit(p.radius, v.units));
 }
 
 } // namespace
