@@ -110,15 +110,14 @@ class Unfolder {
         g_.reserved.resize(p_.faceCount(), 0);
     }
 
-    // Every kept face into a piece: first as bands (strips with teeth on a triangle dome,
+    // Every kept face into a piece: first as bands (strips with teeth from a triangle,
     // else combs), then what is left joins a piece beside it, then the rest grow pieces
     // breadth-first.
     void growAll() {
         std::size_t remaining = d_.panels.size();
-        const bool strips = allTriangles();
         for (std::int64_t seed = bandSeed(); seed >= 0; seed = bandSeed()) {
             const auto f = static_cast<std::uint32_t>(seed);
-            remaining -= strips ? startStrip(f) : startComb(f);
+            remaining -= p_.face(f).size() == 3 ? startStrip(f) : startComb(f);
         }
         remaining -= mergeLeftovers();
         firstPass_ = false;
@@ -184,10 +183,6 @@ class Unfolder {
         return net_.pieces[static_cast<std::size_t>(pieceOf_[f])].faces[indexOf_[f]].outline;
     }
 
-    bool allTriangles() const {
-        return std::all_of(d_.panels.begin(), d_.panels.end(),
-                           [&](std::uint32_t f) { return p_.face(f).size() == 3; });
-    }
     std::size_t sideOf(std::uint32_t f, std::uint32_t e) const {
         const std::size_t k = p_.face(f).size();
         for (std::size_t side = 0; side < k; ++side) {
@@ -340,9 +335,14 @@ class Unfolder {
         const std::array<BandEnd, 2> ends{BandEnd{seed, edgeAt(seed, (row + 1) % 3), apex},
                                           BandEnd{seed, edgeAt(seed, (row + 2) % 3), apex}};
         return growBand(pi, seed, ends, [&](const BandEnd& end, std::uint32_t g) {
-            // Out of g: the edge at the other end of the edge in from its pivot.
+            // Out of g: the edge at the other end of the edge in from its pivot. A strip
+            // ends at a face that is not a triangle (a riser's bay): its way out is its way
+            // in, to a face already placed.
             const auto ev = adj_.edgeVertices[end.exit];
             const std::uint32_t q = ev[0] == end.pivot ? ev[1] : ev[0];
+            if (p_.face(g).size() != 3) {
+                return BandEnd{g, end.exit, q};
+            }
             for (std::size_t side = 0; side < 3; ++side) {
                 const std::uint32_t e = edgeAt(g, side);
                 const auto v = adj_.edgeVertices[e];
