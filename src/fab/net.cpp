@@ -160,7 +160,6 @@ class Unfolder {
         }
         return best;
     }
-    const Growth& growth() const { return g_; }
 
     Net finish() {
         numberCuts();
@@ -199,11 +198,14 @@ class Unfolder {
         }
         return z / static_cast<double>(p_.face(f).size());
     }
+    bool unplacedAcross(std::uint32_t f, std::size_t side) const {
+        const std::int64_t g = across(f, edgeAt(f, side));
+        return g >= 0 && pieceOf_[static_cast<std::size_t>(g)] < 0;
+    }
     std::size_t unplacedNeighbours(std::uint32_t f) const {
         std::size_t n = 0;
         for (std::size_t side = 0; side < p_.face(f).size(); ++side) {
-            const std::int64_t g = across(f, edgeAt(f, side));
-            n += g >= 0 && pieceOf_[static_cast<std::size_t>(g)] < 0;
+            n += unplacedAcross(f, side);
         }
         return n;
     }
@@ -223,10 +225,6 @@ class Unfolder {
             }
         }
         return best;
-    }
-    bool unplacedAcross(std::uint32_t f, std::size_t side) const {
-        const std::int64_t g = across(f, edgeAt(f, side));
-        return g >= 0 && pieceOf_[static_cast<std::size_t>(g)] < 0;
     }
     // The highest face that may start a band. A face that may not never may again (its
     // neighbours only fill up), so the search goes on from where it last stopped.
