@@ -63,7 +63,7 @@ endif()
 add_library(geodome_core
   src/core/adjacency.cpp
   src/core/geodesic.cpp
-  src/core/icosahedron_net.cpp
+  src/core/base_net.cpp
   src/core/measure.cpp
   src/core/primary_triangle.cpp)
 add_library(geodome::core ALIAS geodome_core)

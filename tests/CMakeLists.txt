@@ -22,7 +22,7 @@ if(GEODOME_SANITIZE)
 endif()
 
 geodome_test(test_isometric test_isometric.cpp)
-geodome_test(test_icosahedron_net test_icosahedron_net.cpp)
+geodome_test(test_base_net test_base_net.cpp)
 geodome_test(test_polyhedra test_polyhedra.cpp)
 geodome_test(test_mesh_writer test_mesh_writer.cpp)
 geodome_test(test_cli test_cli.cpp)

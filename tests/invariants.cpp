@@ -12,7 +12,9 @@ namespace geodome::test {
 std::string name(const Polyhedron& p) {
     return std::string(p.kind == PolyhedronKind::Geodesic ? "GD(" : "GP(") + std::to_string(p.m) +
            "," + std::to_string(p.n) + ")" +
-           (p.kind == PolyhedronKind::Goldberg && p.dual == DualMode::Centroid ? " centroid" : "");
+           (p.kind == PolyhedronKind::Goldberg && p.dual == DualMode::Centroid ? " centroid" : "") +
+           (p.base != Base::Icosahedron ? std::string(" on the ") + baseName(p.base) : "") +
+           (p.method == Subdivision::EqualArc ? " equal-arc" : "");
 }
 
 std::vector<double> sortedEdgeLengths(const Polyhedron& p) {
@@ -36,8 +38,13 @@ void checkInvariants(const Polyhedron& p) {
     const bool gd = p.kind == PolyhedronKind::Geodesic;
     const auto V = static_cast<std::int64_t>(p.vertexCount());
     const auto F = static_cast<std::int64_t>(p.faceCount());
-    CHECK(V == (gd ? 10 * t + 2 : 20 * t));
-    CHECK(F == (gd ? 20 * t : 10 * t + 2));
+    // The base's faces, vertices and how many faces meet at each vertex: the
+    // icosahedron 20, 12, 5; the octahedron 8, 6, 4; the tetrahedron 4, 4, 3. GD(m,n) has
+    // faces * T triangles, faces/2 * T + 2 vertices and 3 faces/2 * T edges.
+    const std::int64_t bf = p.base == Base::Octahedron ? 8 : p.base == Base::Tetrahedron ? 4 : 20;
+    const std::int64_t bv = bf / 2 + 2, perVertex = 3 * bf / bv;
+    CHECK(V == (gd ? bf / 2 * t + 2 : bf * t));
+    CHECK(F == (gd ? bf * t : bf / 2 * t + 2));
     REQUIRE(p.faceStart.front() == 0);
     REQUIRE(p.faceStart.back() == p.faceVertices.size());
 
@@ -67,7 +74,7 @@ void checkInvariants(const Polyhedron& p) {
     }
     CHECK(paired);
     const auto E = static_cast<std::int64_t>(directed.size() / 2);
-    CHECK(E == 30 * t);
+    CHECK(E == 3 * bf / 2 * t);
     CHECK(V - E + F == 2);
 
     std::map<int, std::int64_t> valences;
@@ -75,13 +82,13 @@ void checkInvariants(const Polyhedron& p) {
         ++valences[k];
     }
     if (gd) {
-        CHECK(sides == std::map<std::size_t, std::int64_t>{{3, 20 * t}});
-        CHECK(valences[5] == 12);
-        CHECK(valences[6] == V - 12);
+        CHECK(sides == std::map<std::size_t, std::int64_t>{{3, bf * t}});
+        CHECK(valences[static_cast<int>(perVertex)] == bv);
+        CHECK(valences[6] == V - bv);
     } else {
-        std::map<std::size_t, std::int64_t> want{{5, 12}};
+        std::map<std::size_t, std::int64_t> want{{static_cast<std::size_t>(perVertex), bv}};
         if (t > 1) {
-            want[6] = 10 * (t - 1);
+            want[6] = bf / 2 * (t - 1);
         }
         CHECK(sides == want);
         CHECK(valences[3] == V);
@@ -122,7 +129,12 @@ void checkInvariants(const Polyhedron& p) {
             }
         }
     }
-    CHECK(convex);
+    // A tetrahedral geodesic from 4V on dimples inward at a few edges, and GP(1,1) on it has
+    // coincident vertices (two GD(1,1) faces are coplanar); Antiprism's own have the same
+    // lengths. The fabrication layer refuses them (test_fab); the other bases are convex.
+    if (p.base != Base::Tetrahedron) {
+        CHECK(convex);
+    }
 
     if (gd || p.dual == DualMode::Centroid) {
         double worst = 0;

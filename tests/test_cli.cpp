@@ -827,6 +827,21 @@ TEST_CASE("a render fills the bill's filament line, and leaves an edited bill al
     CHECK(r.out.find("that were changed or not geodome's") == std::string::npos);
 }
 
+namespace {
+
+// The vertical sum of the self-weight loads (N, negative) on a 3V half dome of 3 m in steel
+// EMT, with more options.
+double selfWeightOf(const std::string& options) {
+    const Run a = runGeodome("analyze gd 3 0 --cut 1/2 --radius 3m" + options +
+                             " --section emt-1 --material steel --load self");
+    CHECK(a.code == 0);
+    const std::size_t at = a.out.find("loads sum to (0, 0, ");
+    REQUIRE(at != std::string::npos);
+    return std::stod(a.out.substr(at + 20));
+}
+
+} // namespace
+
 TEST_CASE("--method equal-arc reaches every output; flat stays the default (issue 27)") {
     // The full 3V sphere at radius 1 m: Antiprism's equal-arc struts (issue 27),
     // 0.366959 x 90, 0.404194 x 120 and 0.424063 x 60 hub to hub.
@@ -868,20 +883,169 @@ TEST_CASE("--method equal-arc reaches every output; flat stays the default (issu
     CHECK(r.out.find("method    flat (--method): 9 lengths, longest/shortest 1.3325; "
                      "equal-arc: 10 lengths, longest/shortest 1.1706") != std::string::npos);
     // The analysis takes it too: the struts, so their weight, differ from flat's.
-    auto selfWeight = [](const std::string& method) {
-        const Run a = runGeodome("analyze gd 3 0 --cut 1/2 --radius 3m --method " + method +
-                                 " --section emt-1 --material steel --load self");
-        CHECK(a.code == 0);
-        const std::size_t at = a.out.find("loads sum to (0, 0, ");
-        REQUIRE(at != std::string::npos);
-        return std::stod(a.out.substr(at + 20));
-    };
-    const double arcs = selfWeight("equal-arc"), flat = selfWeight("flat");
+    const double arcs = selfWeightOf(" --method equal-arc"), flat = selfWeightOf(" --method flat");
     CHECK(arcs < 0);
     CHECK(std::abs(arcs - flat) > 1);
     r = runGeodome("info gd 3 0 --method spherical");
     CHECK(r.code == 2);
     CHECK(r.err == "geodome: error: --method must be flat or equal-arc: got 'spherical'\n");
+}
+
+TEST_CASE("--base octahedron and tetrahedron reach every output; the icosahedron stays the "
+          "default (issue 27)") {
+    // GD(2,0) on the octahedron at radius 1 m, by hand: each octahedron edge (90 degrees)
+    // halved gives 24 struts of 2 sin(22.5 deg) = 0.765367; the 24 joining two edge
+    // midpoints of a face, (1,1,0)/sqrt 2 to (1,0,1)/sqrt 2, are 1 long.
+    const fs::path out = scratch() / "octahedron";
+    Run r = runGeodome("build gd 2 0 --base octahedron --radius 1m --strut-diameter 20mm "
+                       "--sheet 2440x1220mm -o " +
+                       out.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const nlohmann::json cl = nlohmann::json::parse(slurp(out / "cutlist.json"));
+    CHECK(cl["polyhedron"]["base"] == "octahedron");
+    std::map<long, int> byLength; // micrometres
+    for (const auto& s : cl["struts"]) {
+        byLength[std::lround(s["length"].get<double>() * 1e6)] += s["count"].get<int>();
+    }
+    CHECK(byLength ==
+          std::map<long, int>{{std::lround(2e6 * std::sin(3.14159265358979323846 / 8)), 24},
+                              {1000000, 24}});
+    // 6 hubs of 4 struts (the octahedron's vertices) and 12 of 6.
+    std::map<int, int> valences;
+    for (const auto& h : cl["hubs"]) {
+        valences[h["valence"].get<int>()] += h["count"].get<int>();
+    }
+    CHECK(valences == std::map<int, int>{{4, 6}, {6, 12}});
+    CHECK(slurp(out / "index.html").find("GD(2,0) octahedral sphere") != std::string::npos);
+    CHECK(slurp(out / "dome_data.scad").find("GD(2,0) octahedral") != std::string::npos);
+    CHECK(nlohmann::json::parse(slurp(out / "geodome.json"))["options"]["base"] == "octahedron");
+    // The octahedron's level equator: a half dome stands on 4 f hubs at one height.
+    r = runGeodome("cutlist gd 4 0 --base octahedron --cut 1/2 --radius 2m");
+    REQUIRE(r.code == 0);
+    const nlohmann::json half = nlohmann::json::parse(r.out);
+    CHECK(half["cut"]["baseHubs"] == 16);
+    CHECK(std::abs(half["cut"]["baseSpread"].get<double>()) < 1e-12);
+    CHECK(half["cut"]["kept"] == 0.5);
+    r = runGeodome("export gp 2 1 --base octahedron --format json");
+    CHECK(r.out.find("\"base\":\"octahedron\"") != std::string::npos);
+    r = runGeodome("export gd 3 0 --format json");
+    CHECK(r.out.find("\"base\"") == std::string::npos);
+    // info names the faces: an octahedral GP has 6 squares among its hexagons.
+    r = runGeodome("info gp 2 1 --base octahedron --strut-diameter 2mm");
+    CHECK(r.out.find("GP(2,1) octahedral  class III  T = 7") != std::string::npos);
+    CHECK(r.out.find("faces     30 (6 quadrilaterals, 24 hexagons)") != std::string::npos);
+    // The analysis runs on it.
+    r = runGeodome("analyze gd 3 0 --base octahedron --cut 1/2 --radius 3m --section emt-1 "
+                   "--material steel --load self");
+    CHECK(r.code == 0);
+    // A tetrahedral 3V dome builds, with a 3-strut hub on top...
+    r = runGeodome("cutlist gd 3 0 --base tetrahedron --cut 1/2 --radius 2m");
+    REQUIRE(r.code == 0);
+    CHECK(nlohmann::json::parse(r.out)["hubs"][0]["valence"] == 3);
+    // ...but from 4V on it dimples inward, and nothing is built (the mesh still exports).
+    const fs::path dimpled = scratch() / "tet40";
+    fs::remove_all(dimpled);
+    r = runGeodome("build gd 4 0 --base tetrahedron --cut 1/2 --radius 2m -o " + dimpled.string());
+    CHECK(r.code == 2);
+    CHECK(r.err.find("geodome: error: GD(4,0) tetrahedral is not a convex dome: it folds inward "
+                     "at 12 struts") == 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(dimpled));
+    CHECK(runGeodome("export gd 4 0 --base tetrahedron --format off").code == 0);
+    r = runGeodome("info gd 3 0 --base cube");
+    CHECK(r.code == 2);
+    CHECK(r.err ==
+          "geodome: error: --base must be icosahedron, octahedron or tetrahedron: got 'cube'\n");
+}
+
+TEST_CASE("--stretch c/a: every hub on the spheroid, cuts by its height, new types in every "
+          "output (issue 27)") {
+    // By hand: the octahedron (radius 1 m) stretched 1.25 keeps its 4 equator struts, sqrt 2,
+    // and its 8 others run from (0, 0, 1.25) to (1, 0, 0): sqrt(1 + 1.25^2).
+    Run r = runGeodome("cutlist gd 1 0 --base octahedron --radius 1m --stretch 1.25");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    nlohmann::json cl = nlohmann::json::parse(r.out);
+    CHECK(cl["polyhedron"]["stretch"] == 1.25);
+    std::map<long, int> byLength; // micrometres
+    for (const auto& s : cl["struts"]) {
+        byLength[std::lround(s["length"].get<double>() * 1e6)] += s["count"].get<int>();
+    }
+    CHECK(byLength == std::map<long, int>{{std::lround(std::sqrt(2.0) * 1e6), 4},
+                                          {std::lround(std::sqrt(1 + 1.25 * 1.25) * 1e6), 8}});
+    // Every vertex on x^2/a^2 + y^2/a^2 + z^2/c^2 = 1, a flat base's hubs too (moved along
+    // the spheroid's meridians), all at one height.
+    for (const char* dome : {"gd 3 0 --cut 5/8 --radius 2m --stretch 0.8 --flat-base",
+                             "gd 2 1 --cut 1/2 --radius 2m --stretch 5/4"}) {
+        INFO(dome);
+        r = runGeodome(std::string("export ") + dome + " --format json");
+        REQUIRE(r.code == 0);
+        const nlohmann::json mesh = nlohmann::json::parse(r.out);
+        const double a = 2, c = 2 * mesh["stretch"].get<double>();
+        double worst = 0, lowest = INFINITY;
+        for (const auto& v : mesh["vertices"]) {
+            const double x = v[0], y = v[1], z = v[2];
+            worst = std::max(worst, std::abs((x * x + y * y) / (a * a) + z * z / (c * c) - 1));
+            lowest = std::min(lowest, z);
+        }
+        CHECK(worst < 1e-12);
+        // The cut keeps its fraction of the spheroid's height, 2c.
+        r = runGeodome(std::string("cutlist ") + dome);
+        REQUIRE(r.code == 0);
+        cl = nlohmann::json::parse(r.out);
+        CHECK(cl["cut"]["kept"].get<double>() == doctest::Approx((c - lowest) / (2 * c)));
+        CHECK(std::abs(cl["cut"]["kept"].get<double>() - cl["cut"]["requested"].get<double>()) <
+              1.0 / 16);
+    }
+    // The symmetry is only about the axis now: the 3V 5/8 dome's 6 strut, 8 hub and 6 panel
+    // types become 18, 13 and 21, and the report, the SCAD project and the SVGs say so.
+    const fs::path out = scratch() / "stretched";
+    r = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --stretch 1.25 --sheet 2440x1220mm -o " +
+                   out.string());
+    REQUIRE(r.code == 0);
+    cl = nlohmann::json::parse(slurp(out / "cutlist.json"));
+    CHECK(cl["struts"].size() == 18);
+    CHECK(cl["hubs"].size() == 13);
+    CHECK(cl["panels"].size() == 21);
+    CHECK(slurp(out / "index.html").find("GD(3,0) stretched 1.25 dome") != std::string::npos);
+    CHECK(slurp(out / "dome_data.scad").find("GD(3,0) stretched 1.25") != std::string::npos);
+    CHECK(slurp(out / "schematic.svg").find("GD(3,0) stretched 1.25") != std::string::npos);
+    r = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 2m");
+    CHECK(nlohmann::json::parse(r.out)["struts"].size() == 6);
+    // A GD's panels stay flat; a planar GP's no longer are, and the cut list says by how much.
+    auto flattest = [](const std::string& dome) {
+        const Run c = runGeodome("cutlist " + dome);
+        REQUIRE(c.code == 0);
+        const nlohmann::json list = nlohmann::json::parse(c.out);
+        double worst = 0;
+        for (const auto& p : list["panels"]) {
+            worst = std::max(worst, p["flatness"].get<double>());
+        }
+        return worst;
+    };
+    CHECK(flattest("gp 3 0 --radius 1m --cut 1/2") < 1e-9);
+    CHECK(flattest("gp 3 0 --radius 1m --cut 1/2 --stretch 1.25") > 1e-3);
+    // The analysis carries it: a taller dome's struts are longer, so it weighs more.
+    CHECK(selfWeightOf(" --stretch 1.25") < selfWeightOf("") - 1);
+    // A door on a stretched dome rises along the spheroid's meridian (this one allows 868 mm).
+    r = runGeodome("export gd 4 0 --cut 1/2 --radius 2m --stretch 1.25 --door 0.85m --format json");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const nlohmann::json withDoor = nlohmann::json::parse(r.out);
+    double worst = 0;
+    for (const auto& v : withDoor["vertices"]) {
+        const double x = v[0], y = v[1], z = v[2];
+        worst = std::max(worst, std::abs((x * x + y * y) / 4 + z * z / 6.25 - 1));
+    }
+    CHECK(worst < 1e-9);
+    for (const std::string bad : {"0", "5", "abc"}) {
+        r = runGeodome("cutlist gd 3 0 --stretch " + bad);
+        CHECK(r.code == 2);
+        CHECK(r.err.find("geodome: error: --stretch must be a ratio of height to width in "
+                         "[0.25, 4]") == 0);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
 }
 
 TEST_CASE("geodome paper: the net alone, net.pdf to print at 100%, a short page (issue 24)") {

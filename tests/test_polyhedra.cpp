@@ -146,44 +146,47 @@ TEST_CASE("equal-arc: the 3V sphere's published struts (issue 27)") {
           doctest::Approx(0.34862).epsilon(2e-5));
 }
 
-TEST_CASE("both subdivisions match Antiprism 0.32.99 for every m + n <= 10 (issue 27)") {
-    // tests/reference/antiprism-icosahedron.txt: counts and edge length classes made by
-    // Antiprism itself (the commands are in the file's header).
-    std::ifstream in(std::string(GEODOME_SOURCE_DIR) +
-                     "/tests/reference/antiprism-icosahedron.txt");
-    REQUIRE(in.good());
-    std::size_t rows = 0;
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#') {
-            continue;
+TEST_CASE("both subdivisions on every base match Antiprism 0.32.99 for m + n <= 10 (issue 27)") {
+    // tests/reference/antiprism-BASE.txt: counts and edge length classes made by Antiprism
+    // itself (the commands are in each file's header).
+    for (const Base base : {Base::Icosahedron, Base::Octahedron, Base::Tetrahedron}) {
+        std::ifstream in(std::string(GEODOME_SOURCE_DIR) + "/tests/reference/antiprism-" +
+                         baseName(base) + ".txt");
+        REQUIRE(in.good());
+        std::size_t rows = 0;
+        for (std::string line; std::getline(in, line);) {
+            if (line.empty() || line[0] == '#') {
+                continue;
+            }
+            std::istringstream row(line);
+            std::string method;
+            int m = 0, n = 0;
+            std::size_t vertices = 0, edges = 0;
+            row >> method >> m >> n >> vertices >> edges;
+            std::vector<LengthClass> want;
+            for (std::string item; row >> item;) {
+                const std::size_t colon = item.find(':');
+                want.push_back({std::stod(item.substr(0, colon)),
+                                static_cast<std::size_t>(std::stoul(item.substr(colon + 1)))});
+            }
+            const Subdivision how = method == "s" ? Subdivision::EqualArc : Subdivision::Flat;
+            const Polyhedron gd = buildGeodesic(m, n, {1.0, how, base});
+            const Adjacency adj = computeAdjacency(gd);
+            INFO(baseName(base) << " -M " << method << " -c " << m << "," << n);
+            CHECK(gd.vertexCount() == vertices);
+            CHECK(adj.edgeVertices.size() == edges);
+            const auto got = lengthClasses(edgeLengths(gd, adj), 1e-9);
+            REQUIRE(got.size() == want.size());
+            for (std::size_t i = 0; i < got.size(); ++i) {
+                CHECK(std::abs(got[i].value - want[i].value) < 1e-7);
+                CHECK(got[i].count == want[i].count);
+            }
+            checkInvariants(gd);
+            checkInvariants(buildGoldberg(m, n, {1.0, DualMode::Planar, how, base}));
+            ++rows;
         }
-        std::istringstream row(line);
-        std::string method;
-        int m = 0, n = 0;
-        std::size_t vertices = 0, edges = 0;
-        row >> method >> m >> n >> vertices >> edges;
-        std::vector<LengthClass> want;
-        for (std::string item; row >> item;) {
-            const std::size_t colon = item.find(':');
-            want.push_back({std::stod(item.substr(0, colon)),
-                            static_cast<std::size_t>(std::stoul(item.substr(colon + 1)))});
-        }
-        const Subdivision how = method == "s" ? Subdivision::EqualArc : Subdivision::Flat;
-        const Polyhedron gd = buildGeodesic(m, n, {1.0, how});
-        const Adjacency adj = computeAdjacency(gd);
-        INFO("-M " << method << " -c " << m << "," << n);
-        CHECK(gd.vertexCount() == vertices);
-        CHECK(adj.edgeVertices.size() == edges);
-        const auto got = lengthClasses(edgeLengths(gd, adj), 1e-9);
-        REQUIRE(got.size() == want.size());
-        for (std::size_t i = 0; i < got.size(); ++i) {
-            CHECK(std::abs(got[i].value - want[i].value) < 1e-7);
-            CHECK(got[i].count == want[i].count);
-        }
-        checkInvariants(gd);
-        ++rows;
+        CHECK(rows == 2 * 35); // m >= n >= 0, 1 <= m + n <= 10, both methods
     }
-    CHECK(rows == 2 * 35); // m >= n >= 0, 1 <= m + n <= 10, both methods
 }
 
 TEST_CASE("equal-arc keeps the longest/shortest strut near 1.16 where flat grows (issue 27)") {

@@ -48,6 +48,16 @@ Subdivision parseMethod(const std::string& text) {
                        std::pair{"equal-arc", Subdivision::EqualArc});
 }
 
+Base parseBase(const std::string& text) {
+    for (const Base b : {Base::Icosahedron, Base::Octahedron, Base::Tetrahedron}) {
+        if (text == baseName(b)) {
+            return b;
+        }
+    }
+    throw Error(ErrorCode::InvalidInput,
+                "--base must be icosahedron, octahedron or tetrahedron: got '" + text + "'");
+}
+
 Up parseUp(const std::string& text) {
     if (text == "vertex") {
         return Up::Vertex;
@@ -77,14 +87,13 @@ std::int64_t parseIndex(const std::string& name, const std::string& text) {
     return v;
 }
 
-double parseFraction(const std::string& text) {
+double parseFraction(const std::string& text, const std::string& option, const std::string& shape) {
     auto number = [&](std::string_view t) {
         double v = 0;
         const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
         if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v)) {
             throw Error(ErrorCode::InvalidInput,
-                        "--cut must be a fraction of the height in (0, 1], like 5/8 or 0.6: got '" +
-                            text + "'");
+                        option + " must be " + shape + ": got '" + text + "'");
         }
         return v;
     };
@@ -94,7 +103,8 @@ double parseFraction(const std::string& text) {
     }
     const double den = number(std::string_view(text).substr(slash + 1));
     if (den == 0) {
-        throw Error(ErrorCode::InvalidInput, "--cut has a zero denominator: got '" + text + "'");
+        throw Error(ErrorCode::InvalidInput,
+                    option + " has a zero denominator: got '" + text + "'");
     }
     return number(std::string_view(text).substr(0, slash)) / den;
 }
@@ -211,8 +221,13 @@ void PolyhedronArgs::addTo(CLI::App* cmd, bool required) {
                     "(vertices on the sphere)")
         ->option_text("planar|centroid")
         ->capture_default_str();
+    cmd->add_option("--base", base,
+                    "the polyhedron whose faces are divided: icosahedron (20 faces), "
+                    "octahedron (8; a level equator, four-fold) or tetrahedron (4)")
+        ->option_text("icosahedron|octahedron|tetrahedron")
+        ->capture_default_str();
     cmd->add_option("--method", method,
-                    "how each icosahedron face is divided: flat (the lattice laid on the face, "
+                    "how each base face is divided: flat (the lattice laid on the face, "
                     "then projected; Method 1) or equal-arc (each edge in equal angles, the "
                     "points inside where great circles cross; Method 2)")
         ->option_text("flat|equal-arc")
@@ -229,22 +244,29 @@ Polyhedron PolyhedronArgs::build(Unit units) const {
     checkIndices(mi, ni);
     const DualMode d = parseDual(dual);
     const Subdivision how = parseMethod(method);
+    const Base on = parseBase(base);
     const double r = parseLength(radius, units, "--radius", ranges::kRadius);
     if (k == PolyhedronKind::Geodesic) {
-        return buildGeodesic(static_cast<int>(mi), static_cast<int>(ni), {r, how});
+        return buildGeodesic(static_cast<int>(mi), static_cast<int>(ni), {r, how, on});
     }
-    return buildGoldberg(static_cast<int>(mi), static_cast<int>(ni), {r, d, how});
+    return buildGoldberg(static_cast<int>(mi), static_cast<int>(ni), {r, d, how, on});
 }
 
 void DomeArgs::addTo(CLI::App* cmd) {
     upOption =
-        cmd->add_option("--up", up, "on top: vertex (GD: 5-valent hub; GP: pentagon), face or edge")
+        cmd->add_option(
+               "--up", up,
+               "on top: vertex (GD: a 5-valent hub, 4 or 3 on the octahedron or tetrahedron; GP: "
+               "a pentagon, square or triangle), face or edge")
             ->option_text("vertex|face|edge")
             ->capture_default_str();
     cmd->add_option("--cut", cut,
                     "keep this fraction of the sphere's height (5/8, 0.6), cut at the nearest "
                     "ring of hubs with a clean base");
     cmd->add_flag("--flat-base", flatBase, "GD: move the base hubs onto one level plane");
+    cmd->add_option("--stretch", stretch,
+                    "height over width, c/a (1.25 taller, 0.8 flatter, 5/4): every vertex moves "
+                    "along its ray onto the spheroid whose equator has the radius");
     cmd->add_option("--riser", riser,
                     "a riser wall this high under the base: a vertical strut down from each "
                     "base hub to a level ground ring (needs --cut)");
@@ -270,6 +292,10 @@ DomeOptions DomeArgs::options(Unit units) const {
         o.cut = parseFraction(cut);
     }
     o.flatBase = flatBase;
+    if (!stretch.empty()) {
+        o.stretch = parseFraction(stretch, "--stretch",
+                                  "a ratio of height to width in [0.25, 4], like 1.25, 0.8 or 5/4");
+    }
     o.units = units;
     if (!riser.empty()) {
         o.riser = parseLength(riser, units, "--riser", ranges::kWalkIn);
@@ -305,7 +331,7 @@ DomeOptions DomeArgs::options(Unit units) const {
 
 bool DomeArgs::given() const {
     return !cut.empty() || flatBase || (upOption && upOption->count() > 0) || !riser.empty() ||
-           !door.empty() || !doorClear.empty();
+           !door.empty() || !doorClear.empty() || !stretch.empty();
 }
 
 void FabricationArgs::addTo(CLI::App* cmd) {

@@ -54,6 +54,7 @@ struct PolyhedronArgs {
     std::string radius = "1";
     std::string dual = "planar";
     std::string method = "flat";
+    std::string base = "icosahedron";
 
     void addTo(CLI::App* cmd, bool required = true);
     /// The unit the radius was typed in, if any ("2.5m" -> m).
@@ -67,7 +68,8 @@ struct PolyhedronArgs {
 /// How the polyhedron stands and is cut: --up, --cut, --flat-base; the walk-in parts:
 /// --riser, --riser-bracing, --door, --door-azimuth.
 struct DomeArgs {
-    std::string up = "vertex", cut, riser, riserBracing = "diagonal", door, doorAzimuth, doorClear;
+    std::string up = "vertex", cut, riser, riserBracing = "diagonal", door, doorAzimuth, doorClear,
+                stretch;
     bool flatBase = false;
     CLI::Option* upOption = nullptr;
     CLI::Option* bracingOption = nullptr;

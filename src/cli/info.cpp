@@ -34,7 +34,7 @@ void printSummary(const Polyhedron& p) {
         valenceText += fmt::format("{}{} of valence {}", valenceText.empty() ? "" : ", ", count, k);
     }
     static const std::map<std::size_t, std::string> names = {
-        {3, "triangles"}, {5, "pentagons"}, {6, "hexagons"}};
+        {3, "triangles"}, {4, "quadrilaterals"}, {5, "pentagons"}, {6, "hexagons"}};
     for (const auto& [k, count] : sides) {
         const auto it = names.find(k);
         sideText += fmt::format("{}{} {}", sideText.empty() ? "" : ", ", count,
@@ -61,8 +61,8 @@ void printSummary(const Polyhedron& p) {
     if (p.triangulationNumber() <= kMostCompared) {
         const Subdivision how = flat ? Subdivision::EqualArc : Subdivision::Flat;
         other = spreadOf(p.kind == PolyhedronKind::Geodesic
-                             ? buildGeodesic(p.m, p.n, {p.radius, how})
-                             : buildGoldberg(p.m, p.n, {p.radius, p.dual, how}));
+                             ? buildGeodesic(p.m, p.n, {p.radius, how, p.base})
+                             : buildGoldberg(p.m, p.n, {p.radius, p.dual, how, p.base}));
     }
     fmt::print("method    {} (--method): {}; {}: {}\n", flat ? "flat" : "equal-arc", spreadOf(p),
                flat ? "equal-arc" : "flat", other);

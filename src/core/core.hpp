@@ -5,9 +5,9 @@
 // geodome::Error (error.hpp) for bad input, and knows nothing of files, JSON or argv.
 #pragma once
 
+#include "base_net.hpp"
 #include "error.hpp"
 #include "geodesic.hpp"
-#include "icosahedron_net.hpp"
 #include "isometric.hpp"
 #include "measure.hpp"
 #include "polyhedron.hpp"

@@ -1,10 +1,12 @@
-// GD(m,n) on the icosahedron, after the design in ../shared/design/:
+// GD(m,n) on the icosahedron, after the design in ../shared/design/ (and on the octahedron
+// and tetrahedron the same way, with their own nets in base_net.hpp; issue 27):
 //   section 2     the primary triangle O(0,0), A(m,n), B(-n,m+n) on the isometric grid;
 //   section 4.1   exact rotations on the grid (isometric.hpp);
 //   section 4.2   Table 1's net, and facets that cross a primary-triangle edge, matched by
-//                 the 60-degree rotation S+ / S- about the corner Table 1 names;
+//                 the 60-degree rotation S+ / S- about the corner Table 1 names (the
+//                 tetrahedron also needs a half turn about an edge's midpoint);
 //   section 4.3   labelling of the vertices inside, and the g - 1 shared edge positions;
-//   sections 4.4 and 4.5  the Cartesian mapping onto each icosahedron face, then radial
+//   sections 4.4 and 4.5  the Cartesian mapping onto each base face, then radial
 //                 projection onto the sphere.
 //
 // Section 4.2 enumerates the crossing facets with its Table 2 (rotated row minima of three
@@ -17,8 +19,8 @@
 // two, three or five primary triangles gets one number, exactly.
 #include "geodesic.hpp"
 
+#include "base_net.hpp"
 #include "error.hpp"
-#include "icosahedron_net.hpp"
 #include "primary_triangle.hpp"
 
 #include <cassert>
@@ -28,16 +30,16 @@
 namespace geodome {
 namespace {
 
-// Global vertex numbers: 12 icosahedron vertices, then g - 1 per icosahedron edge counted
-// from its lower-numbered end, then each face's interior points in row-major order.
+// Global vertex numbers: the base's vertices, then g - 1 per base edge counted from its
+// lower-numbered end, then each face's interior points in row-major order.
 class VertexNumbering {
   public:
-    VertexNumbering(const PrimaryTriangle& t, const IcosahedronNet& net)
+    VertexNumbering(const PrimaryTriangle& t, const BaseNet& net)
         : t_(t), net_(net), perEdge_(t.hcf() - 1), perFace_(t.interiorCount()) {}
 
-    std::int64_t edgeBase() const { return IcosahedronNet::kVertices; }
-    std::int64_t faceBase() const { return edgeBase() + IcosahedronNet::kEdges * perEdge_; }
-    std::int64_t total() const { return faceBase() + IcosahedronNet::kFaces * perFace_; }
+    std::int64_t edgeBase() const { return net_.vertexCount(); }
+    std::int64_t faceBase() const { return edgeBase() + net_.edgeCount() * perEdge_; }
+    std::int64_t total() const { return faceBase() + net_.faceCount() * perFace_; }
 
     std::uint32_t id(int face, Site s) const {
         switch (s.kind) {
@@ -75,7 +77,7 @@ class VertexNumbering {
 
   private:
     const PrimaryTriangle& t_;
-    const IcosahedronNet& net_;
+    const BaseNet& net_;
     std::int64_t perEdge_, perFace_;
 };
 
@@ -131,16 +133,16 @@ Vec3 equalArcAt(const PrimaryTriangle& t, IsoVec p, Vec3 o1, Vec3 a1, Vec3 b1) {
                          alpha / g, beta / g, tn / g);
 }
 
-std::vector<Vec3> placeVertices(const PrimaryTriangle& t, const IcosahedronNet& net,
+std::vector<Vec3> placeVertices(const PrimaryTriangle& t, const BaseNet& net,
                                 const VertexNumbering& numbering, double radius,
                                 Subdivision method) {
     const bool arcs = method == Subdivision::EqualArc;
     std::vector<Vec3> out(static_cast<std::size_t>(numbering.total()));
-    for (int v = 0; v < IcosahedronNet::kVertices; ++v) {
+    for (int v = 0; v < net.vertexCount(); ++v) {
         out[static_cast<std::size_t>(v)] = onSphere(net.position(v), radius);
     }
     const std::int64_t g = t.hcf();
-    for (int e = 0; e < IcosahedronNet::kEdges; ++e) {
+    for (int e = 0; e < net.edgeCount(); ++e) {
         const auto [u, v] = net.edgeVertices(e);
         for (std::int64_t k = 1; k < g; ++k) {
             const Vec3 p =
@@ -152,7 +154,7 @@ std::vector<Vec3> placeVertices(const PrimaryTriangle& t, const IcosahedronNet& 
                 onSphere(p, radius);
         }
     }
-    for (int f = 0; f < IcosahedronNet::kFaces; ++f) {
+    for (int f = 0; f < net.faceCount(); ++f) {
         const Vec3 o1 = net.position(net.vertexAt(f, Corner::O));
         const Vec3 a1 = net.position(net.vertexAt(f, Corner::A));
         const Vec3 b1 = net.position(net.vertexAt(f, Corner::B));
@@ -185,10 +187,10 @@ CentroidSides centroidSides(const PrimaryTriangle& t, IsoVec p, IsoVec q, IsoVec
     return c;
 }
 
-void collectFacets(const PrimaryTriangle& t, const IcosahedronNet& net,
-                   const VertexNumbering& numbering, std::vector<std::uint32_t>& corners) {
+void collectFacets(const PrimaryTriangle& t, const BaseNet& net, const VertexNumbering& numbering,
+                   std::vector<std::uint32_t>& corners) {
     const std::int64_t m = t.m(), n = t.n();
-    for (int f = 0; f < IcosahedronNet::kFaces; ++f) {
+    for (int f = 0; f < net.faceCount(); ++f) {
         auto owns = [&](IsoVec p, IsoVec q, IsoVec r) {
             const CentroidSides c = centroidSides(t, p, q, r);
             for (int e = 0; e < 3; ++e) {
@@ -253,7 +255,7 @@ Polyhedron buildGeodesic(int m, int n, const GeodesicOptions& options) {
     checkIndices(m, n);
     checkRadius(options.radius);
     const PrimaryTriangle t(m, n);
-    const IcosahedronNet& net = icosahedronNet();
+    const BaseNet& net = baseNet(options.base);
     const VertexNumbering numbering(t, net);
 
     Polyhedron p;
@@ -262,8 +264,9 @@ Polyhedron buildGeodesic(int m, int n, const GeodesicOptions& options) {
     p.n = n;
     p.radius = options.radius;
     p.method = options.method;
+    p.base = options.base;
     p.positions = placeVertices(t, net, numbering, options.radius, options.method);
-    const auto faces = static_cast<std::size_t>(20 * t.triangulationNumber());
+    const auto faces = static_cast<std::size_t>(net.faceCount() * t.triangulationNumber());
     p.faceVertices.reserve(3 * faces);
     collectFacets(t, net, numbering, p.faceVertices);
     assert(p.faceVertices.size() == 3 * faces);
@@ -282,6 +285,7 @@ Polyhedron goldbergFromGeodesic(const Polyhedron& gd, const Adjacency& adj, Dual
     gp.radius = gd.radius;
     gp.dual = dual;
     gp.method = gd.method;
+    gp.base = gd.base;
     gp.positions.resize(gd.faceCount());
     const double r = gd.radius;
     for (std::size_t f = 0; f < gd.faceCount(); ++f) {
@@ -302,7 +306,7 @@ Polyhedron goldbergFromGeodesic(const Polyhedron& gd, const Adjacency& adj, Dual
 }
 
 Polyhedron buildGoldberg(int m, int n, const GoldbergOptions& options) {
-    const Polyhedron gd = buildGeodesic(m, n, {options.radius, options.method});
+    const Polyhedron gd = buildGeodesic(m, n, {options.radius, options.method, options.base});
     return goldbergFromGeodesic(gd, computeAdjacency(gd), options.dual);
 }
 

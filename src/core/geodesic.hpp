@@ -1,4 +1,5 @@
-// Building GD(m,n) and its dual GP(m,n) on the icosahedron: the design in
+// Building GD(m,n) and its dual GP(m,n) on the icosahedron (or the octahedron or
+// tetrahedron, issue 27): the design in
 // ../shared/design/, as implemented in geodesic.cpp and goldberg.cpp.
 #pragma once
 
@@ -18,12 +19,13 @@ void checkIndices(std::int64_t m, std::int64_t n);
 struct GeodesicOptions {
     double radius = 1.0; // every vertex lies on the sphere of this radius; finite, > 0
     Subdivision method = Subdivision::Flat;
+    Base base = Base::Icosahedron;
 };
 
 /// GD(m,n) for any m, n >= 0 not both 0. GD(n,m) is the mirror image of GD(m,n). Vertex B
-/// of icosahedron faces 0-4 is the top (+z), a 5-valent vertex. Vertices are numbered: the
-/// 12 icosahedron vertices, then the g - 1 points along each of the 30 edges, then each
-/// face's interior points.
+/// of base face 0 is the top (+z): on the icosahedron a 5-valent vertex. Vertices are
+/// numbered: the base's vertices (12 for the icosahedron), then the g - 1 points along each
+/// of its edges (30), then each face's interior points.
 Polyhedron buildGeodesic(int m, int n, const GeodesicOptions& options = {});
 
 struct GoldbergOptions {
@@ -32,6 +34,7 @@ struct GoldbergOptions {
     double radius = 1.0;
     DualMode dual = DualMode::Planar;
     Subdivision method = Subdivision::Flat; // of the GD it is the dual of
+    Base base = Base::Icosahedron;
 };
 
 /// GP(m,n), the dual of GD(m,n): face v is GD vertex v, vertex f is GD face f.

@@ -63,4 +63,33 @@ double maxFaceDeviation(const Polyhedron& p) {
     return worst;
 }
 
+Dimples findDimples(const Polyhedron& p, const Adjacency& adj) {
+    std::vector<Vec3> centre(p.faceCount());
+    for (std::size_t f = 0; f < p.faceCount(); ++f) {
+        for (std::uint32_t v : p.face(f)) {
+            centre[f] = centre[f] + p.positions[v];
+        }
+        centre[f] = centre[f] / static_cast<double>(p.face(f).size());
+    }
+    Dimples d;
+    const double r = p.radius;
+    for (std::size_t e = 0; e < adj.edgeVertices.size(); ++e) {
+        const auto [a, b] = adj.edgeVertices[e];
+        const auto [f, g] = adj.edgeFaces[e];
+        if (norm(p.positions[b] - p.positions[a]) < 1e-9 * r) {
+            ++d.empty;
+        }
+        if (f == g) {
+            continue; // a diagonal across one face
+        }
+        const double rise = std::max(dot(centre[g] - centre[f], faceNormal(p, f)),
+                                     dot(centre[f] - centre[g], faceNormal(p, g)));
+        if (rise > 1e-9 * r) {
+            ++d.inward;
+            d.deepest = std::max(d.deepest, rise / r);
+        }
+    }
+    return d;
+}
+
 } // namespace geodome

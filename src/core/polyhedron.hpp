@@ -6,6 +6,7 @@
 #include "vec3.hpp"
 
 #include <array>
+#include <charconv>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -16,10 +17,25 @@ namespace geodome {
 
 enum class PolyhedronKind : std::uint8_t {
     Geodesic, // GD(m,n): triangles, vertices on the sphere
-    Goldberg, // GP(m,n): 12 pentagons and 10(T-1) hexagons, the dual of GD(m,n)
+    Goldberg, // GP(m,n): the dual of GD(m,n); on the icosahedron 12 pentagons, 10(T-1) hexagons
 };
 
-/// How each icosahedron face is divided (issue 27).
+/// The regular polyhedron whose faces are divided (issue 27): 20, 8 or 4 triangles.
+enum class Base : std::uint8_t { Icosahedron, Octahedron, Tetrahedron };
+
+/// "icosahedron", "octahedron" or "tetrahedron", as --base takes it.
+inline const char* baseName(Base b) {
+    return b == Base::Octahedron    ? "octahedron"
+           : b == Base::Tetrahedron ? "tetrahedron"
+                                    : "icosahedron";
+}
+
+/// How many faces the base has: 20, 8 or 4. GD(m,n) has that many times T triangles.
+inline int baseFaces(Base b) {
+    return b == Base::Octahedron ? 8 : b == Base::Tetrahedron ? 4 : 20;
+}
+
+/// How each base face is divided (issue 27).
 enum class Subdivision : std::uint8_t {
     /// Method 1: the lattice laid flat on the face, then projected radially (Antiprism
     /// `geodesic -M p` then `off_util -S`).
@@ -45,6 +61,11 @@ struct Polyhedron {
     double radius = 1.0;
     DualMode dual = DualMode::Planar; // GP only
     Subdivision method = Subdivision::Flat;
+    Base base = Base::Icosahedron;
+    /// c/a of the spheroid a dome was moved onto (--stretch; issue 27): 1 for a sphere. Set by
+    /// makeDome, which moves every vertex along its ray from the centre by the factor that
+    /// takes the sphere of `radius` onto x^2/a^2 + y^2/a^2 + z^2/c^2 = 1, a = radius.
+    double stretch = 1.0;
 
     std::vector<Vec3> positions; // length vertexCount()
     /// Face f's corners are faceVertices[faceStart[f] .. faceStart[f + 1]), 0-based vertex
@@ -66,11 +87,22 @@ struct Polyhedron {
     }
 };
 
-/// "GD(3,0)", or "GD(3,0) equal-arc": what every output calls the polyhedron.
+/// "GD(3,0)", "GD(3,0) equal-arc", "GD(3,0) octahedral equal-arc" or "GD(3,0) stretched
+/// 1.25": what every output calls the polyhedron. The icosahedron, flat and a sphere, the
+/// defaults, are not named.
 inline std::string polyhedronName(const Polyhedron& p) {
+    std::string stretch;
+    if (p.stretch != 1.0) {
+        char buf[32];
+        stretch =
+            " stretched " + std::string(buf, std::to_chars(buf, buf + sizeof buf, p.stretch).ptr);
+    }
     return std::string(p.kind == PolyhedronKind::Geodesic ? "GD(" : "GP(") + std::to_string(p.m) +
            "," + std::to_string(p.n) + ")" +
-           (p.method == Subdivision::EqualArc ? " equal-arc" : "");
+           (p.base == Base::Octahedron    ? " octahedral"
+            : p.base == Base::Tetrahedron ? " tetrahedral"
+                                          : "") +
+           (p.method == Subdivision::EqualArc ? " equal-arc" : "") + stretch;
 }
 
 /// "I" (m or n is 0), "II" (m = n) or "III".

@@ -151,6 +151,12 @@ Json cutListJson(const CutListView& v) {
     if (p.method == Subdivision::EqualArc) { // flat, the default, leaves the key out
         j["polyhedron"]["method"] = "equal-arc";
     }
+    if (p.base != Base::Icosahedron) { // so does the icosahedron
+        j["polyhedron"]["base"] = baseName(p.base);
+    }
+    if (p.stretch != 1.0) { // and the sphere
+        j["polyhedron"]["stretch"] = p.stretch;
+    }
     j["radius"] = p.radius;
     j["units"] = std::string(unitName(v.units));
     j["up"] = upName(v.dome.up);

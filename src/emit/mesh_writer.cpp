@@ -92,6 +92,12 @@ void writeJson(ChunkedWriter& w, const Polyhedron& p,
     if (p.method == Subdivision::EqualArc) {
         w << ",\"method\":\"equal-arc\"";
     }
+    if (p.base != Base::Icosahedron) {
+        w << ",\"base\":\"" << baseName(p.base) << "\"";
+    }
+    if (p.stretch != 1.0) {
+        w << ",\"stretch\":" << p.stretch;
+    }
     w << ",\"vertices\":[";
     for (std::size_t i = 0; i < p.vertexCount(); ++i) {
         const Vec3& v = p.positions[i];

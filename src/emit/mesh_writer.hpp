@@ -1,6 +1,6 @@
 // Mesh file formats for a Polyhedron or a dome as built: OFF (Antiprism, MeshLab),
 // Wavefront OBJ, and JSON
-// {"kind","m","n","radius",["dual",]["method",]"vertices":[[x,y,z],...],"faces":[[i,j,k],...]}.
+// {"kind","m","n","radius",["dual",]["method",]["base",]["stretch",]"vertices":[[x,y,z],...],"faces":[[i,j,k],...]}.
 // Numbers carry 17 significant digits, so they read back to the same doubles, and are
 // written the same in every locale.
 #pragma once

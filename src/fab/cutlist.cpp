@@ -688,6 +688,9 @@ BuiltDome builtDome(const Dome& dome, const CutList& cl) {
     b.mesh.n = p.n;
     b.mesh.radius = p.radius;
     b.mesh.dual = p.dual;
+    b.mesh.method = p.method;
+    b.mesh.base = p.base;
+    b.mesh.stretch = p.stretch;
     std::vector<std::uint32_t> index(p.vertexCount(), 0);
     for (std::uint32_t v : dome.hubs) {
         index[v] = static_cast<std::uint32_t>(b.mesh.positions.size());

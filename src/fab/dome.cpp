@@ -6,8 +6,8 @@
 // convention reproduces every published count in ../shared/reference/.
 #include "dome.hpp"
 
+#include "core/base_net.hpp"
 #include "core/error.hpp"
-#include "core/icosahedron_net.hpp"
 #include "core/measure.hpp"
 #include "detail/shelter.hpp"
 
@@ -283,8 +283,8 @@ std::vector<std::uint32_t> indicesOf(const std::vector<std::uint8_t>& mask) {
 
 } // namespace
 
-Vec3 upDirection(Up up) {
-    const IcosahedronNet& net = icosahedronNet();
+Vec3 upDirection(Up up, Base base) {
+    const BaseNet& net = baseNet(base);
     const Vec3 o = net.position(net.vertexAt(0, Corner::O));
     const Vec3 a = net.position(net.vertexAt(0, Corner::A));
     const Vec3 b = net.position(net.vertexAt(0, Corner::B));
@@ -322,23 +322,64 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
         throw Error(ErrorCode::InvalidInput,
                     "--flat-base needs a --cut: a whole sphere has no base");
     }
+    if (!(options.stretch >= 0.25 && options.stretch <= 4)) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--stretch must be a ratio of height to width in [0.25, 4], like 1.25, 0.8 "
+                    "or 5/4: got " +
+                        shortest(options.stretch));
+    }
     detail::checkShelterOptions(p, options);
 
     Dome d;
     d.up = options.up;
     d.sphere = p;
-    const Mat3 rot = rotationToTop(upDirection(options.up));
+    const Mat3 rot = rotationToTop(upDirection(options.up, p.base));
     for (Vec3& v : d.sphere.positions) {
         v = rot(v);
+    }
+    // The spheroid (issue 27): along its ray, a point at distance a on the sphere goes to
+    // a / sqrt(sin^2 + cos^2 / k^2) of the polar angle, and every other point (a planar GP's
+    // corners, outside the sphere) by the same factor.
+    const double k = options.stretch;
+    if (k != 1.0) {
+        d.sphere.stretch = k;
+        for (Vec3& v : d.sphere.positions) {
+            const double uz = v.z / norm(v);
+            v = v / std::sqrt(1 - uz * uz + uz * uz / (k * k));
+        }
     }
     d.adjacency = computeAdjacency(d.sphere);
     const Polyhedron& s = d.sphere;
     const Adjacency& adj = d.adjacency;
-    const double r = s.radius, tol = 1e-9 * r;
+    // r is the equator's radius; hz is the half height, the crown's and the floor's z.
+    const double r = s.radius, tol = 1e-9 * r, hz = k * r;
+    // Fold angles, hub angles, bevels and panel tabs all take the surface to turn outward at
+    // every strut (issue 27: tetrahedral geodesics from 4V on do not).
+    if (const Dimples dim = findDimples(s, adj); dim.any()) {
+        throw Error(
+            ErrorCode::InvalidInput,
+            polyhedronName(p) + " is not a convex dome: " +
+                (dim.inward > 0
+                     ? "it folds inward at " + std::to_string(dim.inward) + " struts (by up to " +
+                           shortest(std::round(dim.deepest * 1e4) / 100) + "% of the radius)"
+                     : std::to_string(dim.empty) + " of its struts have no length") +
+                ", and its struts, hubs and panels would be wrong; export it as a mesh, "
+                "or take a lower frequency or another --base");
+    }
 
+    // A panel's height: where it touches the sphere (a planar GP's tangent point; a GD
+    // face's normal through its middle), or on a spheroid its corners' mean.
     std::vector<double> panelZ(s.faceCount());
     for (std::size_t f = 0; f < s.faceCount(); ++f) {
-        panelZ[f] = r * faceNormal(s, f).z;
+        if (k == 1.0) {
+            panelZ[f] = r * faceNormal(s, f).z;
+        } else {
+            double z = 0;
+            for (std::uint32_t v : s.face(f)) {
+                z += s.positions[v].z;
+            }
+            panelZ[f] = z / static_cast<double>(s.face(f).size());
+        }
     }
     // Candidate levels, top down: hub heights (GD) or panel-centre heights (GP).
     std::vector<double> levels;
@@ -373,7 +414,7 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
             std::optional<double> best;
             double bestGap = INFINITY;
             for (std::size_t li = 0; li < distinct.size(); ++li) {
-                const double gap = std::abs((r - results[li].lowest) / (2 * r) - want);
+                const double gap = std::abs((hz - results[li].lowest) / (2 * hz) - want);
                 if (results[li].clean && gap < bestGap - 1e-12) {
                     bestGap = gap;
                     best = distinct[li];
@@ -430,7 +471,9 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
                 if (d.baseHub[v]) {
                     Vec3& q = d.sphere.positions[v];
                     const double len = norm(q), h = std::hypot(q.x, q.y);
-                    const double h2 = std::sqrt(len * len - lo * lo);
+                    // along its meridian: of the sphere, or of the spheroid
+                    const double h2 = k == 1.0 ? std::sqrt(len * len - lo * lo)
+                                               : r * std::sqrt(1 - lo * lo / (hz * hz));
                     q = {q.x * h2 / h, q.y * h2 / h, lo};
                 }
             }
@@ -442,7 +485,7 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
             }
             hi = lo;
         }
-        c.kept = (r - lo) / (2 * r);
+        c.kept = (hz - lo) / (2 * hz);
         c.baseHeight = lo;
         c.baseSpread = hi - lo;
         c.baseRadius = c.baseHubs ? radial / static_cast<double>(c.baseHubs) : 0.0;

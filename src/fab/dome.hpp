@@ -12,11 +12,11 @@
 
 namespace geodome {
 
-/// Which feature of the underlying icosahedron is on top (+z).
+/// Which feature of the underlying base polyhedron is on top (+z).
 enum class Up : std::uint8_t {
-    Vertex, // GD: a 5-valent hub on top; GP: a pentagon centred on top
-    Face,   // an icosahedron face's centre on top
-    Edge,   // an icosahedron edge's midpoint on top
+    Vertex, // GD: a 5-valent hub on top (4 or 3 on other bases); GP: a pentagon (square...)
+    Face,   // a base face's centre on top
+    Edge,   // a base edge's midpoint on top
 };
 
 struct DomeOptions {
@@ -26,6 +26,10 @@ struct DomeOptions {
     std::optional<double> cut;
     /// GD only: move the base hubs along their meridians onto the plane of the lowest one.
     bool flatBase = false;
+    /// c/a (issue 27): every vertex moves along its ray onto the spheroid x^2/a^2 + y^2/a^2 +
+    /// z^2/c^2 = 1 with a the radius, about the vertical axis once `up` is on top; 1 is the
+    /// sphere, over 1 taller, under 1 flatter. In [0.25, 4].
+    double stretch = 1.0;
     /// A riser wall this high below the lowest base hub (needs a cut): a vertical strut down
     /// from each base hub to a level ground ring, and a panel per bay.
     std::optional<double> riser;
@@ -129,8 +133,8 @@ struct Dome {
 /// flat base asked of a GP (its panels would no longer be flat) or of a whole sphere.
 Dome makeDome(const Polyhedron& p, const DomeOptions& options);
 
-/// The direction of the chosen icosahedron feature, in the core's frame.
-Vec3 upDirection(Up up);
+/// The direction of the chosen feature of the base, in the core's frame.
+Vec3 upDirection(Up up, Base base = Base::Icosahedron);
 
 /// Degrees in [0, 360), counter-clockwise from +x seen from above.
 double azimuthDegrees(Vec3 q);

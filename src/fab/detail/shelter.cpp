@@ -164,9 +164,14 @@ void raiseDoorHub(Dome& d, const DoorChoice& c, double groundZ, double height, c
     Polyhedron& s = d.sphere;
     const double tol = 1e-9 * s.radius;
     const Vec3 q0 = s.positions[c.hub];
-    const double radius = norm(q0), rho0 = std::hypot(q0.x, q0.y);
+    const double rho0 = std::hypot(q0.x, q0.y);
+    // Its meridian: the circle through it about the centre, or on a spheroid (issue 27) the
+    // ellipse rho^2 + (z / k)^2 = radius^2 through it, which reaches up to z = k radius.
+    const double k = s.stretch;
+    const double radius = k == 1.0 ? norm(q0) : std::hypot(rho0, q0.z / k);
     auto place = [&](double z) {
-        const double rho = std::sqrt(std::max(0.0, radius * radius - z * z));
+        const double rho = k == 1.0 ? std::sqrt(std::max(0.0, radius * radius - z * z))
+                                    : std::sqrt(std::max(0.0, radius * radius - z * z / (k * k)));
         s.positions[c.hub] = {q0.x / rho0 * rho, q0.y / rho0 * rho, z};
     };
     std::vector<std::uint8_t> kept = d.panelKept;
@@ -176,7 +181,7 @@ void raiseDoorHub(Dome& d, const DoorChoice& c, double groundZ, double height, c
         return convexAround(s, d.adjacency, kept, c.hub, tol);
     };
     // The highest the hub goes before an edge around it folds: scan up, then bisect.
-    const double top = radius * (1 - 1e-9);
+    const double top = k * radius * (1 - 1e-9);
     double good = q0.z, zmax = top;
     constexpr int kSteps = 512;
     for (int i = 1; i <= kSteps; ++i) {
@@ -400,6 +405,9 @@ void finishShelter(Dome& d, const DomeOptions& o) {
         q.n = s.n;
         q.radius = s.radius;
         q.dual = s.dual;
+        q.method = s.method;
+        q.base = s.base;
+        q.stretch = s.stretch;
         std::vector<std::uint32_t> newId(s.vertexCount(), kNone);
         for (std::uint32_t v : d.hubs) {
             newId[v] = static_cast<std::uint32_t>(q.positions.size());
