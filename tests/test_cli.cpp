@@ -939,6 +939,22 @@ TEST_CASE("--base octahedron and tetrahedron reach every output; the icosahedron
     r = runGeodome("analyze gd 3 0 --base octahedron --cut 1/2 --radius 3m --section emt-1 "
                    "--material steel --load self");
     CHECK(r.code == 0);
+    // The walk-in parts on other bases: a riser and a door on the octahedral 4V half dome, a
+    // flat base under a Class III octahedral dome, a door in a tetrahedral 3V one.
+    r = runGeodome("cutlist gd 4 0 --base octahedron --cut 1/2 --radius 2m --riser 0.5m "
+                   "--door 1.8m");
+    REQUIRE(r.code == 0);
+    const nlohmann::json walkIn = nlohmann::json::parse(r.out);
+    CHECK(walkIn["riser"]["bays"] == 16);
+    CHECK(walkIn["door"]["height"] == 1.8);
+    r = runGeodome("cutlist gd 3 1 --base octahedron --cut 5/8 --radius 2m --flat-base");
+    REQUIRE(r.code == 0);
+    const nlohmann::json flat = nlohmann::json::parse(r.out);
+    CHECK(flat["cut"]["flatBase"] == true);
+    CHECK(flat["cut"]["baseSpread"] == 0.0);
+    r = runGeodome("cutlist gd 3 0 --base tetrahedron --cut 1/2 --radius 2m --door 1.6m");
+    REQUIRE(r.code == 0);
+    CHECK(nlohmann::json::parse(r.out)["door"]["height"] == 1.6);
     // A tetrahedral 3V dome builds, with a 3-strut hub on top...
     r = runGeodome("cutlist gd 3 0 --base tetrahedron --cut 1/2 --radius 2m");
     REQUIRE(r.code == 0);

@@ -209,29 +209,33 @@ TEST_CASE("equal-arc keeps the longest/shortest strut near 1.16 where flat grows
     checkInvariants(gp);
 }
 
-TEST_CASE("GD(n,m) is the mirror image of GD(m,n), and Class III is chiral") {
-    for (const auto& mn : smallIndices(8)) {
-        const int m = mn.first, n = mn.second;
-        const Polyhedron a = buildGeodesic(m, n);
-        const Polyhedron b = buildGeodesic(n, m);
-        INFO("GD(" << m << "," << n << ")");
-        const auto la = test::sortedEdgeLengths(a), lb = test::sortedEdgeLengths(b);
-        REQUIRE(la.size() == lb.size());
-        double worst = 0; // the same multiset of lengths...
-        for (std::size_t i = 0; i < la.size(); ++i) {
-            worst = std::max(worst, std::abs(la[i] - lb[i]));
+TEST_CASE("GD(n,m) is the mirror image of GD(m,n), and Class III is chiral, on every base") {
+    for (const auto& [base, most] :
+         {std::pair{Base::Icosahedron, 8}, std::pair{Base::Octahedron, 6},
+          std::pair{Base::Tetrahedron, 6}}) {
+        for (const auto& mn : smallIndices(most)) {
+            const int m = mn.first, n = mn.second;
+            const Polyhedron a = buildGeodesic(m, n, {1.0, Subdivision::Flat, base});
+            const Polyhedron b = buildGeodesic(n, m, {1.0, Subdivision::Flat, base});
+            INFO("GD(" << m << "," << n << ") on the " << baseName(base));
+            const auto la = test::sortedEdgeLengths(a), lb = test::sortedEdgeLengths(b);
+            REQUIRE(la.size() == lb.size());
+            double worst = 0; // the same multiset of lengths...
+            for (std::size_t i = 0; i < la.size(); ++i) {
+                worst = std::max(worst, std::abs(la[i] - lb[i]));
+            }
+            CHECK(worst < 1e-13);
+            // ...and, exactly, the reflection y -> -y (each base's mirror through its top vertex)
+            // carries one onto the other, vertex for vertex and face for face.
+            const Polyhedron ma = mirrored(a);
+            const auto map = matchVertices(ma.positions, b.positions, 1e-12);
+            REQUIRE(map.size() == a.vertexCount());
+            CHECK(faceCycles(ma, map) == faceCycles(b, {}));
+            // A copy would be the same set of points; a chiral one is not its own mirror.
+            const bool chiral = m != n && m != 0 && n != 0;
+            const auto self = matchVertices(ma.positions, a.positions, 1e-9);
+            CHECK(self.empty() == chiral);
         }
-        CHECK(worst < 1e-13);
-        // ...and, exactly, the reflection y -> -y (the icosahedron's mirror through its top vertex)
-        // carries one onto the other, vertex for vertex and face for face.
-        const Polyhedron ma = mirrored(a);
-        const auto map = matchVertices(ma.positions, b.positions, 1e-12);
-        REQUIRE(map.size() == a.vertexCount());
-        CHECK(faceCycles(ma, map) == faceCycles(b, {}));
-        // A copy would be the same set of points; a chiral one is not its own mirror.
-        const bool chiral = m != n && m != 0 && n != 0;
-        const auto self = matchVertices(ma.positions, a.positions, 1e-9);
-        CHECK(self.empty() == chiral);
     }
 }
 
