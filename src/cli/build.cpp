@@ -260,7 +260,7 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
     const CutListView view{dome, cl, units};
     const Net net = unfoldNet(dome, netOptions);
     std::vector<SvgFile> svgs = netSvg(view, net, netOptions);
-    const std::string name = polyhedronName(p);
+    const std::string name = polyhedronName(dome.sphere);
     std::vector<std::string> sheets;
     std::string list;
     for (const SvgFile& f : svgs) {
@@ -526,7 +526,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
         }
     }
     if (!netSheets.empty()) {
-        files.push_back({"net.pdf", pdfFromSvgs(netSheets, polyhedronName(p) + " net")});
+        files.push_back({"net.pdf", pdfFromSvgs(netSheets, polyhedronName(dome.sphere) + " net")});
     }
     for (SvgFile& f : svgs) {
         files.push_back({f.name.substr(0, f.name.size() - 4) + ".dxf", dxfFromSvg(f.text)});

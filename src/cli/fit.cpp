@@ -116,7 +116,7 @@ void runOffsetFit(const FitArgs& a) {
     }
     fmt::print("{} radius {}: {} struts of {} types from {} stock, kerf {}; hub offset {} "
                "to {}\n",
-               polyhedronName(p), humanLengthWithUnit(p.radius, units), pieces, struts.size(),
+               polyhedronName(dome.sphere), humanLengthWithUnit(p.radius, units), pieces, struts.size(),
                humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
                humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units));
     fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "hub offset", "sticks", "waste", "waste%");
@@ -180,7 +180,7 @@ void runFit(const FitArgs& a) {
         pieces += s.count;
     }
     fmt::print("{}: {} struts of {} types from {} stock, kerf {}; radius {} to {}\n",
-               polyhedronName(p), pieces, struts.size(), humanLengthWithUnit(stock, units),
+               polyhedronName(dome.sphere), pieces, struts.size(), humanLengthWithUnit(stock, units),
                humanLengthWithUnit(kerf, units), humanLengthWithUnit(lo, units),
                humanLengthWithUnit(hi, units));
     fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "radius", "sticks", "waste", "waste%");
