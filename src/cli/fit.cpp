@@ -116,8 +116,8 @@ void runOffsetFit(const FitArgs& a) {
     }
     fmt::print("{} radius {}: {} struts of {} types from {} stock, kerf {}; hub offset {} "
                "to {}\n",
-               polyhedronName(dome.sphere), humanLengthWithUnit(p.radius, units), pieces, struts.size(),
-               humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
+               polyhedronName(dome.sphere), humanLengthWithUnit(p.radius, units), pieces,
+               struts.size(), humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
                humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units));
     fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "hub offset", "sticks", "waste", "waste%");
     for (const RadiusFit& f : fits) {
@@ -180,9 +180,9 @@ void runFit(const FitArgs& a) {
         pieces += s.count;
     }
     fmt::print("{}: {} struts of {} types from {} stock, kerf {}; radius {} to {}\n",
-               polyhedronName(dome.sphere), pieces, struts.size(), humanLengthWithUnit(stock, units),
-               humanLengthWithUnit(kerf, units), humanLengthWithUnit(lo, units),
-               humanLengthWithUnit(hi, units));
+               polyhedronName(dome.sphere), pieces, struts.size(),
+               humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
+               humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units));
     fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "radius", "sticks", "waste", "waste%");
     for (const RadiusFit& f : fits) {
         const double total = stock * static_cast<double>(f.plan.pieces.size());
