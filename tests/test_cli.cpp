@@ -955,6 +955,12 @@ TEST_CASE("--base octahedron and tetrahedron reach every output; the icosahedron
     r = runGeodome("cutlist gd 3 0 --base tetrahedron --cut 1/2 --radius 2m --door 1.6m");
     REQUIRE(r.code == 0);
     CHECK(nlohmann::json::parse(r.out)["door"]["height"] == 1.6);
+    // The whole tetrahedral 3V sphere keeps every hub, strut and panel, its 3-strut hubs too
+    // (Antiprism's counts: 20 vertices, 54 edges; 4 x 9 faces).
+    r = runGeodome("cutlist gd 3 0 --base tetrahedron");
+    REQUIRE(r.code == 0);
+    CHECK(nlohmann::json::parse(r.out)["counts"] ==
+          nlohmann::json{{"struts", 54}, {"hubs", 20}, {"panels", 36}});
     // A tetrahedral 3V dome builds, with a 3-strut hub on top...
     r = runGeodome("cutlist gd 3 0 --base tetrahedron --cut 1/2 --radius 2m");
     REQUIRE(r.code == 0);
@@ -964,8 +970,13 @@ TEST_CASE("--base octahedron and tetrahedron reach every output; the icosahedron
     fs::remove_all(dimpled);
     r = runGeodome("build gd 4 0 --base tetrahedron --cut 1/2 --radius 2m -o " + dimpled.string());
     CHECK(r.code == 2);
+    // The half dome folds at the 3 struts around its top; the whole sphere at 12, 3 around
+    // each tetrahedron vertex (an edge whose far neighbour rises over a face's plane).
     CHECK(r.err.find("geodome: error: GD(4,0) tetrahedral is not a convex dome: it folds inward "
-                     "at 12 struts") == 0);
+                     "at 3 struts (by up to 0.46% of the radius)") == 0);
+    CHECK(
+        runGeodome("cutlist gd 4 0 --base tetrahedron").err.find("it folds inward at 12 struts") !=
+        std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK_FALSE(fs::exists(dimpled));
     CHECK(runGeodome("export gd 4 0 --base tetrahedron --format off").code == 0);

@@ -210,10 +210,11 @@ TEST_CASE("equal-arc keeps the longest/shortest strut near 1.16 where flat grows
 }
 
 TEST_CASE("GD(n,m) is the mirror image of GD(m,n), and Class III is chiral, on every base") {
-    for (const auto& [base, most] :
-         {std::pair{Base::Icosahedron, 8}, std::pair{Base::Octahedron, 6},
-          std::pair{Base::Tetrahedron, 6}}) {
-        for (const auto& mn : smallIndices(most)) {
+    // (Not a structured binding: clang 14 cannot name one inside doctest's INFO lambda.)
+    for (const auto& bm : {std::pair{Base::Icosahedron, 8}, std::pair{Base::Octahedron, 6},
+                           std::pair{Base::Tetrahedron, 6}}) {
+        const Base base = bm.first;
+        for (const auto& mn : smallIndices(bm.second)) {
             const int m = mn.first, n = mn.second;
             const Polyhedron a = buildGeodesic(m, n, {1.0, Subdivision::Flat, base});
             const Polyhedron b = buildGeodesic(n, m, {1.0, Subdivision::Flat, base});

@@ -63,7 +63,9 @@ double maxFaceDeviation(const Polyhedron& p) {
     return worst;
 }
 
-Dimples findDimples(const Polyhedron& p, const Adjacency& adj) {
+Dimples findDimples(const Polyhedron& p, const Adjacency& adj,
+                    const std::vector<std::uint8_t>* faceKept) {
+    auto kept = [&](std::uint32_t f) { return faceKept == nullptr || (*faceKept)[f] != 0; };
     std::vector<Vec3> centre(p.faceCount());
     for (std::size_t f = 0; f < p.faceCount(); ++f) {
         for (std::uint32_t v : p.face(f)) {
@@ -76,11 +78,11 @@ Dimples findDimples(const Polyhedron& p, const Adjacency& adj) {
     for (std::size_t e = 0; e < adj.edgeVertices.size(); ++e) {
         const auto [a, b] = adj.edgeVertices[e];
         const auto [f, g] = adj.edgeFaces[e];
-        if (norm(p.positions[b] - p.positions[a]) < 1e-9 * r) {
+        if ((kept(f) || kept(g)) && norm(p.positions[b] - p.positions[a]) < 1e-9 * r) {
             ++d.empty;
         }
-        if (f == g) {
-            continue; // a diagonal across one face
+        if (f == g || !kept(f) || !kept(g)) {
+            continue; // a diagonal across one face, or not between two kept faces
         }
         const double rise = std::max(dot(centre[g] - centre[f], faceNormal(p, f)),
                                      dot(centre[f] - centre[g], faceNormal(p, g)));

@@ -4,6 +4,7 @@
 #include "polyhedron.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace geodome {
@@ -33,13 +34,15 @@ double maxFaceDeviation(const Polyhedron& p);
 /// Where a surface is not a convex dome: edges whose two faces fold inward (the neighbour's
 /// centroid above a face's plane, by more than 1e-9 of the radius), and edges of no length.
 /// Tetrahedral geodesics from 4V on have such dimples (issue 27); every icosahedral and
-/// octahedral one is convex.
+/// octahedral one is convex. With `faceKept` (1 per face), only edges between two kept faces
+/// are checked for folds, and edges of a kept face for length.
 struct Dimples {
     std::size_t inward = 0; // edges that fold inward
     std::size_t empty = 0;  // edges shorter than 1e-9 of the radius
     double deepest = 0;     // the largest rise, as a fraction of the radius
     bool any() const { return inward + empty > 0; }
 };
-Dimples findDimples(const Polyhedron& p, const Adjacency& adj);
+Dimples findDimples(const Polyhedron& p, const Adjacency& adj,
+                    const std::vector<std::uint8_t>* faceKept = nullptr);
 
 } // namespace geodome

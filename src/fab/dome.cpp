@@ -57,7 +57,8 @@ struct Selection {
 };
 
 // GD: of the hubs it has not dropped, the largest set in which every hub keeps at least
-// minStruts struts, a strut being kept while both its hubs are and a panel on it is, and a
+// minStruts struts (all of its own if it has fewer: a tetrahedron's 3, issue 27), a strut
+// being kept while both its hubs are and a panel on it is, and a
 // panel while all its corners are. Starting from the whole sphere, dropHub removes a hub
 // and peels at once whatever that leaves short, so that raising the cut level from the
 // bottom up drops each hub, strut and panel once over all levels: linear time in all. The
@@ -72,11 +73,6 @@ class Peeler {
           minStruts_(minStruts), struts_(p.vertexCount()), panelsOn_(adj.edgeVertices.size(), 2) {
         for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
             struts_[v] = static_cast<int>(adj.valence(v));
-        }
-        for (std::uint32_t v = 0; v < p.vertexCount(); ++v) {
-            if (struts_[v] < minStruts_) {
-                dropHub(v);
-            }
         }
     }
 
@@ -123,7 +119,7 @@ class Peeler {
         strut[e] = 0;
         --strutCount;
         for (std::uint32_t a : adj_.edgeVertices[e]) {
-            if (--struts_[a] < minStruts_ && hub[a]) {
+            if (--struts_[a] < std::min(minStruts_, static_cast<int>(adj_.valence(a))) && hub[a]) {
                 hub[a] = 0;
                 --hubs;
                 stack_.push_back(a);
@@ -353,20 +349,6 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
     const Adjacency& adj = d.adjacency;
     // r is the equator's radius; hz is the half height, the crown's and the floor's z.
     const double r = s.radius, tol = 1e-9 * r, hz = k * r;
-    // Fold angles, hub angles, bevels and panel tabs all take the surface to turn outward at
-    // every strut (issue 27: tetrahedral geodesics from 4V on do not).
-    if (const Dimples dim = findDimples(s, adj); dim.any()) {
-        throw Error(
-            ErrorCode::InvalidInput,
-            polyhedronName(p) + " is not a convex dome: " +
-                (dim.inward > 0
-                     ? "it folds inward at " + std::to_string(dim.inward) + " struts (by up to " +
-                           shortest(std::round(dim.deepest * 1e4) / 100) + "% of the radius)"
-                     : std::to_string(dim.empty) + " of its struts have no length") +
-                ", and its struts, hubs and panels would be wrong; export it as a mesh, "
-                "or take a lower frequency or another --base");
-    }
-
     // A panel's height: where it touches the sphere (a planar GP's tangent point; a GD
     // face's normal through its middle), or on a spheroid its corners' mean.
     std::vector<double> panelZ(s.faceCount());
@@ -449,6 +431,27 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
     d.hubs = indicesOf(d.hubKept);
     d.struts = indicesOf(d.strutKept);
     d.panels = indicesOf(d.panelKept);
+
+    // Fold angles, hub angles, bevels and panel tabs all take the surface to turn outward at
+    // every strut of the dome (issue 27: tetrahedral geodesics from 4V on do not, nor a
+    // sphere's triangulation stretched far onto a spheroid). Checked before --flat-base moves
+    // the base hubs, which can tip a panel by it inward by a hair (GD(5,2) --up face: three
+    // struts, 0.006% of the radius) and has always been built so.
+    if (const Dimples dim = findDimples(d.sphere, adj, &d.panelKept); dim.any()) {
+        char pct[32];
+        char* end =
+            std::to_chars(pct, pct + sizeof pct, 100 * dim.deepest, std::chars_format::general, 2)
+                .ptr;
+        throw Error(ErrorCode::InvalidInput,
+                    polyhedronName(d.sphere) + " is not a convex dome: " +
+                        (dim.inward > 0
+                             ? "it folds inward at " + std::to_string(dim.inward) +
+                                   " struts (by up to " + std::string(pct, end) + "% of the radius)"
+                             : std::to_string(dim.empty) + " of its struts have no length") +
+                        ", and its struts, hubs and panels would be wrong; export it as a mesh, "
+                        "or take a lower frequency, another --base" +
+                        (k != 1.0 ? " or a --stretch nearer 1" : ""));
+    }
 
     if (options.cut) {
         CutReport c;
