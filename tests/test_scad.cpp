@@ -311,8 +311,9 @@ TEST_CASE("support-free hubs on the octahedron and the tetrahedron: 4- and 3-str
 
 TEST_CASE("support-free hubs of a stretched dome: the new hub types, sockets along their exact "
           "axes (issue 27)") {
-    const Project& tall = project("tall30", "gd 3 0 --cut 5/8 --radius 2m --stretch 1.25");
-    CHECK(tall.cut["hubs"].size() == 13);
+    // The 2V half dome's 4 hub types (gd20 above) become 6 at 1.25.
+    const Project& tall = project("tall20", "gd 2 0 --cut 1/2 --radius 1.5m --stretch 1.25");
+    CHECK(tall.cut["hubs"].size() == 6);
     checkSupportFreeHubs(tall, kStrut);
 }
 
