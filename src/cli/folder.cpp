@@ -2,13 +2,16 @@
 
 #include "core/error.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <dirent.h>
 #include <fcntl.h>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <sstream>
 #include <streambuf>
@@ -128,23 +131,8 @@ long lockHolder(dev_t dev, ino_t ino) {
 // Removes every entry of the folder open as fd (files, links, and folders in it, through
 // their own handles), leaving fd's folder itself.
 void emptyFolder(int fd) {
-    const int copy = ::fcntl(fd, F_DUPFD_CLOEXEC, 0);
-    if (copy < 0) {
-        return;
-    }
-    DIR* d = ::fdopendir(copy);
-    if (!d) {
-        ::close(copy);
-        return;
-    }
-    std::vector<std::string> names;
-    while (const dirent* e = ::readdir(d)) {
-        const std::string n = e->d_name;
-        if (n != "." && n != "..") {
-            names.push_back(n);
-        }
-    }
-    ::closedir(d);
+    const std::optional<std::vector<std::string>> listed = entryNames(fd);
+    const std::vector<std::string> names = listed.value_or(std::vector<std::string>{});
     for (const std::string& n : names) {
         if (::unlinkat(fd, n.c_str(), 0) == 0 || errno != EISDIR) {
             continue;
@@ -158,16 +146,123 @@ void emptyFolder(int fd) {
     }
 }
 
+// Closes a descriptor when it goes.
+struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+};
+
+// 1 MiB, 64 KiB, 100 bytes: a limit for a message.
+std::string sizeText(std::size_t bytes) {
+    if (bytes >= (std::size_t{1} << 20) && bytes % (std::size_t{1} << 20) == 0) {
+        return std::to_string(bytes >> 20) + " MiB";
+    }
+    if (bytes >= 1024 && bytes % 1024 == 0) {
+        return std::to_string(bytes >> 10) + " KiB";
+    }
+    return std::to_string(bytes) + " bytes";
+}
+
+// Reads fd, a plain file of `size` bytes as fstat saw it, to its end and closes it, at most
+// limit bytes: over that before reading, past it while reading (a file that grows, a /proc
+// file) or on a failed read, `why` says so ("is 3221225472 bytes, over the 1 MiB geodome
+// reads") and nothing is returned.
+std::string readWhole(int fd, off_t size, std::size_t limit, std::string& why) {
+    const FdCloser closer{fd};
+    if (static_cast<unsigned long long>(size) > limit) {
+        why = fmt::format("is {} bytes, over the {} geodome reads", size, sizeText(limit));
+        return {};
+    }
+    std::string out;
+    char buf[1 << 16];
+    for (;;) {
+        const ssize_t got = ::read(fd, buf, sizeof buf);
+        if (got < 0 && errno == EINTR) {
+            continue;
+        }
+        if (got < 0) {
+            why = "cannot be read: " + errnoText();
+            return {};
+        }
+        if (got == 0) {
+            return out;
+        }
+        out.append(buf, static_cast<std::size_t>(got));
+        if (out.size() > limit) {
+            why = "grew past the " + sizeText(limit) + " geodome reads";
+            return {};
+        }
+    }
+}
+
 bool sameFile(const struct stat& a, const struct stat& b) {
     return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
 }
 
+// path without trailing "/" and "/." components: "T/./" is "T", "/" stays "/", "." stays ".".
+std::string folderItself(std::string path) {
+    for (;;) {
+        if (path.size() > 1 && path.back() == '/') {
+            path.pop_back();
+        } else if (path.size() > 2 && path.ends_with("/.")) {
+            path.resize(path.size() - 2);
+        } else {
+            break;
+        }
+    }
+    return path;
+}
+
+// The process that made a temporary named "...tmp-<pid>-<hex>" or "<prefix><pid>-<hex>",
+// from the digits after `from`; 0 if the name carries none.
+long pidIn(std::string_view name, std::size_t from) {
+    long pid = 0;
+    std::size_t i = from;
+    for (; i < name.size() && i < from + 10 && name[i] >= '0' && name[i] <= '9'; ++i) {
+        pid = pid * 10 + (name[i] - '0');
+    }
+    const bool shaped = i > from && i < name.size() && name[i] == '-' &&
+                        name.size() - i - 1 == 12 &&
+                        name.find_first_not_of("0123456789abcdef", i + 1) == std::string_view::npos;
+    return shaped ? pid : 0;
+}
+
+// Whether a process of this pid still runs (EPERM: it does, as another user).
+bool alive(long pid) {
+    return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
 } // namespace
 
-Folder Folder::open(const std::string& path, bool create) {
-    if (path.empty()) {
+std::optional<std::vector<std::string>> entryNames(int folder) {
+    // A descriptor of its own: a dup would share (and leave at the end) the offset of folder.
+    const int copy = ::openat(folder, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    DIR* d = copy < 0 ? nullptr : ::fdopendir(copy);
+    if (!d) {
+        if (copy >= 0) {
+            ::close(copy);
+        }
+        return std::nullopt;
+    }
+    std::vector<std::string> names;
+    while (const dirent* e = ::readdir(d)) {
+        const std::string n = e->d_name;
+        if (n != "." && n != "..") {
+            names.push_back(n);
+        }
+    }
+    ::closedir(d);
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+Folder Folder::open(const std::string& given, bool create) {
+    if (given.empty()) {
         throw OutputError("no folder was named");
     }
+    // "T/", "T/." and "T/./" name T itself: without the tail, lstat and O_NOFOLLOW see T
+    // (a link is refused), where with it the kernel would follow the link first (issue 35).
+    const std::string path = folderItself(given);
     struct stat st;
     if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
         std::error_code ec;
@@ -264,34 +359,9 @@ std::optional<std::string> Folder::read(std::string_view name, std::size_t limit
         ::close(fd);
         return refuse("changed while geodome read it; is another program changing the folder?");
     }
-    if (static_cast<unsigned long long>(st.st_size) > limit) {
-        ::close(fd);
-        return refuse("is larger than the " + std::to_string(limit >> 20) +
-                      " MiB geodome reads of it");
-    }
-    std::string out;
-    char buf[1 << 16];
-    for (;;) {
-        const ssize_t got = ::read(fd, buf, sizeof buf);
-        if (got < 0 && errno == EINTR) {
-            continue;
-        }
-        if (got < 0) {
-            ::close(fd);
-            return refuse("cannot be read: " + errnoText());
-        }
-        if (got == 0) {
-            break;
-        }
-        out.append(buf, static_cast<std::size_t>(got));
-        if (out.size() > limit) {
-            ::close(fd);
-            return refuse("grew past the " + std::to_string(limit >> 20) +
-                          " MiB geodome reads of it");
-        }
-    }
-    ::close(fd);
-    return out;
+    std::string why;
+    std::string out = readWhole(fd, st.st_size, limit, why);
+    return why.empty() ? std::optional<std::string>(std::move(out)) : refuse(why);
 }
 
 void Folder::write(std::string_view name, std::string_view bytes) const {
@@ -310,7 +380,7 @@ void Folder::write(std::string_view name, const std::function<void(std::ostream&
     std::string tmp;
     int fd = -1;
     for (int attempt = 0; fd < 0 && attempt < 100; ++attempt) {
-        tmp = "." + n.substr(0, 200) + ".tmp-" + randomSuffix();
+        tmp = "." + n.substr(0, 200) + ".tmp-" + std::to_string(::getpid()) + "-" + randomSuffix();
         fd = ::openat(fd_, tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd < 0 && errno != EEXIST) {
             fail(errnoText());
@@ -433,11 +503,51 @@ void Folder::lock(bool wait) const {
                          (pid > 0 ? " (process " + std::to_string(pid) + ")" : std::string()) +
                          "; wait for it to finish, or add --wait");
     }
+    sweepLeftovers(); // no other geodome writes here now: a killed one's temporaries go
+}
+
+std::size_t Folder::sweepLeftovers() const {
+    const std::vector<std::string> names = entryNames(fd_).value_or(std::vector<std::string>{});
+    constexpr std::string_view render = ".geodome-render-";
+    std::size_t swept = 0;
+    for (const std::string& n : names) {
+        const std::size_t tmp = n.rfind(".tmp-");
+        const bool file = n.size() > 1 && n[0] == '.' && tmp != std::string::npos && tmp > 1;
+        const bool folder = n.starts_with(render);
+        if (!file && !folder) {
+            continue;
+        }
+        const std::size_t from = file ? tmp + 5 : render.size();
+        const std::string_view rest = std::string_view(n).substr(from);
+        // geodome's before issue 35 named them without a pid: 12 hex digits alone.
+        const bool oldStyle =
+            rest.size() == 12 && rest.find_first_not_of("0123456789abcdef") == std::string::npos;
+        const long pid = pidIn(n, from);
+        if ((!oldStyle && pid == 0) || alive(pid)) {
+            continue; // not geodome's name, or its writer is still at work
+        }
+        const Entry kind = entry(n);
+        if (file && (kind == Entry::File || kind == Entry::Link)) {
+            swept += ::unlinkat(fd_, n.c_str(), 0) == 0;
+        } else if (folder && kind == Entry::Folder) {
+            const int sub =
+                ::openat(fd_, n.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+            if (sub >= 0) {
+                emptyFolder(sub);
+                ::close(sub);
+                swept += ::unlinkat(fd_, n.c_str(), AT_REMOVEDIR) == 0;
+            }
+        } else if (folder && kind == Entry::Link) {
+            swept += ::unlinkat(fd_, n.c_str(), 0) == 0;
+        }
+    }
+    return swept;
 }
 
 Folder::TempFolder Folder::makeTemp(std::string_view prefix) const {
     for (int attempt = 0; attempt < 100; ++attempt) {
-        const std::string name = std::string(prefix) + randomSuffix();
+        const std::string name =
+            std::string(prefix) + std::to_string(::getpid()) + "-" + randomSuffix();
         if (::mkdirat(fd_, name.c_str(), 0700) != 0) {
             if (errno == EEXIST) {
                 continue;
@@ -500,6 +610,26 @@ std::string utcStamp() {
     char buf[32];
     std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &t);
     return buf;
+}
+
+std::string readInputFile(const std::string& path, std::size_t limit, const std::string& what) {
+    auto refuse = [&](const std::string& why) -> std::string {
+        throw Error(ErrorCode::InvalidInput, what + " " + path + " " + why);
+    };
+    // O_NONBLOCK: a FIFO opens at once instead of waiting for a writer, and is then refused.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) {
+        return refuse("cannot be opened: " + errnoText());
+    }
+    struct stat st;
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        return refuse(S_ISDIR(st.st_mode) ? "is a folder, not a file"
+                                          : "is not a plain file (a FIFO, a device?)");
+    }
+    std::string why;
+    std::string out = readWhole(fd, st.st_size, limit, why);
+    return why.empty() ? out : refuse(why);
 }
 
 void writeOutput(const std::string& path, std::string_view text) {

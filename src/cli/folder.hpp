@@ -77,6 +77,10 @@ class Folder {
     /// Takes the folder's lock for the life of this Folder (released when it closes). With
     /// wait, waits for it; else throws FolderBusy naming the process that holds it.
     void lock(bool wait) const;
+    /// With the lock held: removes what a geodome killed mid-write left behind, its
+    /// .NAME.tmp-PID-HEX files and .geodome-render-PID-HEX folders, where process PID is
+    /// gone (and the older names without a pid). Returns how many it removed.
+    std::size_t sweepLeftovers() const;
 
     /// A fresh private folder inside this one (mode 0700, a random name after prefix),
     /// removed with its files when the TempFolder goes.
@@ -109,8 +113,17 @@ class Folder::TempFolder {
     Folder folder_;
 };
 
+/// The names in the folder open as folder (not . and ..), sorted; nullopt if it cannot be
+/// read. Through a descriptor of its own, so folder's own reading position is untouched.
+std::optional<std::vector<std::string>> entryNames(int folder);
+
 /// The current UTC time as 20261216T023154Z, for .geodome-replaced/.
 std::string utcStamp();
+
+/// The bytes of a file the user named (--prices FILE): a plain file only (a FIFO, a device
+/// or a folder is refused at once, never waited on), read up to limit and refused past it,
+/// also when it grows while read. Throws Error(InvalidInput) as "<what> <path> <why>".
+std::string readInputFile(const std::string& path, std::size_t limit, const std::string& what);
 
 /// Writes text to an -o FILE the user named: to standard output for "" and "-"; in place
 /// for anything that is not a plain file (a FIFO, a device, /dev/stdout); else atomically
