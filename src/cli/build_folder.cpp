@@ -49,14 +49,15 @@ RebuildPlan planRebuild(const Folder& dir, const std::vector<ProjectFile>& files
         if (kind == Entry::Folder || kind == Entry::Other) {
             throw OutputError("cannot write " + dir.shown(f.name) + ": it is there and not a file");
         }
-        const bool listed = plan.previous && plan.previous->find(f.name);
+        const bool listed = plan.previous && plan.previous->lists(f.name);
         if (kind != Entry::None && !listed) {
             problems.push_back(f.name + " is not from an earlier geodome build of this folder");
             aside.insert(f.name);
         }
     }
     if (plan.previous) {
-        for (const ManifestFile& old : plan.previous->files) {
+        for (const std::string& name : plan.previous->names()) {
+            const ManifestFile old{name, ""};
             const Entry kind = dir.entry(old.name);
             if (kind == Entry::None) {
                 continue;
@@ -69,13 +70,21 @@ RebuildPlan planRebuild(const Folder& dir, const std::vector<ProjectFile>& files
                                   ": it is there and not a file");
             }
             const std::optional<std::string> bytes = dir.read(old.name, kMaxManifest * 64);
-            const std::string now = bytes ? sha256Hex(*bytes) : old.sha256;
-            // Unchanged, or already what this build writes (a build that stopped halfway).
+            if (!bytes) {
+                continue; // gone since entry() looked
+            }
+            const std::string now = sha256Hex(*bytes);
+            // Unchanged, what a build killed midway was writing (pending), or already what
+            // this build writes.
             const auto writes = plan.sha256.find(old.name);
-            const bool ours =
-                now == old.sha256 || (writes != plan.sha256.end() && writes->second == now);
+            const bool ours = plan.previous->owns(old.name, now) ||
+                              (writes != plan.sha256.end() && writes->second == now);
             if (!ours) {
-                problems.push_back(old.name + " was changed since geodome wrote it");
+                problems.push_back(old.name +
+                                   (plan.previous->find(old.name)
+                                        ? " was changed since geodome wrote it"
+                                        : " is not from an earlier geodome build of this "
+                                          "folder"));
                 aside.insert(old.name);
             } else if (writes == plan.sha256.end()) {
                 plan.stale.push_back(old.name);
@@ -115,16 +124,24 @@ std::string writeBuild(const Folder& dir, const std::vector<ProjectFile>& files,
     Manifest now;
     if (plan.previous) {
         now = *plan.previous;
-        std::erase_if(now.files, [&](const ManifestFile& f) {
-            return std::find(plan.replaced.begin(), plan.replaced.end(), f.name) !=
-                   plan.replaced.end();
-        });
+        for (auto* list : {&now.files, &now.pending}) {
+            std::erase_if(*list, [&](const ManifestFile& f) {
+                return std::find(plan.replaced.begin(), plan.replaced.end(), f.name) !=
+                       plan.replaced.end();
+            });
+        }
     }
     now.version = manifest.version;
     now.command = manifest.command;
     now.arguments = manifest.arguments;
     now.options = manifest.options;
+    for (const ProjectFile& f : files) {
+        now.expect(f.name, plan.sha256.at(f.name));
+    }
     try {
+        // First what is about to land: killed anywhere from here on (kill -9, a power cut),
+        // the folder's every file is still one the manifest owns.
+        writeManifest(dir, now);
         for (const ProjectFile& f : files) {
             dir.write(f.name, f.text);
             now.recordHash(f.name, plan.sha256.at(f.name));
@@ -149,6 +166,59 @@ void writeManifest(const Folder& dir, const Manifest& manifest) {
     dir.write(kManifestName, manifestText(manifest));
 }
 
+void writeOwned(const Folder& dir, Manifest& manifest, const std::string& name,
+                const std::string& bytes) {
+    manifest.expect(name, sha256Hex(bytes));
+    writeManifest(dir, manifest);
+    dir.write(name, bytes);
+    manifest.record(name, bytes);
+    writeManifest(dir, manifest);
+}
+
+std::string claimOutputs(const Folder& dir, const std::optional<Manifest>& manifest,
+                         const std::vector<std::string>& names, bool force,
+                         const std::string& retry) {
+    std::vector<std::string> problems, aside;
+    for (const std::string& name : names) {
+        const Entry kind = dir.entry(name);
+        if (kind == Entry::None) {
+            continue;
+        }
+        if (kind != Entry::File) {
+            throw OutputError("cannot write " + dir.shown(name) +
+                              ": it is there and not a plain file");
+        }
+        if (!manifest || !manifest->lists(name)) {
+            problems.push_back(
+                name + " is not geodome's (" +
+                (manifest ? "geodome.json does not list it" : "the folder has no geodome.json") +
+                ")");
+        } else if (!manifest->owns(
+                       name,
+                       sha256Hex(dir.read(name, kMaxManifest * 64).value_or(std::string())))) {
+            problems.push_back(name + " was changed since geodome wrote it");
+        } else {
+            continue;
+        }
+        aside.push_back(name);
+    }
+    if (problems.empty()) {
+        return {};
+    }
+    if (!force) {
+        std::string list;
+        for (const std::string& p : problems) {
+            list += (list.empty() ? "" : "; ") + p;
+        }
+        throw Error(ErrorCode::InvalidInput,
+                    "in " + dir.path() + ": " + list + ". Move " +
+                        (problems.size() == 1 ? "it" : "them") + " elsewhere, or " + retry +
+                        " with --force, which moves " + (problems.size() == 1 ? "it" : "them") +
+                        " into " + dir.shown(".geodome-replaced") + "/<UTC time>/");
+    }
+    return dir.moveAside(aside, utcStamp());
+}
+
 void updateBomFilament(const Folder& dir, Manifest& manifest, double cm3, double grams,
                        const std::string& material, bool sliced, std::size_t tooBig,
                        std::ostream& progress) {
@@ -165,9 +235,7 @@ void updateBomFilament(const Folder& dir, Manifest& manifest, double cm3, double
         progress << "bom.csv was changed after the build: its filament line is left as it is\n";
         return;
     }
-    dir.write("bom.csv", *csv);
-    manifest.record("bom.csv", *csv);
-    writeManifest(dir, manifest);
+    writeOwned(dir, manifest, "bom.csv", *csv);
 }
 
 } // namespace geodome::cli

@@ -51,6 +51,21 @@ std::string writeBuild(const Folder& dir, const std::vector<ProjectFile>& files,
 /// Writes manifest as dir/geodome.json, atomically.
 void writeManifest(const Folder& dir, const Manifest& manifest);
 
+/// Writes bytes as dir/name and records it in manifest, so that the manifest owns the file
+/// at every moment: first as pending (written), then the file, then recorded (written).
+void writeOwned(const Folder& dir, Manifest& manifest, const std::string& name,
+                const std::string& bytes);
+
+/// Before a command that is not a build (render, info --csv) writes names into dir: each
+/// may replace only a file that manifest owns unchanged, or nothing. Anything else (the
+/// maker's own file, an edited one) is refused, naming every such file, with `retry` ("run
+/// render again") in the message; with force they are moved into .geodome-replaced/<UTC
+/// time>/, whose path (relative to dir) is returned ("" if none). Throws OutputError for a
+/// name that is there as anything but a plain file.
+std::string claimOutputs(const Folder& dir, const std::optional<Manifest>& manifest,
+                         const std::vector<std::string>& names, bool force,
+                         const std::string& retry);
+
 /// After a render of every part: bom.csv's filament line set to the print list's total, the
 /// manifest kept true. Left alone (and says so on `progress`) when bom.csv is not as the
 /// manifest records it: an edit is never lost.

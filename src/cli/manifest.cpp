@@ -30,15 +30,58 @@ const ManifestFile* Manifest::find(std::string_view name) const {
     return it != files.end() && it->name == name ? &*it : nullptr;
 }
 
-void Manifest::recordHash(const std::string& name, const std::string& sha256) {
-    const auto it =
-        std::lower_bound(files.begin(), files.end(), name,
-                         [](const ManifestFile& f, const std::string& n) { return f.name < n; });
-    if (it != files.end() && it->name == name) {
+namespace {
+
+// list's entry for name, or where it goes.
+std::vector<ManifestFile>::iterator place(std::vector<ManifestFile>& list, std::string_view name) {
+    return std::lower_bound(list.begin(), list.end(), name,
+                            [](const ManifestFile& f, std::string_view n) { return f.name < n; });
+}
+
+void put(std::vector<ManifestFile>& list, const std::string& name, const std::string& sha256) {
+    const auto it = place(list, name);
+    if (it != list.end() && it->name == name) {
         it->sha256 = sha256;
     } else {
-        files.insert(it, {name, sha256});
+        list.insert(it, {name, sha256});
     }
+}
+
+} // namespace
+
+bool Manifest::lists(std::string_view name) const {
+    return find(name) || std::any_of(pending.begin(), pending.end(),
+                                     [&](const ManifestFile& f) { return f.name == name; });
+}
+
+bool Manifest::owns(std::string_view name, std::string_view sha256) const {
+    const ManifestFile* f = find(name);
+    return (f && f->sha256 == sha256) ||
+           std::any_of(pending.begin(), pending.end(),
+                       [&](const ManifestFile& p) { return p.name == name && p.sha256 == sha256; });
+}
+
+std::vector<std::string> Manifest::names() const {
+    std::vector<std::string> out;
+    for (const auto* list : {&files, &pending}) {
+        for (const ManifestFile& f : *list) {
+            out.push_back(f.name);
+        }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+void Manifest::recordHash(const std::string& name, const std::string& sha256) {
+    put(files, name, sha256);
+    if (const auto it = place(pending, name); it != pending.end() && it->name == name) {
+        pending.erase(it);
+    }
+}
+
+void Manifest::expect(const std::string& name, const std::string& sha256) {
+    put(pending, name, sha256);
 }
 
 std::string sha256Hex(std::string_view bytes) {
@@ -66,6 +109,12 @@ std::string manifestText(const Manifest& m) {
     auto& files = j["files"] = nlohmann::ordered_json::array();
     for (const ManifestFile& f : m.files) {
         files.push_back({{"name", f.name}, {"sha256", f.sha256}});
+    }
+    if (!m.pending.empty()) {
+        auto& pending = j["pending"] = nlohmann::ordered_json::array();
+        for (const ManifestFile& f : m.pending) {
+            pending.push_back({{"name", f.name}, {"sha256", f.sha256}});
+        }
     }
     return j.dump(2) + "\n";
 }
@@ -98,29 +147,38 @@ Manifest parseManifest(std::string_view text) {
     }
     m.options =
         j.contains("options") && j["options"].is_object() ? j["options"] : nlohmann::json::object();
+    auto readFiles = [&](const char* key, std::vector<ManifestFile>& into) {
+        for (const auto& f : j[key]) {
+            if (!f.is_object() || !f.contains("name") || !f["name"].is_string() ||
+                !f.contains("sha256") || !f["sha256"].is_string()) {
+                bad("a file entry is not {\"name\": ..., \"sha256\": ...}");
+            }
+            ManifestFile mf{f["name"].get<std::string>(), f["sha256"].get<std::string>()};
+            if (const std::string why = fileNameProblem(mf.name, ""); !why.empty()) {
+                bad(why);
+            }
+            if (!isHash(mf.sha256)) {
+                bad("the SHA-256 of " + mf.name + " is not 64 hex digits");
+            }
+            into.push_back(std::move(mf));
+        }
+        std::sort(into.begin(), into.end(),
+                  [](const ManifestFile& a, const ManifestFile& b) { return a.name < b.name; });
+        for (std::size_t i = 1; i < into.size(); ++i) {
+            if (into[i].name == into[i - 1].name) {
+                bad(into[i].name + " is listed twice");
+            }
+        }
+    };
     if (!j.contains("files") || !j["files"].is_array()) {
         bad("\"files\" is not a list");
     }
-    for (const auto& f : j["files"]) {
-        if (!f.is_object() || !f.contains("name") || !f["name"].is_string() ||
-            !f.contains("sha256") || !f["sha256"].is_string()) {
-            bad("a file entry is not {\"name\": ..., \"sha256\": ...}");
+    readFiles("files", m.files);
+    if (j.contains("pending")) {
+        if (!j["pending"].is_array()) {
+            bad("\"pending\" is not a list");
         }
-        ManifestFile mf{f["name"].get<std::string>(), f["sha256"].get<std::string>()};
-        if (const std::string why = fileNameProblem(mf.name, ""); !why.empty()) {
-            bad(why);
-        }
-        if (!isHash(mf.sha256)) {
-            bad("the SHA-256 of " + mf.name + " is not 64 hex digits");
-        }
-        m.files.push_back(std::move(mf));
-    }
-    std::sort(m.files.begin(), m.files.end(),
-              [](const ManifestFile& a, const ManifestFile& b) { return a.name < b.name; });
-    for (std::size_t i = 1; i < m.files.size(); ++i) {
-        if (m.files[i].name == m.files[i - 1].name) {
-            bad(m.files[i].name + " is listed twice");
-        }
+        readFiles("pending", m.pending);
     }
     return m;
 }

@@ -25,13 +25,26 @@ struct Manifest {
     std::vector<std::string> arguments; // build's own, without -o, --force and --from
     nlohmann::json options;             // every build option's value, given or default
     std::vector<ManifestFile> files;    // ascending by name, each once
+    /// Files being written now, with the hash each will have: written into the manifest
+    /// before the files, so that a geodome killed midway (kill -9) leaves a folder whose
+    /// every file the manifest still owns, in its old bytes or its new ones (issue 35).
+    /// Ascending by name, each once; empty in a finished folder (and then not in the JSON).
+    std::vector<ManifestFile> pending;
 
     const ManifestFile* find(std::string_view name) const;
-    /// Adds name, or updates its hash, keeping files sorted.
+    /// Whether name is listed, in files or pending.
+    bool lists(std::string_view name) const;
+    /// Whether bytes of this hash at name are geodome's: what files or pending record.
+    bool owns(std::string_view name, std::string_view sha256) const;
+    /// Every name in files or pending, ascending, each once.
+    std::vector<std::string> names() const;
+    /// Adds name, or updates its hash, keeping files sorted; it is no longer pending.
     void record(const std::string& name, std::string_view bytes) {
         recordHash(name, sha256Hex(bytes));
     }
     void recordHash(const std::string& name, const std::string& sha256);
+    /// Name is about to be written with this hash (see pending).
+    void expect(const std::string& name, const std::string& sha256);
 };
 
 /// Two-space indented JSON with a final newline; the same manifest gives the same bytes.
