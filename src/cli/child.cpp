@@ -1,5 +1,7 @@
 #include "child.hpp"
 
+#include "emit/file_names.hpp"
+
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -7,6 +9,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <fmt/format.h>
 #include <sstream>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -181,6 +184,26 @@ void checkSandbox(const Sandbox& s, int readFolder, int writeFolder) {
 
 std::size_t childrenStarted() {
     return started.load();
+}
+
+std::string terminalSafe(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size();) {
+        const CodePoint c = decodeUtf8(text, i);
+        if (c.length == 0 || c.value < 0x20 || c.value == 0x7f) {
+            out += fmt::format("\\x{:02x}", static_cast<unsigned char>(text[i]));
+            ++i;
+            continue;
+        }
+        if (isHiddenCodePoint(c.value)) {
+            out += fmt::format("\\u{{{:04x}}}", static_cast<unsigned>(c.value));
+        } else {
+            out.append(text.substr(i, c.length));
+        }
+        i += c.length;
+    }
+    return out;
 }
 
 } // namespace geodome::cli

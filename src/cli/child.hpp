@@ -15,6 +15,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <sys/types.h>
 #include <vector>
 
@@ -55,5 +56,11 @@ void checkSandbox(const Sandbox& s, int readFolder, int writeFolder);
 
 /// How many children this process has started (the fuzz target checks it stays 0).
 std::size_t childrenStarted();
+
+/// Text from a file or a child (openscad's log, a prices line, a path), made safe for a
+/// terminal: control characters (C0, DEL, C1), invalid UTF-8 and the invisible format and
+/// bidirectional controls (U+200B-U+200F, U+202A-U+202E, U+2060-U+2069, U+FEFF) are shown
+/// escaped, as \x1b or \u{202e}; everything else is kept (issue 35).
+std::string terminalSafe(std::string_view text);
 
 } // namespace geodome::cli

@@ -1,8 +1,10 @@
 // geodome info: the polyhedron's summary, then the cut list as tables (and CSV).
 #include "args.hpp"
+#include "build_folder.hpp"
 #include "emit/analysis_writer.hpp"
 #include "emit/bom_writer.hpp"
 #include "emit/cutlist_writer.hpp"
+#include "interrupt.hpp"
 
 #include <fmt/core.h>
 #include <map>
@@ -16,6 +18,7 @@ struct InfoArgs {
     FabricationArgs fab;
     AnalysisArgs analysis; // with --load, footing.csv carries the anchors' reactions
     std::string csvDir, prices;
+    bool force = false, wait = false; // for --csv's folder, as build takes them
 };
 
 void printSummary(const Polyhedron& p) {
@@ -73,25 +76,49 @@ void printSummary(const Polyhedron& p) {
     }
 }
 
-void writeCsvFiles(const std::string& dir, const CutListView& view, const AnalysisView* analysis) {
-    const Folder d = Folder::open(dir, true);
-    // Make all three before writing any, so a failure leaves none half-done.
-    const std::string struts = strutsCsv(view), hubs = hubsCsv(view), panels = panelsCsv(view);
-    const bool grounded = !view.dome.groundHubs.empty();
-    const std::string footing = !grounded  ? ""
-                                : analysis ? footingCsv(*analysis)
-                                           : footingCsv(view);
-    d.write("struts.csv", struts);
-    d.write("hubs.csv", hubs);
-    d.write("panels.csv", panels);
-    if (grounded) {
-        d.write("footing.csv", footing);
+// The CSV files into dir through the folder's owner, as build writes (issue 35): under its
+// lock, replacing only files a manifest owns unchanged (the maker's are refused, or with
+// --force moved aside), each recorded in the manifest as it lands. A folder without one gets
+// one of its own (with no build arguments: build --from refuses it), so that a second
+// info --csv there knows its files.
+void writeCsvFiles(const InfoArgs& a, const CutListView& view, const AnalysisView* analysis) {
+    // Made before the folder is touched, so a failure leaves it as it was.
+    std::vector<ProjectFile> files{{"struts.csv", strutsCsv(view)},
+                                   {"hubs.csv", hubsCsv(view)},
+                                   {"panels.csv", panelsCsv(view)}};
+    if (!view.dome.groundHubs.empty()) {
+        files.push_back({"footing.csv", analysis ? footingCsv(*analysis) : footingCsv(view)});
+    }
+    const Folder dir = Folder::open(a.csvDir, true);
+    dir.lock(a.wait);
+    std::optional<Manifest> manifest = readManifest(dir);
+    std::vector<std::string> names;
+    for (const ProjectFile& f : files) {
+        names.push_back(f.name);
+    }
+    const std::string aside = claimOutputs(dir, manifest, names, a.force, "run info --csv again");
+    if (!aside.empty()) {
+        fmt::print("moved the files in the way into {}\n", dir.shown(aside));
+    }
+    if (!manifest) {
+        manifest.emplace();
+        manifest->version = GEODOME_VERSION;
+        manifest->command = "geodome info --csv";
+        manifest->options = nlohmann::json::object();
+    }
+    const InterruptGuard guard; // the folder and its manifest agree before a signal acts
+    for (const ProjectFile& f : files) {
+        writeOwned(dir, *manifest, f.name, f.text);
     }
 }
 
 void runInfo(const InfoArgs& a) {
+    // A file read before any heavy work: a bad one is refused at once (issue 35).
+    const std::map<std::string, double> prices =
+        a.prices.empty() ? std::map<std::string, double>{} : parsePrices(readPrices(a.prices));
     const Unit units = a.fab.outputUnits(a.poly);
-    const Polyhedron p = a.poly.build(units);
+    const Polyhedron p = a.poly.build(units, a.analysis.given() ? kMaxAnalysisTriangulationNumber
+                                                                : kMaxPartsTriangulationNumber);
     const Dome dome = makeDome(p, a.fab.dome(units));
     const CutList cl = makeCutList(dome, a.fab.fabrication(units, dome));
     const CutListView view{dome, cl, units};
@@ -106,16 +133,14 @@ void runInfo(const InfoArgs& a) {
                     "--section and --material are for the structural check: add a --load");
     }
     if (!a.csvDir.empty()) {
-        writeCsvFiles(a.csvDir, view, analysisView ? &*analysisView : nullptr);
+        writeCsvFiles(a, view, analysisView ? &*analysisView : nullptr);
     }
     printSummary(p);
     fmt::print("\n{}", cutListTables(view));
     BomInputs bomIn;
     a.fab.fabrication(units, dome, &bomIn.scad);
     bomIn.strutWall = tubeWall(a.analysis.section);
-    if (!a.prices.empty()) {
-        bomIn.prices = parsePrices(readPrices(a.prices));
-    }
+    bomIn.prices = prices;
     fmt::print("\n{}", bomTable(billOfMaterials(view, bomIn)));
     if (analysisView) {
         fmt::print("\nANALYSIS\n{}", analysisReport(*analysisView));
@@ -135,6 +160,12 @@ Command addInfoCommand(CLI::App& app) {
     cmd->add_option(
         "--csv", a->csvDir,
         "also write struts.csv, hubs.csv, panels.csv (and for a dome, footing.csv) here");
+    cmd->add_flag("--force", a->force,
+                  "with --csv: replace files in the way that geodome did not write, or that "
+                  "were changed since (each is moved into .geodome-replaced/<UTC time>/)");
+    cmd->add_flag("--wait", a->wait,
+                  "with --csv: wait for another geodome writing that folder, instead of "
+                  "stopping");
     cmd->add_option("--prices", a->prices,
                     "a CSV of item,price (an item of the bill of materials, or a kind: strut, "
                     "bolt): each line costed and totalled");

@@ -355,7 +355,8 @@ int main(int argc, char** argv) {
     tuneHeap();
     auto fail = [](int code, const std::string& what) {
         std::fflush(stdout);
-        std::fprintf(stderr, "geodome: error: %s\n", what.c_str());
+        // One line, whatever a file or a child put into the message (issue 35).
+        std::fprintf(stderr, "geodome: error: %s\n", terminalSafe(what).c_str());
         return code;
     };
     try {

@@ -4,12 +4,15 @@
 #include "core/error.hpp"
 #include "emit/stl.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <dirent.h>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <fstream>
@@ -17,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -105,23 +109,57 @@ PrintProfile printProfile(const RenderOptions& o) {
     return p;
 }
 
-// The hub's print matrix from openscad's log: "ECHO: print_matrix = [[1, 0, 0, 0], ...]".
+// The hub's print matrix from openscad's log: "ECHO: print_matrix = [[1, 0, 0, 0], ...]",
+// as 16 numbers row by row that geodome formats itself; "" if the log has none. The log is
+// the child's, so it is parsed to that shape and nothing else is passed on (issue 35): any
+// other text there throws std::invalid_argument saying what it is.
 std::string printMatrix(const std::string& log) {
-    const auto at = log.find("ECHO: print_matrix = ");
-    if (at == std::string::npos) {
+    constexpr std::string_view key = "ECHO: print_matrix = ";
+    std::string line;
+    bool found = false;
+    std::istringstream in(log);
+    for (std::string l; std::getline(in, l);) {
+        if (!l.starts_with(key)) {
+            continue; // another echo, even one whose text holds the key
+        }
+        if (found) {
+            throw std::invalid_argument("it echoes print_matrix more than once");
+        }
+        found = true;
+        line = l.substr(key.size());
+    }
+    if (!found) {
         return {};
     }
-    std::string out;
-    for (char c : log.substr(at + 21, log.find('\n', at) - at - 21)) {
-        if (c == '[' || c == ']' || c == ',') {
-            c = ' ';
-        }
-        if (c != ' ' || (!out.empty() && out.back() != ' ')) {
-            out += c;
+    std::vector<double> values;
+    int nesting = 0;
+    for (std::size_t i = 0; i < line.size();) {
+        const char c = line[i];
+        if (c == '[' || c == ']') {
+            nesting += c == '[' ? 1 : -1;
+            if (nesting < 0 || nesting > 2) {
+                break;
+            }
+            ++i;
+        } else if (c == ',' || c == ' ') {
+            ++i;
+        } else {
+            double v = 0;
+            const auto [end, ec] = std::from_chars(line.data() + i, line.data() + line.size(), v);
+            if (ec != std::errc() || !std::isfinite(v) || values.size() == 16) {
+                values.clear();
+                break;
+            }
+            values.push_back(v);
+            i = static_cast<std::size_t>(end - line.data());
         }
     }
-    while (!out.empty() && out.back() == ' ') {
-        out.pop_back();
+    if (values.size() != 16 || nesting != 0) {
+        throw std::invalid_argument("its print_matrix is not 4 rows of 4 finite numbers");
+    }
+    std::string out;
+    for (const double v : values) {
+        out += fmt::format("{}{}", out.empty() ? "" : " ", v);
     }
     return out;
 }
@@ -130,8 +168,12 @@ std::string printMatrix(const std::string& log) {
 std::string judge(int status, const Running& r, const Folder& temp, std::string& stl,
                   const PrintProfile& profile, PrintFacts& facts) {
     const std::string log = readLog(r.log);
-    facts.matrix = printMatrix(log);
     const std::string problem = firstProblem(log);
+    try {
+        facts.matrix = printMatrix(log);
+    } catch (const std::invalid_argument& e) {
+        return problem.empty() ? e.what() : problem;
+    }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         return problem.empty() ? fmt::format("openscad exited with status {}",
                                              WIFEXITED(status) ? WEXITSTATUS(status) : -1)
@@ -368,13 +410,86 @@ void checkPartFiles(const Folder& dir, const std::vector<ProjectPart>& parts) {
     }
 }
 
+namespace {
+
+constexpr std::size_t kMostEntries = 100000; // in a folder openscad reads from, all told
+constexpr int kDeepest = 32;
+
+// Walks the folder open as fd (shown as `shown`), refusing the first entry a render could
+// hang on or read without end; counts entries into `seen`.
+void walkForHangs(int fd, const std::string& shown, int level, std::size_t& seen) {
+    const std::optional<std::vector<std::string>> names = entryNames(fd);
+    if (!names) {
+        throw Error(ErrorCode::InvalidInput, shown + " cannot be read: " + std::strerror(errno));
+    }
+    auto refuse = [&](const std::string& n, const std::string& why) {
+        throw Error(ErrorCode::InvalidInput,
+                    shown + "/" + n + " " + why +
+                        "; openscad reads the whole folder, and would wait on it or read it "
+                        "without end: remove it, or render a copy of the folder");
+    };
+    for (const std::string& n : *names) {
+        if (++seen > kMostEntries) {
+            throw Error(ErrorCode::InvalidInput,
+                        shown + " holds more than 100000 files and folders, which is no build "
+                                "folder: render a folder that holds the build alone");
+        }
+        struct stat st;
+        if (::fstatat(fd, n.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) {
+            continue; // gone meanwhile
+        }
+        if (S_ISLNK(st.st_mode)) {
+            char target[4096];
+            const ssize_t len = ::readlinkat(fd, n.c_str(), target, sizeof target - 1);
+            const std::string to(target, len > 0 ? static_cast<std::size_t>(len) : 0);
+            struct stat at;
+            const bool followed = ::fstatat(fd, n.c_str(), &at, 0) == 0;
+            if (to.starts_with("/dev") || to.starts_with("/proc") || to.starts_with("/sys") ||
+                (followed && !S_ISREG(at.st_mode) && !S_ISDIR(at.st_mode))) {
+                refuse(n, "is a link to " + to + ", which is not a plain file");
+            }
+        } else if (S_ISDIR(st.st_mode)) {
+            if (level >= kDeepest) {
+                refuse(n, "is a folder 32 deep");
+            }
+            const int sub =
+                ::openat(fd, n.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+            if (sub >= 0) {
+                try {
+                    walkForHangs(sub, shown + "/" + n, level + 1, seen);
+                } catch (...) {
+                    ::close(sub);
+                    throw;
+                }
+                ::close(sub);
+            }
+        } else if (!S_ISREG(st.st_mode)) {
+            refuse(n, S_ISFIFO(st.st_mode)   ? "is a FIFO"
+                      : S_ISSOCK(st.st_mode) ? "is a socket"
+                                             : "is a device");
+        }
+    }
+}
+
+} // namespace
+
+void checkNothingToHang(const Folder& dir) {
+    std::size_t seen = 0;
+    walkForHangs(dir.fd(), dir.path(), 0, seen);
+}
+
 PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
                         const RenderOptions& options, std::ostream& progress,
-                        const PlacedFile& placed) {
+                        const PlaceFile& placeFile) {
     const std::string openscad = findOpenscad(options.openscad);
     const std::string slicer = options.slice ? findSlicer() : std::string();
     const Sandbox sandbox = findSandbox(options.sandbox);
     checkPartFiles(dir, parts);
+    checkNothingToHang(dir);
+    const PlaceFile place =
+        placeFile ? placeFile : [&](const std::string& name, const std::string& bytes) {
+            dir.write(name, bytes);
+        };
     const int jobs = std::min(
         kMaxChildren, options.jobs > 0
                           ? options.jobs
@@ -476,13 +591,10 @@ PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts
         }
         temp.folder().remove(r.stl);
         try {
-            dir.write(part.stl, stl);
+            place(part.stl, stl);
         } catch (const OutputError&) {
             stopAll(SIGTERM);
             throw;
-        }
-        if (placed) {
-            placed(part.stl, stl);
         }
         ++done;
         const double took = std::chrono::duration<double>(Clock::now() - r.start).count();
@@ -571,10 +683,7 @@ PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts
                                 options.bedWidth, options.bedDepth, options.bedHeight, tooBig)
                  << std::flush;
     }
-    dir.write("print-list.csv", list);
-    if (placed) {
-        placed("print-list.csv", list);
-    }
+    place("print-list.csv", list);
     js["total"] = {{"count", count},
                    {"volume_cm3", volume},
                    {"mass_g", mass},
@@ -585,10 +694,7 @@ PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts
         js["total"]["print_s"] = std::round(seconds);
     }
     const std::string script = "window.geodomePrintList = " + js.dump() + ";\n";
-    dir.write("print-list.js", script);
-    if (placed) {
-        placed("print-list.js", script);
-    }
+    place("print-list.js", script);
     return {filament, mass, options.slice, options.filament, js["tooBig"].size()};
 }
 

@@ -47,9 +47,16 @@ std::string findSlicer();
 /// PATH. Throws ToolError saying how to get one.
 std::string findOpenscad(const std::string& given);
 
-/// Called with each file renderParts puts into the folder (each STL, then print-list.csv)
-/// and its bytes, as soon as it is in place.
-using PlacedFile = std::function<void(const std::string& name, const std::string& bytes)>;
+/// Puts each file renderParts makes (each STL, then print-list.csv and print-list.js) into
+/// the folder; by default Folder::write. A build folder's writes it through its manifest
+/// (writeOwned).
+using PlaceFile = std::function<void(const std::string& name, const std::string& bytes)>;
+
+/// Refuses, with Error(InvalidInput) naming it, anything in dir or a folder in it that a
+/// render could hang on or read without end (issue 35): a FIFO, a socket, a device, or a
+/// link to one (or into /dev, /proc or /sys); and a folder of over 100,000 entries or 32
+/// deep. openscad may include any file there.
+void checkNothingToHang(const Folder& dir);
 
 /// Refuses, with Error(InvalidInput) naming the parts.csv row, a part whose .scad is not a
 /// plain file in dir or whose .stl (or print-list.csv) is there as anything but a plain file:
@@ -71,6 +78,6 @@ struct PrintTotals {
 /// SIGINT, SIGTERM or SIGHUP does the same and throws Interrupted.
 PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts,
                         const RenderOptions& options, std::ostream& progress,
-                        const PlacedFile& placed = {});
+                        const PlaceFile& place = {});
 
 } // namespace geodome::cli

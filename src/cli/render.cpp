@@ -15,6 +15,7 @@ constexpr std::size_t kMaxPartsCsv = std::size_t{16} << 20;
 struct RenderCommandArgs {
     std::string dir;
     RenderArgs render;
+    bool force = false; // --force: move the maker's files in the way aside
 };
 
 void runRender(const RenderCommandArgs& a) {
@@ -28,14 +29,25 @@ void runRender(const RenderCommandArgs& a) {
     }
     // A folder with a manifest keeps it true: each STL is recorded as it lands.
     std::optional<Manifest> manifest = readManifest(dir);
-    const PrintTotals t =
-        renderParts(dir, selectParts(parsePartsCsv(*text), a.render.only), options, std::cout,
-                    [&](const std::string& name, const std::string& bytes) {
-                        if (manifest) {
-                            manifest->record(name, bytes);
-                            writeManifest(dir, *manifest);
-                        }
-                    });
+    const std::vector<ProjectPart> parts = selectParts(parsePartsCsv(*text), a.render.only);
+    // Build's rule (issue 35): render replaces only the files the manifest owns unchanged.
+    std::vector<std::string> writes{"print-list.csv", "print-list.js"};
+    for (const ProjectPart& p : parts) {
+        writes.push_back(p.stl);
+    }
+    checkPartFiles(dir, parts); // a link or a folder in the way: refused before anything moves
+    const std::string aside = claimOutputs(dir, manifest, writes, a.force, "render again");
+    if (!aside.empty()) {
+        std::cout << "moved the files in the way into " << dir.shown(aside) << "\n";
+    }
+    const PrintTotals t = renderParts(dir, parts, options, std::cout,
+                                      [&](const std::string& name, const std::string& bytes) {
+                                          if (manifest) {
+                                              writeOwned(dir, *manifest, name, bytes);
+                                          } else {
+                                              dir.write(name, bytes);
+                                          }
+                                      });
     if (manifest && a.render.only.empty()) { // every part: the bill gets its filament
         updateBomFilament(dir, *manifest, t.filament, t.mass, t.material, t.sliced, t.tooBig,
                           std::cout);
@@ -50,6 +62,9 @@ Command addRenderCommand(CLI::App& app) {
         app.add_subcommand("render", "render a build folder's parts to STL with openscad");
     cmd->add_option("dir", a->dir, "a folder written by geodome build")->required();
     a->render.addTo(cmd);
+    cmd->add_flag("--force", a->force,
+                  "replace files in the way that geodome did not write, or that were changed "
+                  "since (each is moved into .geodome-replaced/<UTC time>/, never deleted)");
     return {cmd, [a] { runRender(*a); }};
 }
 

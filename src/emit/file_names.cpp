@@ -1,36 +1,49 @@
 #include "file_names.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 
 namespace geodome {
 
+CodePoint decodeUtf8(std::string_view bytes, std::size_t at) {
+    const auto b = static_cast<unsigned char>(bytes[at]);
+    const std::size_t len = b < 0x80         ? 1
+                            : (b >> 5) == 6  ? 2
+                            : (b >> 4) == 14 ? 3
+                            : (b >> 3) == 30 ? 4
+                                             : 0;
+    if (len == 0 || at + len > bytes.size()) {
+        return {};
+    }
+    char32_t cp = len == 1 ? b : len == 2 ? (b & 0x1f) : len == 3 ? (b & 0x0f) : (b & 0x07);
+    for (std::size_t k = 1; k < len; ++k) {
+        const auto c = static_cast<unsigned char>(bytes[at + k]);
+        if ((c >> 6) != 2) {
+            return {};
+        }
+        cp = (cp << 6) | (c & 0x3f);
+    }
+    const char32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < least[len] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) {
+        return {};
+    }
+    return {cp, len};
+}
+
 bool isUtf8(std::string_view bytes) {
-    std::size_t i = 0;
-    while (i < bytes.size()) {
-        const auto b = static_cast<unsigned char>(bytes[i]);
-        const std::size_t len = b < 0x80         ? 1
-                                : (b >> 5) == 6  ? 2
-                                : (b >> 4) == 14 ? 3
-                                : (b >> 3) == 30 ? 4
-                                                 : 0;
-        if (len == 0 || i + len > bytes.size()) {
-            return false;
-        }
-        unsigned cp = len == 1 ? b : len == 2 ? (b & 0x1f) : len == 3 ? (b & 0x0f) : (b & 0x07);
-        for (std::size_t k = 1; k < len; ++k) {
-            const auto c = static_cast<unsigned char>(bytes[i + k]);
-            if ((c >> 6) != 2) {
-                return false;
-            }
-            cp = (cp << 6) | (c & 0x3f);
-        }
-        const unsigned least[] = {0, 0, 0x80, 0x800, 0x10000};
-        if (cp < least[len] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) {
+    for (std::size_t i = 0; i < bytes.size();) {
+        const std::size_t len = decodeUtf8(bytes, i).length;
+        if (len == 0) {
             return false;
         }
         i += len;
     }
     return true;
+}
+
+bool isHiddenCodePoint(char32_t cp) {
+    return (cp >= 0x80 && cp <= 0x9f) || (cp >= 0x200b && cp <= 0x200f) ||
+           (cp >= 0x202a && cp <= 0x202e) || (cp >= 0x2060 && cp <= 0x2069) || cp == 0xfeff;
 }
 
 std::string fileNameProblem(std::string_view name, std::string_view extension) {
@@ -49,6 +62,14 @@ std::string fileNameProblem(std::string_view name, std::string_view extension) {
     });
     if (control) {
         return "a file name with a control character in it";
+    }
+    for (std::size_t i = 0; i < name.size();) {
+        const CodePoint c = decodeUtf8(name, i);
+        if (isHiddenCodePoint(c.value)) {
+            return "a file name with an invisible or text-reversing character (U+" +
+                   fmt::format("{:04X}", static_cast<unsigned>(c.value)) + ") in it";
+        }
+        i += c.length;
     }
     if (name.find('/') != std::string_view::npos || name.find('\\') != std::string_view::npos) {
         return "'" + std::string(name) + "' is a path, not a file name in the folder";
