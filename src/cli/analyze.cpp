@@ -2,6 +2,7 @@
 #include "args.hpp"
 #include "emit/analysis_writer.hpp"
 #include "emit/svg_writer.hpp"
+#include "folder.hpp"
 
 #include <cctype>
 #include <charconv>
@@ -179,18 +180,7 @@ std::optional<double> tubeWall(const std::string& section) {
 }
 
 std::string readPrices(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) {
-        throw Error(ErrorCode::InvalidInput, "--prices " + file + " cannot be read");
-    }
-    if (!in.is_open()) {
-        throw Error(ErrorCode::InvalidInput, "--prices " + file + " cannot be opened");
-    }
-    if (text.size() > (1 << 20)) {
-        throw Error(ErrorCode::InvalidInput, "--prices " + file + " is over 1 MiB");
-    }
-    return text;
+    return readInputFile(file, kMaxPricesFile, "--prices");
 }
 
 std::vector<LoadCase> AnalysisArgs::cases() const {
@@ -261,7 +251,7 @@ void runAnalyze(const AnalyzeArgs& a) {
     const AnalysisOptions options = a.analysis.options();
     const std::vector<LoadCase> cases = a.analysis.cases();
     const auto [sw, sh] = parseSheet(a.sheet.empty() ? "600x400" : a.sheet, units);
-    const Polyhedron p = a.poly.build(units);
+    const Polyhedron p = a.poly.build(units, kMaxAnalysisTriangulationNumber);
     const Dome dome = makeDome(p, a.fab.dome(units));
     const CutList cl = makeCutList(dome, a.fab.fabrication(units, dome));
     const Analysis r = analyze(dome, cl, options, cases);

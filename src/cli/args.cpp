@@ -238,10 +238,20 @@ std::optional<Unit> PolyhedronArgs::radiusUnit() const {
     return typedUnit(radius);
 }
 
-Polyhedron PolyhedronArgs::build(Unit units) const {
+Polyhedron PolyhedronArgs::build(Unit units, std::int64_t mostT) const {
     const PolyhedronKind k = parseKind(kind);
     const std::int64_t mi = parseIndex("m", m), ni = parseIndex("n", n);
     checkIndices(mi, ni);
+    if (const std::int64_t t = mi * mi + mi * ni + ni * ni; t > mostT) {
+        throw Error(ErrorCode::TooLarge,
+                    fmt::format("{}({},{}) is too large here: T = {}, past this command's limit "
+                                "of T = {}; build writes a folder up to T = {} (GD(100,0)), "
+                                "analyze checks up to T = {} (GD(200,0)), cutlist, info and fit "
+                                "go to T = {} (GD(500,0)), export to T = {}",
+                                k == PolyhedronKind::Geodesic ? "GD" : "GP", mi, ni, t, mostT,
+                                kMaxBuildTriangulationNumber, kMaxAnalysisTriangulationNumber,
+                                kMaxPartsTriangulationNumber, kMaxTriangulationNumber));
+    }
     const DualMode d = parseDual(dual);
     const Subdivision how = parseMethod(method);
     const Base on = parseBase(base);

@@ -37,6 +37,18 @@ inline constexpr LengthRange kSheetSpace{1e-3, 1e4, true}; // --margin, --gap
 inline constexpr LengthRange kTab{0.1, 1e3};               // --tab-height, --min-tab
 } // namespace ranges
 
+/// The largest T whose dome's parts cutlist, info, analyze and fit make: GD(500,0), 5
+/// million faces. Its whole sphere takes cutlist 13 s and 2.2 GB here, info 21 s and 2.7 GB;
+/// the core's limit (export) is 16 times that.
+inline constexpr std::int64_t kMaxPartsTriangulationNumber = 250'000;
+/// The largest T analyze (and info or build with a --load) checks: GD(200,0). Its half dome
+/// takes 60 s and 3.3 GB here, buckling the most of it.
+inline constexpr std::int64_t kMaxAnalysisTriangulationNumber = 40'000;
+/// The largest T build writes a folder for: GD(100,0). A file per part type and a report of
+/// every part make it the heaviest command: the whole sphere of GD(100,0) takes 78 s and
+/// 8.5 GB here (a folder of 1.5 GB), and it grows faster than T.
+inline constexpr std::int64_t kMaxBuildTriangulationNumber = 10'000;
+
 /// A command line that does not parse (unknown option, missing argument).
 struct Usage : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -59,10 +71,14 @@ struct PolyhedronArgs {
     void addTo(CLI::App* cmd, bool required = true);
     /// The unit the radius was typed in, if any ("2.5m" -> m).
     std::optional<Unit> radiusUnit() const;
-    /// The polyhedron with its radius in `units` (a bare radius is already in them).
-    Polyhedron build(Unit units) const;
-    /// For mesh files: the radius in the unit it was typed in.
-    Polyhedron build() const { return build(radiusUnit().value_or(Unit::Metre)); }
+    /// The polyhedron with its radius in `units` (a bare radius is already in them), T at
+    /// most mostT (the command's limit, below): a larger one is refused before any geometry
+    /// is made (Error(TooLarge), exit 3).
+    Polyhedron build(Unit units, std::int64_t mostT = kMaxPartsTriangulationNumber) const;
+    /// For mesh files: the radius in the unit it was typed in, T up to the core's limit.
+    Polyhedron build() const {
+        return build(radiusUnit().value_or(Unit::Metre), kMaxTriangulationNumber);
+    }
 };
 
 /// How the polyhedron stands and is cut: --up, --cut, --flat-base; the walk-in parts:
@@ -160,7 +176,10 @@ void checkPartScale(const char* what, const std::string& typed, double value, do
 /// The wall of a tube --section (emt-1, tube:OD,WALL), in m, for a bolt's stack; none for
 /// another section, auto or none.
 std::optional<double> tubeWall(const std::string& section);
-/// --prices FILE's text; Error(InvalidInput) naming it when it cannot be read.
+/// The largest --prices file geodome reads.
+inline constexpr std::size_t kMaxPricesFile = std::size_t{1} << 20;
+/// --prices FILE's text, read as readInputFile reads (a plain file, at most kMaxPricesFile);
+/// Error(InvalidInput) naming it when it cannot be read.
 std::string readPrices(const std::string& file);
 
 Command addExportCommand(CLI::App& app);

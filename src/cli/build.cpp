@@ -252,7 +252,7 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
     const Unit units = b.fab.outputUnits(b.poly);
     const SheetOptions sheet = sheetOf(b, units, "A4", 0);
     const NetOptions netOptions = netOf(b, units, sheet);
-    const Polyhedron p = b.poly.build(units);
+    const Polyhedron p = b.poly.build(units, kMaxBuildTriangulationNumber);
     const Dome dome = makeDome(p, b.fab.dome(units));
     FabricationOptions fo; // paper: no hubs and no offsets, only the faces
     fo.units = units;
@@ -316,6 +316,9 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
         runPaper(b, cmd);
         return;
     }
+    // A file read before any heavy work: a bad one is refused at once (issue 35).
+    const std::map<std::string, double> prices =
+        b.prices.empty() ? std::map<std::string, double>{} : parsePrices(readPrices(b.prices));
     const Unit units = b.fab.outputUnits(b.poly);
     ScadOptions so;
     so.socketDepth = parsePartLength(b.socketDepth, units, "--socket-depth", ranges::kStrut);
@@ -360,7 +363,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                     "--section and --material are for the structural check: add a --load");
     }
 
-    const Polyhedron p = b.poly.build(units);
+    const Polyhedron p = b.poly.build(units, kMaxBuildTriangulationNumber);
     const Dome dome = makeDome(p, b.fab.dome(units));
     // The cut list's options, as info and cutlist make them: the hubs set the hub offset.
     const FabricationOptions fo = b.fab.fabrication(units, dome, &so);
@@ -489,9 +492,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     bomIn.sheetWidth = sw;
     bomIn.sheetHeight = sh;
     bomIn.strutWall = tubeWall(b.analysis.section);
-    if (!b.prices.empty()) {
-        bomIn.prices = parsePrices(readPrices(b.prices));
-    }
+    bomIn.prices = prices;
     const std::vector<BomLine> bom = billOfMaterials(view, bomIn);
     files.push_back({"bom.csv", bomCsv(bom)});
     // The report page, its scripts and the glTF, over every other file.
@@ -536,6 +537,21 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     const Folder dir = Folder::open(b.out, true);
     dir.lock(b.render.wait); // one writer at a time, until the renders are done too
     const RebuildPlan plan = planRebuild(dir, files, b.force);
+    const std::vector<ProjectPart> parts =
+        b.stl ? selectParts(project.parts, b.render.only) : std::vector<ProjectPart>{};
+    if (b.stl) {
+        // The STLs land after the build's files, but a maker's own STL of that name is in the
+        // way as any other file would be: found before anything is written (issue 35).
+        std::vector<std::string> writes{"print-list.csv", "print-list.js"};
+        for (const ProjectPart& part : parts) {
+            writes.push_back(part.stl);
+        }
+        const std::string stlAside =
+            claimOutputs(dir, plan.previous, writes, b.force, "build again");
+        if (!stlAside.empty()) {
+            fmt::print("moved the files in the way of the STLs into {}\n", dir.shown(stlAside));
+        }
+    }
     const InterruptGuard guard; // until the folder and its manifest agree
     const std::string aside = writeBuild(dir, files, plan, manifest);
     std::size_t hubs = 0, panels = 0;
@@ -575,12 +591,10 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     }
     std::fflush(stdout);
     if (b.stl) {
-        const PrintTotals t =
-            renderParts(dir, selectParts(project.parts, b.render.only), ro, std::cout,
-                        [&](const std::string& name, const std::string& bytes) {
-                            manifest.record(name, bytes);
-                            writeManifest(dir, manifest);
-                        });
+        const PrintTotals t = renderParts(dir, parts, ro, std::cout,
+                                          [&](const std::string& name, const std::string& bytes) {
+                                              writeOwned(dir, manifest, name, bytes);
+                                          });
         if (b.render.only.empty()) { // every part: the bill of materials gets its filament
             updateBomFilament(dir, manifest, t.filament, t.mass, t.material, t.sliced, t.tooBig,
                               std::cout);
@@ -629,6 +643,9 @@ constexpr ManifestOption kManifestOptions[] = {
     {"--support-free", ValueShape::Word},
     {"--labels", ValueShape::Flag},
     {"--hub-style", ValueShape::Word},
+    {"--strut-section", ValueShape::Text},
+    {"--plate-thickness", ValueShape::Length},
+    {"--screw", ValueShape::Length},
     {"--frame-sides", ValueShape::Number},
     {"--node-size", ValueShape::Number},
     {"--sheet", ValueShape::Sheet},
@@ -766,8 +783,8 @@ void rebuildFrom(const BuildArgs& b, const CLI::App& cmd) {
     const std::optional<Manifest> m = [&] {
         try {
             return readManifest(Folder::open(folder.string(), false));
-        } catch (const OutputError&) {
-            throw Error(ErrorCode::InvalidInput, b.from + " does not exist");
+        } catch (const OutputError& e) {
+            throw Error(ErrorCode::InvalidInput, "--from " + b.from + ": " + e.what());
         }
     }();
     if (!m) {

@@ -382,10 +382,10 @@ std::map<std::string, double> parsePrices(const std::string& csv) {
         const auto [ptr, ec] = first ? std::from_chars(first, row.data() + row.size(), price)
                                      : std::from_chars_result{nullptr, std::errc::invalid_argument};
         if (comma == 0 || comma == std::string::npos || ec != std::errc() ||
-            ptr != row.data() + row.size() || !(price >= 0) || !std::isfinite(price)) {
+            ptr != row.data() + row.size() || !(price >= 0) || !(price <= kMostPrice)) {
             throw Error(ErrorCode::InvalidInput,
-                        fmt::format("--prices line {} is not 'item,price' with a price >= 0: "
-                                    "'{}'",
+                        fmt::format("--prices line {} is not 'item,price' with a price from 0 to "
+                                    "1000000 a unit: '{}'",
                                     line, row.substr(0, 60)));
         }
         out[row.substr(0, comma)] = price;

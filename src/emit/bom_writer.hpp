@@ -41,7 +41,11 @@ struct BomInputs {
 
 std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in);
 
-/// --prices FILE's text: lines "item,price" (a header line "item,price" allowed); the
+/// The largest price a unit geodome takes: a bill's costs and total stay finite numbers.
+inline constexpr double kMostPrice = 1e6;
+
+/// --prices FILE's text: lines "item,price" (a header line "item,price" allowed), each price
+/// from 0 to kMostPrice; the
 /// item is a BOM line's item ("strut A") or kind ("bolt"). Throws Error(InvalidInput) naming
 /// the line for anything else.
 std::map<std::string, double> parsePrices(const std::string& csv);

@@ -36,7 +36,6 @@ std::vector<RadiusFit> fitRadius(const std::vector<AffineStrut>& struts, double 
     }
     const std::size_t most = shortest > 0 ? static_cast<std::size_t>(stock / shortest) : 0;
     std::size_t sets = 0;
-    constexpr std::size_t kMostSets = 2000000; // a stick of hundreds of tiny struts: enough
     std::vector<std::size_t> used(struts.size(), 0);
     // Sets grown in type order (t >= from), so each is met once; slope and intercept are the
     // set's, kerfs included.
@@ -48,8 +47,16 @@ std::vector<RadiusFit> fitRadius(const std::vector<AffineStrut>& struts, double 
                     candidates.push_back(r);
                 }
             }
-            if (pieces == most || ++sets > kMostSets) {
+            if (pieces == most) {
                 return;
+            }
+            if (++sets > kMostStrutSets) {
+                // Past this the search would not finish in seconds: refused, never cut short
+                // (a best radius from a partial search would look right and not be).
+                throw Error(ErrorCode::TooLarge,
+                            "more than 200000 sets of struts fit one stock piece in the range, "
+                            "too many to search: give a shorter --stock or a narrower "
+                            "--radius range");
             }
             for (std::size_t t = from; t < struts.size(); ++t) {
                 if (used[t] == struts[t].count ||
@@ -69,6 +76,17 @@ std::vector<RadiusFit> fitRadius(const std::vector<AffineStrut>& struts, double 
     }
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    std::size_t total = 0;
+    for (const AffineStrut& t : struts) {
+        total += t.count;
+    }
+    if (candidates.size() * total > kMostPackingWork) {
+        throw Error(ErrorCode::TooLarge,
+                    "the range holds too many candidate radii to pack each (" +
+                        std::to_string(candidates.size()) + " radii, " + std::to_string(total) +
+                        " struts): give a shorter --stock or a narrower --radius range");
+    }
+    // Only the best are kept, as they come: the list never grows past what is printed.
     std::vector<RadiusFit> fits;
     std::vector<double> lengths(struts.size());
     std::vector<std::size_t> counts(struts.size());
@@ -79,13 +97,17 @@ std::vector<RadiusFit> fitRadius(const std::vector<AffineStrut>& struts, double 
         for (std::size_t t = 0; t < struts.size(); ++t) {
             lengths[t] = cut(t, r);
         }
-        fits.push_back({r, packStock(lengths, counts, stock, kerf)});
-    }
-    std::stable_sort(fits.begin(), fits.end(), [](const RadiusFit& a, const RadiusFit& b) {
-        return a.plan.waste < b.plan.waste; // stable: the smaller radius first among equals
-    });
-    if (fits.size() > best) {
-        fits.resize(best);
+        CuttingPlan plan = packStock(lengths, counts, stock, kerf);
+        // After every kept one of no more waste: the smaller radius first among equals.
+        const auto at =
+            std::upper_bound(fits.begin(), fits.end(), plan.waste,
+                             [](double waste, const RadiusFit& f) { return waste < f.plan.waste; });
+        if (static_cast<std::size_t>(at - fits.begin()) < best) {
+            fits.insert(at, {r, std::move(plan)});
+            if (fits.size() > best) {
+                fits.pop_back();
+            }
+        }
     }
     return fits;
 }
