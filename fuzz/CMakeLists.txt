@@ -3,7 +3,8 @@
 # tools/fuzz runs for a bounded time; otherwise each is built with standalone_main.cpp. In
 # every build ctest replays each target's corpus, the seeds and every crash kept as a
 # regression.
-set(GEODOME_FUZZ_TARGETS length fraction sheet parts_csv stl manifest analysis_args rebuild)
+set(GEODOME_FUZZ_TARGETS length fraction sheet parts_csv stl manifest analysis_args rebuild
+  prices)
 add_custom_target(fuzz_all)
 if(NOT GEODOME_FUZZ)
   add_library(geodome_fuzz_replay OBJECT standalone_main.cpp)

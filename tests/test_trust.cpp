@@ -19,6 +19,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
+#include <tuple>
 #include <unistd.h>
 #include <vector>
 
@@ -606,4 +607,374 @@ TEST_CASE("a print bed: the print list holds what fits, and names the rest once 
     CHECK(none.code == 2);
     CHECK(none.err.find("(H1, P1, frame)") != std::string::npos);
     CHECK(runGeodome("render " + d.string() + " --bed 250x210").code == 2);
+}
+
+// Issue 35: what an attacker's probe of the landed program still got through, each as it
+// was reproduced, and what a user now gets instead.
+
+TEST_CASE("issue 35.1: openscad's log is parsed to the print matrix's shape, never passed on") {
+    const fs::path d = fresh("matrix");
+    REQUIRE(runGeodome(kTiny + d.string()).code == 0);
+    const std::string scad = slurp(d / "hub_H1.scad");
+    const auto at = scad.find("hub(\"H1\");");
+    REQUIRE(at != std::string::npos);
+    // The issue's line: an echo whose text holds the key and a formula. openscad writes it
+    // as ECHO: "ECHO: print_matrix = =2+3&\"", which is no print matrix.
+    std::string quoted = scad;
+    quoted.insert(at, "echo(\"ECHO: print_matrix = =2+3&\\\"\");\n");
+    writeFile(d / "hub_H1.scad", quoted);
+    const Run r = runGeodome("render " + d.string() + " --only H1 --force");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const std::string list = slurp(d / "print-list.csv");
+    CHECK(list.find("=2+3") == std::string::npos);
+    // Column 10 of the hub's row: 16 numbers, a rotation's last row 0 0 0 1.
+    const auto row = list.find("\nhub_H1.stl,");
+    REQUIRE(row != std::string::npos);
+    std::vector<std::string> cells;
+    std::stringstream line(list.substr(row + 1, list.find('\n', row + 1) - row - 1));
+    for (std::string c; std::getline(line, c, ',');) {
+        cells.push_back(c);
+    }
+    REQUIRE(cells.size() >= 10);
+    std::stringstream numbers(cells[9]);
+    std::vector<double> m;
+    for (double v = 0; numbers >> v;) {
+        m.push_back(v);
+    }
+    CHECK(numbers.eof());
+    REQUIRE(m.size() == 16);
+    CHECK(m[12] == 0);
+    CHECK(m[15] == 1);
+    // A second print_matrix of its own, or one that is not 16 numbers: the part is refused.
+    for (const std::string& echo : {std::string("echo(print_matrix = \"=2+3\");\n"),
+                                    std::string("echo(print_matrix = [[1, 2], [3, 4]]);\n")}) {
+        std::string edited = scad;
+        edited.insert(at, echo);
+        // The hub's own echo comes too: a matrix of the wrong shape stands alone without it.
+        if (echo.find("[[1, 2]") != std::string::npos) {
+            edited.replace(edited.find("hub(\"H1\");"), 10, "cube(1);");
+        }
+        writeFile(d / "hub_H1.scad", edited);
+        const Run bad = runGeodome("render " + d.string() + " --only H1");
+        INFO(echo << bad.err);
+        CHECK(bad.code == 5);
+        CHECK(lines(bad.err) == 1);
+        CHECK(bad.err.find("print_matrix") != std::string::npos);
+    }
+}
+
+TEST_CASE("issue 35.2: render replaces only the files the manifest owns unchanged") {
+    const fs::path d = fresh("render-owns");
+    REQUIRE(runGeodome(kTiny + d.string() + " --stl").code == 0);
+    // parts.csv pointed at the maker's own mine.stl, which the manifest does not list.
+    writeFile(d / "mine.stl", "my own model\n");
+    std::string parts = slurp(d / "parts.csv");
+    parts.replace(parts.find(",hub_H1.stl,"), 12, ",mine.stl,");
+    writeFile(d / "parts.csv", parts);
+    auto before = snapshot(d);
+    Run r = runGeodome("render " + d.string() + " --only H1");
+    CHECK(r.code == 2);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("mine.stl is not geodome's") != std::string::npos);
+    CHECK(r.err.find("--force") != std::string::npos);
+    CHECK(snapshot(d) == before);
+    // An edited STL and an edited print list: refused, naming both, the folder as it was.
+    REQUIRE(runGeodome("build --from " + (d / "geodome.json").string() + " --stl --force").code ==
+            0);
+    writeFile(d / "panel_P1.stl", "edited\n");
+    writeFile(d / "print-list.csv", "my notes\n");
+    before = snapshot(d);
+    r = runGeodome("render " + d.string());
+    CHECK(r.code == 2);
+    CHECK(r.err.find("panel_P1.stl was changed since geodome wrote it") != std::string::npos);
+    CHECK(r.err.find("print-list.csv was changed") != std::string::npos);
+    CHECK(snapshot(d) == before);
+    // --force moves them aside, never deletes; the manifest then owns the new files.
+    r = runGeodome("render " + d.string() + " --force");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    bool kept = false;
+    for (const auto& e : fs::recursive_directory_iterator(d / ".geodome-replaced")) {
+        kept = kept || (e.path().filename() == "panel_P1.stl" && slurp(e.path()) == "edited\n");
+    }
+    CHECK(kept);
+    checkManifestTrue(d);
+    CHECK(runGeodome("render " + d.string()).code == 0); // its own files: replaced freely
+    // build --stl over a maker's STL of a part's name is refused before it writes anything.
+    const fs::path e = fresh("build-owns");
+    fs::create_directories(e);
+    writeFile(e / "hub_H1.stl", "mine\n");
+    before = snapshot(e);
+    r = runGeodome(kTiny + e.string() + " --stl");
+    CHECK(r.code == 2);
+    CHECK(r.err.find("hub_H1.stl is not geodome's") != std::string::npos);
+    CHECK(snapshot(e) == before);
+}
+
+TEST_CASE("issue 35.3: a trailing slash or /. does not take a symbolic link to a folder") {
+    const fs::path real = fresh("slash-real"), link = fresh("slash-link");
+    REQUIRE(runGeodome(kTiny + real.string()).code == 0);
+    fs::create_directory_symlink(real, link);
+    const auto before = snapshot(real);
+    for (const std::string& args :
+         {kTiny + link.string() + "/", kTiny + link.string() + "/./", kTiny + link.string() + "/.",
+          "render " + link.string() + "/", "build --from " + link.string() + "/./geodome.json",
+          "info gd 1 0 --csv " + link.string() + "/"}) {
+        const Run r = runGeodome(args);
+        INFO(args << ": " << r.err);
+        CHECK(r.code != 0);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find("symbolic link") != std::string::npos);
+        CHECK(snapshot(real) == before);
+    }
+    // A folder of its own, with the slash a shell adds: as before.
+    const fs::path plain = fresh("slash-plain");
+    CHECK(runGeodome(kTiny + plain.string() + "/").code == 0);
+    CHECK(runGeodome("render " + plain.string() + "/").code == 0);
+}
+
+TEST_CASE("issue 35.4: info --csv writes through the folder's owner: lock, edits kept, manifest") {
+    const fs::path d = fresh("info-csv");
+    REQUIRE(runGeodome(kLarge + d.string()).code == 0);
+    const std::string info = "info gd 3 0 --cut 5/8 --radius 250mm --strut-diameter 4mm --csv ";
+    // The build's own CSVs are replaced freely, and the manifest stays true.
+    REQUIRE(runGeodome(info + d.string()).code == 0);
+    checkManifestTrue(d);
+    CHECK(runGeodome(kLarge + d.string()).code == 0); // none of them "changed"
+    // An edited footing.csv and the maker's own struts.csv are refused, named, kept.
+    writeFile(d / "footing.csv", slurp(d / "footing.csv") + "my note\n");
+    auto before = snapshot(d);
+    Run r = runGeodome(info + d.string());
+    CHECK(r.code == 2);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("footing.csv was changed since geodome wrote it") != std::string::npos);
+    CHECK(snapshot(d) == before);
+    r = runGeodome(info + d.string() + " --force");
+    CHECK(r.code == 0);
+    CHECK(r.out.find("moved the files in the way into") != std::string::npos);
+    checkManifestTrue(d);
+    const fs::path own = fresh("info-own");
+    fs::create_directories(own);
+    writeFile(own / "struts.csv", "mine\n");
+    before = snapshot(own);
+    r = runGeodome(info + own.string());
+    CHECK(r.code == 2);
+    CHECK(r.err.find("struts.csv is not geodome's") != std::string::npos);
+    CHECK(snapshot(own) == before);
+    // A folder of its own: a manifest of its own, so a second run knows its files; build
+    // --from refuses that manifest (it holds no build).
+    const fs::path fresh1 = fresh("info-fresh");
+    REQUIRE(runGeodome(info + fresh1.string()).code == 0);
+    CHECK(runGeodome("info gd 2 0 --csv " + fresh1.string()).code == 0);
+    const Run from = runGeodome("build --from " + (fresh1 / "geodome.json").string());
+    CHECK(from.code == 2);
+    // While a build holds the folder, info --csv is told so (exit 7), and waits with --wait.
+    const fs::path busy = fresh("info-busy");
+    REQUIRE(runGeodome("build gd 3 0 --cut 5/8 --radius 2m --labels -o " + busy.string()).code ==
+            0);
+    Background render = start({GEODOME_CLI, "render", busy.string(), "-j", "1"},
+                              scratch() / "info-busy.out", scratch() / "info-busy.err");
+    bool started = false;
+    for (int i = 0; i < 400 && !started; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+        started = anyTemporaryIn(busy);
+    }
+    REQUIRE(started);
+    r = runGeodome("info gd 3 0 --cut 5/8 --radius 2m --csv " + busy.string());
+    CHECK(r.code == 7);
+    CHECK(r.err.find("is in use by another geodome") != std::string::npos);
+    ::kill(render.pid, SIGTERM);
+    render.wait();
+}
+
+TEST_CASE("issue 35.5: --prices is read bounded, plain files only, prices in a stated range") {
+    const fs::path p = scratch() / "prices-sparse.csv";
+    { std::ofstream out(p); }
+    fs::resize_file(p, std::uintmax_t{3} << 30); // 3 GB, sparse: no disk is used
+    const fs::path fifo = scratch() / "prices.fifo";
+    fs::remove(fifo);
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    const fs::path huge = scratch() / "prices-huge.csv";
+    writeFile(huge, "strut,1e308\n");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {p.string(), "over the 1 MiB geodome reads"},
+        {"/dev/zero", "is not a plain file"},
+        {fifo.string(), "is not a plain file"},
+        {scratch().string(), "is a folder"},
+        {huge.string(), "a price from 0 to 1000000"},
+        {(scratch() / "no-such.csv").string(), "cannot be opened"},
+    };
+    for (const auto& [file, says] : cases) {
+        for (const std::string& command :
+             {std::string("info gd 2 0 --prices "),
+              "build gd 2 0 -o " + (scratch() / "prices-out").string() + " --prices "}) {
+            const auto t0 = std::chrono::steady_clock::now();
+            const Run r = runGeodome(command + file, "ulimit -v 2000000; timeout 60");
+            INFO(command << file << ": " << r.err);
+            CHECK(r.code == 2);
+            CHECK(lines(r.err) == 1);
+            CHECK(r.err.find(says) != std::string::npos);
+            CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10));
+            CHECK(!fs::exists(scratch() / "prices-out"));
+        }
+    }
+    fs::remove(p);
+}
+
+TEST_CASE("issue 35.6: work has bounds: refused up front, naming the limit") {
+    const std::vector<std::tuple<std::string, int, std::string>> cases = {
+        {"fit gd 20 0 --cut 1/2 --hub-style plate --stock 1000m --radius 1mm..1000m", 3,
+         "too many to search"},
+        {"cutlist gd 2000 0", 3, "limit of T = 250000"},
+        {"info gd 600 0", 3, "limit of T = 250000"},
+        {"build gd 101 0 -o " + (scratch() / "bounds-out").string(), 3, "limit of T = 10000"},
+        {"analyze gd 201 0 --section emt-1 --material steel --load self", 3, "limit of T = 40000"},
+        {"info gd 201 0 --section emt-1 --material steel --load self", 3, "limit of T = 40000"},
+    };
+    for (const auto& [args, code, says] : cases) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Run r = runGeodome(args, "ulimit -v 4000000; timeout 120");
+        INFO(args << ": " << r.err);
+        CHECK(r.code == code);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find(says) != std::string::npos);
+        CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10));
+    }
+    CHECK(!fs::exists(scratch() / "bounds-out"));
+    // The mesh alone still goes to the core's limit.
+    CHECK(runGeodome("export gd 500 0 -f off -o " + (scratch() / "big.off").string()).code == 0);
+    fs::remove(scratch() / "big.off");
+    // fit's usual work is untouched: the 3V 5/8 dome's radius for 10 ft sticks.
+    const Run fit = runGeodome("fit gd 3 0 --cut 5/8 --stock 10ft --radius 7ft..9ft");
+    INFO(fit.err);
+    CHECK(fit.code == 0);
+}
+
+TEST_CASE("issue 35.7: control characters from a file or a child reach the terminal escaped") {
+    const fs::path d = fresh("escapes");
+    REQUIRE(runGeodome(kTiny + d.string()).code == 0);
+    std::string scad = slurp(d / "hub_H1.scad");
+    scad.insert(scad.find("hub(\"H1\");"),
+                "echo(\"ERROR: \\x1b[2J\\x1b]0;title\\x07 \\u202e\");\n");
+    writeFile(d / "hub_H1.scad", scad);
+    const Run r = runGeodome("render " + d.string() + " --only H1");
+    INFO(r.err);
+    CHECK(r.code == 5);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find('\x1b') == std::string::npos);
+    CHECK(r.err.find('\x07') == std::string::npos);
+    CHECK(r.err.find("\xe2\x80\xae") == std::string::npos); // U+202E
+    CHECK(r.err.find("\\x1b[2J\\x1b]0;title\\x07") != std::string::npos);
+    CHECK(r.err.find("\\u{202e}") != std::string::npos);
+    const fs::path prices = scratch() / "escape-prices.csv";
+    writeFile(prices, "strut\x1b[31m,x\n");
+    const Run p = runGeodome("info gd 2 0 --prices " + prices.string());
+    CHECK(p.code == 2);
+    CHECK(p.err.find('\x1b') == std::string::npos);
+    CHECK(p.err.find("strut\\x1b[31m") != std::string::npos);
+}
+
+TEST_CASE("issue 35.8: every hub style's folder rebuilds from its own manifest, byte for byte") {
+    const std::vector<std::string> styles = {
+        "build gd 2 0 --cut 1/2 --radius 1m --strut-diameter 10mm",
+        "build gd 2 0 --cut 1/2 --radius 1m --hub-style plate --hub-offset 30mm --bolt-hole 6mm",
+        "build gd 2 0 --cut 1/2 --radius 1.5m --hub-style flat-plate --strut-section rect:38x64 "
+        "--plate-thickness 10mm --screw 4mm --sheet 1200x1200",
+        "build gd 2 0 --cut 1/2 --radius 1.5m --hub-style flat-plate --strut-diameter 21.3mm "
+        "--plate-thickness 8mm --sheet 1200x1200",
+    };
+    for (std::size_t i = 0; i < styles.size(); ++i) {
+        const fs::path d = fresh("style-" + std::to_string(i)),
+                       again = fresh("style-again-" + std::to_string(i));
+        const Run first = runGeodome(styles[i] + " -o " + d.string());
+        INFO(styles[i] << ": " << first.err);
+        REQUIRE(first.code == 0);
+        const Run rebuilt =
+            runGeodome("build --from " + (d / "geodome.json").string() + " -o " + again.string());
+        INFO(rebuilt.err);
+        REQUIRE(rebuilt.code == 0);
+        auto a = snapshot(d), b = snapshot(again);
+        CHECK(a.size() == b.size());
+        for (const auto& [name, bytes] : a) {
+            if (name.find("geodome.json") == std::string::npos) { // it names its -o folder
+                INFO(name);
+                CHECK(b[name] == bytes);
+            }
+        }
+        const auto ma = nlohmann::json::parse(slurp(d / "geodome.json")),
+                   mb = nlohmann::json::parse(slurp(again / "geodome.json"));
+        CHECK(ma["arguments"] == mb["arguments"]);
+        CHECK(ma["files"] == mb["files"]);
+    }
+}
+
+TEST_CASE("issue 35.9: leftovers of a killed geodome are swept; hidden names refused; FIFOs") {
+    const fs::path d = fresh("leftovers");
+    REQUIRE(runGeodome(kSmall + d.string()).code == 0);
+    // What kill -9 leaves: a temporary of a process that is gone (no pid is that large), in
+    // today's names and the older ones, and a render folder with an STL half written.
+    writeFile(d / ".hub_H1.scad.tmp-4194399-0123456789ab", "half");
+    writeFile(d / ".panel_P1.scad.tmp-0123456789ab", "half");
+    fs::create_directories(d / ".geodome-render-4194399-0123456789ab");
+    writeFile(d / ".geodome-render-4194399-0123456789ab" / "hub_H1.stl", "half");
+    fs::create_directories(d / ".geodome-render-ba9876543210");
+    // A live process's temporary (this test's own pid) is another writer's: left alone.
+    const std::string live = ".x.stl.tmp-" + std::to_string(::getpid()) + "-0123456789ab";
+    writeFile(d / live, "busy");
+    REQUIRE(runGeodome(kSmall + d.string()).code == 0);
+    std::set<std::string> hidden;
+    for (const auto& e : fs::directory_iterator(d)) {
+        if (e.path().filename().string().front() == '.') {
+            hidden.insert(e.path().filename().string());
+        }
+    }
+    CHECK(hidden == std::set<std::string>{live});
+    fs::remove(d / live);
+    // kill -9 at any moment of a build: the next build of another dome finds only geodome's
+    // own files (none "changed"), and no temporary stays.
+    const fs::path k = fresh("killed");
+    REQUIRE(runGeodome(kSmall + k.string()).code == 0);
+    for (int delay : {20, 60, 120, 200, 300, 450}) {
+        Background b = start({GEODOME_CLI, "build", "gd", "3", "0", "--cut", "5/8", "--radius",
+                              "250mm", "--strut-diameter", "4mm", "-o", k.string()},
+                             scratch() / "killed.out", scratch() / "killed.err");
+        std::this_thread::sleep_for(std::chrono::milliseconds(delay));
+        ::kill(b.pid, SIGKILL);
+        b.wait();
+        const Run next =
+            runGeodome("build gd 2 1 --radius 300mm --strut-diameter 4mm -o " + k.string());
+        INFO("killed after " << delay << " ms: " << next.err);
+        CHECK(next.code == 0);
+        CHECK(!anyTemporaryIn(k));
+        checkManifestTrue(k);
+        const auto m = nlohmann::json::parse(slurp(k / "geodome.json"));
+        CHECK(!m.contains("pending"));
+    }
+    // A right-to-left override in a manifest's file name is refused.
+    auto m = nlohmann::json::parse(slurp(d / "geodome.json"));
+    m["files"].push_back(
+        {{"name", "hub_H1\xe2\x80\xaelts.scad"}, {"sha256", std::string(64, 'a')}});
+    writeFile(d / "geodome.json", m.dump(2) + "\n");
+    const Run rtl = runGeodome(kSmall + d.string());
+    CHECK(rtl.code == 2);
+    CHECK(rtl.err.find("U+202E") != std::string::npos);
+    // A FIFO the render could include: refused at once, before openscad starts.
+    const fs::path f = fresh("fifo-include");
+    REQUIRE(runGeodome(kTiny + f.string()).code == 0);
+    REQUIRE(::mkfifo((f / "extra.scad").c_str(), 0600) == 0);
+    std::string scad = slurp(f / "hub_H1.scad");
+    scad.insert(scad.find("hub(\"H1\");"), "include <extra.scad>\n");
+    writeFile(f / "hub_H1.scad", scad);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Run fifo = runGeodome("render " + f.string() + " --only H1", "timeout 60");
+    INFO(fifo.err);
+    CHECK(fifo.code == 2);
+    CHECK(fifo.err.find("extra.scad is a FIFO") != std::string::npos);
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10));
+    fs::remove(f / "extra.scad");
+    fs::create_symlink("/dev/zero", f / "extra.scad");
+    const Run zero = runGeodome("render " + f.string() + " --only H1", "timeout 60");
+    CHECK(zero.code == 2);
+    CHECK(zero.err.find("is a link to /dev/zero") != std::string::npos);
 }
