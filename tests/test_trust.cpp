@@ -805,7 +805,8 @@ TEST_CASE("issue 35.5: --prices is read bounded, plain files only, prices in a s
         {huge.string(), "a price from 0 to 1000000"},
         {(scratch() / "no-such.csv").string(), "cannot be opened"},
     };
-    for (const auto& [file, says] : cases) {
+    for (const auto& item : cases) {
+        const std::string file = item.first, says = item.second; // clang 14: INFO takes no binding
         for (const std::string& command :
              {std::string("info gd 2 0 --prices "),
               "build gd 2 0 -o " + (scratch() / "prices-out").string() + " --prices "}) {
@@ -832,7 +833,9 @@ TEST_CASE("issue 35.6: work has bounds: refused up front, naming the limit") {
         {"analyze gd 201 0 --section emt-1 --material steel --load self", 3, "limit of T = 40000"},
         {"info gd 201 0 --section emt-1 --material steel --load self", 3, "limit of T = 40000"},
     };
-    for (const auto& [args, code, says] : cases) {
+    for (const auto& item : cases) {
+        const std::string args = std::get<0>(item), says = std::get<2>(item);
+        const int code = std::get<1>(item);
         const auto t0 = std::chrono::steady_clock::now();
         const Run r = runGeodome(args, "ulimit -v 4000000; timeout 120");
         INFO(args << ": " << r.err);
@@ -896,10 +899,11 @@ TEST_CASE("issue 35.8: every hub style's folder rebuilds from its own manifest, 
         REQUIRE(rebuilt.code == 0);
         auto a = snapshot(d), b = snapshot(again);
         CHECK(a.size() == b.size());
-        for (const auto& [name, bytes] : a) {
+        for (const auto& entry : a) {
+            const std::string name = entry.first;
             if (name.find("geodome.json") == std::string::npos) { // it names its -o folder
                 INFO(name);
-                CHECK(b[name] == bytes);
+                CHECK(b[name] == entry.second);
             }
         }
         const auto ma = nlohmann::json::parse(slurp(d / "geodome.json")),
