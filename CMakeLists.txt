@@ -88,7 +88,10 @@ target_link_libraries(geodome_fab PUBLIC geodome::core Threads::Threads PRIVATE 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(CHOLMOD REQUIRED)
 find_package(spectra 1.0 REQUIRED CONFIG)
-add_library(geodome_analysis src/analysis/analysis.cpp)
+# One file per job: the model, the loads (a file per code), the solver, buckling.
+add_library(geodome_analysis src/analysis/model.cpp src/analysis/loads/load_case.cpp
+  src/analysis/loads/en1991_1_3_snow.cpp src/analysis/loads/en1991_1_4_wind.cpp
+  src/analysis/solver.cpp src/analysis/buckling.cpp src/analysis/detail/quantity.cpp)
 add_library(geodome::analysis ALIAS geodome_analysis)
 target_link_libraries(geodome_analysis PUBLIC geodome::fab PRIVATE geodome::options
   Eigen3::Eigen CHOLMOD::CHOLMOD Spectra::Spectra)

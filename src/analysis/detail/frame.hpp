@@ -1,0 +1,77 @@
+// The frame's stiffness, shared by the static solve and buckling: the element matrices,
+// the assembled K with its equation numbers, and CHOLMOD's factorization of it. Private to
+// src/analysis/ (Eigen, CHOLMOD and Spectra stay behind analysis.hpp).
+#pragma once
+
+#include "analysis/analysis.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Sparse>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace geodome::detail {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+using Triplets = std::vector<Eigen::Triplet<double>>;
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+
+/// Triangle-free normal and area of a planar (or nearly) polygon: Newell's method.
+std::pair<Vec3, double> normalAndArea(const StructuralModel& m,
+                                      const std::vector<std::uint32_t>& f);
+
+/// A member's local axes (rows): x along a -> b, z toward the dome's radius at its middle.
+std::array<Vec3, 3> memberAxes(Vec3 a, Vec3 b);
+/// The 12 x 12 rotation from global to the local axes, for both ends' translations and
+/// rotations.
+Mat12 rotation12(const std::array<Vec3, 3>& ax);
+/// A member's element matrix in its local axes: a truss bar's axial stiffness, or (rigid)
+/// an Euler-Bernoulli beam's.
+Mat12 memberLocal(const AnalysisOptions& o, bool rigid, double L);
+
+// CHOLMOD's supernodal Cholesky of K (its lower triangle), ordered by METIS's nested
+// dissection of the hubs' graph rather than of the degrees of freedom: a ninth of the graph
+// to order, and each hub's degrees of freedom kept together. ok() is false when K is not
+// positive definite, or nearly not: the smallest pivot below 1e-9 of the largest
+// (cholmod_rcond). The one place that calls CHOLMOD.
+class Cholesky {
+  public:
+    Cholesky(const SparseMatrix& lower, const std::vector<std::int32_t>& nodeOfDof,
+             const std::vector<std::array<std::uint32_t, 2>>& nodeEdges, std::size_t nodes);
+    Cholesky(const Cholesky&) = delete;
+    Cholesky& operator=(const Cholesky&) = delete;
+    ~Cholesky();
+    bool ok() const { return ok_; }
+    /// K^-1 B, for one right-hand side or many at once.
+    Eigen::MatrixXd solve(Eigen::MatrixXd b);
+
+  private:
+    cholmod_common c_{};
+    cholmod_sparse a_{};
+    cholmod_factor* factor_ = nullptr;
+    bool ok_ = false;
+};
+
+// The frame's stiffness matrix, its equation numbers and its factorization.
+struct Stiffness {
+    bool rigid = false;
+    int per = 3;                    // degrees of freedom per node
+    std::vector<std::int64_t> eq;   // per node and degree of freedom; -1 where held
+    std::vector<std::uint8_t> held; // per node
+    std::int64_t free = 0;
+    SparseMatrix K; // lower triangle
+    std::unique_ptr<Cholesky> llt;
+};
+
+// Assembles and factors K. Throws Mechanism when the frame can move without straining.
+Stiffness stiffness(const StructuralModel& m, const AnalysisOptions& o);
+
+/// The lowest positive buckling factor of the frame st under member forces (see
+/// analysis.hpp's bucklingFactor), with K already factored.
+double bucklingFactor(const StructuralModel& m, const Stiffness& st,
+                      const std::vector<double>& forces);
+
+} // namespace geodome::detail
