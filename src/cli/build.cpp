@@ -21,7 +21,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fmt/core.h>
+#include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -305,22 +307,30 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
     }
 }
 
-void runBuild(const BuildArgs& b, const CLI::App& cmd) {
-    if (b.poly.kind.empty() || b.poly.m.empty() || b.poly.n.empty()) {
-        throw Usage("build needs KIND M N (gd 3 0), or --from DIR/geodome.json");
-    }
-    if (b.out.empty()) {
-        throw Usage("build needs -o DIR, the folder to write");
-    }
-    if (b.paper) {
-        runPaper(b, cmd);
-        return;
-    }
-    // A file read before any heavy work: a bad one is refused at once (issue 35).
-    const std::map<std::string, double> prices =
+// build, as its stages: the plan (every option read, before any work), the dome and its cut
+// list, the parts (the OpenSCAD project), the drawings (sheets, net, plates, anchor plan),
+// the structural check, the report and the rest of the folder's files, the write, and the
+// render. Each stage is a function below, in that order.
+
+// Every option of a build, read and checked once, before any geometry is made.
+struct BuildPlan {
+    Unit units = Unit::Metre;
+    std::map<std::string, double> prices; // --prices, read first: a bad file costs no time
+    ScadOptions scad;                     // the parts; the strut and hub sizes join it later
+    SheetOptions sheet;                   // panels, nets, plates and the anchor plan
+    NetOptions net;
+    bool defaultSheet = true; // no --sheet: a dome too big for it skips its drawings
+    RenderOptions render;
+    std::optional<AnalysisOptions> analysis; // with --load
+    std::vector<LoadCase> loadCases;
+};
+
+BuildPlan readPlan(const BuildArgs& b) {
+    BuildPlan plan;
+    plan.prices =
         b.prices.empty() ? std::map<std::string, double>{} : parsePrices(readPrices(b.prices));
-    const Unit units = b.fab.outputUnits(b.poly);
-    ScadOptions so;
+    const Unit units = plan.units = b.fab.outputUnits(b.poly);
+    ScadOptions& so = plan.scad;
     so.socketDepth = parsePartLength(b.socketDepth, units, "--socket-depth", ranges::kStrut);
     so.labels = b.labels;
     if (b.supportFree != "on" && b.supportFree != "off") {
@@ -336,173 +346,215 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     so.frameSides = b.frameSides;
     so.nodeFactor = b.nodeSize;
     const double kerf = parsePartLength(b.fab.kerf, units, "--kerf", ranges::kKerf);
-    const SheetOptions sheet = sheetOf(b, units, "600x400", kerf);
-    const double sw = sheet.width, sh = sheet.height;
-    const NetOptions netOptions = netOf(b, units, sheet);
+    plan.sheet = sheetOf(b, units, "600x400", kerf);
+    plan.defaultSheet = b.sheet.empty();
+    plan.net = netOf(b, units, plan.sheet);
     if (b.net != "auto" && b.net != "on" && b.net != "off") {
         throw Error(ErrorCode::InvalidInput, "--net must be auto, on or off: got '" + b.net + "'");
     }
-    const RenderOptions ro = b.render.options();
+    plan.render = b.render.options();
     if (b.stl) {
-        findOpenscad(ro.openscad); // fail before writing anything
-        if (ro.slice) {
+        findOpenscad(plan.render.openscad); // fail before writing anything
+        if (plan.render.slice) {
             findSlicer();
         }
-    } else if (ro.slice) {
+    } else if (plan.render.slice) {
         throw Error(ErrorCode::InvalidInput, "--slice slices the rendered hubs: add --stl");
     }
-
-    // The structural check's options, read before the work.
-    std::optional<AnalysisOptions> analysisOptions;
-    std::vector<LoadCase> loadCases;
     if (b.analysis.given()) {
-        analysisOptions = b.analysis.options();
-        loadCases = b.analysis.cases();
+        plan.analysis = b.analysis.options();
+        plan.loadCases = b.analysis.cases();
     } else if (!b.analysis.section.empty() || !b.analysis.material.empty()) {
         throw Error(ErrorCode::InvalidInput,
                     "--section and --material are for the structural check: add a --load");
     }
+    return plan;
+}
 
-    const Polyhedron p = b.poly.build(units, kMaxBuildTriangulationNumber);
-    const Dome dome = makeDome(p, b.fab.dome(units));
-    // The cut list's options, as info and cutlist make them: the hubs set the hub offset.
-    const FabricationOptions fo = b.fab.fabrication(units, dome, &so);
-    checkPartScale("--socket-depth", b.socketDepth, so.socketDepth, p.radius, units);
-    const CutList cl = makeCutList(dome, fo);
-    const CutListView view{dome, cl, units};
-    const ScadProject project = makeScadProject(view, so);
-    if (b.stl) {
-        selectParts(project.parts, b.render.only); // a bad --only, before a file is written
-    } else if (!b.render.only.empty()) {
-        throw Error(ErrorCode::InvalidInput, "--only picks the parts --stl renders: add --stl");
-    }
-    const std::string cutJson = cutListJson(view).dump(2) + "\n";
-    // Panel sheets and nets need panels that fit the sheet: a --sheet that is too small is an
-    // error; the default sheet is only skipped, with a note, for a dome too big to cut from it.
-    checkSheetOptions(sheet);
-    std::vector<SvgFile> svgs{schematicSvg(view, sheet)};
-    std::string svgNote, sheetsSentence;
+// The dome and its cut list, with the parts' options the cut list completes (the strut and
+// hub sizes set the hub offsets).
+struct BuiltModel {
+    Dome dome;
+    CutList cutList;
+    ScadOptions scad;
+};
+
+BuiltModel makeModel(const BuildArgs& b, const BuildPlan& plan) {
+    const Polyhedron p = b.poly.build(plan.units, kMaxBuildTriangulationNumber);
+    BuiltModel m{makeDome(p, b.fab.dome(plan.units)), {}, plan.scad};
+    const FabricationOptions fo = b.fab.fabrication(plan.units, m.dome, &m.scad);
+    checkPartScale("--socket-depth", b.socketDepth, m.scad.socketDepth, p.radius, plan.units);
+    m.cutList = makeCutList(m.dome, fo);
+    return m;
+}
+
+// The drawings to cut and print, and what the build says of them.
+struct Drawings {
+    std::vector<SvgFile> svgs;
+    std::string note;     // "; 3 panel sheet(s), ..." after the build's summary line
+    std::string sentence; // the report's word on the net
+};
+
+// On the default sheet, a drawing that does not fit is skipped with a note; on a --sheet
+// the maker chose, it is an error.
+template <typename Draw>
+void drawOrSkip(const BuildPlan& plan, Drawings& d, const std::string& skipped, Draw draw) {
     try {
-        const SheetLayout layout = layOutPanels(dome, cl, sheet);
-        for (SvgFile& f : panelSheetsSvg(view, layout, sheet)) {
-            svgs.push_back(std::move(f));
-        }
-        svgNote = fmt::format("; {} panel sheet(s), {:.0f}% of their area used", layout.sheetCount,
-                              100 * layout.usedFraction);
-        if (b.net != "off") {
-            const Net net = unfoldNet(dome, netOptions);
-            if (b.net == "on" || net.sheetCount <= kAutoNetSheets) {
-                for (SvgFile& f : netSvg(view, net, netOptions)) {
-                    svgs.push_back(std::move(f));
-                }
-                svgNote += fmt::format("; a net on {} sheet(s) in {} piece(s)", net.sheetCount,
-                                       net.pieces.size());
-                sheetsSentence = fmt::format(
-                    "The net: {} pieces on {} sheets{} (net.pdf: print it at 100%); glue them in "
-                    "number "
-                    "order, N1 first.",
-                    net.pieces.size(), net.sheetCount,
-                    netOptions.tabs
-                        ? fmt::format(", a tab on each of its {} glued pairs", net.gluedPairs)
-                        : "");
-                if (netOptions.tabs && net.tabsShort > 0) {
-                    svgNote +=
-                        fmt::format(" ({} glued pairs' edges are too short for a {} tab: "
-                                    "they get the tallest that fits)",
-                                    net.tabsShort, formatLength(netOptions.minTabHeight, units));
-                }
-            } else {
-                svgNote += fmt::format("; no net: it would take {} sheets in {} pieces, more "
-                                       "than the {} of --net auto (--net on writes it)",
-                                       net.sheetCount, net.pieces.size(), kAutoNetSheets);
-            }
-        }
-    } catch (const Error& e) {
-        if (!b.sheet.empty()) {
+        draw();
+    } catch (const Error&) {
+        if (!plan.defaultSheet) {
             throw;
         }
-        svgNote = "; no panel sheets or net: the panels do not fit the default 600x400 mm sheet "
-                  "(set --sheet)";
+        d.note += skipped;
     }
+}
 
-    // Flat hub plates, both of every hub, on the sheet as the panels.
-    if (cl.options.flatPlates) {
-        const std::vector<FlatPlate> plates = flatPlates(cl);
-        std::vector<Polygon2> outlines;
-        std::vector<std::size_t> counts;
-        std::vector<std::string> names;
-        for (const FlatPlate& pl : plates) {
-            outlines.push_back(pl.outline);
-            counts.push_back(cl.hubs[pl.hub].count);
-            names.push_back(cl.hubs[pl.hub].name);
-        }
-        try {
-            const PlateLayout layout = layOutPlates(outlines, counts, names, sheet);
-            for (SvgFile& f : plateSheetsSvg(view, plates, layout, sheet)) {
-                svgs.push_back(std::move(f));
-            }
-            svgNote += fmt::format("; {} hub plate sheet(s), {:.0f}% of their area used",
-                                   layout.sheetCount, 100 * layout.usedFraction);
-        } catch (const Error& e) {
-            if (!b.sheet.empty()) {
-                throw;
-            }
-            svgNote += "; no hub plate sheets: the plates do not fit the default 600x400 mm "
-                       "sheet (set --sheet)";
-        }
+// The panel sheets and, by --net, the foldable net.
+void drawPanelsAndNet(const CutListView& view, const BuildPlan& plan, const std::string& netMode,
+                      Drawings& d) {
+    const SheetLayout layout = layOutPanels(view.dome, view.cutList, plan.sheet);
+    for (SvgFile& f : panelSheetsSvg(view, layout, plan.sheet)) {
+        d.svgs.push_back(std::move(f));
     }
+    d.note = fmt::format("; {} panel sheet(s), {:.0f}% of their area used", layout.sheetCount,
+                         100 * layout.usedFraction);
+    if (netMode == "off") {
+        return;
+    }
+    const NetOptions& no = plan.net;
+    const Net net = unfoldNet(view.dome, no);
+    if (netMode != "on" && net.sheetCount > kAutoNetSheets) {
+        d.note += fmt::format("; no net: it would take {} sheets in {} pieces, more "
+                              "than the {} of --net auto (--net on writes it)",
+                              net.sheetCount, net.pieces.size(), kAutoNetSheets);
+        return;
+    }
+    for (SvgFile& f : netSvg(view, net, no)) {
+        d.svgs.push_back(std::move(f));
+    }
+    d.note +=
+        fmt::format("; a net on {} sheet(s) in {} piece(s)", net.sheetCount, net.pieces.size());
+    d.sentence = fmt::format(
+        "The net: {} pieces on {} sheets{} (net.pdf: print it at 100%); glue them in "
+        "number "
+        "order, N1 first.",
+        net.pieces.size(), net.sheetCount,
+        no.tabs ? fmt::format(", a tab on each of its {} glued pairs", net.gluedPairs) : "");
+    if (no.tabs && net.tabsShort > 0) {
+        d.note += fmt::format(" ({} glued pairs' edges are too short for a {} tab: "
+                              "they get the tallest that fits)",
+                              net.tabsShort, formatLength(no.minTabHeight, plan.units));
+    }
+}
 
+// Flat hub plates, both of every hub, on the sheet as the panels.
+void drawPlates(const CutListView& view, const BuildPlan& plan, Drawings& d) {
+    const CutList& cl = view.cutList;
+    const std::vector<FlatPlate> plates = flatPlates(cl);
+    std::vector<Polygon2> outlines;
+    std::vector<std::size_t> counts;
+    std::vector<std::string> names;
+    for (const FlatPlate& pl : plates) {
+        outlines.push_back(pl.outline);
+        counts.push_back(cl.hubs[pl.hub].count);
+        names.push_back(cl.hubs[pl.hub].name);
+    }
+    const PlateLayout layout = layOutPlates(outlines, counts, names, plan.sheet);
+    for (SvgFile& f : plateSheetsSvg(view, plates, layout, plan.sheet)) {
+        d.svgs.push_back(std::move(f));
+    }
+    d.note += fmt::format("; {} hub plate sheet(s), {:.0f}% of their area used", layout.sheetCount,
+                          100 * layout.usedFraction);
+}
+
+Drawings makeDrawings(const CutListView& view, const BuildPlan& plan, const std::string& netMode) {
+    // Panel sheets and nets need panels that fit the sheet: a --sheet that is too small is an
+    // error; the default sheet is only skipped, with a note, for a dome too big to cut from it.
+    checkSheetOptions(plan.sheet);
+    Drawings d{{schematicSvg(view, plan.sheet)}, {}, {}};
+    try {
+        drawPanelsAndNet(view, plan, netMode, d);
+    } catch (const Error&) {
+        if (!plan.defaultSheet) {
+            throw;
+        }
+        d.note = "; no panel sheets or net: the panels do not fit the default 600x400 mm sheet "
+                 "(set --sheet)";
+    }
+    if (view.cutList.options.flatPlates) {
+        drawOrSkip(plan, d,
+                   "; no hub plate sheets: the plates do not fit the default 600x400 mm "
+                   "sheet (set --sheet)",
+                   [&] { drawPlates(view, plan, d); });
+    }
     // The anchor plan, for a dome with a ground ring, on the sheet as the rest.
-    if (!dome.groundHubs.empty()) {
-        try {
-            svgs.push_back(footingSvg(view, sheet));
-        } catch (const Error& e) {
-            if (!b.sheet.empty()) {
-                throw;
-            }
-            svgNote += "; no footing.svg: the anchor plan does not fit the default 600x400 mm "
-                       "sheet at 1:100 (set --sheet)";
-        }
+    if (!view.dome.groundHubs.empty()) {
+        drawOrSkip(plan, d,
+                   "; no footing.svg: the anchor plan does not fit the default 600x400 mm "
+                   "sheet at 1:100 (set --sheet)",
+                   [&] { d.svgs.push_back(footingSvg(view, plan.sheet)); });
     }
-    // With --load, the structural check too (a mechanism stops the build before a file).
-    std::vector<ProjectFile> analysisFiles;
-    std::string analysisNote;
+    return d;
+}
+
+// With --load, the structural check (a mechanism stops the build before a file), and its
+// files: analysis.json and forces.svg.
+struct Checked {
     std::optional<Analysis> analysis;
-    std::optional<AnalysisView> analysisView;
-    if (analysisOptions) {
-        analysis = analyze(dome, cl, *analysisOptions, loadCases);
-        analysisView.emplace(AnalysisView{view, analysis->model, analysis->options, analysis->cases,
-                                          analysis->hubs});
-        analysisFiles.push_back({"analysis.json", analysisJson(*analysisView).dump(2) + "\n"});
-        analysisFiles.push_back({"forces.svg", forcesSvg(*analysisView, sheet).text});
-        analysisNote = "\n" + summarize(*analysisView).verdict;
-        if (!dome.groundHubs.empty()) {
-            analysisNote += "\nanchors: " + anchorDemand(*analysisView).text;
-        }
+    std::optional<AnalysisView> view;
+    std::vector<ProjectFile> files;
+    std::string note; // the verdict and the anchors, for the build's summary
+};
+
+Checked checkStructure(const CutListView& view, const BuildPlan& plan) {
+    Checked c;
+    if (!plan.analysis) {
+        return c;
     }
+    c.analysis = analyze(view.dome, view.cutList, *plan.analysis, plan.loadCases);
+    c.view.emplace(AnalysisView{view, c.analysis->model, c.analysis->options, c.analysis->cases,
+                                c.analysis->hubs});
+    c.files.push_back({"analysis.json", analysisJson(*c.view).dump(2) + "\n"});
+    c.files.push_back({"forces.svg", forcesSvg(*c.view, plan.sheet).text});
+    c.note = "\n" + summarize(*c.view).verdict;
+    if (!view.dome.groundHubs.empty()) {
+        c.note += "\nanchors: " + anchorDemand(*c.view).text;
+    }
+    return c;
+}
+
+// The bill of materials, from the same cut list and the sheets as laid out.
+std::vector<BomLine> billOf(const CutListView& view, const BuildPlan& plan, const ScadOptions& so,
+                            const Drawings& d, const BuildArgs& b) {
+    BomInputs in;
+    in.scad = so;
+    for (const SvgFile& f : d.svgs) {
+        in.sheets += f.name.rfind("panels-", 0) == 0;
+        in.plateSheets += f.name.rfind("plates-", 0) == 0;
+    }
+    in.sheetWidth = plan.sheet.width;
+    in.sheetHeight = plan.sheet.height;
+    in.strutWall = tubeWall(b.analysis.section);
+    in.prices = plan.prices;
+    return billOfMaterials(view, in);
+}
+
+// Every file of the folder but the manifest and the STLs: the project, the cut list, the bill
+// of materials, the report page over every other file, the glTF, the anchors, the net's PDF
+// and each drawing as SVG and DXF.
+std::vector<ProjectFile> folderFiles(const CutListView& view, const ScadProject& project,
+                                     const ScadOptions& so, Drawings& d, Checked& checked,
+                                     const std::vector<BomLine>& bom, bool stl) {
     std::vector<ProjectFile> files = project.files;
-    files.push_back({"cutlist.json", cutJson});
-    // The bill of materials, from the same cut list and the sheets as laid out.
-    BomInputs bomIn;
-    bomIn.scad = so;
-    for (const SvgFile& f : svgs) {
-        bomIn.sheets += f.name.rfind("panels-", 0) == 0;
-        bomIn.plateSheets += f.name.rfind("plates-", 0) == 0;
-    }
-    bomIn.sheetWidth = sw;
-    bomIn.sheetHeight = sh;
-    bomIn.strutWall = tubeWall(b.analysis.section);
-    bomIn.prices = prices;
-    const std::vector<BomLine> bom = billOfMaterials(view, bomIn);
+    files.push_back({"cutlist.json", cutListJson(view).dump(2) + "\n"});
     files.push_back({"bom.csv", bomCsv(bom)});
-    // The report page, its scripts and the glTF, over every other file.
-    ReportView report{
-        view, project.parts, {}, b.stl, analysisView ? &*analysisView : nullptr, sheetsSentence};
+    const AnalysisView* analysis = checked.view ? &*checked.view : nullptr;
+    ReportView report{view, project.parts, {}, stl, analysis, d.sentence};
     report.bom = &bom;
-    for (const SvgFile& f : svgs) {
+    for (const SvgFile& f : d.svgs) {
         report.drawings.emplace_back(f.name, f.text);
     }
-    for (ProjectFile& f : analysisFiles) {
+    for (ProjectFile& f : checked.files) {
         if (f.name.ends_with(".svg")) {
             report.drawings.emplace_back(f.name, f.text);
             // Each drawing as DXF beside it, for laser software and cutting services.
@@ -515,45 +567,31 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
         files.push_back({name, std::move(text)});
     }
     files.push_back({"dome.glb", domeGlb(view, so.strutDiameter)});
-    if (!dome.groundHubs.empty()) {
-        files.push_back(
-            {"footing.csv", analysisView ? footingCsv(*analysisView) : footingCsv(view)});
+    if (!view.dome.groundHubs.empty()) {
+        files.push_back({"footing.csv", analysis ? footingCsv(*analysis) : footingCsv(view)});
     }
     // The net as one PDF to print at 100%, its sheets in order (issue 24).
     std::vector<std::string> netSheets;
-    for (const SvgFile& f : svgs) {
+    for (const SvgFile& f : d.svgs) {
         if (f.name.rfind("net-", 0) == 0) {
             netSheets.push_back(f.text);
         }
     }
     if (!netSheets.empty()) {
-        files.push_back({"net.pdf", pdfFromSvgs(netSheets, polyhedronName(dome.sphere) + " net")});
+        files.push_back(
+            {"net.pdf", pdfFromSvgs(netSheets, polyhedronName(view.dome.sphere) + " net")});
     }
-    for (SvgFile& f : svgs) {
+    for (SvgFile& f : d.svgs) {
         files.push_back({f.name.substr(0, f.name.size() - 4) + ".dxf", dxfFromSvg(f.text)});
         files.push_back({std::move(f.name), std::move(f.text)});
     }
-    Manifest manifest = describe(cmd, b);
-    const Folder dir = Folder::open(b.out, true);
-    dir.lock(b.render.wait); // one writer at a time, until the renders are done too
-    const RebuildPlan plan = planRebuild(dir, files, b.force);
-    const std::vector<ProjectPart> parts =
-        b.stl ? selectParts(project.parts, b.render.only) : std::vector<ProjectPart>{};
-    if (b.stl) {
-        // The STLs land after the build's files, but a maker's own STL of that name is in the
-        // way as any other file would be: found before anything is written (issue 35).
-        std::vector<std::string> writes{"print-list.csv", "print-list.js"};
-        for (const ProjectPart& part : parts) {
-            writes.push_back(part.stl);
-        }
-        const std::string stlAside =
-            claimOutputs(dir, plan.previous, writes, b.force, "build again");
-        if (!stlAside.empty()) {
-            fmt::print("moved the files in the way of the STLs into {}\n", dir.shown(stlAside));
-        }
-    }
-    const InterruptGuard guard; // until the folder and its manifest agree
-    const std::string aside = writeBuild(dir, files, plan, manifest);
+    return files;
+}
+
+// The build's summary line: what it wrote, and where the struts end.
+void printSummary(const CutListView& view, const ScadProject& project, std::size_t files,
+                  const Folder& dir, const std::string& drawingsNote) {
+    const CutList& cl = view.cutList;
     std::size_t hubs = 0, panels = 0;
     for (const ProjectPart& part : project.parts) {
         hubs += part.kind == "hub";
@@ -564,18 +602,38 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
         nearest = std::min(nearest, h.hubOffset);
         furthest = std::max(furthest, h.hubOffset);
     }
+    const Unit units = view.units;
     const std::string ends =
         cl.hubs.empty() || nearest == furthest
             ? humanLengthWithUnit(furthest, units)
             : humanLength(nearest, units) + " to " + humanLengthWithUnit(furthest, units);
     fmt::print("wrote {} files to {}: {} hub types{}, {} panel types, {} strut types, the frame; "
                "struts end {} from hub centres{}\n",
-               files.size() + 1, dir.path(), cl.options.flatPlates ? cl.hubs.size() : hubs,
+               files + 1, dir.path(), cl.options.flatPlates ? cl.hubs.size() : hubs,
                cl.options.flatPlates ? " (flat plates, cut from sheet)" : "", panels,
-               cl.struts.size(), ends, svgNote);
-    if (!analysisNote.empty()) {
-        fmt::print("analysis.json, forces.svg: {}\n", analysisNote.substr(1));
+               cl.struts.size(), ends, drawingsNote);
+}
+
+// The folder written (as writeBuild writes it, the STLs' names claimed first), and what
+// was done to it said.
+void writeFolder(const Folder& dir, const std::vector<ProjectFile>& files, const RebuildPlan& plan,
+                 Manifest& manifest, const std::vector<ProjectPart>& parts, bool force,
+                 const std::function<void()>& summary) {
+    if (!parts.empty()) {
+        // The STLs land after the build's files, but a maker's own STL of that name is in the
+        // way as any other file would be: found before anything is written (issue 35).
+        std::vector<std::string> writes{"print-list.csv", "print-list.js"};
+        for (const ProjectPart& part : parts) {
+            writes.push_back(part.stl);
+        }
+        const std::string stlAside = claimOutputs(dir, plan.previous, writes, force, "build again");
+        if (!stlAside.empty()) {
+            fmt::print("moved the files in the way of the STLs into {}\n", dir.shown(stlAside));
+        }
     }
+    const InterruptGuard guard; // until the folder and its manifest agree
+    const std::string aside = writeBuild(dir, files, plan, manifest);
+    summary();
     std::fflush(stdout);
     if (plan.stale.size() > 0) {
         fmt::print("removed {} file(s) of the previous build that this one does not make\n",
@@ -590,15 +648,61 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
                    plan.replaced.size(), dir.shown(aside), names);
     }
     std::fflush(stdout);
+}
+
+// --stl: the parts rendered into the folder, each recorded in its manifest as it lands, and
+// the bill of materials' filament line filled when every part was.
+void renderBuilt(const Folder& dir, const std::vector<ProjectPart>& parts, const BuildPlan& plan,
+                 Manifest& manifest, bool allParts) {
+    const PrintTotals t = renderParts(dir, parts, plan.render, std::cout,
+                                      [&](const std::string& name, const std::string& bytes) {
+                                          writeOwned(dir, manifest, name, bytes);
+                                      });
+    if (allParts) {
+        updateBomFilament(dir, manifest, t.filament, t.mass, t.material, t.sliced, t.tooBig,
+                          std::cout);
+    }
+}
+
+void runBuild(const BuildArgs& b, const CLI::App& cmd) {
+    if (b.poly.kind.empty() || b.poly.m.empty() || b.poly.n.empty()) {
+        throw Usage("build needs KIND M N (gd 3 0), or --from DIR/geodome.json");
+    }
+    if (b.out.empty()) {
+        throw Usage("build needs -o DIR, the folder to write");
+    }
+    if (b.paper) {
+        runPaper(b, cmd);
+        return;
+    }
+    const BuildPlan plan = readPlan(b);
+    const BuiltModel model = makeModel(b, plan);
+    const CutListView view{model.dome, model.cutList, plan.units};
+    const ScadProject project = makeScadProject(view, model.scad);
     if (b.stl) {
-        const PrintTotals t = renderParts(dir, parts, ro, std::cout,
-                                          [&](const std::string& name, const std::string& bytes) {
-                                              writeOwned(dir, manifest, name, bytes);
-                                          });
-        if (b.render.only.empty()) { // every part: the bill of materials gets its filament
-            updateBomFilament(dir, manifest, t.filament, t.mass, t.material, t.sliced, t.tooBig,
-                              std::cout);
+        selectParts(project.parts, b.render.only); // a bad --only, before a file is written
+    } else if (!b.render.only.empty()) {
+        throw Error(ErrorCode::InvalidInput, "--only picks the parts --stl renders: add --stl");
+    }
+    Drawings drawings = makeDrawings(view, plan, b.net);
+    Checked checked = checkStructure(view, plan);
+    const std::vector<BomLine> bom = billOf(view, plan, model.scad, drawings, b);
+    const std::vector<ProjectFile> files =
+        folderFiles(view, project, model.scad, drawings, checked, bom, b.stl);
+    Manifest manifest = describe(cmd, b);
+    const Folder dir = Folder::open(b.out, true);
+    dir.lock(b.render.wait); // one writer at a time, until the renders are done too
+    const RebuildPlan rebuild = planRebuild(dir, files, b.force);
+    const std::vector<ProjectPart> parts =
+        b.stl ? selectParts(project.parts, b.render.only) : std::vector<ProjectPart>{};
+    writeFolder(dir, files, rebuild, manifest, parts, b.force, [&] {
+        printSummary(view, project, files.size(), dir, drawings.note);
+        if (!checked.note.empty()) {
+            fmt::print("analysis.json, forces.svg: {}\n", checked.note.substr(1));
         }
+    });
+    if (b.stl) {
+        renderBuilt(dir, parts, plan, manifest, b.render.only.empty());
     }
 }
 
