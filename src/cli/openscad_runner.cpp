@@ -412,6 +412,145 @@ void checkPartFiles(const Folder& dir, const std::vector<ProjectPart>& parts) {
 
 namespace {
 
+// Stops every render: sig to each, SIGKILL to any still there after five seconds; their
+// logs closed, running emptied.
+void stopRenders(std::map<pid_t, Running>& running, int sig) {
+    for (auto& [pid, r] : running) {
+        ::kill(pid, sig);
+    }
+    const auto deadline = Clock::now() + std::chrono::seconds(5);
+    while (!running.empty()) {
+        int st = 0;
+        const pid_t pid = ::waitpid(-1, &st, Clock::now() < deadline ? WNOHANG : 0);
+        if (pid > 0) {
+            forgetChild(pid);
+            if (const auto it = running.find(pid); it != running.end()) {
+                ::close(it->second.log);
+                running.erase(it);
+            }
+        } else if (pid == 0) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            if (Clock::now() >= deadline) {
+                for (auto& [p, r] : running) {
+                    ::kill(p, SIGKILL);
+                }
+            }
+        } else if (errno == ECHILD) {
+            break;
+        }
+    }
+    for (auto& [pid, r] : running) {
+        ::close(r.log);
+    }
+    running.clear();
+}
+
+// Each hub sliced, one at a time (prusa-slicer uses every core itself).
+void sliceHubs(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
+               const std::vector<ProjectPart>& parts, const Folder& temp,
+               const RenderOptions& options, std::vector<PrintFacts>& facts,
+               std::ostream& progress) {
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        if (parts[i].kind != "hub") {
+            continue;
+        }
+        if (const int sig = pendingSignal()) {
+            throw Interrupted(sig);
+        }
+        sliceHub(sandbox, slicer, dir, parts[i].stl, temp, options, facts[i]);
+        progress << fmt::format("{} sliced: {} and {:.1f} cm3 of filament\n", parts[i].stl,
+                                clock(facts[i].seconds), facts[i].filament / 1000)
+                 << std::flush;
+    }
+}
+
+// print-list.csv, and the same for the report page, print-list.js: what each part takes to
+// print, and the hubs' total. Only what fits the bed; the rest named once.
+PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
+                           const std::vector<PrintFacts>& facts, const RenderOptions& options,
+                           const PlaceFile& place, std::ostream& progress) {
+    // print-list.csv, and the same for the report page, which reads it as a script beside
+    // it (file:// pages cannot read a CSV). Only what fits the bed; the rest named once.
+    const double density = filamentDensity(options.filament);
+    std::string list = fmt::format("stl,kind,name,count,volume_cm3,{}_g,print_time,print_s,"
+                                   "filament_cm3,print_matrix,mass_from,size_mm\n",
+                                   options.filament);
+    nlohmann::json js{{"filament", options.filament},
+                      {"parts", nlohmann::json::object()},
+                      {"bed", {options.bedWidth, options.bedDepth, options.bedHeight}},
+                      {"tooBig", nlohmann::json::array()}};
+    double count = 0, volume = 0, mass = 0, seconds = 0, filament = 0;
+    std::string tooBig;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const ProjectPart& p = parts[i];
+        const PrintFacts& f = facts[i];
+        const std::string size =
+            fmt::format("{:.0f} x {:.0f} x {:.0f}", f.size.x, f.size.y, f.size.z);
+        const bool fits = f.size.z <= options.bedHeight &&
+                          ((f.size.x <= options.bedWidth && f.size.y <= options.bedDepth) ||
+                           (f.size.y <= options.bedWidth && f.size.x <= options.bedDepth));
+        if (!fits) {
+            js["tooBig"].push_back({{"stl", p.stl}, {"kind", p.kind}, {"size_mm", size}});
+            tooBig += (tooBig.empty() ? "" : ", ") + p.stl + " (" + size + " mm)";
+            continue;
+        }
+        const double n = static_cast<double>(p.count);
+        // The filament the slicer lays down when sliced, else as estimateFilament reckons
+        // it for the same profile (issue 22: the column says which).
+        const double used = f.filament >= 0 ? f.filament : f.estimate;
+        const double grams = density * used / 1000;
+        const char* from = f.filament >= 0 ? "sliced" : "estimate";
+        list += fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{},{},{}\n", csvText(p.stl),
+                            csvText(p.kind), csvText(p.name), p.count, f.volume / 1000, grams,
+                            f.seconds >= 0 ? clock(f.seconds) : "",
+                            f.seconds >= 0 ? fmt::format("{:.0f}", f.seconds) : "",
+                            fmt::format("{:.2f}", used / 1000), f.matrix, from, size);
+        nlohmann::json row{{"volume_cm3", f.volume / 1000},
+                           {"mass_g", grams},
+                           {"mass_from", from},
+                           {"size_mm", size},
+                           {"filament_cm3", used / 1000}};
+        if (f.seconds >= 0) {
+            row["print_time"] = clock(f.seconds);
+            row["print_s"] = std::round(f.seconds);
+        }
+        js["parts"][p.stl] = row;
+        if (p.kind != "hub") {
+            continue; // the total is what the printer does: the hubs
+        }
+        count += n;
+        volume += n * f.volume / 1000;
+        mass += n * grams;
+        filament += n * used / 1000;
+        if (f.seconds >= 0) {
+            seconds += n * f.seconds;
+        }
+    }
+    list += fmt::format("total,,,{:.0f},{:.2f},{:.1f},{},{},{:.2f},,{},\n", count, volume, mass,
+                        options.slice ? clock(seconds) : "",
+                        options.slice ? fmt::format("{:.0f}", seconds) : "", filament,
+                        options.slice ? "sliced" : "estimate");
+    if (!tooBig.empty()) {
+        progress << fmt::format("too big for the {:.0f} x {:.0f} x {:.0f} mm bed (--bed), so not "
+                                "in print-list.csv; models to look at: {}\n",
+                                options.bedWidth, options.bedDepth, options.bedHeight, tooBig)
+                 << std::flush;
+    }
+    place("print-list.csv", list);
+    js["total"] = {{"count", count},
+                   {"volume_cm3", volume},
+                   {"mass_g", mass},
+                   {"filament_cm3", filament},
+                   {"mass_from", options.slice ? "sliced" : "estimate"}};
+    if (options.slice) {
+        js["total"]["print_time"] = clock(seconds);
+        js["total"]["print_s"] = std::round(seconds);
+    }
+    const std::string script = "window.geodomePrintList = " + js.dump() + ";\n";
+    place("print-list.js", script);
+    return {filament, mass, options.slice, options.filament, js["tooBig"].size()};
+}
+
 constexpr std::size_t kMostEntries = 100000; // in a folder openscad reads from, all told
 constexpr int kDeepest = 32;
 
@@ -501,37 +640,7 @@ PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts
     std::map<pid_t, Running> running;
     std::vector<PrintFacts> facts(parts.size());
     std::size_t next = 0, done = 0;
-    // Stops every render: sig to each, SIGKILL to any still there after five seconds.
-    auto stopAll = [&](int sig) {
-        for (auto& [pid, r] : running) {
-            ::kill(pid, sig);
-        }
-        const auto deadline = Clock::now() + std::chrono::seconds(5);
-        while (!running.empty()) {
-            int st = 0;
-            const pid_t pid = ::waitpid(-1, &st, Clock::now() < deadline ? WNOHANG : 0);
-            if (pid > 0) {
-                forgetChild(pid);
-                if (const auto it = running.find(pid); it != running.end()) {
-                    ::close(it->second.log);
-                    running.erase(it);
-                }
-            } else if (pid == 0) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(20));
-                if (Clock::now() >= deadline) {
-                    for (auto& [p, r] : running) {
-                        ::kill(p, SIGKILL);
-                    }
-                }
-            } else if (errno == ECHILD) {
-                break;
-            }
-        }
-        for (auto& [pid, r] : running) {
-            ::close(r.log);
-        }
-        running.clear();
-    };
+    auto stopAll = [&](int sig) { stopRenders(running, sig); };
     // A render that failed on a full disk is the disk's fault, not the part's.
     auto failed = [&](const std::string& what) {
         if (temp.freeBytes() < (std::size_t{1} << 20)) {
@@ -603,99 +712,10 @@ PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts
                                 std::chrono::duration<double>(Clock::now() - begin).count())
                  << std::flush;
     }
-    // Each hub sliced, one at a time (prusa-slicer uses every core itself).
-    for (std::size_t i = 0; options.slice && i < parts.size(); ++i) {
-        if (parts[i].kind != "hub") {
-            continue;
-        }
-        if (const int sig = pendingSignal()) {
-            throw Interrupted(sig);
-        }
-        sliceHub(sandbox, slicer, dir, parts[i].stl, temp.folder(), options, facts[i]);
-        progress << fmt::format("{} sliced: {} and {:.1f} cm3 of filament\n", parts[i].stl,
-                                clock(facts[i].seconds), facts[i].filament / 1000)
-                 << std::flush;
-    }
-    // print-list.csv, and the same for the report page, which reads it as a script beside
-    // it (file:// pages cannot read a CSV). Only what fits the bed; the rest named once.
-    const double density = filamentDensity(options.filament);
-    std::string list = fmt::format("stl,kind,name,count,volume_cm3,{}_g,print_time,print_s,"
-                                   "filament_cm3,print_matrix,mass_from,size_mm\n",
-                                   options.filament);
-    nlohmann::json js{{"filament", options.filament},
-                      {"parts", nlohmann::json::object()},
-                      {"bed", {options.bedWidth, options.bedDepth, options.bedHeight}},
-                      {"tooBig", nlohmann::json::array()}};
-    double count = 0, volume = 0, mass = 0, seconds = 0, filament = 0;
-    std::string tooBig;
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-        const ProjectPart& p = parts[i];
-        const PrintFacts& f = facts[i];
-        const std::string size =
-            fmt::format("{:.0f} x {:.0f} x {:.0f}", f.size.x, f.size.y, f.size.z);
-        const bool fits = f.size.z <= options.bedHeight &&
-                          ((f.size.x <= options.bedWidth && f.size.y <= options.bedDepth) ||
-                           (f.size.y <= options.bedWidth && f.size.x <= options.bedDepth));
-        if (!fits) {
-            js["tooBig"].push_back({{"stl", p.stl}, {"kind", p.kind}, {"size_mm", size}});
-            tooBig += (tooBig.empty() ? "" : ", ") + p.stl + " (" + size + " mm)";
-            continue;
-        }
-        const double n = static_cast<double>(p.count);
-        // The filament the slicer lays down when sliced, else as estimateFilament reckons
-        // it for the same profile (issue 22: the column says which).
-        const double used = f.filament >= 0 ? f.filament : f.estimate;
-        const double grams = density * used / 1000;
-        const char* from = f.filament >= 0 ? "sliced" : "estimate";
-        list += fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{},{},{}\n", csvText(p.stl),
-                            csvText(p.kind), csvText(p.name), p.count, f.volume / 1000, grams,
-                            f.seconds >= 0 ? clock(f.seconds) : "",
-                            f.seconds >= 0 ? fmt::format("{:.0f}", f.seconds) : "",
-                            fmt::format("{:.2f}", used / 1000), f.matrix, from, size);
-        nlohmann::json row{{"volume_cm3", f.volume / 1000},
-                           {"mass_g", grams},
-                           {"mass_from", from},
-                           {"size_mm", size},
-                           {"filament_cm3", used / 1000}};
-        if (f.seconds >= 0) {
-            row["print_time"] = clock(f.seconds);
-            row["print_s"] = std::round(f.seconds);
-        }
-        js["parts"][p.stl] = row;
-        if (p.kind != "hub") {
-            continue; // the total is what the printer does: the hubs
-        }
-        count += n;
-        volume += n * f.volume / 1000;
-        mass += n * grams;
-        filament += n * used / 1000;
-        if (f.seconds >= 0) {
-            seconds += n * f.seconds;
-        }
-    }
-    list += fmt::format("total,,,{:.0f},{:.2f},{:.1f},{},{},{:.2f},,{},\n", count, volume, mass,
-                        options.slice ? clock(seconds) : "",
-                        options.slice ? fmt::format("{:.0f}", seconds) : "", filament,
-                        options.slice ? "sliced" : "estimate");
-    if (!tooBig.empty()) {
-        progress << fmt::format("too big for the {:.0f} x {:.0f} x {:.0f} mm bed (--bed), so not "
-                                "in print-list.csv; models to look at: {}\n",
-                                options.bedWidth, options.bedDepth, options.bedHeight, tooBig)
-                 << std::flush;
-    }
-    place("print-list.csv", list);
-    js["total"] = {{"count", count},
-                   {"volume_cm3", volume},
-                   {"mass_g", mass},
-                   {"filament_cm3", filament},
-                   {"mass_from", options.slice ? "sliced" : "estimate"}};
     if (options.slice) {
-        js["total"]["print_time"] = clock(seconds);
-        js["total"]["print_s"] = std::round(seconds);
+        sliceHubs(sandbox, slicer, dir, parts, temp.folder(), options, facts, progress);
     }
-    const std::string script = "window.geodomePrintList = " + js.dump() + ";\n";
-    place("print-list.js", script);
-    return {filament, mass, options.slice, options.filament, js["tooBig"].size()};
+    return writePrintList(parts, facts, options, place, progress);
 }
 
 } // namespace geodome::cli
