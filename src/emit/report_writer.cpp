@@ -185,20 +185,16 @@ std::string thumbnail(const std::string& svg, const std::string& prefix) {
     return out;
 }
 
-} // namespace
+// The report's sections, each from the same cut list (and analysis) as every other file.
 
-std::string reportHtml(const ReportView& r) {
+// The dome in one paragraph.
+std::string reportSummary(const ReportView& r) {
     const CutListView& v = r.dome;
     const Dome& d = v.dome;
     const CutList& cl = v.cutList;
     const Polyhedron& p = d.sphere;
     const std::string u(unitName(v.units));
-    auto len = [&](double x) { return humanLength(x, v.units); };
     auto lenU = [&](double x) { return humanLengthWithUnit(x, v.units); };
-    const std::string title = fmt::format("{} {}, radius {}", polyhedronName(p),
-                                          d.cut ? "dome" : "sphere", lenU(p.radius));
-
-    // The dome in one paragraph.
     double top = -INFINITY, bottom = INFINITY;
     for (std::uint32_t h : d.hubs) {
         top = std::max(top, p.positions[h].z);
@@ -237,7 +233,14 @@ std::string reportHtml(const ReportView& r) {
         summary += " " + r.sheets;
     }
 
-    // Tables; every count cell is marked so a reader (and the test) can add them up.
+    return summary;
+}
+
+// The struts, with where to drill and flatten each end for plate hubs.
+std::string strutsTable(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
     std::vector<std::string> rows;
     // Plate hubs: where to drill each end and how far to flatten it, as the cut list says.
     const bool plates = !cl.struts.empty() && cl.struts.front().plateEnd.has_value();
@@ -264,7 +267,14 @@ std::string reportHtml(const ReportView& r) {
     }
     heads.push_back("where");
     std::string tables = table("struts", fmt::format("Struts ({})", u), heads, rows);
-    rows.clear();
+    return tables;
+}
+
+std::string hubsTable(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    std::vector<std::string> rows;
     for (const HubType& h : cl.hubs) {
         std::string angles;
         for (const HubStrut& x : h.struts) {
@@ -280,12 +290,21 @@ std::string reportHtml(const ReportView& r) {
                                             : (h.door ? "door" : ""),
                                    angles));
     }
-    tables += table("hubs",
-                    fmt::format("Hubs (offset: hub centre to strut end, {}; socket "
-                                "azimuth/elevation, degrees)",
-                                u),
-                    {"type", "count", "struts", "offset", "where", "sockets"}, rows);
-    rows.clear();
+    return table("hubs",
+                 fmt::format("Hubs (offset: hub centre to strut end, {}; socket "
+                             "azimuth/elevation, degrees)",
+                             u),
+                 {"type", "count", "struts", "offset", "where", "sockets"}, rows);
+}
+
+// Flat hub plates, two a hub; "" for other hubs.
+std::string platesTable(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    auto lenU = [&](double x) { return humanLengthWithUnit(x, v.units); };
+    std::vector<std::string> rows;
+    std::string tables;
     if (const auto& fp = cl.options.flatPlates) {
         for (const FlatPlate& plate : flatPlates(cl)) {
             const HubType& h = cl.hubs[plate.hub];
@@ -313,6 +332,14 @@ std::string reportHtml(const ReportView& r) {
             {"hub", "plates", "struts end", "bolt circle", "plate edge", "size", "seat"}, rows);
         rows.clear();
     }
+    return tables;
+}
+
+std::string panelsTable(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    std::vector<std::string> rows;
     for (const PanelType& t : cl.panels) {
         std::string edges;
         for (const PanelEdge& e : t.edges) {
@@ -324,8 +351,17 @@ std::string reportHtml(const ReportView& r) {
                         "class=\"count\">{}</td><td>{}</td><td>{:.4g}</td><td>{}</td></tr>",
                         t.name, t.name, t.count, t.sides, t.area, edges));
     }
-    tables += table("panels", fmt::format("Panels ({}, {}^2)", u, u),
-                    {"type", "count", "sides", "area", "edges"}, rows);
+    return table("panels", fmt::format("Panels ({}, {}^2)", u, u),
+                 {"type", "count", "sides", "area", "edges"}, rows);
+}
+
+// The cutting plan of the stock, by pattern; "" without --stock.
+std::string planTable(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto lenU = [&](double x) { return humanLengthWithUnit(x, v.units); };
+    std::vector<std::string> rows;
+    std::string tables;
     if (cl.plan) {
         rows.clear();
         std::map<std::vector<std::size_t>, std::size_t> patterns;
@@ -345,6 +381,13 @@ std::string reportHtml(const ReportView& r) {
                                     lenU(cl.plan->stock)),
                         {"pieces", "cuts"}, rows);
     }
+    return tables;
+}
+
+// The bill of materials; "" without one.
+std::string bomHtmlTable(const ReportView& r) {
+    std::vector<std::string> rows;
+    std::string tables;
     if (r.bom) {
         rows.clear();
         for (const BomLine& l : *r.bom) {
@@ -365,7 +408,13 @@ std::string reportHtml(const ReportView& r) {
         tables += table("bom", "Bill of materials: <a href=\"bom.csv\">bom.csv</a>",
                         {"item", "quantity", "unit", "cost", "note"}, rows);
     }
-    rows.clear();
+    return tables;
+}
+
+// The print list, whose last four columns report.js fills from print-list.js.
+std::string printTable(const ReportView& r) {
+    std::vector<std::string> rows;
+    std::string tables;
     for (const ProjectPart& part : r.parts) {
         const std::string file = r.stl ? part.stl : part.scad;
         rows.push_back(fmt::format(
@@ -381,6 +430,17 @@ std::string reportHtml(const ReportView& r) {
                      "print time", "filament cm<sup>3</sup>"},
                     rows);
     tables += "<p id=\"print-total\"></p>\n";
+    return tables;
+}
+
+// The anchor plan, for a dome with a ground ring; "" for a sphere.
+std::string anchorsTable(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    std::vector<std::string> rows;
+    std::string tables;
+    const Dome& d = v.dome;
     if (!d.groundHubs.empty()) {
         rows.clear();
         for (const Anchor& a : anchorPlan(d, cl)) {
@@ -394,7 +454,11 @@ std::string reportHtml(const ReportView& r) {
                         {"anchor", "hub", "x", "y", "from centre", "azimuth", "to next"}, rows);
     }
 
-    // The one-sheet drawings first (schematic, footing, forces), then the numbered sheets.
+    return tables;
+}
+
+// The one-sheet drawings first (schematic, footing, forces), then the numbered sheets.
+std::string drawingsHtml(const ReportView& r) {
     std::vector<std::pair<std::string, std::string>> drawings = r.drawings;
     std::stable_partition(drawings.begin(), drawings.end(), [](const auto& drawing) {
         return drawing.first.find_first_of("0123456789") == std::string::npos;
@@ -417,6 +481,13 @@ std::string reportHtml(const ReportView& r) {
         images += fmt::format("<p>{} more drawings:</p><ul id=\"more-drawings\">{}</ul>\n",
                               drawings.size() - kMaxThumbnails, more);
     }
+    return images;
+}
+
+// "Will it stand?": the verdict, the anchors, the cases and the strut forces; "" without
+// an analysis.
+std::string analysisHtml(const ReportView& r) {
+    const CutList& cl = r.dome.cutList;
     std::string analysis;
     if (r.analysis) {
         const AnalysisSummary s = summarize(*r.analysis);
@@ -457,7 +528,17 @@ std::string reportHtml(const ReportView& r) {
         analysis += analysisFindings(*r.analysis, s);
     }
 
-    // The data island for the 3D view: positions in the dome's units, z up.
+    return analysis;
+}
+
+// The data island for the 3D view: positions in the dome's units, z up, as JSON that a
+// script element can hold.
+std::string dataIsland(const ReportView& r, const std::string& title) {
+    const CutListView& v = r.dome;
+    const Dome& d = v.dome;
+    const CutList& cl = v.cutList;
+    const Polyhedron& p = d.sphere;
+    const std::string u(unitName(v.units));
     Json data;
     data["units"] = u;
     data["title"] = title;
@@ -529,6 +610,24 @@ std::string reportHtml(const ReportView& r) {
     for (std::size_t at = island.find("</"); at != std::string::npos; at = island.find("</", at)) {
         island.replace(at, 2, "<\\/");
     }
+    return island;
+}
+
+} // namespace
+
+std::string reportHtml(const ReportView& r) {
+    const CutListView& v = r.dome;
+    const Polyhedron& p = v.dome.sphere;
+    const std::string title =
+        fmt::format("{} {}, radius {}", polyhedronName(p), v.dome.cut ? "dome" : "sphere",
+                    humanLengthWithUnit(p.radius, v.units));
+    const std::string summary = reportSummary(r);
+    // Tables; every count cell is marked so a reader (and the test) can add them up.
+    const std::string tables = strutsTable(v) + hubsTable(v) + platesTable(v) + panelsTable(v) +
+                               planTable(v) + bomHtmlTable(r) + printTable(r) + anchorsTable(v);
+    const std::string images = drawingsHtml(r);
+    const std::string analysis = analysisHtml(r);
+    const std::string island = dataIsland(r, title);
     return fillTemplate(templateText("report.html.in"),
                         {{"TITLE", escape(title)},
                          {"SUMMARY", escape(summary)},
