@@ -135,11 +135,12 @@ std::string doorClearText(const DoorReport& r, Unit units) {
                        formatLength(r.clearWidth, units), formatLength(r.clearHeight, units), at);
 }
 
-Json cutListJson(const CutListView& v) {
-    const Polyhedron& p = v.dome.sphere;
-    const CutList& cl = v.cutList;
+namespace {
+
+// What the polyhedron is: its kind, indices, class, and the method, base and stretch where
+// they are not the defaults.
+Json polyhedronJson(const Polyhedron& p) {
     Json j;
-    j["schema"] = "geodome.cutlist/1";
     j["polyhedron"] = {{"kind", p.kind == PolyhedronKind::Geodesic ? "GD" : "GP"},
                        {"m", p.m},
                        {"n", p.n},
@@ -157,9 +158,12 @@ Json cutListJson(const CutListView& v) {
     if (p.stretch != 1.0) { // and the sphere
         j["polyhedron"]["stretch"] = p.stretch;
     }
-    j["radius"] = p.radius;
-    j["units"] = std::string(unitName(v.units));
-    j["up"] = upName(v.dome.up);
+    return j["polyhedron"];
+}
+
+// The cut, the riser wall and the door, each null where the dome has none: into j.
+void walkInJson(const CutListView& v, Json& j) {
+    const CutList& cl = v.cutList;
     if (v.dome.cut) {
         const CutReport& c = *v.dome.cut;
         j["cut"] = {{"requested", c.requested},   {"kept", c.kept},
@@ -200,8 +204,11 @@ Json cutListJson(const CutListView& v) {
                  {"width", r.widthAt[k]}});
         }
     }
+}
+
+Json anchorsJson(const CutListView& v) {
     Json anchors = Json::array();
-    for (const Anchor& a : anchorPlan(v.dome, cl)) {
+    for (const Anchor& a : anchorPlan(v.dome, v.cutList)) {
         anchors.push_back({{"number", a.number},
                            {"hub", a.hubType},
                            {"x", a.x},
@@ -211,19 +218,10 @@ Json cutListJson(const CutListView& v) {
                            {"azimuth", a.azimuth},
                            {"toNext", a.toNext}});
     }
-    j["anchors"] = std::move(anchors);
-    j["options"] = {
-        // One offset at every hub (plate hubs), or null: socket hubs each have their own.
-        {"hubOffset", cl.options.hubOffsets.empty() ? Json(cl.options.hubOffset) : Json(nullptr)},
-        {"overlap", cl.options.overlap},
-        {"panelThickness", cl.options.panelThickness},
-        {"stock", optionalNumber(cl.options.stock)},
-        {"kerf", cl.options.kerf},
-        {"boltCircle", cl.options.boltCircle > 0 ? Json(cl.options.boltCircle) : Json(nullptr)}};
-    j["counts"] = {{"struts", v.dome.struts.size()},
-                   {"hubs", v.dome.hubs.size()},
-                   {"panels", v.dome.panels.size()}};
+    return anchors;
+}
 
+Json strutsJson(const CutList& cl) {
     Json struts = Json::array();
     for (const StrutType& s : cl.struts) {
         Json plate = nullptr;
@@ -250,8 +248,10 @@ Json cutListJson(const CutListView& v) {
               {{"min", optionalNumber(s.dihedralMin)}, {"max", optionalNumber(s.dihedralMax)}}},
              {"plateEnd", std::move(plate)}});
     }
-    j["struts"] = std::move(struts);
+    return struts;
+}
 
+Json hubsJson(const CutList& cl) {
     Json hubs = Json::array();
     for (const HubType& h : cl.hubs) {
         Json hs = Json::array();
@@ -270,7 +270,12 @@ Json cutListJson(const CutListView& v) {
                         {"struts", std::move(hs)},
                         {"neighbourAngles", h.neighbourAngles}});
     }
-    j["hubs"] = std::move(hubs);
+    return hubs;
+}
+
+// Flat hub plates: the strut and plate sizes, and each hub's plate (into j; none for other
+// hubs).
+void platesJson(const CutList& cl, Json& j) {
     if (const auto& fp = cl.options.flatPlates) {
         Json plates = Json::array();
         for (const FlatPlate& plate : flatPlates(cl)) {
@@ -309,7 +314,9 @@ Json cutListJson(const CutListView& v) {
                        {"screw", fp->timber && fp->screw > 0 ? Json(fp->screw) : Json(nullptr)},
                        {"hubs", std::move(plates)}};
     }
+}
 
+Json panelsJson(const CutList& cl) {
     Json panels = Json::array();
     for (const PanelType& t : cl.panels) {
         Json edges = Json::array();
@@ -332,9 +339,12 @@ Json cutListJson(const CutListView& v) {
         pj["innerOutline"] = t.innerOutline.empty() ? Json(nullptr) : points(t.innerOutline);
         panels.push_back(std::move(pj));
     }
-    j["panels"] = std::move(panels);
-    j["panelArea"] = cl.panelArea;
+    return panels;
+}
 
+// The cutting plan of the stock by pattern, or null without --stock.
+Json planJson(const CutList& cl) {
+    Json j;
     if (cl.plan) {
         Json pieces = Json::array();
         for (const auto& [piece, count] : patterns(*cl.plan)) {
@@ -357,17 +367,52 @@ Json cutListJson(const CutListView& v) {
     } else {
         j["plan"] = nullptr;
     }
+    return j["plan"];
+}
+
+} // namespace
+
+Json cutListJson(const CutListView& v) {
+    const Polyhedron& p = v.dome.sphere;
+    const CutList& cl = v.cutList;
+    Json j;
+    j["schema"] = "geodome.cutlist/1";
+    j["polyhedron"] = polyhedronJson(p);
+    j["radius"] = p.radius;
+    j["units"] = std::string(unitName(v.units));
+    j["up"] = upName(v.dome.up);
+    walkInJson(v, j);
+    j["anchors"] = anchorsJson(v);
+    j["options"] = {
+        // One offset at every hub (plate hubs), or null: socket hubs each have their own.
+        {"hubOffset", cl.options.hubOffsets.empty() ? Json(cl.options.hubOffset) : Json(nullptr)},
+        {"overlap", cl.options.overlap},
+        {"panelThickness", cl.options.panelThickness},
+        {"stock", optionalNumber(cl.options.stock)},
+        {"kerf", cl.options.kerf},
+        {"boltCircle", cl.options.boltCircle > 0 ? Json(cl.options.boltCircle) : Json(nullptr)}};
+    j["counts"] = {{"struts", v.dome.struts.size()},
+                   {"hubs", v.dome.hubs.size()},
+                   {"panels", v.dome.panels.size()}};
+    j["struts"] = strutsJson(cl);
+    j["hubs"] = hubsJson(cl);
+    platesJson(cl, j);
+    j["panels"] = panelsJson(cl);
+    j["panelArea"] = cl.panelArea;
+    j["plan"] = planJson(cl);
     return j;
 }
 
-std::string cutListTables(const CutListView& v) {
-    const Polyhedron& p = v.dome.sphere;
+namespace {
+
+// The polyhedron, the cut, the walk-in parts and the counts.
+std::string headerText(const CutListView& v) {
     const CutList& cl = v.cutList;
     const std::string u(unitName(v.units));
-    auto len = [&](double x) { return humanLength(x, v.units); };
     // A length with its unit; feet and inches carry their own marks.
     auto lenU = [&](double x) { return humanLengthWithUnit(x, v.units); };
     std::string s;
+    const Polyhedron& p = v.dome.sphere;
     s += fmt::format("{}  class {}  T = {}  radius {}  {} on top\n", kindText(p),
                      polyhedronClass(p.m, p.n), p.triangulationNumber(), lenU(p.radius),
                      upName(v.dome.up));
@@ -404,7 +449,14 @@ std::string cutListTables(const CutListView& v) {
     }
     s += fmt::format("{} struts, {} hubs, {} panels\n\n", v.dome.struts.size(), v.dome.hubs.size(),
                      v.dome.panels.size());
+    return s;
+}
 
+std::string strutsText(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    std::string s;
     // Riser and door parts are marked in a last column.
     const bool marks = v.dome.riser || v.dome.door;
     s += fmt::format("STRUTS ({}; cut = chord less the hub offsets at its two ends)\n"
@@ -424,7 +476,15 @@ std::string cutListTables(const CutListView& v) {
                          fmt::format("{:.2f} {:.2f}", t.axial[0], t.axial[1]), dihedralText(t),
                          where);
     }
+    return s;
+}
 
+// Where to drill, flatten or seat each strut end, for plate and flat-plate hubs.
+std::string strutEndsText(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    std::string s;
     if (const auto& fp = cl.options.flatPlates) {
         s += fmt::format(
             "\nSTRUT ENDS on flat plates ({}): at each end, drill a {} bolt hole this far from "
@@ -448,7 +508,14 @@ std::string cutListTables(const CutListView& v) {
                              len(t.plateEnd->flatLength));
         }
     }
+    return s;
+}
 
+std::string hubsText(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    std::string s;
     s += fmt::format("\nHUBS (offset: hub centre to strut end, {}; struts counter-clockwise "
                      "from outside: type azimuth/elevation in degrees)\n",
                      u);
@@ -464,11 +531,14 @@ std::string cutListTables(const CutListView& v) {
                          h.base ? "yes" : "", len(h.hubOffset), st,
                          h.ground ? "  (ground, axis level)" : "", h.door ? "  door" : "");
     }
+    return s;
+}
 
-    if (cl.options.flatPlates) {
-        s += flatPlatesText(v);
-    }
-
+std::string panelsText(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return humanLength(x, v.units); };
+    std::string s;
     s += fmt::format("\nPANELS ({}; edges: strut length{}, corner angles in degrees)\n", u,
                      cl.options.panelThickness > 0 ? " bevel" : "");
     s += fmt::format("{:<5}{:>6}{:>6}{:>16}  {}\n", "type", "sides", "count", "area",
@@ -488,7 +558,16 @@ std::string cutListTables(const CutListView& v) {
                          t.door ? "  door" : "");
     }
     s += fmt::format("total panel area {} {}^2\n", humanArea(cl.panelArea, v.units), u);
+    return s;
+}
 
+// The cutting plan of the stock by pattern; "" without --stock.
+std::string planText(const CutListView& v) {
+    const CutList& cl = v.cutList;
+    const std::string u(unitName(v.units));
+    // A length with its unit; feet and inches carry their own marks.
+    auto lenU = [&](double x) { return humanLengthWithUnit(x, v.units); };
+    std::string s;
     if (cl.plan) {
         const CuttingPlan& pl = *cl.plan;
         const double total = pl.stock * static_cast<double>(pl.pieces.size());
@@ -501,6 +580,14 @@ std::string cutListTables(const CutListView& v) {
         }
     }
     return s;
+}
+
+} // namespace
+
+std::string cutListTables(const CutListView& v) {
+    return headerText(v) + strutsText(v) + strutEndsText(v) + hubsText(v) +
+           (v.cutList.options.flatPlates ? flatPlatesText(v) : std::string()) + panelsText(v) +
+           planText(v);
 }
 
 std::string flatPlatesText(const CutListView& v) {
