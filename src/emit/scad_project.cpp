@@ -167,24 +167,15 @@ std::vector<ProjectPart> parsePartsCsv(const std::string& text) {
     return out;
 }
 
-ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
-    checkOptions(o);
-    const Dome& d = view.dome;
-    const CutList& cl = view.cutList;
-    const double mm = millimetresPer(view.units); // the project is in mm
-    const std::string dome = domeName(d);
+namespace {
 
-    FrameMeshOptions frameOptions;
-    frameOptions.strutDiameter = o.strutDiameter;
-    frameOptions.sides = o.frameSides;
-    frameOptions.nodeFactor = o.nodeFactor;
-    frameOptions.units = view.units;
-    const TriangleMesh frame = fuseFrame(d, frameOptions);
-    double node = 0;
-    for (std::uint32_t v : d.hubs) {
-        node = std::max(node, nodeDistance(d, v, frameOptions));
-    }
+// The part types as dome_data.scad lists them, in mm: struts, hubs with their sockets, and
+// panels with their outlines, bevels and struts.
+struct TypesJson {
+    Json struts, hubs, panels;
+};
 
+TypesJson typesJson(const CutList& cl, double mm) {
     Json strutTypes = Json::array();
     for (const StrutType& s : cl.struts) {
         strutTypes.push_back({s.name, s.length * mm, s.cutLength * mm});
@@ -207,6 +198,11 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
         }
         panelTypes.push_back({t.name, t.count, outline, bevels, struts});
     }
+    return {std::move(strutTypes), std::move(hubTypes), std::move(panelTypes)};
+}
+
+// Each panel's type and its placement on the dome, a 4 x 4 matrix in mm.
+Json panelPlacesJson(const Dome& d, const CutList& cl, double mm) {
     Json places = Json::array();
     for (std::uint32_t f : d.panels) {
         const PanelPlacement pl = panelPlacement(d, cl, f);
@@ -217,6 +213,15 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
                            {pl.x.z, pl.y.z, pl.normal.z, o3.z},
                            {0, 0, 0, 1}}});
     }
+    return places;
+}
+
+// The frame for dome_data.scad: its hubs and struts, and the fused mesh's points and faces.
+struct FrameJson {
+    Json hubs, struts, points, faces;
+};
+
+FrameJson frameJson(const Dome& d, const TriangleMesh& frame, double mm) {
     Json hubs = Json::array(), struts = Json::array();
     std::vector<std::int64_t> hubIndex(d.sphere.vertexCount(), -1);
     for (std::uint32_t v : d.hubs) {
@@ -236,50 +241,65 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
         faces.push_back({t[0], t[2], t[1]}); // OpenSCAD wants faces clockwise from outside
     }
 
-    ScadProject project;
-    project.files.push_back({"geodome.scad", std::string(templateText("geodome.scad"))});
-    project.files.push_back(
-        {"dome_data.scad",
-         fillTemplate(
-             templateText("dome_data.scad.in"),
-             {{"DOME", dome},
-              {"STRUT_DIAMETER", number(o.strutDiameter * mm)},
-              {"CLEARANCE", number(o.clearance * mm)},
-              {"SOCKET_DEPTH", number(o.socketDepth * mm)},
-              {"WALL", number(o.wall * mm)},
-              {"BOLT_HOLE", number(o.plateHubs ? 0 : o.boltHole * mm)},
-              {"PLATE_BOLT", number(o.plateHubs && o.boltHole > 0 ? o.boltHole * mm : 6.5)},
-              {"PLATE_BOLT_CIRCLE", number(o.boltCircle > 0 ? o.boltCircle * mm : 45)},
-              {"CORE", Json(o.cylinderCore ? "cylinder" : "sphere").dump()},
-              {"LABELS", o.labels ? "true" : "false"},
-              {"SUPPORT_FREE", o.supportFree ? "true" : "false"},
-              {"PANEL_THICKNESS", number(o.panelThickness * mm)},
-              {"FRAME_STRUT_DIAMETER", number(o.strutDiameter * mm)},
-              {"FRAME_NODE_DIAMETER", number(2 * std::hypot(node, o.strutDiameter / 2) * mm)},
-              {"STRUT_TYPES", strutTypes.dump()},
-              {"HUB_TYPES", hubTypes.dump()},
-              {"PANEL_TYPES", panelTypes.dump()},
-              {"PANEL_PLACES", places.dump()},
-              {"FRAME_HUBS", hubs.dump()},
-              {"FRAME_STRUTS", struts.dump()},
-              {"FRAME_SUMMARY", fmt::format("{} hubs, {} struts, {}-sided, {} points, {} triangles",
-                                            d.hubs.size(), d.struts.size(), o.frameSides,
-                                            frame.points.size(), frame.triangles.size())},
-              {"FRAME_POINTS", points.dump()},
-              {"FRAME_FACES", faces.dump()}})});
+    return {std::move(hubs), std::move(struts), std::move(points), std::move(faces)};
+}
 
-    auto part = [&](const std::string& tpl, const std::string& stem, const std::string& kind,
-                    const std::string& name, std::size_t count, bool render) {
-        project.files.push_back(
-            {stem + ".scad", fillTemplate(templateText(tpl), {{"NAME", name},
-                                                              {"DOME", dome},
-                                                              {"COUNT", std::to_string(count)},
-                                                              {"STEM", stem}})});
-        if (render) {
-            project.parts.push_back({stem + ".scad", stem + ".stl", kind, name, count});
-        }
-    };
-    const std::vector<FlatPlate> plates = flatPlates(cl);
+// dome_data.scad: every part type, the panels' places and the fused frame, and the options
+// the library reads.
+ProjectFile domeData(const CutListView& view, const ScadOptions& o, const std::string& dome) {
+    const Dome& d = view.dome;
+    const CutList& cl = view.cutList;
+    const double mm = millimetresPer(view.units); // the project is in mm
+    FrameMeshOptions frameOptions;
+    frameOptions.strutDiameter = o.strutDiameter;
+    frameOptions.sides = o.frameSides;
+    frameOptions.nodeFactor = o.nodeFactor;
+    frameOptions.units = view.units;
+    const TriangleMesh frame = fuseFrame(d, frameOptions);
+    double node = 0;
+    for (std::uint32_t v : d.hubs) {
+        node = std::max(node, nodeDistance(d, v, frameOptions));
+    }
+
+    const TypesJson types = typesJson(cl, mm);
+    const Json places = panelPlacesJson(d, cl, mm);
+    const FrameJson fj = frameJson(d, frame, mm);
+    const Json &strutTypes = types.struts, &hubTypes = types.hubs, &panelTypes = types.panels;
+    const Json &hubs = fj.hubs, &struts = fj.struts, &points = fj.points, &faces = fj.faces;
+    return {
+        "dome_data.scad",
+        fillTemplate(
+            templateText("dome_data.scad.in"),
+            {{"DOME", dome},
+             {"STRUT_DIAMETER", number(o.strutDiameter * mm)},
+             {"CLEARANCE", number(o.clearance * mm)},
+             {"SOCKET_DEPTH", number(o.socketDepth * mm)},
+             {"WALL", number(o.wall * mm)},
+             {"BOLT_HOLE", number(o.plateHubs ? 0 : o.boltHole * mm)},
+             {"PLATE_BOLT", number(o.plateHubs && o.boltHole > 0 ? o.boltHole * mm : 6.5)},
+             {"PLATE_BOLT_CIRCLE", number(o.boltCircle > 0 ? o.boltCircle * mm : 45)},
+             {"CORE", Json(o.cylinderCore ? "cylinder" : "sphere").dump()},
+             {"LABELS", o.labels ? "true" : "false"},
+             {"SUPPORT_FREE", o.supportFree ? "true" : "false"},
+             {"PANEL_THICKNESS", number(o.panelThickness * mm)},
+             {"FRAME_STRUT_DIAMETER", number(o.strutDiameter * mm)},
+             {"FRAME_NODE_DIAMETER", number(2 * std::hypot(node, o.strutDiameter / 2) * mm)},
+             {"STRUT_TYPES", strutTypes.dump()},
+             {"HUB_TYPES", hubTypes.dump()},
+             {"PANEL_TYPES", panelTypes.dump()},
+             {"PANEL_PLACES", places.dump()},
+             {"FRAME_HUBS", hubs.dump()},
+             {"FRAME_STRUTS", struts.dump()},
+             {"FRAME_SUMMARY", fmt::format("{} hubs, {} struts, {}-sided, {} points, {} triangles",
+                                           d.hubs.size(), d.struts.size(), o.frameSides,
+                                           frame.points.size(), frame.triangles.size())},
+             {"FRAME_POINTS", points.dump()},
+             {"FRAME_FACES", faces.dump()}})};
+}
+
+// The flat hub plates' .scad files (cut from sheet: not parts to render).
+void addFlatPlates(ScadProject& project, const std::vector<FlatPlate>& plates, const CutList& cl,
+                   const std::string& dome, double mm) {
     for (const FlatPlate& fp : plates) {
         const HubType& h = cl.hubs[fp.hub];
         std::string outline, holes;
@@ -304,6 +324,31 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
                            {"OUTLINE", "[" + outline + "]"},
                            {"HOLES", "[" + holes + "]"}})});
     }
+}
+
+} // namespace
+
+ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
+    checkOptions(o);
+    const CutList& cl = view.cutList;
+    const double mm = millimetresPer(view.units); // the project is in mm
+    const std::string dome = domeName(view.dome);
+    ScadProject project;
+    project.files.push_back({"geodome.scad", std::string(templateText("geodome.scad"))});
+    project.files.push_back(domeData(view, o, dome));
+    auto part = [&](const std::string& tpl, const std::string& stem, const std::string& kind,
+                    const std::string& name, std::size_t count, bool render) {
+        project.files.push_back(
+            {stem + ".scad", fillTemplate(templateText(tpl), {{"NAME", name},
+                                                              {"DOME", dome},
+                                                              {"COUNT", std::to_string(count)},
+                                                              {"STEM", stem}})});
+        if (render) {
+            project.parts.push_back({stem + ".scad", stem + ".stl", kind, name, count});
+        }
+    };
+    const std::vector<FlatPlate> plates = flatPlates(cl);
+    addFlatPlates(project, plates, cl, dome, mm);
     for (const HubType& h : cl.hubs) {
         if (!plates.empty()) {
             continue; // cut from sheet, not printed
