@@ -195,13 +195,12 @@ void flatPlateLines(const CutListView& v, const BomInputs& in, std::vector<BomLi
 
 } // namespace
 
-std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) {
+namespace {
+
+// Stock (the cutting plan's sticks, or the length to buy) and each strut type.
+void strutLines(const CutListView& v, std::vector<BomLine>& out) {
     const CutList& cl = v.cutList;
-    const Dome& d = v.dome;
-    const double mm = millimetresPer(v.units);
     const std::string u(unitName(v.units));
-    std::vector<BomLine> out;
-    // Stock: the cutting plan's sticks, or the length to buy.
     std::size_t strutCount = 0;
     double total = 0;
     for (const StrutType& t : cl.struts) {
@@ -233,6 +232,11 @@ std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) 
                            humanLengthWithUnit(t.length, v.units) + " hub to hub)",
                        {}});
     }
+}
+
+// Each hub type; returns the strut ends they hold.
+std::size_t hubLines(const CutListView& v, const BomInputs& in, std::vector<BomLine>& out) {
+    const CutList& cl = v.cutList;
     std::size_t ends = 0;
     for (const HubType& h : cl.hubs) {
         ends += h.count * h.valence;
@@ -246,14 +250,18 @@ std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) 
                                                          : "printed socket hub"),
                        {}});
     }
-    if (cl.options.flatPlates) {
-        flatPlateLines(v, in, out);
-    }
-    // Bolts: one per strut end, across a socket or through a plate and the flattened end.
+    return ends;
+}
+
+// Bolts: one per strut end, across a socket or through a plate and the flattened end, with
+// their nuts and washers. None for flat plates, whose fixings flatPlateLines counts.
+void boltLines(const CutListView& v, const BomInputs& in, std::size_t ends,
+               std::vector<BomLine>& out) {
+    const double mm = millimetresPer(v.units);
     const double hole = (in.scad.plateHubs ? (in.scad.boltHole > 0 ? in.scad.boltHole : 6.5 / mm)
                                            : in.scad.boltHole) *
                         mm;
-    if (hole > 0 && !cl.options.flatPlates) {
+    if (hole > 0 && !v.cutList.options.flatPlates) {
         const std::optional<Metric> bolt = boltFor(hole);
         std::optional<double> stack; // what the bolt clamps, mm
         std::string stackNote;
@@ -291,6 +299,14 @@ std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) 
                            {}});
         }
     }
+}
+
+// The anchors, the panels, what they are cut from (the sheets, or the cover's area) and
+// the filament of printed hubs.
+void panelAndSiteLines(const CutListView& v, const BomInputs& in, std::vector<BomLine>& out) {
+    const CutList& cl = v.cutList;
+    const Dome& d = v.dome;
+    const std::string u(unitName(v.units));
     if (!d.groundHubs.empty()) {
         out.push_back({"anchor",
                        "anchor",
@@ -332,6 +348,19 @@ std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) 
                        "--stl, or geodome render DIR)",
                        {}});
     }
+}
+
+} // namespace
+
+std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) {
+    std::vector<BomLine> out;
+    strutLines(v, out);
+    const std::size_t ends = hubLines(v, in, out);
+    if (v.cutList.options.flatPlates) {
+        flatPlateLines(v, in, out);
+    }
+    boltLines(v, in, ends, out);
+    panelAndSiteLines(v, in, out);
     for (BomLine& l : out) {
         if (const auto it = in.prices.find(l.item); it != in.prices.end()) {
             l.price = it->second;
