@@ -357,19 +357,29 @@ std::vector<SvgFile> netSvg(const CutListView& v, const Net& net, const NetOptio
     return out;
 }
 
-SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
-    const auto& kColours = reportPalette();
-    const Dome& d = v.dome;
+namespace {
+
+// The schematic's map: seen from above, unrolled, each shown hub's place, in mm on the
+// sheet through X and Y.
+struct SchematicMap {
+    std::vector<std::uint8_t> shown; // per vertex
+    std::vector<Vec2> at;            // per vertex, in the dome's units
+    double scale = 1, cx = 0, cy = 0, stroke = 1;
+    std::string X(double x) const { return num(cx + x * scale); }
+    std::string Y(double y) const { return num(cy - y * scale); }
+};
+
+SchematicMap schematicMap(const Dome& d, double W, double H, double legendW, double pad) {
     const Polyhedron& p = d.sphere;
-    const CutList& cl = v.cutList;
-    const double W = o.width * millimetresPer(v.units), H = o.height * millimetresPer(v.units);
-    const double legendW = std::min(0.3 * W, 90.0), pad = 0.04 * std::min(W, H);
+    SchematicMap map;
+    std::vector<std::uint8_t>& shown = map.shown;
+    std::vector<Vec2>& at = map.at;
     // Seen from above, unrolled: an azimuthal equidistant map, a hub's distance from the
     // centre proportional to its angle from the top, so the rings below the equator of a
     // 5/8 dome spread outward instead of folding back under the rim. A whole sphere shows
     // its upper half.
-    std::vector<std::uint8_t> shown(p.vertexCount(), 0);
-    std::vector<Vec2> at(p.vertexCount());
+    shown.assign(p.vertexCount(), 0);
+    at.assign(p.vertexCount(), Vec2{});
     double reach = 0;
     for (std::uint32_t h : d.hubs) {
         const Vec3 q = p.positions[h];
@@ -381,13 +391,24 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
             reach = std::max(reach, norm(at[h]));
         }
     }
-    const double scale =
-        std::min((W - legendW - 2 * pad) / 2, (H - 2 * pad) / 2) / reach; // mm per unit
-    const double cx = pad + (W - legendW - 2 * pad) / 2, cy = H / 2;
-    auto X = [&](double x) { return num(cx + x * scale); };
-    auto Y = [&](double y) { return num(cy - y * scale); };
-    const double stroke = std::clamp(0.004 * std::min(W, H), 0.3, 2.0);
-    std::string struts, hubs, labels, legend;
+    map.scale = std::min((W - legendW - 2 * pad) / 2, (H - 2 * pad) / 2) / reach; // mm per unit
+    map.cx = pad + (W - legendW - 2 * pad) / 2;
+    map.cy = H / 2;
+    map.stroke = std::clamp(0.004 * std::min(W, H), 0.3, 2.0);
+    return map;
+}
+
+// Each shown strut, coloured by type, with its letter at its middle.
+void schematicStruts(const CutListView& v, const SchematicMap& m, std::string& struts,
+                     std::string& labels) {
+    const auto& kColours = reportPalette();
+    const Dome& d = v.dome;
+    const CutList& cl = v.cutList;
+    const auto& shown = m.shown;
+    const auto& at = m.at;
+    const double scale = m.scale, stroke = m.stroke;
+    auto X = [&](double x) { return m.X(x); };
+    auto Y = [&](double y) { return m.Y(y); };
     for (std::uint32_t e : d.struts) {
         const auto [a, b] = d.adjacency.edgeVertices[e];
         if (!shown[a] || !shown[b]) {
@@ -410,6 +431,18 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
                                 {"COLOR", kColours[t % 12]},
                                 {"TEXT", cl.struts[t].name}});
     }
+}
+
+// Each shown hub, with its type above it and its number below.
+void schematicHubs(const CutListView& v, const SchematicMap& m, std::string& hubs,
+                   std::string& labels) {
+    const Dome& d = v.dome;
+    const CutList& cl = v.cutList;
+    const auto& shown = m.shown;
+    const auto& at = m.at;
+    const double scale = m.scale, stroke = m.stroke, cy = m.cy;
+    auto X = [&](double x) { return m.X(x); };
+    auto Y = [&](double y) { return m.Y(y); };
     for (std::size_t number = 0; number < d.hubs.size(); ++number) {
         const std::uint32_t h = d.hubs[number];
         if (!shown[h]) {
@@ -434,6 +467,15 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
                                 {"COLOR", "#000000"},
                                 {"TEXT", cl.hubs[t].name}});
     }
+}
+
+// The door, dashed between its hubs and labelled; "" without one.
+std::string schematicDoor(const Dome& d, const SchematicMap& map, std::string& labels) {
+    const auto& shown = map.shown;
+    const auto& at = map.at;
+    const double stroke = map.stroke;
+    auto X = [&](double x) { return map.X(x); };
+    auto Y = [&](double y) { return map.Y(y); };
     std::string door;
     if (d.door && shown[d.door->left] && shown[d.door->right]) {
         const Vec2 a = at[d.door->left], b = at[d.door->right];
@@ -451,8 +493,15 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
                                 {"COLOR", "#d00000"},
                                 {"TEXT", "DOOR"}});
     }
-    const double line = std::clamp(H / 40, 3.0, 8.0);
-    Legend key{W - legendW, pad, line, legend};
+    return door;
+}
+
+// The legend: the dome, the walk-in parts, and each strut and hub type.
+void schematicLegend(const CutListView& v, double x, double pad, double line, std::string& legend) {
+    const auto& kColours = reportPalette();
+    const Dome& d = v.dome;
+    const CutList& cl = v.cutList;
+    Legend key{x, pad, line, legend};
     auto entry = [&](const std::string& colour, const std::string& words) {
         key.entry(colour, words);
     };
@@ -478,6 +527,21 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
                                               : "",
                                      h.door ? ", door" : ""));
     }
+}
+
+} // namespace
+
+SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
+    const double W = o.width * millimetresPer(v.units), H = o.height * millimetresPer(v.units);
+    const double legendW = std::min(0.3 * W, 90.0), pad = 0.04 * std::min(W, H);
+    const SchematicMap map = schematicMap(v.dome, W, H, legendW, pad);
+    const double stroke = map.stroke;
+    std::string struts, hubs, labels, legend;
+    schematicStruts(v, map, struts, labels);
+    schematicHubs(v, map, hubs, labels);
+    const std::string door = schematicDoor(v.dome, map, labels);
+    const double line = std::clamp(H / 40, 3.0, 8.0);
+    schematicLegend(v, W - legendW, pad, line, legend);
     return {"schematic.svg",
             document("svg_schematic.svg.in", W, H, domeTitle(v) + " seen from above",
                      "struts coloured and lettered by type, hubs labelled by type; an azimuthal "
