@@ -131,9 +131,10 @@ std::vector<Subpath> subpaths(const std::string& d) {
 
 } // namespace
 
-Drawing readDrawing(const std::string& svg) {
-    Drawing out;
-    const std::vector<Tag> all = tags(svg);
+namespace {
+
+// The drawing's size: its viewBox's width and height.
+void readSize(const std::vector<Tag>& all, Drawing& out) {
     for (const Tag& t : all) {
         if (t.name == "svg" && !t.closing) {
             const std::string box = t.attributes.count("viewBox") ? t.attributes.at("viewBox") : "";
@@ -150,9 +151,13 @@ Drawing readDrawing(const std::string& svg) {
             break;
         }
     }
-    std::vector<const Tag*> groups; // the open <g>s
-    int defs = 0, skipText = 0;
-    auto layer = [&] {
+}
+
+// The <g>s open where a tag stands: its layer (the innermost cut or score group, else a
+// label) and what it inherits from them.
+struct OpenGroups {
+    std::vector<const Tag*> groups;
+    std::string layer() const {
         for (auto it = groups.rbegin(); it != groups.rend(); ++it) {
             const auto id = (*it)->attributes.find("id");
             if (id != (*it)->attributes.end() && (id->second == "cut" || id->second == "score")) {
@@ -160,8 +165,8 @@ Drawing readDrawing(const std::string& svg) {
             }
         }
         return std::string("LABEL");
-    };
-    auto inherited = [&](const Tag& t, const std::string& key) -> std::string {
+    }
+    std::string inherited(const Tag& t, const std::string& key) const {
         if (const auto it = t.attributes.find(key); it != t.attributes.end()) {
             return it->second;
         }
@@ -171,7 +176,55 @@ Drawing readDrawing(const std::string& svg) {
             }
         }
         return "";
-    };
+    }
+};
+
+// A <text>: where, how big, turned how far, anchored how, and its words.
+DrawnItem textItem(const Tag& t, const OpenGroups& g) {
+    const auto& a = t.attributes;
+    auto inherited = [&](const Tag& tag, const std::string& key) { return g.inherited(tag, key); };
+    const double x = number(a, "x"), y = number(a, "y");
+    double size = number(a, "font-size");
+    if (size <= 0) {
+        const std::string inheritedSize = inherited(t, "font-size");
+        std::from_chars(inheritedSize.data(), inheritedSize.data() + inheritedSize.size(), size);
+    }
+    double angle = 0; // rotate(A X Y): clockwise in the SVG's y-down frame
+    if (const auto tr = a.find("transform"); tr != a.end()) {
+        const std::string& s = tr->second;
+        const std::size_t open = s.find("rotate(");
+        if (open != std::string::npos) {
+            std::from_chars(s.data() + open + 7, s.data() + s.size(), angle);
+        }
+    }
+    const int h = inherited(t, "text-anchor") == "middle" ? 1
+                  : inherited(t, "text-anchor") == "end"  ? 2
+                                                          : 0;
+    const int v = inherited(t, "dominant-baseline") == "central" ? 2 : 0;
+    DrawnItem it;
+    it.kind = DrawnItem::Text;
+    it.layer = "LABEL";
+    it.x = x;
+    it.y = y;
+    it.size = size;
+    it.angle = angle;
+    it.hAlign = h;
+    it.vAlign = v;
+    it.text = t.textAfter;
+    return it;
+}
+
+} // namespace
+
+Drawing readDrawing(const std::string& svg) {
+    Drawing out;
+    const std::vector<Tag> all = tags(svg);
+    readSize(all, out);
+    OpenGroups open; // the open <g>s
+    std::vector<const Tag*>& groups = open.groups;
+    int defs = 0, skipText = 0;
+    auto layer = [&] { return open.layer(); };
+    auto inherited = [&](const Tag& t, const std::string& key) { return open.inherited(t, key); };
     auto polyline = [&](const std::vector<std::array<double, 2>>& points, bool closed) {
         DrawnItem it;
         it.layer = layer();
@@ -226,36 +279,7 @@ Drawing readDrawing(const std::string& svg) {
                 polyline({{x, y}, {x + rw, y}, {x + rw, y + rh}, {x, y + rh}}, true);
             }
         } else if (t.name == "text") {
-            const double x = number(a, "x"), y = number(a, "y");
-            double size = number(a, "font-size");
-            if (size <= 0) {
-                const std::string inheritedSize = inherited(t, "font-size");
-                std::from_chars(inheritedSize.data(), inheritedSize.data() + inheritedSize.size(),
-                                size);
-            }
-            double angle = 0; // rotate(A X Y): clockwise in the SVG's y-down frame
-            if (const auto tr = a.find("transform"); tr != a.end()) {
-                const std::string& s = tr->second;
-                const std::size_t open = s.find("rotate(");
-                if (open != std::string::npos) {
-                    std::from_chars(s.data() + open + 7, s.data() + s.size(), angle);
-                }
-            }
-            const int h = inherited(t, "text-anchor") == "middle" ? 1
-                          : inherited(t, "text-anchor") == "end"  ? 2
-                                                                  : 0;
-            const int v = inherited(t, "dominant-baseline") == "central" ? 2 : 0;
-            DrawnItem it;
-            it.kind = DrawnItem::Text;
-            it.layer = "LABEL";
-            it.x = x;
-            it.y = y;
-            it.size = size;
-            it.angle = angle;
-            it.hAlign = h;
-            it.vAlign = v;
-            it.text = t.textAfter;
-            out.items.push_back(std::move(it));
+            out.items.push_back(textItem(t, open));
         }
     }
     return out;
