@@ -3,10 +3,9 @@
 // straining is a Mechanism, its free motions placed. And the frame's stiffness at its
 // weakest hubs.
 #include "analysis/analysis.hpp"
+#include "core/measure.hpp"
 #include "detail/frame.hpp"
 #include "detail/quantity.hpp"
-
-#include "core/measure.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseQR>
@@ -22,8 +21,7 @@ using namespace detail;
 namespace detail {
 
 Cholesky::Cholesky(const SparseMatrix& lower, const std::vector<std::int32_t>& nodeOfDof,
-                   const std::vector<std::array<std::uint32_t, 2>>& nodeEdges,
-                   std::size_t nodes) {
+                   const std::vector<std::array<std::uint32_t, 2>>& nodeEdges, std::size_t nodes) {
     cholmod_start(&c_);
     c_.print = 0; // a refusal is ours to word
     c_.error_handler = nullptr;
@@ -38,8 +36,7 @@ Cholesky::Cholesky(const SparseMatrix& lower, const std::vector<std::int32_t>& n
     }
     SparseMatrix graph(static_cast<Eigen::Index>(nodes), static_cast<Eigen::Index>(nodes));
     graph.setFromTriplets(t.begin(), t.end());
-    cholmod_sparse g =
-        Eigen::viewAsCholmod(std::as_const(graph).selfadjointView<Eigen::Lower>());
+    cholmod_sparse g = Eigen::viewAsCholmod(std::as_const(graph).selfadjointView<Eigen::Lower>());
     std::vector<int> nodeOrder(nodes);
     const bool ordered = nodes > 0 && cholmod_metis(&g, nullptr, 0, 1, nodeOrder.data(), &c_);
     std::vector<int> perm;
@@ -60,9 +57,8 @@ Cholesky::Cholesky(const SparseMatrix& lower, const std::vector<std::int32_t>& n
     c_.supernodal = CHOLMOD_SUPERNODAL;
     a_ = Eigen::viewAsCholmod(lower.selfadjointView<Eigen::Lower>());
     factor_ = cholmod_analyze_p(&a_, ordered ? perm.data() : nullptr, nullptr, 0, &c_);
-    ok_ = factor_ != nullptr && cholmod_factorize(&a_, factor_, &c_) &&
-          c_.status == CHOLMOD_OK && factor_->minor == factor_->n &&
-          cholmod_rcond(factor_, &c_) > 1e-9;
+    ok_ = factor_ != nullptr && cholmod_factorize(&a_, factor_, &c_) && c_.status == CHOLMOD_OK &&
+          factor_->minor == factor_->n && cholmod_rcond(factor_, &c_) > 1e-9;
 }
 
 Cholesky::~Cholesky() {
@@ -78,9 +74,9 @@ Eigen::MatrixXd Cholesky::solve(Eigen::MatrixXd b) {
     if (!x) {
         throw std::runtime_error("CHOLMOD could not solve");
     }
-    Eigen::MatrixXd out = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x),
-                                                      static_cast<Eigen::Index>(x->nrow),
-                                                      static_cast<Eigen::Index>(x->ncol));
+    Eigen::MatrixXd out =
+        Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), static_cast<Eigen::Index>(x->nrow),
+                                    static_cast<Eigen::Index>(x->ncol));
     cholmod_free_dense(&x, &c_);
     return out;
 }
@@ -425,6 +421,73 @@ std::vector<HubStiffness> hubStiffness(const StructuralModel& m, const AnalysisO
     });
     return out;
 }
+namespace {
+
+// The load vector on the free degrees of freedom: each node's force on its translations.
+Eigen::VectorXd loadVector(const Stiffness& st, const std::vector<Vec3>& loads) {
+    const auto per = static_cast<std::size_t>(st.per);
+    Eigen::VectorXd F = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(st.free));
+    for (std::size_t v = 0; v < loads.size(); ++v) {
+        const Vec3 f = loads[v];
+        const double xyz[3] = {f.x, f.y, f.z};
+        for (std::size_t d = 0; d < 3; ++d) {
+            const std::int64_t g = st.eq[v * per + d];
+            if (g >= 0) {
+                F(static_cast<Eigen::Index>(g)) = xyz[d];
+            }
+        }
+    }
+    return F;
+}
+
+// A member's utilization and what governs it: tension, compression (yield or Euler
+// buckling over its length), or with rigid joints the axial stress and the bending
+// stress (`bend`, Pa) together.
+struct MemberCheck {
+    double utilization = 0;
+    const char* mode = nullptr;
+};
+
+MemberCheck memberCheck(const AnalysisOptions& o, bool rigid, double N, double L, double bend) {
+    const double A = o.section.area, fy = o.material.fy;
+    double u = 0;
+    const char* mode = nullptr;
+    if (N >= 0) {
+        u = N / (A * fy);
+        mode = "tension";
+    } else {
+        const double ncr = kPi * kPi * o.material.E * o.section.minI() / (L * L);
+        const double yield = -N / (A * fy), buckling = -N / ncr;
+        u = std::max(yield, buckling);
+        mode = buckling >= yield ? "compression, buckling" : "compression, yield";
+    }
+    if (rigid) {
+        const double combined = (std::abs(N) / A + bend) / fy;
+        if (combined > u) {
+            u = combined;
+            mode = N >= 0 ? "tension and bending" : "compression and bending";
+        }
+    }
+    return {u, mode};
+}
+
+// The sums of the loads and of the reactions, and how far they are from balancing.
+void addEquilibrium(CaseResult& r) {
+    for (const Vec3& f : r.loads) {
+        r.loadSum = r.loadSum + f;
+    }
+    for (const Vec3& q : r.reactions) {
+        r.reactionSum = r.reactionSum + q;
+    }
+    double scale = 0;
+    for (const Vec3& f : r.loads) {
+        scale += norm(f);
+    }
+    r.equilibrium = scale > 0 ? norm(r.loadSum + r.reactionSum) / scale : 0.0;
+}
+
+} // namespace
+
 CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const std::string& name,
                       std::vector<Vec3> loads) {
     const Stiffness st = stiffness(m, o);
@@ -436,18 +499,7 @@ CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const 
     CaseResult r;
     r.name = name;
     r.loads = std::move(loads);
-    Eigen::VectorXd F = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(free));
-    for (std::size_t v = 0; v < n; ++v) {
-        const Vec3 f = r.loads[v];
-        const double xyz[3] = {f.x, f.y, f.z};
-        for (int d = 0; d < 3; ++d) {
-            const std::int64_t g =
-                eq[v * static_cast<std::size_t>(per) + static_cast<std::size_t>(d)];
-            if (g >= 0) {
-                F(static_cast<Eigen::Index>(g)) = xyz[d];
-            }
-        }
-    }
+    const Eigen::VectorXd F = loadVector(st, r.loads);
 
     Eigen::VectorXd U = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(free));
     if (free > 0) {
@@ -474,7 +526,7 @@ CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const 
     }
     // Member end forces; what each member does to its nodes gives the reactions.
     std::vector<Vec3> internal(n);
-    const double A = o.section.area, fy = o.material.fy;
+    const double A = o.section.area;
     r.forces.reserve(m.members.size());
     r.moments.reserve(m.members.size());
     r.utilization.reserve(m.members.size());
@@ -511,41 +563,14 @@ CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const 
             }
         }
         r.moments.push_back(moment);
-        double u = 0;
-        const char* mode = nullptr;
-        if (N >= 0) {
-            u = N / (A * fy);
-            mode = "tension";
-        } else {
-            const double ncr = kPi * kPi * o.material.E * o.section.minI() / (L * L);
-            const double yield = -N / (A * fy), buckling = -N / ncr;
-            u = std::max(yield, buckling);
-            mode = buckling >= yield ? "compression, buckling" : "compression, yield";
-        }
-        if (rigid) {
-            const double combined = (std::abs(N) / A + bend) / fy;
-            if (combined > u) {
-                u = combined;
-                mode = N >= 0 ? "tension and bending" : "compression and bending";
-            }
-        }
-        r.utilization.push_back(u * o.safety);
-        r.modes.emplace_back(mode);
+        const MemberCheck c = memberCheck(o, rigid, N, L, bend);
+        r.utilization.push_back(c.utilization * o.safety);
+        r.modes.emplace_back(c.mode);
     }
     for (std::uint32_t s : m.supports) {
         r.reactions.push_back(internal[s] - r.loads[s]);
     }
-    for (const Vec3& f : r.loads) {
-        r.loadSum = r.loadSum + f;
-    }
-    for (const Vec3& q : r.reactions) {
-        r.reactionSum = r.reactionSum + q;
-    }
-    double scale = 0;
-    for (const Vec3& f : r.loads) {
-        scale += norm(f);
-    }
-    r.equilibrium = scale > 0 ? norm(r.loadSum + r.reactionSum) / scale : 0.0;
+    addEquilibrium(r);
     if (o.buckling) {
         r.buckling = bucklingFactor(m, st, r.forces);
     }
