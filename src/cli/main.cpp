@@ -193,6 +193,84 @@ std::vector<std::string> joinSplitValues(const std::vector<std::string>& argv) {
     return out;
 }
 
+// Parses args into app's options (CLI11 reads them in reverse); a missing argument says
+// what the command takes, with an example. Returns the exit code of --help or --version,
+// or nullopt to go on and run the command.
+std::optional<int> parseArguments(CLI::App& app, const std::vector<std::string>& args,
+                                  const Command* command, const std::string& first) {
+    try {
+        std::vector<std::string> reversed(args.rbegin(), args.rend() - 1); // CLI11's order
+        app.parse(reversed);
+    } catch (const CLI::RequiredError& e) {
+        // A missing argument: say what the command takes, with an example, and a "gd3" that
+        // ran the kind and its index together.
+        std::string why = e.what();
+        bool positional = false;
+        if (command != nullptr) {
+            const std::vector<CLI::Option*> options = command->app->get_options();
+            positional = std::any_of(options.begin(), options.end(), [](const CLI::Option* o) {
+                return o->get_positional() && o->get_required() && o->count() == 0;
+            });
+        }
+        if (positional) {
+            std::string fixed = "geodome";
+            bool joined = false;
+            for (std::size_t i = 1; i < args.size(); ++i) {
+                const std::string& a = args[i];
+                const bool kindAndNumber =
+                    a.size() > 2 &&
+                    (a.compare(0, 2, "gd") == 0 || a.compare(0, 2, "gp") == 0 ||
+                     a.compare(0, 2, "GD") == 0 || a.compare(0, 2, "GP") == 0) &&
+                    a.find_first_not_of("0123456789", 2) == std::string::npos;
+                fixed += " " + (kindAndNumber ? a.substr(0, 2) + " " + a.substr(2) : a);
+                joined = joined || kindAndNumber;
+            }
+            why += joined ? "; write the kind and the numbers apart: " + fixed
+                          : "; " + argumentsOf(first);
+        }
+        throw Usage(why);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        throw Usage(e.what());
+    }
+    return std::nullopt;
+}
+
+// fit --apply: the same options, as build, at the radius (or hub offset) fit found; nullopt
+// when fit was not asked to apply.
+std::optional<std::vector<std::string>> fitApplied(const std::vector<std::string>& args,
+                                                   const std::string& first) {
+    const std::string radius = fitAppliedRadius(), offset = fitAppliedOffset();
+    if (first == "fit" && (!radius.empty() || !offset.empty())) {
+        const std::string searched = radius.empty() ? "--hub-offset" : "--radius";
+        std::vector<std::string> build{args[0], "build"};
+        for (std::size_t i = 2; i < args.size(); ++i) {
+            const std::string& a = args[i];
+            if (a == "--apply") {
+                continue;
+            }
+            if (a == "--best" || a == "--step" || a == searched ||
+                (searched == "--radius" && a == "-r")) {
+                ++i; // and its value
+                continue;
+            }
+            if (a.rfind("--best=", 0) == 0 || a.rfind("--step=", 0) == 0 ||
+                a.rfind(searched + "=", 0) == 0) {
+                continue;
+            }
+            build.push_back(a);
+        }
+        build.insert(build.end(), {searched, radius.empty() ? offset : radius});
+        return build;
+    }
+    return std::nullopt;
+}
+
 int run(const std::vector<std::string>& argv) {
     // geodome paper ...: build --paper (issue 24), a paper model's net alone.
     if (argv.size() > 1 && argv[1] == "paper") {
@@ -239,75 +317,18 @@ int run(const std::vector<std::string>& argv) {
     if (command != commands.end()) {
         checkOptionNames(*command->app, args);
     }
-    try {
-        std::vector<std::string> reversed(args.rbegin(), args.rend() - 1); // CLI11's order
-        app.parse(reversed);
-    } catch (const CLI::RequiredError& e) {
-        // A missing argument: say what the command takes, with an example, and a "gd3" that
-        // ran the kind and its index together.
-        std::string why = e.what();
-        bool positional = false;
-        if (command != commands.end()) {
-            const std::vector<CLI::Option*> options = command->app->get_options();
-            positional = std::any_of(options.begin(), options.end(), [](const CLI::Option* o) {
-                return o->get_positional() && o->get_required() && o->count() == 0;
-            });
-        }
-        if (positional) {
-            std::string fixed = "geodome";
-            bool joined = false;
-            for (std::size_t i = 1; i < args.size(); ++i) {
-                const std::string& a = args[i];
-                const bool kindAndNumber =
-                    a.size() > 2 &&
-                    (a.compare(0, 2, "gd") == 0 || a.compare(0, 2, "gp") == 0 ||
-                     a.compare(0, 2, "GD") == 0 || a.compare(0, 2, "GP") == 0) &&
-                    a.find_first_not_of("0123456789", 2) == std::string::npos;
-                fixed += " " + (kindAndNumber ? a.substr(0, 2) + " " + a.substr(2) : a);
-                joined = joined || kindAndNumber;
-            }
-            why += joined ? "; write the kind and the numbers apart: " + fixed
-                          : "; " + argumentsOf(first);
-        }
-        throw Usage(why);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        throw Usage(e.what());
+    if (const std::optional<int> done =
+            parseArguments(app, args, command != commands.end() ? &*command : nullptr, first)) {
+        return *done;
     }
     for (const Command& c : commands) {
         if (*c.app) {
             c.run();
         }
     }
-    // fit --apply: the same options, as build, at the radius (or hub offset) fit found.
-    const std::string radius = fitAppliedRadius(), offset = fitAppliedOffset();
-    if (first == "fit" && (!radius.empty() || !offset.empty())) {
-        const std::string searched = radius.empty() ? "--hub-offset" : "--radius";
-        std::vector<std::string> build{args[0], "build"};
-        for (std::size_t i = 2; i < args.size(); ++i) {
-            const std::string& a = args[i];
-            if (a == "--apply") {
-                continue;
-            }
-            if (a == "--best" || a == "--step" || a == searched ||
-                (searched == "--radius" && a == "-r")) {
-                ++i; // and its value
-                continue;
-            }
-            if (a.rfind("--best=", 0) == 0 || a.rfind("--step=", 0) == 0 ||
-                a.rfind(searched + "=", 0) == 0) {
-                continue;
-            }
-            build.push_back(a);
-        }
-        build.insert(build.end(), {searched, radius.empty() ? offset : radius});
+    if (const auto build = fitApplied(args, first)) {
         std::fflush(stdout);
-        return run(build);
+        return run(*build);
     }
     // Every write is checked, standard output's too: a full disk or a closed pipe is exit 4.
     std::cout.flush();
