@@ -65,17 +65,12 @@ std::string valueName(const CLI::Option* o) {
 
 } // namespace
 
-std::string manPage(const CLI::App& app, const std::string& version) {
+namespace {
+
+// Each command: its synopsis and description, and each option with its value, default
+// and whether it is required.
+std::string manCommands(const CLI::App& app) {
     std::string s;
-    s += fmt::format(".TH GEODOME 1 \"\" \"geodome {}\" \"User Commands\"\n", version);
-    s += ".SH NAME\ngeodome \\- geodesic domes and Goldberg polyhedra, GD(m,n) and GP(m,n), for "
-         "makers\n";
-    s += ".SH SYNOPSIS\n.B geodome\n\\fICOMMAND\\fR [\\fIARGUMENTS\\fR] [\\fIOPTIONS\\fR]\n";
-    s += ".SH DESCRIPTION\ngeodome builds the geodesic polyhedron GD(m,n) of any class, or its "
-         "dual, the Goldberg polyhedron GP(m,n), exactly, cuts a dome from it, and writes what "
-         "a builder needs. Every output (cut list, tables, OpenSCAD parts, SVG sheets, nets, "
-         "anchor plan, structural check, mesh export) describes the same dome.\n";
-    s += ".SH COMMANDS\n";
     for (const CLI::App* cmd : app.get_subcommands({})) {
         std::string synopsis = "geodome " + cmd->get_name();
         for (const CLI::Option* o : cmd->get_options()) {
@@ -107,6 +102,12 @@ std::string manPage(const CLI::App& app, const std::string& version) {
             s += "\n";
         }
     }
+    return s;
+}
+
+// EXIT STATUS and ENVIRONMENT.
+std::string manExitAndEnvironment() {
+    std::string s;
     s += ".SH \"EXIT STATUS\"\n";
     const char* codes[][2] = {{"0", "done"},
                               {"1", "an internal error"},
@@ -131,6 +132,12 @@ std::string manPage(const CLI::App& app, const std::string& version) {
     s += ".TP\n.B DISPLAY\nnot needed: geodome renders STL without one. A picture with "
          "\\fBopenscad \\-o hub.png\\fR needs one; on a machine without a display run it "
          "under \\fBxvfb\\-run \\-a\\fR.\n";
+    return s;
+}
+
+// FILES: what a build folder holds.
+std::string manFiles() {
+    std::string s;
     s += ".SH FILES\nA build folder (\\fBgeodome build \\-o DIR\\fR) holds:\n";
     const char* files[][2] = {
         {"geodome.json", "the manifest: the command, every option and each file's SHA-256; "
@@ -168,6 +175,12 @@ std::string manPage(const CLI::App& app, const std::string& version) {
     for (const auto& [name, what] : files) {
         s += fmt::format(".TP\n.B {}\n{}\n", roff(name), what);
     }
+    return s;
+}
+
+// EXAMPLES.
+std::string manExamples() {
+    std::string s;
     s += ".SH EXAMPLES\n";
     const char* examples[][2] = {
         {"geodome paper gd 5 2 \\-\\-radius 120mm \\-\\-sheet Letter \\-o lamp",
@@ -196,6 +209,23 @@ std::string manPage(const CLI::App& app, const std::string& version) {
     for (const auto& [command, what] : examples) {
         s += fmt::format(".TP\n.B {}\n{}\n", command, what);
     }
+    return s;
+}
+
+} // namespace
+
+std::string manPage(const CLI::App& app, const std::string& version) {
+    std::string s;
+    s += fmt::format(".TH GEODOME 1 \"\" \"geodome {}\" \"User Commands\"\n", version);
+    s += ".SH NAME\ngeodome \\- geodesic domes and Goldberg polyhedra, GD(m,n) and GP(m,n), for "
+         "makers\n";
+    s += ".SH SYNOPSIS\n.B geodome\n\\fICOMMAND\\fR [\\fIARGUMENTS\\fR] [\\fIOPTIONS\\fR]\n";
+    s += ".SH DESCRIPTION\ngeodome builds the geodesic polyhedron GD(m,n) of any class, or its "
+         "dual, the Goldberg polyhedron GP(m,n), exactly, cuts a dome from it, and writes what "
+         "a builder needs. Every output (cut list, tables, OpenSCAD parts, SVG sheets, nets, "
+         "anchor plan, structural check, mesh export) describes the same dome.\n";
+    s += ".SH COMMANDS\n";
+    s += manCommands(app) + manExitAndEnvironment() + manFiles() + manExamples();
     s += ".SH \"SEE ALSO\"\n.BR openscad (1),\n.BR prusa\\-slicer (1),\n.BR bwrap (1)\n";
     return s;
 }
