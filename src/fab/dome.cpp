@@ -303,7 +303,10 @@ double azimuthDegrees(Vec3 q) {
     return a >= 360.0 ? a - 360.0 : a;
 }
 
-Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
+namespace {
+
+// The dome options a polyhedron can take, checked before any work.
+void checkDomeOptions(const Polyhedron& p, const DomeOptions& options) {
     if (options.cut && !(*options.cut > 0.0 && *options.cut <= 1.0)) {
         throw Error(ErrorCode::InvalidInput,
                     "--cut must be a fraction of the height in (0, 1], like 5/8 or 0.6: got " +
@@ -325,7 +328,10 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
                         shortest(options.stretch));
     }
     detail::checkShelterOptions(p, options);
+}
 
+// The sphere turned so that --up is on top, and on a spheroid, with its adjacency.
+Dome placedSphere(const Polyhedron& p, const DomeOptions& options) {
     Dome d;
     d.up = options.up;
     d.sphere = p;
@@ -345,10 +351,12 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
         }
     }
     d.adjacency = computeAdjacency(d.sphere);
-    const Polyhedron& s = d.sphere;
-    const Adjacency& adj = d.adjacency;
-    // r is the equator's radius; hz is the half height, the crown's and the floor's z.
-    const double r = s.radius, tol = 1e-9 * r, hz = k * r;
+    return d;
+}
+
+// Each face's height (see below), for the cut and for GP levels.
+std::vector<double> panelHeights(const Polyhedron& s, double k) {
+    const double r = s.radius;
     // A panel's height: where it touches the sphere (a planar GP's tangent point; a GD
     // face's normal through its middle), or on a spheroid its corners' mean.
     std::vector<double> panelZ(s.faceCount());
@@ -363,7 +371,12 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
             panelZ[f] = z / static_cast<double>(s.face(f).size());
         }
     }
-    // Candidate levels, top down: hub heights (GD) or panel-centre heights (GP).
+    return panelZ;
+}
+
+// The candidate levels of a cut, top down and each once: hub heights (GD) or panel-centre
+// heights (GP).
+std::vector<double> cutLevels(const Polyhedron& s, const std::vector<double>& panelZ, double tol) {
     std::vector<double> levels;
     if (s.kind == PolyhedronKind::Geodesic) {
         for (const Vec3& v : s.positions) {
@@ -380,12 +393,23 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
         }
     }
 
+    return distinct;
+}
+
+// The level to cut at and its base rule (the struts a base hub keeps, 4 or 3).
+struct CutChoice {
+    double level = 0;
+    int rule = 4;
+};
+
+CutChoice chooseCut(const Polyhedron& s, const Adjacency& adj, const DomeOptions& options,
+                    const std::vector<double>& panelZ, const std::vector<double>& distinct,
+                    double tol, double hz) {
     // The whole sphere, then the nearest clean cut: the guides' rule (four struts at every
     // hub) when it lands within 1/16 of the height asked for; otherwise, as Class II and III
     // lattices run askew to every horizontal ring, a zigzag base whose valleys have three.
     double chosenLevel = distinct.back();
     int chosenRule = 4;
-    d.baseRule = 4;
     if (options.cut) {
         const double want = *options.cut;
         // The highest of the levels nearest the request, among the clean ones.
@@ -413,31 +437,19 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
             if (zigzag && zigzagGap < strictGap) {
                 chosenLevel = *zigzag;
                 chosenRule = 3;
-                d.baseRule = 3;
             }
         }
     }
-    Selection chosen = select(s, adj, panelZ, chosenLevel, tol, chosenRule);
-    d.hubKept = std::move(chosen.hub);
-    d.strutKept = std::move(chosen.strut);
-    d.panelKept = std::move(chosen.panel);
-    d.baseHub.assign(s.vertexCount(), 0);
-    for (std::size_t e = 0; e < adj.edgeVertices.size(); ++e) {
-        if (d.strutKept[e] && d.panelsOn(static_cast<std::uint32_t>(e)) == 1) {
-            d.baseHub[adj.edgeVertices[e][0]] = 1;
-            d.baseHub[adj.edgeVertices[e][1]] = 1;
-        }
-    }
-    d.hubs = indicesOf(d.hubKept);
-    d.struts = indicesOf(d.strutKept);
-    d.panels = indicesOf(d.panelKept);
+    return {chosenLevel, chosenRule};
+}
 
-    // Fold angles, hub angles, bevels and panel tabs all take the surface to turn outward at
-    // every strut of the dome (issue 27: tetrahedral geodesics from 4V on do not, nor a
-    // sphere's triangulation stretched far onto a spheroid). Checked before --flat-base moves
-    // the base hubs, which can tip a panel by it inward by a hair (GD(5,2) --up face: three
-    // struts, 0.006% of the radius) and has always been built so.
-    if (const Dimples dim = findDimples(d.sphere, adj, &d.panelKept); dim.any()) {
+// Fold angles, hub angles, bevels and panel tabs all take the surface to turn outward at
+// every strut of the dome (issue 27: tetrahedral geodesics from 4V on do not, nor a
+// sphere's triangulation stretched far onto a spheroid). Checked before --flat-base moves
+// the base hubs, which can tip a panel by it inward by a hair (GD(5,2) --up face: three
+// struts, 0.006% of the radius) and has always been built so.
+void checkConvex(const Dome& d, double k) {
+    if (const Dimples dim = findDimples(d.sphere, d.adjacency, &d.panelKept); dim.any()) {
         char pct[32];
         char* end =
             std::to_chars(pct, pct + sizeof pct, 100 * dim.deepest, std::chars_format::general, 2)
@@ -452,7 +464,12 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
                         "or take a lower frequency, another --base" +
                         (k != 1.0 ? " or a --stretch nearer 1" : ""));
     }
+}
 
+// The cut's report, and with --flat-base its base hubs moved onto one level.
+void reportCut(Dome& d, const DomeOptions& options, double lowest, double k) {
+    const Polyhedron& s = d.sphere;
+    const double r = s.radius, hz = k * r;
     if (options.cut) {
         CutReport c;
         c.requested = *options.cut;
@@ -467,7 +484,7 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
             }
         }
         if (c.baseHubs == 0) { // the whole sphere was the nearest clean cut
-            lo = hi = chosen.lowest;
+            lo = hi = lowest;
         }
         if (options.flatBase) {
             for (std::uint32_t v : d.hubs) {
@@ -496,6 +513,40 @@ Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
         c.minBaseStruts = s.kind == PolyhedronKind::Geodesic ? d.baseRule : 2;
         d.cut = c;
     }
+}
+
+} // namespace
+
+Dome makeDome(const Polyhedron& p, const DomeOptions& options) {
+    checkDomeOptions(p, options);
+    detail::checkShelterOptions(p, options);
+    Dome d = placedSphere(p, options);
+    const Polyhedron& s = d.sphere;
+    const Adjacency& adj = d.adjacency;
+    const double k = options.stretch;
+    // r is the equator's radius; hz is the half height, the crown's and the floor's z.
+    const double r = s.radius, tol = 1e-9 * r, hz = k * r;
+    const std::vector<double> panelZ = panelHeights(s, k);
+    const std::vector<double> distinct = cutLevels(s, panelZ, tol);
+    const CutChoice cut = chooseCut(s, adj, options, panelZ, distinct, tol, hz);
+    d.baseRule = cut.rule;
+    Selection chosen = select(s, adj, panelZ, cut.level, tol, cut.rule);
+    d.hubKept = std::move(chosen.hub);
+    d.strutKept = std::move(chosen.strut);
+    d.panelKept = std::move(chosen.panel);
+    d.baseHub.assign(s.vertexCount(), 0);
+    for (std::size_t e = 0; e < adj.edgeVertices.size(); ++e) {
+        if (d.strutKept[e] && d.panelsOn(static_cast<std::uint32_t>(e)) == 1) {
+            d.baseHub[adj.edgeVertices[e][0]] = 1;
+            d.baseHub[adj.edgeVertices[e][1]] = 1;
+        }
+    }
+    d.hubs = indicesOf(d.hubKept);
+    d.struts = indicesOf(d.strutKept);
+    d.panels = indicesOf(d.panelKept);
+
+    checkConvex(d, k);
+    reportCut(d, options, chosen.lowest, k);
     detail::finishShelter(d, options);
     return d;
 }
