@@ -358,6 +358,144 @@ void checkShelterOptions(const Polyhedron& p, const DomeOptions& o) {
 
 void finishShelterForClearDoor(Dome& d, const DomeOptions& o);
 
+// Where the walk-in parts stand, per base hub: its hub on the ground and the dome's base
+// hub above it (the same without a riser), and the door's hub and panel, as numbered in
+// the dome as built.
+struct WalkInRing {
+    std::vector<std::uint32_t> ground, domeBase;
+    std::uint32_t doorHub = 0, doorPanel = 0;
+};
+
+// The riser wall under the base ring: the dome rebuilt as a polyhedron of its kept hubs and
+// panels, a hub on the ground under each base hub, a bay between each two (the door's bay
+// open), braced by --riser-bracing, and the floor.
+void buildRiser(Dome& d, const DomeOptions& o, const std::vector<std::uint32_t>& ring,
+                double groundZ, const std::optional<DoorChoice>& door, std::size_t doorBay,
+                WalkInRing& w) {
+    const std::size_t k = ring.size();
+    std::vector<std::uint32_t>& ground = w.ground;
+    std::vector<std::uint32_t>& domeBase = w.domeBase;
+    std::uint32_t& doorHub = w.doorHub;
+    std::uint32_t& doorPanel = w.doorPanel;
+    const Polyhedron& s = d.sphere;
+    Polyhedron q;
+    q.kind = s.kind;
+    q.m = s.m;
+    q.n = s.n;
+    q.radius = s.radius;
+    q.dual = s.dual;
+    q.method = s.method;
+    q.base = s.base;
+    q.stretch = s.stretch;
+    std::vector<std::uint32_t> newId(s.vertexCount(), kNone);
+    for (std::uint32_t v : d.hubs) {
+        newId[v] = static_cast<std::uint32_t>(q.positions.size());
+        q.positions.push_back(s.positions[v]);
+    }
+    const auto firstGround = static_cast<std::uint32_t>(q.positions.size());
+    for (std::size_t i = 0; i < k; ++i) {
+        const Vec3 b = s.positions[ring[i]];
+        q.positions.push_back({b.x, b.y, groundZ});
+        ground[i] = firstGround + static_cast<std::uint32_t>(i);
+        domeBase[i] = newId[ring[i]];
+    }
+    std::vector<std::uint8_t> kept;
+    auto addFace = [&](std::initializer_list<std::uint32_t> corners, bool keep) {
+        q.faceVertices.insert(q.faceVertices.end(), corners);
+        q.faceStart.push_back(static_cast<std::uint32_t>(q.faceVertices.size()));
+        kept.push_back(keep ? 1 : 0);
+        return static_cast<std::uint32_t>(kept.size() - 1);
+    };
+    for (std::uint32_t f : d.panels) {
+        for (std::uint32_t v : s.face(f)) {
+            q.faceVertices.push_back(newId[v]);
+        }
+        q.faceStart.push_back(static_cast<std::uint32_t>(q.faceVertices.size()));
+        kept.push_back(!door || f != door->panel);
+        if (door && f == door->panel) {
+            doorPanel = static_cast<std::uint32_t>(kept.size() - 1);
+        }
+    }
+    // Bay i, counter-clockwise seen from outside: base hub i, down, along, up.
+    std::vector<std::array<std::uint32_t, 3>> braces;
+    for (std::size_t i = 0; i < k; ++i) {
+        const std::size_t j = (i + 1) % k;
+        const std::uint32_t bay =
+            addFace({newId[ring[i]], ground[i], ground[j], newId[ring[j]]}, i != doorBay);
+        if (o.riserBracing) {
+            braces.push_back({bay, newId[ring[i]], ground[j]});
+        }
+    }
+    q.faceVertices.insert(q.faceVertices.end(), ground.rbegin(), ground.rend()); // floor
+    q.faceStart.push_back(static_cast<std::uint32_t>(q.faceVertices.size()));
+    kept.push_back(0);
+
+    d.adjacency = computeAdjacency(q);
+    addDiagonals(d.adjacency, q, braces);
+    if (door) {
+        doorHub = newId[door->hub];
+    }
+    d.sphere = std::move(q);
+    d.panelKept = std::move(kept);
+    d.wallFoot.assign(d.sphere.vertexCount(), 0);
+    for (std::uint32_t g : ground) {
+        d.wallFoot[g] = 1;
+    }
+    RiserReport rr;
+    rr.height = *o.riser;
+    rr.groundHeight = groundZ;
+    rr.bays = k;
+    rr.braced = o.riserBracing;
+    rr.verticalMin = INFINITY;
+    rr.verticalMax = -INFINITY;
+    for (std::size_t i = 0; i < k; ++i) {
+        const double h = d.sphere.positions[newId[ring[i]]].z - groundZ;
+        rr.verticalMin = std::min(rr.verticalMin, h);
+        rr.verticalMax = std::max(rr.verticalMax, h);
+    }
+    d.riser = rr;
+}
+
+// The door's parts marked (its hub, the struts and panels at it, the ground hubs beside its
+// opening) and its opening measured.
+void markDoor(Dome& d, const DomeOptions& o, double groundZ, std::size_t doorBay,
+              const WalkInRing& w) {
+    const std::size_t k = w.ground.size();
+    const std::vector<std::uint32_t>& ground = w.ground;
+    const std::vector<std::uint32_t>& domeBase = w.domeBase;
+    const std::uint32_t doorHub = w.doorHub, doorPanel = w.doorPanel;
+    const Adjacency& adj = d.adjacency;
+    d.doorHub.assign(d.sphere.vertexCount(), 0);
+    d.doorStrut.assign(adj.edgeVertices.size(), 0);
+    d.doorPanel.assign(d.sphere.faceCount(), 0);
+    d.doorHub[doorHub] = 1;
+    for (std::uint32_t i = adj.ringStart[doorHub]; i < adj.ringStart[doorHub + 1]; ++i) {
+        d.doorHub[adj.ringVertices[i]] = d.hubKept[adj.ringVertices[i]];
+        d.doorStrut[adj.ringEdges[i]] = d.strutKept[adj.ringEdges[i]];
+        d.doorPanel[adj.ringFaces[i]] = d.panelKept[adj.ringFaces[i]];
+    }
+    DoorReport& r = *d.door;
+    r.hub = doorHub;
+    r.panel = doorPanel;
+    r.left = ground[doorBay];
+    r.right = ground[(doorBay + 1) % k];
+    d.doorHub[r.left] = d.doorHub[r.right] = 1; // they lose a strut (and a panel)
+    r.width = norm(d.sphere.positions[r.right] - d.sphere.positions[r.left]);
+    // The opening's outline, counter-clockwise seen from outside: the ground hubs, up
+    // the riser's verticals (if any) to the base hubs, and the raised hub.
+    const auto& at = d.sphere.positions;
+    std::vector<Vec3> corners{at[r.left], at[r.right]};
+    const std::uint32_t baseLeft = domeBase[doorBay], baseRight = domeBase[(doorBay + 1) % k];
+    if (o.riser) {
+        corners.push_back(at[baseRight]);
+    }
+    corners.push_back(at[doorHub]);
+    if (o.riser) {
+        corners.push_back(at[baseLeft]);
+    }
+    clearOpening(corners, groundZ, o.units, r);
+}
+
 void finishShelter(Dome& d, const DomeOptions& o) {
     if (o.doorClear) {
         finishShelterForClearDoor(d, o);
@@ -394,130 +532,23 @@ void finishShelter(Dome& d, const DomeOptions& o) {
         }
     }
 
-    std::uint32_t doorHub = door ? door->hub : 0, doorPanel = door ? door->panel : 0;
-    std::vector<std::uint32_t> ground = ring;   // the hubs on the ground, per base hub
-    std::vector<std::uint32_t> domeBase = ring; // the dome's base ring, on top of any riser
+    WalkInRing w{ring, ring, door ? door->hub : 0, door ? door->panel : 0};
     if (o.riser) {
-        const Polyhedron& s = d.sphere;
-        Polyhedron q;
-        q.kind = s.kind;
-        q.m = s.m;
-        q.n = s.n;
-        q.radius = s.radius;
-        q.dual = s.dual;
-        q.method = s.method;
-        q.base = s.base;
-        q.stretch = s.stretch;
-        std::vector<std::uint32_t> newId(s.vertexCount(), kNone);
-        for (std::uint32_t v : d.hubs) {
-            newId[v] = static_cast<std::uint32_t>(q.positions.size());
-            q.positions.push_back(s.positions[v]);
-        }
-        const auto firstGround = static_cast<std::uint32_t>(q.positions.size());
-        for (std::size_t i = 0; i < k; ++i) {
-            const Vec3 b = s.positions[ring[i]];
-            q.positions.push_back({b.x, b.y, groundZ});
-            ground[i] = firstGround + static_cast<std::uint32_t>(i);
-            domeBase[i] = newId[ring[i]];
-        }
-        std::vector<std::uint8_t> kept;
-        auto addFace = [&](std::initializer_list<std::uint32_t> corners, bool keep) {
-            q.faceVertices.insert(q.faceVertices.end(), corners);
-            q.faceStart.push_back(static_cast<std::uint32_t>(q.faceVertices.size()));
-            kept.push_back(keep ? 1 : 0);
-            return static_cast<std::uint32_t>(kept.size() - 1);
-        };
-        for (std::uint32_t f : d.panels) {
-            for (std::uint32_t v : s.face(f)) {
-                q.faceVertices.push_back(newId[v]);
-            }
-            q.faceStart.push_back(static_cast<std::uint32_t>(q.faceVertices.size()));
-            kept.push_back(!door || f != door->panel);
-            if (door && f == door->panel) {
-                doorPanel = static_cast<std::uint32_t>(kept.size() - 1);
-            }
-        }
-        // Bay i, counter-clockwise seen from outside: base hub i, down, along, up.
-        std::vector<std::array<std::uint32_t, 3>> braces;
-        for (std::size_t i = 0; i < k; ++i) {
-            const std::size_t j = (i + 1) % k;
-            const std::uint32_t bay =
-                addFace({newId[ring[i]], ground[i], ground[j], newId[ring[j]]}, i != doorBay);
-            if (o.riserBracing) {
-                braces.push_back({bay, newId[ring[i]], ground[j]});
-            }
-        }
-        q.faceVertices.insert(q.faceVertices.end(), ground.rbegin(), ground.rend()); // floor
-        q.faceStart.push_back(static_cast<std::uint32_t>(q.faceVertices.size()));
-        kept.push_back(0);
-
-        d.adjacency = computeAdjacency(q);
-        addDiagonals(d.adjacency, q, braces);
-        if (door) {
-            doorHub = newId[door->hub];
-        }
-        d.sphere = std::move(q);
-        d.panelKept = std::move(kept);
-        d.wallFoot.assign(d.sphere.vertexCount(), 0);
-        for (std::uint32_t g : ground) {
-            d.wallFoot[g] = 1;
-        }
-        RiserReport rr;
-        rr.height = *o.riser;
-        rr.groundHeight = groundZ;
-        rr.bays = k;
-        rr.braced = o.riserBracing;
-        rr.verticalMin = INFINITY;
-        rr.verticalMax = -INFINITY;
-        for (std::size_t i = 0; i < k; ++i) {
-            const double h = d.sphere.positions[newId[ring[i]]].z - groundZ;
-            rr.verticalMin = std::min(rr.verticalMin, h);
-            rr.verticalMax = std::max(rr.verticalMax, h);
-        }
-        d.riser = rr;
+        buildRiser(d, o, ring, groundZ, door, doorBay, w);
     } else if (door) {
         d.panelKept[door->panel] = 0;
     }
     keepByPanels(d);
-    d.groundHubs = ground;
+    d.groundHubs = w.ground;
     // Base hubs are the dome's base ring (issue 22): on the ground, or on top of the riser;
     // not the edges of the door's opening, nor the raised door hub, which is a door hub.
     std::fill(d.baseHub.begin(), d.baseHub.end(), 0);
-    for (std::uint32_t v : domeBase) {
+    for (std::uint32_t v : w.domeBase) {
         d.baseHub[v] = d.hubKept[v];
     }
 
     if (door) {
-        const Adjacency& adj = d.adjacency;
-        d.doorHub.assign(d.sphere.vertexCount(), 0);
-        d.doorStrut.assign(adj.edgeVertices.size(), 0);
-        d.doorPanel.assign(d.sphere.faceCount(), 0);
-        d.doorHub[doorHub] = 1;
-        for (std::uint32_t i = adj.ringStart[doorHub]; i < adj.ringStart[doorHub + 1]; ++i) {
-            d.doorHub[adj.ringVertices[i]] = d.hubKept[adj.ringVertices[i]];
-            d.doorStrut[adj.ringEdges[i]] = d.strutKept[adj.ringEdges[i]];
-            d.doorPanel[adj.ringFaces[i]] = d.panelKept[adj.ringFaces[i]];
-        }
-        DoorReport& r = *d.door;
-        r.hub = doorHub;
-        r.panel = doorPanel;
-        r.left = ground[doorBay];
-        r.right = ground[(doorBay + 1) % k];
-        d.doorHub[r.left] = d.doorHub[r.right] = 1; // they lose a strut (and a panel)
-        r.width = norm(d.sphere.positions[r.right] - d.sphere.positions[r.left]);
-        // The opening's outline, counter-clockwise seen from outside: the ground hubs, up
-        // the riser's verticals (if any) to the base hubs, and the raised hub.
-        const auto& at = d.sphere.positions;
-        std::vector<Vec3> corners{at[r.left], at[r.right]};
-        const std::uint32_t baseLeft = domeBase[doorBay], baseRight = domeBase[(doorBay + 1) % k];
-        if (o.riser) {
-            corners.push_back(at[baseRight]);
-        }
-        corners.push_back(at[doorHub]);
-        if (o.riser) {
-            corners.push_back(at[baseLeft]);
-        }
-        clearOpening(corners, groundZ, o.units, r);
+        markDoor(d, o, groundZ, doorBay, w);
     }
 }
 
