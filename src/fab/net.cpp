@@ -805,9 +805,10 @@ class Unfolder {
     // then the first made), the first of the next few that fits the open sheet, nested as
     // its own faces and tabs; when none fits, a new sheet takes the first of them. Pieces
     // are renumbered in that order, so piece n is never on a later sheet than piece n + 1.
-    void orderAndPlace() {
+    // The pieces' seams to each other: piece -> piece -> how many.
+    std::vector<std::map<std::size_t, std::size_t>> seamCounts() const {
         const std::size_t n = net_.pieces.size();
-        std::vector<std::map<std::size_t, std::size_t>> seams(n); // piece -> piece -> count
+        std::vector<std::map<std::size_t, std::size_t>> seams(n);
         for (std::size_t pi = 0; pi < n; ++pi) {
             for (const NetEdge& c : net_.pieces[pi].cuts) {
                 if (c.number == 0) {
@@ -820,146 +821,122 @@ class Unfolder {
                 }
             }
         }
-        const SheetOptions& so = o_.sheet;
-        // Tabs: at least 2 mm between pieces, for the scissors.
-        const double gap = std::max(so.gap, o_.tabs ? 2 / millimetresPer(so.units) : 0.0);
-        const double tol = 1e-9 * std::max(so.width, so.height);
-        const double roomW = so.width - 2 * so.margin, roomH = so.height - 2 * so.margin;
-        std::vector<std::size_t> order, score(n, 0);
-        std::vector<std::uint8_t> taken(n, 0);
-        std::vector<double> angleOf(n, 0);
-        std::vector<Vec2> shiftOf(n);
-        std::vector<std::size_t> sheetOf(n, 0);
+        return seams;
+    }
+
+    // How the pieces are being placed: each one's turn, shift and sheet as decided, the open
+    // sheet and what covers it, and each piece's outline ready to nest (made once, dropped
+    // when its sheet closes).
+    struct Placing {
+        std::vector<double> angleOf;
+        std::vector<Vec2> shiftOf;
+        std::vector<std::size_t> sheetOf;
         std::map<std::size_t, Nestable> ready;
-        auto prepared = [&](std::size_t i) -> const Nestable& {
-            auto it = ready.find(i);
-            if (it == ready.end()) {
-                it = ready.emplace(i, nestable(net_.pieces[i], roomW, roomH, tol)).first;
-                if (it->second.turns.empty()) {
-                    throw Error(ErrorCode::InvalidInput,
-                                "the sheet is smaller than a piece of the net");
-                }
-            }
-            return it->second;
-        };
         detail::Occupied sheet;
         std::size_t sheetNo = 0;
         bool empty = true;
-        double free = roomW * roomH;      // the open sheet's room not yet covered
-        constexpr std::size_t kLook = 8;  // candidates tried quickly on the open sheet
-        constexpr double kFull = 0.45;    // a sheet covered less is tried thoroughly
-        constexpr double kLeast = 0.40;   // and one covered less, with every candidate
+        double free = 0;                  // the open sheet's room not yet covered
         std::size_t thoroughLeft = 4000;  // thorough nests, at most, for a huge net
         std::vector<std::size_t> onSheet; // the open sheet's pieces
-        for (std::size_t step = 0; step < n; ++step) {
-            std::vector<std::size_t> rank;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (!taken[i]) {
-                    rank.push_back(i);
-                }
-            }
-            std::stable_sort(rank.begin(), rank.end(), [&](std::size_t a, std::size_t b) {
-                if (score[a] != score[b]) {
-                    return score[a] > score[b];
-                }
-                return net_.pieces[a].faces.size() > net_.pieces[b].faces.size();
-            });
-            std::size_t chosen = n;
-            double angle = 0;
-            Vec2 shift;
-            // The next few, quickly; then, before a sheet is left less than kFull covered,
-            // more of them, thoroughly.
-            for (const bool thorough : {false, true}) {
-                if (empty || chosen != n || (thorough && free < (1 - kFull) * roomW * roomH)) {
-                    break;
-                }
-                // Under kLeast covered, every candidate while the thorough budget lasts.
-                const bool last = free > (1 - kLeast) * roomW * roomH && thoroughLeft > 0;
-                const std::size_t look = !thorough ? kLook : last ? rank.size() : 4 * kLook;
-                for (std::size_t r = 0; r < rank.size() && r < look; ++r) {
-                    if ((score[rank[r]] > 0 || score[rank[0]] == 0) &&
-                        prepared(rank[r]).area < free) {
-                        thoroughLeft -= thorough && thoroughLeft > 0 ? 1 : 0;
-                        if (nest(sheet, prepared(rank[r]), gap, thorough, angle, shift)) {
-                            chosen = rank[r];
-                            break;
-                        }
-                    }
-                }
-            }
-            // Still under kLeast: the sheet's pieces nested afresh with one more, the
-            // largest first (their order on a sheet is not their gluing order).
-            bool repacked = false;
-            for (std::size_t r = 0; chosen == n && !empty && free > (1 - kLeast) * roomW * roomH &&
-                                    r < rank.size() && r < 4 * kLook && thoroughLeft > 0;
-                 ++r) {
-                if ((score[rank[r]] == 0 && score[rank[0]] > 0) || prepared(rank[r]).area >= free) {
-                    continue;
-                }
-                std::vector<std::size_t> set = onSheet;
-                set.push_back(rank[r]);
-                std::stable_sort(set.begin(), set.end(), [&](std::size_t a, std::size_t b) {
-                    return prepared(a).area > prepared(b).area;
-                });
-                detail::Occupied trial;
-                std::map<std::size_t, std::pair<double, Vec2>> at;
-                bool all = true;
-                for (const std::size_t i : set) {
-                    --thoroughLeft;
-                    double a = 0;
-                    Vec2 sh;
-                    if (!nest(trial, prepared(i), gap, false, a, sh)) {
-                        all = false;
-                        break;
-                    }
-                    at[i] = {a, sh};
-                    for (const Polygon2& q : prepared(i).shapes) {
-                        trial.add(offsetConvex(transformed(q, a, sh), gap / 2));
-                    }
-                }
-                if (all) {
-                    sheet = std::move(trial);
-                    for (const std::size_t i : onSheet) {
-                        angleOf[i] = at[i].first;
-                        shiftOf[i] = at[i].second;
-                    }
-                    chosen = rank[r];
-                    angle = at[chosen].first;
-                    shift = at[chosen].second;
-                    repacked = true;
-                }
-            }
-            if (chosen == n) {
-                if (!empty) {
-                    sheet = detail::Occupied();
-                    ++sheetNo;
-                    free = roomW * roomH;
-                    for (const std::size_t i : onSheet) {
-                        ready.erase(i);
-                    }
-                    onSheet.clear();
-                }
-                chosen = rank[0];
-                nest(sheet, prepared(chosen), gap, false, angle, shift);
-            }
-            empty = false;
-            free -= prepared(chosen).area;
-            if (!repacked) {
-                for (const Polygon2& q : prepared(chosen).shapes) {
-                    sheet.add(offsetConvex(transformed(q, angle, shift), gap / 2));
-                }
-            }
-            onSheet.push_back(chosen);
-            taken[chosen] = 1;
-            order.push_back(chosen);
-            angleOf[chosen] = angle;
-            shiftOf[chosen] = shift;
-            sheetOf[chosen] = sheetNo;
-            for (const auto& [j, count] : seams[chosen]) {
-                score[j] += count;
+        double roomW = 0, roomH = 0, tol = 0, gap = 0;
+    };
+
+    const Nestable& prepared(Placing& pl, std::size_t i) const {
+        auto it = pl.ready.find(i);
+        if (it == pl.ready.end()) {
+            it = pl.ready.emplace(i, nestable(net_.pieces[i], pl.roomW, pl.roomH, pl.tol)).first;
+            if (it->second.turns.empty()) {
+                throw Error(ErrorCode::InvalidInput,
+                            "the sheet is smaller than a piece of the net");
             }
         }
-        net_.sheetCount = n == 0 ? 0 : sheetNo + 1;
+        return it->second;
+    }
+
+    // The sheet's pieces nested afresh with rank[r] besides, the largest first (their order on
+    // a sheet is not their gluing order): true, with the sheet and their places replaced, if
+    // all fit.
+    bool repackWith(Placing& pl, std::size_t candidate, double& angle, Vec2& shift) const {
+        std::vector<std::size_t> set = pl.onSheet;
+        set.push_back(candidate);
+        std::stable_sort(set.begin(), set.end(), [&](std::size_t a, std::size_t b) {
+            return prepared(pl, a).area > prepared(pl, b).area;
+        });
+        detail::Occupied trial;
+        std::map<std::size_t, std::pair<double, Vec2>> at;
+        for (const std::size_t i : set) {
+            --pl.thoroughLeft;
+            double a = 0;
+            Vec2 sh;
+            if (!nest(trial, prepared(pl, i), pl.gap, false, a, sh)) {
+                return false;
+            }
+            at[i] = {a, sh};
+            for (const Polygon2& q : prepared(pl, i).shapes) {
+                trial.add(offsetConvex(transformed(q, a, sh), pl.gap / 2));
+            }
+        }
+        pl.sheet = std::move(trial);
+        for (const std::size_t i : pl.onSheet) {
+            pl.angleOf[i] = at[i].first;
+            pl.shiftOf[i] = at[i].second;
+        }
+        angle = at[candidate].first;
+        shift = at[candidate].second;
+        return true;
+    }
+
+    // The next piece for the open sheet, of those ranked: the next few, quickly; then, before
+    // a sheet is left less than kFull covered, more of them, thoroughly; still under kLeast,
+    // the sheet repacked with one more. n if none fits; `repacked` says the last happened.
+    std::size_t nextOnSheet(Placing& pl, const std::vector<std::size_t>& rank,
+                            const std::vector<std::size_t>& score, double& angle, Vec2& shift,
+                            bool& repacked) const {
+        const std::size_t n = net_.pieces.size();
+        constexpr std::size_t kLook = 8; // candidates tried quickly on the open sheet
+        constexpr double kFull = 0.45;   // a sheet covered less is tried thoroughly
+        constexpr double kLeast = 0.40;  // and one covered less, with every candidate
+        std::size_t chosen = n;
+        for (const bool thorough : {false, true}) {
+            if (pl.empty || chosen != n ||
+                (thorough && pl.free < (1 - kFull) * pl.roomW * pl.roomH)) {
+                break;
+            }
+            // Under kLeast covered, every candidate while the thorough budget lasts.
+            const bool last = pl.free > (1 - kLeast) * pl.roomW * pl.roomH && pl.thoroughLeft > 0;
+            const std::size_t look = !thorough ? kLook : last ? rank.size() : 4 * kLook;
+            for (std::size_t r = 0; r < rank.size() && r < look; ++r) {
+                if ((score[rank[r]] > 0 || score[rank[0]] == 0) &&
+                    prepared(pl, rank[r]).area < pl.free) {
+                    pl.thoroughLeft -= thorough && pl.thoroughLeft > 0 ? 1 : 0;
+                    if (nest(pl.sheet, prepared(pl, rank[r]), pl.gap, thorough, angle, shift)) {
+                        chosen = rank[r];
+                        break;
+                    }
+                }
+            }
+        }
+        for (std::size_t r = 0;
+             chosen == n && !pl.empty && pl.free > (1 - kLeast) * pl.roomW * pl.roomH &&
+             r < rank.size() && r < 4 * kLook && pl.thoroughLeft > 0;
+             ++r) {
+            if ((score[rank[r]] == 0 && score[rank[0]] > 0) ||
+                prepared(pl, rank[r]).area >= pl.free) {
+                continue;
+            }
+            if (repackWith(pl, rank[r], angle, shift)) {
+                chosen = rank[r];
+                repacked = true;
+            }
+        }
+        return chosen;
+    }
+
+    // The pieces renumbered in gluing order, each moved to its place on its sheet, with the
+    // numbers of the earlier pieces it joins.
+    void renumber(const std::vector<std::size_t>& order, const Placing& pl,
+                  const std::vector<std::map<std::size_t, std::size_t>>& seams) {
+        const std::size_t n = net_.pieces.size();
         std::vector<std::size_t> numberOf(n);
         for (std::size_t i = 0; i < n; ++i) {
             numberOf[order[i]] = i + 1;
@@ -974,9 +951,9 @@ class Unfolder {
                 }
             }
             std::sort(piece.joins.begin(), piece.joins.end());
-            const double a = angleOf[i];
-            const Vec2 sh = shiftOf[i];
-            piece.sheet = sheetOf[i];
+            const double a = pl.angleOf[i];
+            const Vec2 sh = pl.shiftOf[i];
+            piece.sheet = pl.sheetOf[i];
             for (NetFace& f : piece.faces) {
                 f.outline = transformed(f.outline, a, sh);
             }
@@ -990,6 +967,78 @@ class Unfolder {
             pieces.push_back(std::move(piece));
         }
         net_.pieces = std::move(pieces);
+    }
+
+    // Glue order and sheets together (issue 24). The largest piece is glued first; then,
+    // of the pieces glued to those before (the most seams to them first, then the larger,
+    // then the first made), the first of the next few that fits the open sheet, nested as
+    // its own faces and tabs; when none fits, a new sheet takes the first of them. Pieces
+    // are renumbered in that order, so piece n is never on a later sheet than piece n + 1.
+    void orderAndPlace() {
+        const std::size_t n = net_.pieces.size();
+        const std::vector<std::map<std::size_t, std::size_t>> seams = seamCounts();
+        const SheetOptions& so = o_.sheet;
+        Placing pl;
+        // Tabs: at least 2 mm between pieces, for the scissors.
+        pl.gap = std::max(so.gap, o_.tabs ? 2 / millimetresPer(so.units) : 0.0);
+        pl.tol = 1e-9 * std::max(so.width, so.height);
+        pl.roomW = so.width - 2 * so.margin;
+        pl.roomH = so.height - 2 * so.margin;
+        pl.free = pl.roomW * pl.roomH;
+        pl.angleOf.assign(n, 0);
+        pl.shiftOf.assign(n, Vec2{});
+        pl.sheetOf.assign(n, 0);
+        std::vector<std::size_t> order, score(n, 0);
+        std::vector<std::uint8_t> taken(n, 0);
+        for (std::size_t step = 0; step < n; ++step) {
+            std::vector<std::size_t> rank;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!taken[i]) {
+                    rank.push_back(i);
+                }
+            }
+            std::stable_sort(rank.begin(), rank.end(), [&](std::size_t a, std::size_t b) {
+                if (score[a] != score[b]) {
+                    return score[a] > score[b];
+                }
+                return net_.pieces[a].faces.size() > net_.pieces[b].faces.size();
+            });
+            double angle = 0;
+            Vec2 shift;
+            bool repacked = false;
+            std::size_t chosen = nextOnSheet(pl, rank, score, angle, shift, repacked);
+            if (chosen == n) {
+                if (!pl.empty) {
+                    pl.sheet = detail::Occupied();
+                    ++pl.sheetNo;
+                    pl.free = pl.roomW * pl.roomH;
+                    for (const std::size_t i : pl.onSheet) {
+                        pl.ready.erase(i);
+                    }
+                    pl.onSheet.clear();
+                }
+                chosen = rank[0];
+                nest(pl.sheet, prepared(pl, chosen), pl.gap, false, angle, shift);
+            }
+            pl.empty = false;
+            pl.free -= prepared(pl, chosen).area;
+            if (!repacked) {
+                for (const Polygon2& q : prepared(pl, chosen).shapes) {
+                    pl.sheet.add(offsetConvex(transformed(q, angle, shift), pl.gap / 2));
+                }
+            }
+            pl.onSheet.push_back(chosen);
+            taken[chosen] = 1;
+            order.push_back(chosen);
+            pl.angleOf[chosen] = angle;
+            pl.shiftOf[chosen] = shift;
+            pl.sheetOf[chosen] = pl.sheetNo;
+            for (const auto& [j, count] : seams[chosen]) {
+                score[j] += count;
+            }
+        }
+        net_.sheetCount = n == 0 ? 0 : pl.sheetNo + 1;
+        renumber(order, pl, seams);
     }
 
     const Dome& d_;
