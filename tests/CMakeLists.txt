@@ -47,6 +47,9 @@ target_link_libraries(test_analysis PRIVATE geodome::analysis Eigen3::Eigen)
 add_dependencies(test_analysis geodome)
 add_test(NAME test_examples COMMAND ${PROJECT_SOURCE_DIR}/tests/test_examples.sh
   $<TARGET_FILE:geodome> ${PROJECT_SOURCE_DIR}/examples)
+# Issue 36: every command of docs/guide.md runs, and each picture there is what it makes.
+add_test(NAME test_guide COMMAND ${PROJECT_SOURCE_DIR}/tests/test_guide.sh
+  $<TARGET_FILE:geodome>)
 add_test(NAME test_install COMMAND ${PROJECT_SOURCE_DIR}/tests/test_install.sh
   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 # cpack and cmake --install of this same build must not run beside each other.

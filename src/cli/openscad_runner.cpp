@@ -239,7 +239,7 @@ double slicerSeconds(const std::string& text) {
     return any ? total : -1;
 }
 
-// Slices one STL with supports off, the profile stated in the README, and reads the
+// Slices one STL with supports off, the profile stated in docs/reference.md, and reads the
 // estimate from the G-code's comments.
 void sliceHub(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
               const std::string& stl, const Folder& temp, const RenderOptions& o,
