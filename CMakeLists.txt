@@ -71,9 +71,12 @@ target_include_directories(geodome_core PUBLIC src)
 target_link_libraries(geodome_core PRIVATE geodome::options)
 
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
+# Folders where a concern has several files: layout/ (sheets, polygons, their spatial
+# index), net/ (the paper net).
 add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/fit.cpp src/fab/flat_plate.cpp src/fab/frame_mesh.cpp
-  src/fab/layout.cpp src/fab/net.cpp src/fab/polygon2d.cpp src/fab/units.cpp src/fab/detail/convex_hull.cpp
-  src/fab/detail/occupied.cpp src/fab/detail/row_grouper.cpp src/fab/detail/shelter.cpp)
+  src/fab/layout/layout.cpp src/fab/layout/polygon2d.cpp src/fab/layout/detail/convex_hull.cpp
+  src/fab/layout/detail/occupied.cpp src/fab/net/net.cpp src/fab/units.cpp
+  src/fab/detail/row_grouper.cpp src/fab/detail/shelter.cpp)
 add_library(geodome::fab ALIAS geodome_fab)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -11,5 +11,6 @@
 #include "fit.hpp"
 #include "flat_plate.hpp"
 #include "frame_mesh.hpp"
-#include "layout.hpp"
+#include "layout/layout.hpp"
+#include "net/net.hpp"
 #include "units.hpp"

@@ -17,7 +17,7 @@
 #pragma once
 
 #include "cutlist.hpp"
-#include "polygon2d.hpp"
+#include "layout/polygon2d.hpp"
 
 #include <cstddef>
 #include <vector>

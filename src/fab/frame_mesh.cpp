@@ -1,7 +1,7 @@
 #include "frame_mesh.hpp"
 
 #include "core/error.hpp"
-#include "detail/convex_hull.hpp"
+#include "layout/detail/convex_hull.hpp"
 
 #include <algorithm>
 #include <cmath>

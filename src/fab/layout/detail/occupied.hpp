@@ -3,7 +3,7 @@
 // log n plus the shapes near it, not every shape placed.
 #pragma once
 
-#include "fab/polygon2d.hpp"
+#include "fab/layout/polygon2d.hpp"
 
 #include <cstdint>
 #include <memory>

@@ -23,11 +23,12 @@
 // alone is tried again with a face beside it held back for it; and the whole is tried
 // with the "highest" axis tilted a few ways, keeping the fewest lone faces, then pieces
 // (a small net: of its three best, the one that nests on fewest sheets).
+#include "net.hpp"
+
 #include "core/error.hpp"
 #include "core/measure.hpp"
-#include "detail/occupied.hpp"
-#include "layout.hpp"
-#include "units.hpp"
+#include "fab/layout/detail/occupied.hpp"
+#include "fab/units.hpp"
 
 #include <algorithm>
 #include <array>
