@@ -2,10 +2,9 @@
 // (presets from ANSI C80.3 for EMT, dressed timber sizes), and the nodes, members, panels
 // and supports in metres, numbered as `geodome export` writes them.
 #include "analysis/analysis.hpp"
+#include "core/measure.hpp"
 #include "detail/frame.hpp"
 #include "detail/quantity.hpp"
-
-#include "core/measure.hpp"
 
 #include <algorithm>
 #include <cmath>

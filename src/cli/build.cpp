@@ -622,11 +622,8 @@ void writeFolder(const Folder& dir, const std::vector<ProjectFile>& files, const
     if (!parts.empty()) {
         // The STLs land after the build's files, but a maker's own STL of that name is in the
         // way as any other file would be: found before anything is written (issue 35).
-        std::vector<std::string> writes{"print-list.csv", "print-list.js"};
-        for (const ProjectPart& part : parts) {
-            writes.push_back(part.stl);
-        }
-        const std::string stlAside = claimOutputs(dir, plan.previous, writes, force, "build again");
+        const std::string stlAside =
+            claimOutputs(dir, plan.previous, renderedFiles(parts), force, "build again");
         if (!stlAside.empty()) {
             fmt::print("moved the files in the way of the STLs into {}\n", dir.shown(stlAside));
         }

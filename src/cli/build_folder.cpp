@@ -57,37 +57,35 @@ RebuildPlan planRebuild(const Folder& dir, const std::vector<ProjectFile>& files
     }
     if (plan.previous) {
         for (const std::string& name : plan.previous->names()) {
-            const ManifestFile old{name, ""};
-            const Entry kind = dir.entry(old.name);
+            const Entry kind = dir.entry(name);
             if (kind == Entry::None) {
                 continue;
             }
             if (kind != Entry::File) {
-                if (!plan.sha256.count(old.name)) {
+                if (!plan.sha256.count(name)) {
                     continue; // a link or folder in its place now: the maker's, left alone
                 }
-                throw OutputError("cannot write " + dir.shown(old.name) +
+                throw OutputError("cannot write " + dir.shown(name) +
                                   ": it is there and not a file");
             }
-            const std::optional<std::string> bytes = dir.read(old.name, kMaxManifest * 64);
+            const std::optional<std::string> bytes = dir.read(name, kMaxManifest * 64);
             if (!bytes) {
                 continue; // gone since entry() looked
             }
             const std::string now = sha256Hex(*bytes);
             // Unchanged, what a build killed midway was writing (pending), or already what
             // this build writes.
-            const auto writes = plan.sha256.find(old.name);
-            const bool ours = plan.previous->owns(old.name, now) ||
+            const auto writes = plan.sha256.find(name);
+            const bool ours = plan.previous->owns(name, now) ||
                               (writes != plan.sha256.end() && writes->second == now);
             if (!ours) {
-                problems.push_back(old.name +
-                                   (plan.previous->find(old.name)
-                                        ? " was changed since geodome wrote it"
-                                        : " is not from an earlier geodome build of this "
-                                          "folder"));
-                aside.insert(old.name);
+                problems.push_back(name + (plan.previous->find(name)
+                                               ? " was changed since geodome wrote it"
+                                               : " is not from an earlier geodome build of this "
+                                                 "folder"));
+                aside.insert(name);
             } else if (writes == plan.sha256.end()) {
-                plan.stale.push_back(old.name);
+                plan.stale.push_back(name);
             }
         }
     }

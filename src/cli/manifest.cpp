@@ -23,11 +23,20 @@ bool isHash(const std::string& s) {
 
 } // namespace
 
-const ManifestFile* Manifest::find(std::string_view name) const {
+namespace {
+
+// name's entry in list (sorted by name), or null.
+const ManifestFile* entryIn(const std::vector<ManifestFile>& list, std::string_view name) {
     const auto it =
-        std::lower_bound(files.begin(), files.end(), name,
+        std::lower_bound(list.begin(), list.end(), name,
                          [](const ManifestFile& f, std::string_view n) { return f.name < n; });
-    return it != files.end() && it->name == name ? &*it : nullptr;
+    return it != list.end() && it->name == name ? &*it : nullptr;
+}
+
+} // namespace
+
+const ManifestFile* Manifest::find(std::string_view name) const {
+    return entryIn(files, name);
 }
 
 namespace {
@@ -50,15 +59,12 @@ void put(std::vector<ManifestFile>& list, const std::string& name, const std::st
 } // namespace
 
 bool Manifest::lists(std::string_view name) const {
-    return find(name) || std::any_of(pending.begin(), pending.end(),
-                                     [&](const ManifestFile& f) { return f.name == name; });
+    return find(name) || entryIn(pending, name);
 }
 
 bool Manifest::owns(std::string_view name, std::string_view sha256) const {
-    const ManifestFile* f = find(name);
-    return (f && f->sha256 == sha256) ||
-           std::any_of(pending.begin(), pending.end(),
-                       [&](const ManifestFile& p) { return p.name == name && p.sha256 == sha256; });
+    const ManifestFile *f = find(name), *p = entryIn(pending, name);
+    return (f && f->sha256 == sha256) || (p && p->sha256 == sha256);
 }
 
 std::vector<std::string> Manifest::names() const {

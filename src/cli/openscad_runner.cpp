@@ -12,7 +12,6 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
-#include <dirent.h>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <fstream>
@@ -372,6 +371,14 @@ std::string findOpenscad(const std::string& given) {
         "pass --openscad PATH");
 }
 
+std::vector<std::string> renderedFiles(const std::vector<ProjectPart>& parts) {
+    std::vector<std::string> names{"print-list.csv", "print-list.js"};
+    for (const ProjectPart& p : parts) {
+        names.push_back(p.stl);
+    }
+    return names;
+}
+
 void checkPartFiles(const Folder& dir, const std::vector<ProjectPart>& parts) {
     auto refuse = [&](std::size_t i, const std::string& name, const std::string& why) {
         throw Error(ErrorCode::InvalidInput,
@@ -464,13 +471,12 @@ void sliceHubs(const Sandbox& sandbox, const std::string& slicer, const Folder& 
     }
 }
 
-// print-list.csv, and the same for the report page, print-list.js: what each part takes to
-// print, and the hubs' total. Only what fits the bed; the rest named once.
+// print-list.csv, and the same for the report page, print-list.js, which it reads as a script
+// beside it (file:// pages cannot read a CSV): what each part takes to print, and the hubs'
+// total. Only what fits the bed; the rest named once.
 PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
                            const std::vector<PrintFacts>& facts, const RenderOptions& options,
                            const PlaceFile& place, std::ostream& progress) {
-    // print-list.csv, and the same for the report page, which reads it as a script beside
-    // it (file:// pages cannot read a CSV). Only what fits the bed; the rest named once.
     const double density = filamentDensity(options.filament);
     std::string list = fmt::format("stl,kind,name,count,volume_cm3,{}_g,print_time,print_s,"
                                    "filament_cm3,print_matrix,mass_from,size_mm\n",

@@ -58,6 +58,9 @@ using PlaceFile = std::function<void(const std::string& name, const std::string&
 /// deep. openscad may include any file there.
 void checkNothingToHang(const Folder& dir);
 
+/// The files renderParts writes for parts: print-list.csv, print-list.js and each STL.
+std::vector<std::string> renderedFiles(const std::vector<ProjectPart>& parts);
+
 /// Refuses, with Error(InvalidInput) naming the parts.csv row, a part whose .scad is not a
 /// plain file in dir or whose .stl (or print-list.csv) is there as anything but a plain file:
 /// a symbolic link, a folder. Checked before any render starts.

@@ -31,12 +31,9 @@ void runRender(const RenderCommandArgs& a) {
     std::optional<Manifest> manifest = readManifest(dir);
     const std::vector<ProjectPart> parts = selectParts(parsePartsCsv(*text), a.render.only);
     // Build's rule (issue 35): render replaces only the files the manifest owns unchanged.
-    std::vector<std::string> writes{"print-list.csv", "print-list.js"};
-    for (const ProjectPart& p : parts) {
-        writes.push_back(p.stl);
-    }
     checkPartFiles(dir, parts); // a link or a folder in the way: refused before anything moves
-    const std::string aside = claimOutputs(dir, manifest, writes, a.force, "render again");
+    const std::string aside =
+        claimOutputs(dir, manifest, renderedFiles(parts), a.force, "render again");
     if (!aside.empty()) {
         std::cout << "moved the files in the way into " << dir.shown(aside) << "\n";
     }

@@ -30,7 +30,6 @@ bool sameUnitLetters(std::string_view typed, std::string_view name) {
     return true;
 }
 
-
 } // namespace
 
 Error bad(const std::string& what) {
