@@ -73,7 +73,7 @@ target_link_libraries(geodome_core PRIVATE geodome::options)
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
 # Folders where a concern has several files: layout/ (sheets, polygons, their spatial
 # index), net/ (the paper net).
-add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/fit.cpp src/fab/flat_plate.cpp src/fab/frame_mesh.cpp
+add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/fit.cpp src/fab/hubs/flat_plate.cpp src/fab/hubs/plate.cpp src/fab/hubs/socket.cpp src/fab/frame_mesh.cpp
   src/fab/layout/layout.cpp src/fab/layout/polygon2d.cpp src/fab/layout/detail/convex_hull.cpp
   src/fab/layout/detail/occupied.cpp src/fab/net/net.cpp src/fab/units.cpp
   src/fab/detail/row_grouper.cpp src/fab/detail/shelter.cpp)
@@ -91,13 +91,15 @@ target_link_libraries(geodome_fab PUBLIC geodome::core Threads::Threads PRIVATE 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(CHOLMOD REQUIRED)
 find_package(spectra 1.0 REQUIRED CONFIG)
-# One file per job: the model, the loads (a file per code), the solver, buckling.
+# One file per job: the model, the loads (a file per code), the solver, buckling, the verdict
+# and sizing (fmt for the verdict's words).
 add_library(geodome_analysis src/analysis/model.cpp src/analysis/loads/load_case.cpp
   src/analysis/loads/en1991_1_3_snow.cpp src/analysis/loads/en1991_1_4_wind.cpp
-  src/analysis/solver.cpp src/analysis/buckling.cpp src/analysis/detail/quantity.cpp)
+  src/analysis/solver.cpp src/analysis/buckling.cpp src/analysis/verdict.cpp
+  src/analysis/detail/quantity.cpp)
 add_library(geodome::analysis ALIAS geodome_analysis)
 target_link_libraries(geodome_analysis PUBLIC geodome::fab PRIVATE geodome::options
-  Eigen3::Eigen CHOLMOD::CHOLMOD Spectra::Spectra)
+  fmt::fmt Eigen3::Eigen CHOLMOD::CHOLMOD Spectra::Spectra)
 set_target_properties(geodome_analysis PROPERTIES GEODOME_NULL_DEREFERENCE_OFF ON)
 
 # templates/ built into the program (emit/templates.hpp reads them).
@@ -143,7 +145,7 @@ set(GEODOME_CLI_SOURCES src/cli/analyze.cpp src/cli/args.cpp src/cli/build.cpp s
   src/cli/docs.cpp
   src/cli/cutlist.cpp src/cli/export.cpp src/cli/fit.cpp src/cli/info.cpp src/cli/interrupt.cpp
   src/cli/child.cpp src/cli/folder.cpp src/cli/manifest.cpp src/cli/openscad_runner.cpp
-  src/cli/render.cpp)
+  src/cli/options.cpp src/cli/parse.cpp src/cli/render.cpp)
 add_library(geodome_cli STATIC ${GEODOME_CLI_SOURCES})
 add_library(geodome::cli ALIAS geodome_cli)
 # CLI11 is header-only and slow to parse (about 6 s a file here, at any -O), and most

@@ -1132,3 +1132,34 @@ TEST_CASE("geodome paper: the net alone, net.pdf to print at 100%, a short page 
         CHECK_FALSE(fs::exists(scratch() / "paper-bad"));
     }
 }
+
+TEST_CASE("options are read once, as the command line is parsed (issue 36)") {
+    // Each option's text becomes its typed value while argv is read: a bad one is refused
+    // before anything else is looked at, even before the missing KIND M N and -o.
+    const Run method = runGeodome("build --method spherical");
+    CHECK(method.code == 2);
+    CHECK(lines(method.err) == 1);
+    CHECK(method.err.find("--method must be flat or equal-arc: got 'spherical'") !=
+          std::string::npos);
+    const Run kerf = runGeodome("build --kerf 0.003");
+    CHECK(kerf.code == 2);
+    CHECK(kerf.err.find("--kerf 0.003 is read as 0.003 mm") != std::string::npos);
+    // A dome-scale length typed with its unit is range-checked at once; a bare one waits for
+    // the output units (--units mm makes "600" a 600 mm riser, in range).
+    const Run radius = runGeodome("build --radius 2000m");
+    CHECK(radius.err.find("--radius must be from 1 mm to 1000 m: got '2000m'") !=
+          std::string::npos);
+    const Run riser = runGeodome("info gd 2 0 --radius 2000 --units mm --cut 1/2 --riser 600");
+    CHECK(riser.code == 0);
+    CHECK(riser.out.find("riser") != std::string::npos);
+    // fit's range is read as it is parsed too, side by side.
+    const Run range = runGeodome("fit gd 2 0 --radius 2m..tall --stock 3m");
+    CHECK(range.code == 2);
+    CHECK(range.err.find("--radius must be a length") != std::string::npos);
+    // The man page and the completion come from the same declarations: every word of a
+    // choice is offered.
+    const Run man = runGeodome("--help-man");
+    CHECK(man.out.find("socket|plate|flat\\-plate") != std::string::npos);
+    const Run completion = runGeodome("--help-bash-completion");
+    CHECK(completion.out.find("--hub-style") != std::string::npos);
+}

@@ -458,7 +458,7 @@ TEST_CASE("the shelter's frame renders as one closed shell; its vertical sockets
     so.clearance = 0.3;
     so.wall = 3;
     FabricationOptions fo;
-    fo.hubOffsets = socketHubOffsets(d, so, Unit::Millimetre);
+    fo.hubOffsets = socketHubOffsets(d, so.socket(), Unit::Millimetre);
     const CutList cl = makeCutList(d, fo);
     std::size_t checked = 0;
     for (std::uint32_t v : d.hubs) {

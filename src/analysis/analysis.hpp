@@ -7,6 +7,7 @@
 #include "fab/fab.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -201,5 +202,41 @@ CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const 
 /// the largest mu of -K_G x = mu K x, lambda = 1 / mu, with CHOLMOD solving K.
 double bucklingFactor(const StructuralModel& m, const AnalysisOptions& o,
                       const std::vector<double>& forces);
+
+// ---- the verdict and sizing (verdict.cpp) ----------------------------------------------
+
+/// Over every case: the worst member, the largest deflection against its limit, and the
+/// hub whose own struts hold it least (against the median hub). The verdict fails on any.
+struct AnalysisSummary {
+    std::size_t worstCase = 0, worstMember = 0;
+    double worstUtilization = 0;
+    std::size_t deflectionCase = 0, deflectionNode = 0;
+    double deflection = 0, deflectionLimit = 0, floorDiameter = 0;
+    std::optional<HubStiffness> weakestHub; // the weakest free hub
+    double buckling = INFINITY;             // the lowest case's linear buckling factor
+    std::size_t bucklingCase = 0;
+    bool ok = true;
+    /// "OK: worst utilization 0.41 (strut C at hubs 12-31, compression, buckling); largest
+    /// deflection 3.1 mm, within 27.4 mm (the floor diameter / 200)", or "FAILS: " and each
+    /// reason.
+    std::string verdict;
+};
+AnalysisSummary summarize(const StructuralModel& model, const AnalysisOptions& options,
+                          const std::vector<CaseResult>& cases,
+                          const std::vector<HubStiffness>& hubs);
+
+/// The analysis of a dome as built: one result per load case.
+struct Analysis {
+    StructuralModel model;
+    AnalysisOptions options;
+    std::vector<CaseResult> cases;
+    std::vector<HubStiffness> hubs; // the frame's stiffness at its weakest hubs
+};
+/// Every case solved on the dome's frame, and its hubs' stiffness. With candidates (--section
+/// auto), the lightest section whose verdict passes every case, options.sizing saying what
+/// governs it and what failed the one before; Error(InvalidInput) when none passes. Throws
+/// Mechanism.
+Analysis analyze(const Dome& dome, const CutList& cutList, const AnalysisOptions& options,
+                 const std::vector<LoadCase>& cases);
 
 } // namespace geodome

@@ -7,9 +7,11 @@
 #include "emit/scad_project.hpp"
 #include "fab/fab.hpp"
 #include "openscad_runner.hpp"
+#include "options.hpp"
 #include "parse.hpp"
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -20,22 +22,6 @@
 #include <vector>
 
 namespace geodome::cli {
-
-/// The range of every length option, in millimetres (LengthRange), declared once.
-namespace ranges {
-inline constexpr LengthRange kRadius{1, 1e6};              // 1 mm to 1 km
-inline constexpr LengthRange kWalkIn{1, 1e5};              // --riser, --door: to 100 m
-inline constexpr LengthRange kStrutEnd{1e-3, 1e5, true};   // --hub-offset, --overlap
-inline constexpr LengthRange kPanel{1e-3, 1e3, true};      // --panel-thickness
-inline constexpr LengthRange kStock{1, 1e6};               // --stock
-inline constexpr LengthRange kKerf{1e-3, 1e3, true};       // --kerf
-inline constexpr LengthRange kStrut{0.1, 1e4};             // --strut-diameter, --socket-depth
-inline constexpr LengthRange kFit{1e-3, 1e3, true};        // --clearance, --bolt-hole
-inline constexpr LengthRange kWall{0.1, 1e3};              // --wall
-inline constexpr LengthRange kSheetSide{1, 1e5};           // --sheet W and H
-inline constexpr LengthRange kSheetSpace{1e-3, 1e4, true}; // --margin, --gap
-inline constexpr LengthRange kTab{0.1, 1e3};               // --tab-height, --min-tab
-} // namespace ranges
 
 /// The largest T whose dome's parts cutlist, info, analyze and fit make: GD(500,0), 5
 /// million faces. Its whole sphere takes cutlist 13 s and 2.2 GB here, info 21 s and 2.7 GB;
@@ -54,23 +40,40 @@ struct Usage : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// A kind run together with its index ("gd3"): main says how to write it apart.
+struct KindJoined : Error {
+    using Error::Error;
+};
+
 /// A registered subcommand and what runs it once argv is parsed.
 struct Command {
     CLI::App* app = nullptr;
     std::function<void()> run;
 };
 
-/// What every subcommand that makes a polyhedron takes.
+/// What every subcommand that makes a polyhedron takes, read as it is parsed.
 struct PolyhedronArgs {
-    std::string kind, m, n;
-    std::string radius = "1";
-    std::string dual = "planar";
-    std::string method = "flat";
-    std::string base = "icosahedron";
+    PolyhedronKind kind = PolyhedronKind::Geodesic;
+    std::int64_t m = 0, n = 0;
+    Length radius; // "1": in the output units
+    DualMode dual = DualMode::Planar;
+    Subdivision method = Subdivision::Flat;
+    Base base = Base::Icosahedron;
+    CLI::Option* kindOption = nullptr;
+    CLI::Option* mOption = nullptr;
+    CLI::Option* nOption = nullptr;
 
-    void addTo(CLI::App* cmd, bool required = true);
+    /// KIND M N (required unless not `required`), and --radius, or in its place what
+    /// `ownRadius` declares (fit's, a range).
+    void addTo(Declarations& d, bool required = true,
+               const std::function<void(Declarations&)>& ownRadius = {});
+    /// Whether KIND M N were given (build --from takes none).
+    bool given() const {
+        return kindOption && kindOption->count() > 0 && mOption->count() > 0 &&
+               nOption->count() > 0;
+    }
     /// The unit the radius was typed in, if any ("2.5m" -> m).
-    std::optional<Unit> radiusUnit() const;
+    std::optional<Unit> radiusUnit() const { return radius.typedUnit(); }
     /// The polyhedron with its radius in `units` (a bare radius is already in them), T at
     /// most mostT (the command's limit, below): a larger one is refused before any geometry
     /// is made (Error(TooLarge), exit 3).
@@ -84,17 +87,28 @@ struct PolyhedronArgs {
 /// How the polyhedron stands and is cut: --up, --cut, --flat-base; the walk-in parts:
 /// --riser, --riser-bracing, --door, --door-azimuth.
 struct DomeArgs {
-    std::string up = "vertex", cut, riser, riserBracing = "diagonal", door, doorAzimuth, doorClear,
-                stretch;
-    bool flatBase = false;
+    Up up = Up::Vertex;
+    std::optional<double> cut, stretch, doorAzimuth; // the azimuth in [0, 360)
+    Length riser, door;                              // in the output units
+    Sizes doorClear;
+    bool riserBracing = true, flatBase = false;
     CLI::Option* upOption = nullptr;
     CLI::Option* bracingOption = nullptr;
 
-    void addTo(CLI::App* cmd);
+    void addTo(Declarations& d);
     /// Lengths in `units` (a bare number is in them).
     DomeOptions options(Unit units) const;
     /// Whether any was given: export writes the dome as built then, else the sphere.
     bool given() const;
+};
+
+/// The hubs' kinds (--hub-style).
+enum class HubStyle { Socket, Plate, FlatPlate };
+
+/// --strut-section for flat plates: round (a tube) or rect:WxH (timber).
+struct StrutSection {
+    bool timber = false;
+    Length width, depth; // rect: a part's lengths
 };
 
 /// What the cut list takes beyond the polyhedron, the same for info, cutlist, analyze and
@@ -102,22 +116,27 @@ struct DomeArgs {
 /// lengths and panel types (issue 22): the hubs (socket hubs, the default, set the hub
 /// offset from their own angles and the strut's diameter, clearance and wall; plate hubs
 /// take --hub-offset, and a --hub-offset alone means plate hubs), 3 mm panels by default.
-/// A bare part length is millimetres (parsePartLength); the radius, --riser, --door and
+/// A bare part length is millimetres (Length::part); the radius, --riser, --door and
 /// --stock are in the output units.
 struct FabricationArgs {
     DomeArgs shape;
-    std::string units, hubOffset = "0", overlap = "0", panelThickness = "3mm", stock, kerf = "0",
-                       strutDiameter = "21.3mm", clearance = "0.3mm", wall = "3mm",
-                       hubStyle = "socket", boltHole = "0", boltCircle = "45mm", strutSection,
-                       plateThickness = "12mm", screw = "5mm";
+    std::optional<Unit> units;
+    Length hubOffset, overlap, panelThickness, stock, kerf, strutDiameter, clearance, wall,
+        boltHole, boltCircle, plateThickness, screw;
+    HubStyle hubStyle = HubStyle::Socket;
+    StrutSection strutSection;
     CLI::Option* hubStyleOption = nullptr;
     CLI::Option* boltCircleOption = nullptr;
+    CLI::Option* strutDiameterOption = nullptr;
+    std::vector<std::pair<CLI::Option*, const char*>> flatPlateOnly; // given: flat plates
 
-    void addTo(CLI::App* cmd);
+    /// Its options, with --hub-offset, or in its place what `ownHubOffset` declares (fit's,
+    /// a range).
+    void addTo(Declarations& d, const std::function<void(Declarations&)>& ownHubOffset = {});
     Unit outputUnits(const PolyhedronArgs& poly) const;
     DomeOptions dome(Unit u) const { return shape.options(u); }
     bool plateHubs() const;
-    bool flatPlates() const { return hubStyle == "flat-plate"; }
+    bool flatPlates() const { return hubStyle == HubStyle::FlatPlate; }
     /// The cut list's options for this dome, with the hub offset its hubs set; the socket
     /// sizes (diameter, clearance, wall, plate or socket) go into scad if given. Throws
     /// Error(InvalidInput) for a strut too thick for its hubs, or a part length larger than
@@ -136,46 +155,50 @@ struct RenderArgs {
     std::string filament = "pla";
     bool slice = false;
     double layerHeight = 0.2;
-    std::string bed = "250x210x210"; // --bed WxDxH, mm unless a unit follows
-    std::string only;                // --only hubs|panels|frame|NAME
-    bool wait = false;               // --wait: for another geodome writing the folder
-    bool noSandbox = false;          // --no-sandbox: run openscad and prusa-slicer unconfined
+    Sizes bed;              // --bed WxDxH, mm unless a unit follows
+    std::string only;       // --only hubs|panels|frame|NAME: a part of the folder, found there
+    bool wait = false;      // --wait: for another geodome writing the folder
+    bool noSandbox = false; // --no-sandbox: run openscad and prusa-slicer unconfined
 
-    void addTo(CLI::App* cmd);
+    void addTo(Declarations& d);
     RenderOptions options() const;
+};
+
+/// --section as read: a section, or a catalogue to size from (auto, auto:emt, ...).
+struct SectionArg {
+    std::optional<Section> fixed;
+    std::string catalogue;   // auto...: the catalogue's name
+    bool byMaterial = false; // plain auto: the material's own kind of stock (boards for wood)
 };
 
 /// --section, --material, --load (repeatable), --joints, --safety: a structural analysis.
 struct AnalysisArgs {
-    std::string section, material, joints = "pinned", safety = "1";
-    std::string deflectionLimit, snowExposure = "1", snowThermal = "1", panelWeight = "0",
-                                 bucklingFactor = "5", windCp, windCpi = "0", terrain = "II";
-    std::vector<std::string> loads, combinations; // --combine: more cases, with factors
+    std::optional<SectionArg> section;
+    std::optional<Material> material;
+    Joints joints = Joints::Pinned;
+    double safety = 1, snowExposure = 1, snowThermal = 1, panelWeight = 0, bucklingFactor = 5,
+           windCpi = 0;
+    std::optional<double> deflectionLimit; // m
+    std::optional<std::array<double, 3>> windCp;
+    int terrain = 2;
+    std::vector<LoadCase> loads, combinations; // --combine: more cases, with factors
 
-    void addTo(CLI::App* cmd, bool required);
+    void addTo(Declarations& d, bool required);
     bool given() const { return !loads.empty() || !combinations.empty(); }
+    /// --section or --material without a --load: refused, naming both.
+    void checkUnused() const;
     AnalysisOptions options() const;
     std::vector<LoadCase> cases() const;
+    /// The wall of a tube --section (emt-1, tube:OD,WALL), in m, for a bolt's stack; none for
+    /// another section, auto or none.
+    std::optional<double> tubeWall() const;
 };
-
-/// The analysis of a dome as built: one result per load case. Throws Mechanism.
-struct Analysis {
-    StructuralModel model;
-    AnalysisOptions options;
-    std::vector<CaseResult> cases;
-    std::vector<HubStiffness> hubs; // the frame's stiffness at its weakest hubs
-};
-Analysis analyze(const Dome& dome, const CutList& cutList, const AnalysisOptions& options,
-                 const std::vector<LoadCase>& cases);
 
 /// A part length that no dome of this radius can hold (a 30 m socket on a 2 m dome):
 /// refused with exit 2, naming the reading a bare number would have had (millimetres).
 void checkPartScale(const char* what, const std::string& typed, double value, double radius,
                     Unit units);
 
-/// The wall of a tube --section (emt-1, tube:OD,WALL), in m, for a bolt's stack; none for
-/// another section, auto or none.
-std::optional<double> tubeWall(const std::string& section);
 /// The largest --prices file geodome reads.
 inline constexpr std::size_t kMaxPricesFile = std::size_t{1} << 20;
 /// --prices FILE's text, read as readInputFile reads (a plain file, at most kMaxPricesFile);

@@ -32,12 +32,19 @@ namespace {
 
 constexpr std::size_t kAutoNetSheets = 20; // --net auto writes a net on at most this many
 
-// The OpenSCAD project's options.
+// --net: the foldable net always, never, or when it fits on kAutoNetSheets.
+enum class NetMode { Auto, On, Off };
+
+// The OpenSCAD project's options, each read as the command line is parsed.
 struct BuildArgs {
+    std::unique_ptr<Declarations> declared; // what a manifest may carry comes from them
     PolyhedronArgs poly;
     FabricationArgs fab;
-    std::string socketDepth = "30mm", core = "sphere", out, sheet, margin = "10mm", gap = "3mm",
-                tabHeight = "6mm", minTab = "4mm", net = "auto", supportFree = "on";
+    Length socketDepth, margin, gap, tabHeight, minTab;
+    Sizes sheet; // none: the default for the job (600x400, A4 for paper)
+    bool cylinderCore = false, supportFree = true;
+    NetMode net = NetMode::Auto;
+    std::string out;
     std::string from;   // a manifest to rebuild from
     std::string prices; // --prices FILE, for the bill of materials (not in the manifest)
     bool labels = false, stl = false, tabs = false, force = false, paper = false;
@@ -47,80 +54,76 @@ struct BuildArgs {
     AnalysisArgs analysis;
 
     void addTo(CLI::App* cmd) {
-        poly.addTo(cmd, false); // not with --from
-        cmd->add_option("--from", from,
-                        "rebuild from a build folder's manifest, DIR/geodome.json (into DIR "
-                        "unless -o is given)");
-        cmd->add_flag("--force", force,
-                      "replace files edited since geodome wrote them, and files geodome did not "
-                      "write");
-        fab.addTo(cmd);
-        analysis.addTo(cmd, false);
-        cmd->add_option("--socket-depth", socketDepth,
-                        "how far a strut goes into its socket (mm if bare)")
-            ->capture_default_str();
-        cmd->add_option("--core", core, "hub core: sphere or cylinder")
-            ->option_text("sphere|cylinder")
-            ->capture_default_str();
-        cmd->add_option("--support-free", supportFree,
-                        "on (the default): socket hubs that print without support (teardrop bores, "
-                        "each socket "
-                        "built down to the bed, a flat-bottomed core), written standing on the "
-                        "bed; off: round hubs in the hub's own frame")
-            ->option_text("on|off")
-            ->capture_default_str();
-        cmd->add_flag("--labels", labels,
-                      "engrave hub and strut names on the hubs (slower to render)");
-        cmd->add_option("--frame-sides", frameSides, "sides of each strut in the fused frame")
-            ->check(CLI::Range(3, 256))
-            ->capture_default_str();
-        cmd->add_option("--node-size", nodeSize,
-                        "frame node size, as a multiple of the least that keeps struts apart")
-            ->capture_default_str();
-        cmd->add_option("--sheet", sheet,
-                        "sheet size WxH for panel sheets and nets, in mm unless a unit "
-                        "follows (600x400, 24x12in), or a paper size: A0-A5, Letter, Legal, "
-                        "Tabloid, portrait unless -landscape follows (default 600x400)");
-        cmd->add_option("--margin", margin, "no cut nearer the sheet's edge than this (mm if bare)")
-            ->capture_default_str();
-        cmd->add_option("--gap", gap, "space between panels on a sheet (mm if bare)")
-            ->capture_default_str();
-        cmd->add_flag("--paper", paper,
-                      "a paper model (also: geodome paper ...): only the net, with glue tabs, "
-                      "its sheets as SVG and DXF, net.pdf to print, and a short page; no hubs "
-                      "or struts");
-        cmd->add_flag("--tabs", tabs, "glue tabs on the net");
-        cmd->add_option("--tab-height", tabHeight,
-                        "a glue tab's height where there is room (mm if bare)")
-            ->capture_default_str();
-        cmd->add_option("--min-tab", minTab,
-                        "no glue tab is lower: where one has no room, the net is cut apart "
-                        "there instead")
-            ->capture_default_str();
-        cmd->add_option(
-               "--net", net,
-               "write the foldable net: on, off, or auto (the default: only when it fits on at "
-               "most 20 sheets)")
-            ->option_text("auto|on|off")
-            ->capture_default_str();
-        cmd->add_option("-o,--output", out, "the project folder to write");
-        cmd->add_option("--prices", prices,
-                        "a CSV of item,price (an item of bom.csv, or a kind: strut, bolt): "
-                        "bom.csv and the report cost each line and total them");
-        cmd->add_flag("--stl", stl,
-                      "also render every hub, panel and the frame to STL with openscad");
-        render.addTo(cmd);
+        declared = std::make_unique<Declarations>(cmd);
+        Declarations& d = *declared;
+        poly.addTo(d, false); // not with --from
+        d.whereOrHow(cmd->add_option("--from", from,
+                                     "rebuild from a build folder's manifest, DIR/geodome.json "
+                                     "(into DIR unless -o is given)"));
+        d.whereOrHow(cmd->add_flag("--force", force,
+                                   "replace files edited since geodome wrote them, and files "
+                                   "geodome did not write"));
+        fab.addTo(d);
+        analysis.addTo(d, false);
+        d.partLength("--socket-depth", socketDepth, ranges::kStrut,
+                     "how far a strut goes into its socket (mm if bare)", "30mm");
+        d.choice<bool>("--core", cylinderCore, {{"sphere", false}, {"cylinder", true}},
+                       "hub core: sphere or cylinder", "sphere");
+        d.choice<bool>("--support-free", supportFree, {{"on", true}, {"off", false}},
+                       "on (the default): socket hubs that print without support (teardrop "
+                       "bores, each socket built down to the bed, a flat-bottomed core), written "
+                       "standing on the bed; off: round hubs in the hub's own frame",
+                       "on");
+        d.plain(cmd->add_flag("--labels", labels,
+                              "engrave hub and strut names on the hubs (slower to render)"),
+                ValueShape::Flag);
+        d.plain(
+            cmd->add_option("--frame-sides", frameSides, "sides of each strut in the fused frame")
+                ->check(CLI::Range(3, 256))
+                ->capture_default_str(),
+            ValueShape::Number);
+        d.plain(cmd->add_option("--node-size", nodeSize,
+                                "frame node size, as a multiple of the least that keeps struts "
+                                "apart")
+                    ->capture_default_str(),
+                ValueShape::Number);
+        d.value<Sizes>("--sheet", sheet, readSheet, ValueShape::Sheet,
+                       "sheet size WxH for panel sheets and nets, in mm unless a unit "
+                       "follows (600x400, 24x12in), or a paper size: A0-A5, Letter, Legal, "
+                       "Tabloid, portrait unless -landscape follows (default 600x400)");
+        d.partLength("--margin", margin, ranges::kSheetSpace,
+                     "no cut nearer the sheet's edge than this (mm if bare)", "10mm");
+        d.partLength("--gap", gap, ranges::kSheetSpace,
+                     "space between panels on a sheet (mm if bare)", "3mm");
+        d.plain(cmd->add_flag("--paper", paper,
+                              "a paper model (also: geodome paper ...): only the net, with glue "
+                              "tabs, its sheets as SVG and DXF, net.pdf to print, and a short "
+                              "page; no hubs or struts"),
+                ValueShape::Flag);
+        d.plain(cmd->add_flag("--tabs", tabs, "glue tabs on the net"), ValueShape::Flag);
+        d.partLength("--tab-height", tabHeight, ranges::kTab,
+                     "a glue tab's height where there is room (mm if bare)", "6mm");
+        d.partLength("--min-tab", minTab, ranges::kTab,
+                     "no glue tab is lower: where one has no room, the net is cut apart "
+                     "there instead",
+                     "4mm");
+        d.choice<NetMode>("--net", net,
+                          {{"auto", NetMode::Auto}, {"on", NetMode::On}, {"off", NetMode::Off}},
+                          "write the foldable net: on, off, or auto (the default: only when it "
+                          "fits on at most 20 sheets)",
+                          "auto");
+        d.whereOrHow(cmd->add_option("-o,--output", out, "the project folder to write"));
+        d.whereOrHow(cmd->add_option("--prices", prices,
+                                     "a CSV of item,price (an item of bom.csv, or a kind: strut, "
+                                     "bolt): bom.csv and the report cost each line and total "
+                                     "them"));
+        d.whereOrHow(cmd->add_flag("--stl", stl,
+                                   "also render every hub, panel and the frame to STL with "
+                                   "openscad"));
+        render.addTo(d);
     }
+    bool isWhereOrHow(const CLI::Option* o) const { return declared->isWhereOrHow(o); }
 };
-
-// Options that say where and how, not what: a manifest does not record them, and build
-// --from takes them only from the command line.
-bool isWhereOrHow(const CLI::Option* o) {
-    const std::string n = o->get_name();
-    return n == "--help" || n == "--output" || n == "--force" || n == "--from" || n == "--jobs" ||
-           n == "--openscad" || n == "--stl" || n == "--slice" || n == "--wait" ||
-           n == "--no-sandbox" || n == "--only" || n == "--prices";
-}
 
 // For the manifest's "command", which people paste into a shell: quoted as needed, and a
 // name that is not UTF-8 (a folder called lat\xe9) in bash's $'...' form, so that the JSON
@@ -159,7 +162,7 @@ Manifest describe(const CLI::App& cmd, const BuildArgs& b) {
     m.version = GEODOME_VERSION;
     m.options = nlohmann::json::object();
     for (const CLI::Option* o : cmd.get_options()) {
-        if (isWhereOrHow(o)) {
+        if (b.isWhereOrHow(o)) {
             continue;
         }
         const bool flag = o->get_items_expected_max() == 0;
@@ -205,11 +208,11 @@ Manifest describe(const CLI::App& cmd, const BuildArgs& b) {
 // --sheet (else `fallback`), --margin and --gap as the sheet every layout uses.
 SheetOptions sheetOf(const BuildArgs& b, Unit units, const char* fallback, double kerf) {
     SheetOptions sheet;
-    const auto [sw, sh] = parseSheet(b.sheet.empty() ? fallback : b.sheet, units);
-    sheet.width = sw;
-    sheet.height = sh;
-    sheet.margin = parsePartLength(b.margin, units, "--margin", ranges::kSheetSpace);
-    sheet.gap = parsePartLength(b.gap, units, "--gap", ranges::kSheetSpace);
+    const std::vector<double> side = (b.sheet.given() ? b.sheet : readSheet(fallback)).in(units);
+    sheet.width = side[0];
+    sheet.height = side[1];
+    sheet.margin = b.margin.in(units);
+    sheet.gap = b.gap.in(units);
     sheet.kerf = kerf;
     sheet.units = units;
     return sheet;
@@ -220,8 +223,8 @@ NetOptions netOf(const BuildArgs& b, Unit units, const SheetOptions& sheet) {
     NetOptions n;
     n.sheet = sheet;
     n.tabs = b.tabs || b.paper;
-    n.tabHeight = parsePartLength(b.tabHeight, units, "--tab-height", ranges::kTab);
-    n.minTabHeight = parsePartLength(b.minTab, units, "--min-tab", ranges::kTab);
+    n.tabHeight = b.tabHeight.in(units);
+    n.minTabHeight = b.minTab.in(units);
     if (!(n.tabHeight > 0)) {
         throw Error(ErrorCode::InvalidInput, "--tab-height must be a length > 0");
     }
@@ -240,11 +243,11 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
     // What makes no sense for paper is refused, not ignored.
     for (const auto& [given, what] :
          {std::pair{b.stl, "--stl"},
-          {b.analysis.given() || !b.analysis.section.empty(), "--load and --section"},
+          {b.analysis.given() || b.analysis.section, "--load and --section"},
           {b.fab.hubStyleOption && b.fab.hubStyleOption->count() > 0, "--hub-style"},
-          {b.fab.strutDiameter != "21.3mm", "--strut-diameter"},
+          {b.fab.strutDiameterOption && b.fab.strutDiameterOption->count() > 0, "--strut-diameter"},
           {!b.prices.empty(), "--prices"},
-          {b.net == "off", "--net off"}}) {
+          {b.net == NetMode::Off, "--net off"}}) {
         if (given) {
             throw Error(ErrorCode::InvalidInput,
                         std::string(what) + " does not apply to a paper model (--paper), which is "
@@ -331,27 +334,15 @@ BuildPlan readPlan(const BuildArgs& b) {
         b.prices.empty() ? std::map<std::string, double>{} : parsePrices(readPrices(b.prices));
     const Unit units = plan.units = b.fab.outputUnits(b.poly);
     ScadOptions& so = plan.scad;
-    so.socketDepth = parsePartLength(b.socketDepth, units, "--socket-depth", ranges::kStrut);
+    so.socketDepth = b.socketDepth.in(units);
     so.labels = b.labels;
-    if (b.supportFree != "on" && b.supportFree != "off") {
-        throw Error(ErrorCode::InvalidInput,
-                    "--support-free must be on or off: got '" + b.supportFree + "'");
-    }
-    so.supportFree = b.supportFree == "on";
-    if (b.core != "sphere" && b.core != "cylinder") {
-        throw Error(ErrorCode::InvalidInput,
-                    "--core must be sphere or cylinder: got '" + b.core + "'");
-    }
-    so.cylinderCore = b.core == "cylinder";
+    so.supportFree = b.supportFree;
+    so.cylinderCore = b.cylinderCore;
     so.frameSides = b.frameSides;
     so.nodeFactor = b.nodeSize;
-    const double kerf = parsePartLength(b.fab.kerf, units, "--kerf", ranges::kKerf);
-    plan.sheet = sheetOf(b, units, "600x400", kerf);
-    plan.defaultSheet = b.sheet.empty();
+    plan.sheet = sheetOf(b, units, "600x400", b.fab.kerf.in(units));
+    plan.defaultSheet = !b.sheet.given();
     plan.net = netOf(b, units, plan.sheet);
-    if (b.net != "auto" && b.net != "on" && b.net != "off") {
-        throw Error(ErrorCode::InvalidInput, "--net must be auto, on or off: got '" + b.net + "'");
-    }
     plan.render = b.render.options();
     if (b.stl) {
         findOpenscad(plan.render.openscad); // fail before writing anything
@@ -361,12 +352,10 @@ BuildPlan readPlan(const BuildArgs& b) {
     } else if (plan.render.slice) {
         throw Error(ErrorCode::InvalidInput, "--slice slices the rendered hubs: add --stl");
     }
+    b.analysis.checkUnused();
     if (b.analysis.given()) {
         plan.analysis = b.analysis.options();
         plan.loadCases = b.analysis.cases();
-    } else if (!b.analysis.section.empty() || !b.analysis.material.empty()) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--section and --material are for the structural check: add a --load");
     }
     return plan;
 }
@@ -383,7 +372,8 @@ BuiltModel makeModel(const BuildArgs& b, const BuildPlan& plan) {
     const Polyhedron p = b.poly.build(plan.units, kMaxBuildTriangulationNumber);
     BuiltModel m{makeDome(p, b.fab.dome(plan.units)), {}, plan.scad};
     const FabricationOptions fo = b.fab.fabrication(plan.units, m.dome, &m.scad);
-    checkPartScale("--socket-depth", b.socketDepth, m.scad.socketDepth, p.radius, plan.units);
+    checkPartScale("--socket-depth", b.socketDepth.text(), m.scad.socketDepth, p.radius,
+                   plan.units);
     m.cutList = makeCutList(m.dome, fo);
     return m;
 }
@@ -410,7 +400,7 @@ void drawOrSkip(const BuildPlan& plan, Drawings& d, const std::string& skipped, 
 }
 
 // The panel sheets and, by --net, the foldable net.
-void drawPanelsAndNet(const CutListView& view, const BuildPlan& plan, const std::string& netMode,
+void drawPanelsAndNet(const CutListView& view, const BuildPlan& plan, NetMode netMode,
                       Drawings& d) {
     const SheetLayout layout = layOutPanels(view.dome, view.cutList, plan.sheet);
     for (SvgFile& f : panelSheetsSvg(view, layout, plan.sheet)) {
@@ -418,12 +408,12 @@ void drawPanelsAndNet(const CutListView& view, const BuildPlan& plan, const std:
     }
     d.note = fmt::format("; {} panel sheet(s), {:.0f}% of their area used", layout.sheetCount,
                          100 * layout.usedFraction);
-    if (netMode == "off") {
+    if (netMode == NetMode::Off) {
         return;
     }
     const NetOptions& no = plan.net;
     const Net net = unfoldNet(view.dome, no);
-    if (netMode != "on" && net.sheetCount > kAutoNetSheets) {
+    if (netMode != NetMode::On && net.sheetCount > kAutoNetSheets) {
         d.note += fmt::format("; no net: it would take {} sheets in {} pieces, more "
                               "than the {} of --net auto (--net on writes it)",
                               net.sheetCount, net.pieces.size(), kAutoNetSheets);
@@ -467,7 +457,7 @@ void drawPlates(const CutListView& view, const BuildPlan& plan, Drawings& d) {
                           100 * layout.usedFraction);
 }
 
-Drawings makeDrawings(const CutListView& view, const BuildPlan& plan, const std::string& netMode) {
+Drawings makeDrawings(const CutListView& view, const BuildPlan& plan, NetMode netMode) {
     // Panel sheets and nets need panels that fit the sheet: a --sheet that is too small is an
     // error; the default sheet is only skipped, with a note, for a dome too big to cut from it.
     checkSheetOptions(plan.sheet);
@@ -534,7 +524,7 @@ std::vector<BomLine> billOf(const CutListView& view, const BuildPlan& plan, cons
     }
     in.sheetWidth = plan.sheet.width;
     in.sheetHeight = plan.sheet.height;
-    in.strutWall = tubeWall(b.analysis.section);
+    in.strutWall = b.analysis.tubeWall();
     in.prices = plan.prices;
     return billOfMaterials(view, in);
 }
@@ -662,7 +652,7 @@ void renderBuilt(const Folder& dir, const std::vector<ProjectPart>& parts, const
 }
 
 void runBuild(const BuildArgs& b, const CLI::App& cmd) {
-    if (b.poly.kind.empty() || b.poly.m.empty() || b.poly.n.empty()) {
+    if (!b.poly.given()) {
         throw Usage("build needs KIND M N (gd 3 0), or --from DIR/geodome.json");
     }
     if (b.out.empty()) {
@@ -704,114 +694,9 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
 }
 
 // What build --from takes from a manifest (issue 21: the manifest is data): the dome's and
-// the parts' options, each with the shape of value it may have. Never a program path, an
-// output, a job count, --force, --from, --stl or --slice: those come from the command line.
-enum class ValueShape { Flag, Number, Numbers, Length, Word, Fraction, Sheet, Text };
-
-struct ManifestOption {
-    std::string_view name;
-    ValueShape shape;
-};
-
-constexpr ManifestOption kManifestOptions[] = {
-    {"--radius", ValueShape::Length},
-    {"--dual", ValueShape::Word},
-    {"--method", ValueShape::Word},
-    {"--base", ValueShape::Word},
-    {"--units", ValueShape::Word},
-    {"--up", ValueShape::Word},
-    {"--cut", ValueShape::Fraction},
-    {"--flat-base", ValueShape::Flag},
-    {"--stretch", ValueShape::Fraction},
-    {"--riser", ValueShape::Length},
-    {"--riser-bracing", ValueShape::Word},
-    {"--door", ValueShape::Length},
-    {"--door-azimuth", ValueShape::Number},
-    {"--hub-offset", ValueShape::Length},
-    {"--overlap", ValueShape::Length},
-    {"--panel-thickness", ValueShape::Length},
-    {"--stock", ValueShape::Length},
-    {"--kerf", ValueShape::Length},
-    {"--strut-diameter", ValueShape::Length},
-    {"--clearance", ValueShape::Length},
-    {"--socket-depth", ValueShape::Length},
-    {"--wall", ValueShape::Length},
-    {"--bolt-hole", ValueShape::Length},
-    {"--bolt-circle", ValueShape::Length},
-    {"--door-clear", ValueShape::Sheet},
-    {"--bed", ValueShape::Sheet},
-    {"--core", ValueShape::Word},
-    {"--support-free", ValueShape::Word},
-    {"--labels", ValueShape::Flag},
-    {"--hub-style", ValueShape::Word},
-    {"--strut-section", ValueShape::Text},
-    {"--plate-thickness", ValueShape::Length},
-    {"--screw", ValueShape::Length},
-    {"--frame-sides", ValueShape::Number},
-    {"--node-size", ValueShape::Number},
-    {"--sheet", ValueShape::Sheet},
-    {"--margin", ValueShape::Length},
-    {"--gap", ValueShape::Length},
-    {"--tabs", ValueShape::Flag},
-    {"--paper", ValueShape::Flag},
-    {"--tab-height", ValueShape::Length},
-    {"--min-tab", ValueShape::Length},
-    {"--net", ValueShape::Word},
-    {"--section", ValueShape::Text},
-    {"--material", ValueShape::Word},
-    {"--load", ValueShape::Text},
-    {"--joints", ValueShape::Word},
-    {"--safety", ValueShape::Number},
-    {"--combine", ValueShape::Text},
-    {"--deflection-limit", ValueShape::Length},
-    {"--snow-exposure", ValueShape::Number},
-    {"--snow-thermal", ValueShape::Number},
-    {"--panel-weight", ValueShape::Number},
-    {"--buckling-factor", ValueShape::Number},
-    {"--wind-cp", ValueShape::Numbers},
-    {"--wind-cpi", ValueShape::Number},
-    {"--terrain", ValueShape::Text},
-    {"--filament", ValueShape::Word},
-    {"--layer-height", ValueShape::Number},
-};
-
-bool onlyOf(std::string_view v, std::string_view allowed) {
-    return !v.empty() && v.size() <= 64 && v.find_first_not_of(allowed) == std::string_view::npos;
-}
-
-bool hasShape(std::string_view v, ValueShape shape) {
-    constexpr std::string_view digits = "0123456789", letters = "abcdefghijklmnopqrstuvwxyz";
-    const std::string number = std::string(digits) + ".eE+-";
-    const bool numeric =
-        !v.empty() && (std::isdigit(static_cast<unsigned char>(v[0])) ||
-                       ((v[0] == '.' || v[0] == '-' || v[0] == '+') && v.size() > 1));
-    switch (shape) {
-    case ValueShape::Flag:
-        return false;
-    case ValueShape::Number:
-        return numeric && onlyOf(v, number);
-    case ValueShape::Numbers: // 0.8,-1.2,-0.4
-        return numeric && onlyOf(v, number + ",");
-    case ValueShape::Length: // 2.5m, 2 m, 6'6", 1 1/2in
-        return numeric &&
-               onlyOf(v, number + std::string(letters) + "ABCDEFGHIJKLMNOPQRSTUVWXYZ/'\" ");
-    case ValueShape::Sheet: // 600x400, 24x12in, or a paper size: A4, letter-landscape
-        return (numeric &&
-                onlyOf(v, number + std::string(letters) + "ABCDEFGHIJKLMNOPQRSTUVWXYZ/'\" ")) ||
-               (std::isalpha(static_cast<unsigned char>(v[0])) &&
-                onlyOf(v, std::string(letters) + "ABCDEFGHIJKLMNOPQRSTUVWXYZ" +
-                              std::string(digits) + "- "));
-    case ValueShape::Word:
-        return std::islower(static_cast<unsigned char>(v[0])) &&
-               onlyOf(v, std::string(letters) + std::string(digits) + "-");
-    case ValueShape::Fraction:
-        return numeric && onlyOf(v, std::string(digits) + "./");
-    case ValueShape::Text:
-        return v[0] != '-' && onlyOf(v, std::string(letters) + std::string(digits) +
-                                            "ABCDEFGHIJKLMNOPQRSTUVWXYZ.,:=@/+_%*-");
-    }
-    return false;
-}
+// the parts' options, each with the shape of value its declaration gives it. Never a where-
+// or-how option (a program path, an output, a job count, --force, --from, --stl, --slice):
+// those come from the command line.
 
 // A value from a manifest, for a message: printable ASCII, at most 40 bytes.
 std::string shownValue(std::string_view v) {
@@ -822,9 +707,10 @@ std::string shownValue(std::string_view v) {
     return v.size() > 40 ? out + "..." : out;
 }
 
-// The manifest's arguments, checked against kManifestOptions: KIND M N, then options.
+// The manifest's arguments, checked against build's declarations: KIND M N, then options.
 // Throws Error(InvalidInput) naming the first that is not allowed.
-void checkManifestArguments(const std::string& file, const std::vector<std::string>& args) {
+void checkManifestArguments(const Declarations& declared, const std::string& file,
+                            const std::vector<std::string>& args) {
     auto refuse = [&](const std::string& why) {
         throw Error(ErrorCode::InvalidInput, file + ": " + why);
     };
@@ -841,19 +727,18 @@ void checkManifestArguments(const std::string& file, const std::vector<std::stri
             ++positional;
             continue;
         }
-        const auto it = std::find_if(std::begin(kManifestOptions), std::end(kManifestOptions),
-                                     [&](const ManifestOption& o) { return o.name == a; });
-        if (it == std::end(kManifestOptions)) {
+        const std::optional<ValueShape> shape = declared.manifestShape(a);
+        if (!shape) {
             refuse("its arguments hold " + shownValue(a) +
                    ", which a manifest may not carry: it holds only the dome's and the parts' "
                    "options; program paths, -o, -j, --force, --from, --stl and --slice come "
                    "from your command line");
         }
-        if (it->shape == ValueShape::Flag) {
+        if (*shape == ValueShape::Flag) {
             continue;
         }
-        if (i + 1 >= args.size() || !hasShape(args[i + 1], it->shape)) {
-            refuse("its arguments give " + std::string(it->name) + " the value '" +
+        if (i + 1 >= args.size() || !hasShape(args[i + 1], *shape)) {
+            refuse("its arguments give " + a + " the value '" +
                    (i + 1 < args.size() ? shownValue(args[i + 1]) : std::string()) +
                    "', which is not a value of that option");
         }
@@ -870,7 +755,7 @@ void checkManifestArguments(const std::string& file, const std::vector<std::stri
 void rebuildFrom(const BuildArgs& b, const CLI::App& cmd) {
     for (const CLI::Option* o : cmd.get_options()) {
         const std::string n = o->get_name();
-        if (o->count() > 0 && !isWhereOrHow(o)) {
+        if (o->count() > 0 && !b.isWhereOrHow(o)) {
             throw Usage("--from rebuilds what the manifest says; give " + n +
                         " in a build without --from");
         }
@@ -891,13 +776,13 @@ void rebuildFrom(const BuildArgs& b, const CLI::App& cmd) {
     if (!m) {
         throw Error(ErrorCode::InvalidInput, b.from + " does not exist");
     }
-    checkManifestArguments(b.from, m->arguments);
+    checkManifestArguments(*b.declared, b.from, m->arguments);
     std::vector<std::string> args{"geodome", "build"};
     args.insert(args.end(), m->arguments.begin(), m->arguments.end());
     args.insert(args.end(), {"-o", b.out.empty() ? folder.string() : b.out});
     for (const CLI::Option* o : cmd.get_options()) {
         const std::string n = o->get_name();
-        if (o->count() == 0 || !isWhereOrHow(o) || n == "--from" || n == "--output") {
+        if (o->count() == 0 || !b.isWhereOrHow(o) || n == "--from" || n == "--output") {
             continue;
         }
         if (o->get_items_expected_max() == 0) {

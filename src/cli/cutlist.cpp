@@ -28,9 +28,10 @@ Command addCutlistCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "cutlist", "print the cut list as JSON (schema geodome.cutlist/1): struts, hubs, "
                    "panels, cutting plan");
-    a->poly.addTo(cmd);
-    a->fab.addTo(cmd);
-    cmd->add_option("-o,--output", a->out, "output file (default: standard output)");
+    Declarations d(cmd);
+    a->poly.addTo(d);
+    a->fab.addTo(d);
+    d.whereOrHow(cmd->add_option("-o,--output", a->out, "output file (default: standard output)"));
     return {cmd, [a] { runCutlist(*a); }};
 }
 

@@ -11,7 +11,8 @@ namespace {
 struct ExportArgs {
     PolyhedronArgs poly;
     DomeArgs dome;
-    std::string format, out;
+    MeshFormat format = MeshFormat::Off;
+    std::string out;
 };
 
 // The sphere as it is, or with a dome option the dome as built, with its parts' types.
@@ -27,13 +28,8 @@ void write(std::ostream& out, const ExportArgs& a, const Polyhedron& p, MeshForm
 }
 
 void runExport(const ExportArgs& a) {
-    const auto format = parseMeshFormat(a.format);
-    if (!format) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--format must be off, obj or json: got '" + a.format + "'");
-    }
     const Polyhedron p = a.poly.build();
-    writeOutput(a.out, [&](std::ostream& out) { write(out, a, p, *format); });
+    writeOutput(a.out, [&](std::ostream& out) { write(out, a, p, a.format); });
 }
 
 } // namespace
@@ -43,12 +39,23 @@ Command addExportCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "export", "write the polyhedron, or with dome options the dome as built, as an OFF, OBJ "
                   "or JSON mesh");
-    a->poly.addTo(cmd);
-    a->dome.addTo(cmd);
-    cmd->add_option("--format,-f", a->format, "off, obj or json")
+    Declarations d(cmd);
+    a->poly.addTo(d);
+    a->dome.addTo(d);
+    d.value<MeshFormat>(
+         "--format,-f", a->format,
+         [](const std::string& t) {
+             const auto format = parseMeshFormat(t);
+             if (!format) {
+                 throw Error(ErrorCode::InvalidInput,
+                             "--format must be off, obj or json: got '" + t + "'");
+             }
+             return *format;
+         },
+         ValueShape::Word, "off, obj or json")
         ->option_text("off|obj|json")
         ->required();
-    cmd->add_option("-o,--output", a->out, "output file (default: standard output)");
+    d.whereOrHow(cmd->add_option("-o,--output", a->out, "output file (default: standard output)"));
     return {cmd, [a] { runExport(*a); }};
 }
 

@@ -8,24 +8,24 @@
 namespace geodome::cli {
 namespace {
 
-struct FitArgs {
-    PolyhedronArgs poly;
-    FabricationArgs fab;
-    std::size_t best = 5;
-    std::string step, out;
-    bool apply = false;
+// --radius or --hub-offset as fit takes them: one length, or the range LO..HI to search.
+struct Searched {
+    Length one, lo, hi;
+    bool range = false;
+    std::string text;
 };
 
-std::string fitRadiusText; // --apply: the radius that build is run with, as typed
-std::string fitOffsetText; // --apply with a --hub-offset range: the offset
-
-// "2m..3m", "7ft..9ft": two lengths; a bare side takes the other's unit.
-std::pair<double, double> parseRange(const std::string& text, Unit units) {
+// fit --radius: one radius (as build takes it) or LO..HI, like 2m..3m; a bare side takes the
+// other's unit, both bare the output units.
+Searched readRadii(const std::string& text) {
+    Searched s;
+    s.text = text;
     const std::size_t dots = text.find("..");
     if (dots == std::string::npos) {
-        throw Error(ErrorCode::InvalidInput,
-                    "fit takes a range of radii, --radius LO..HI, like 2m..3m: got '" + text + "'");
+        s.one = Length::dome(text, "--radius", ranges::kRadius);
+        return s;
     }
+    s.range = true;
     std::string a = text.substr(0, dots), b = text.substr(dots + 2);
     const LengthReading ra = readLength(a, "--radius"), rb = readLength(b, "--radius");
     if (!ra.unit && rb.unit) {
@@ -34,26 +34,46 @@ std::pair<double, double> parseRange(const std::string& text, Unit units) {
     if (!rb.unit && ra.unit) {
         b += " " + std::string(unitName(*ra.unit));
     }
-    const double lo = parseLength(a, units, "--radius", ranges::kRadius);
-    const double hi = parseLength(b, units, "--radius", ranges::kRadius);
-    if (!(hi > lo)) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--radius LO..HI must run from the smaller radius to the larger: got '" + text +
-                        "'");
-    }
-    return {lo, hi};
+    s.lo = Length::dome(a, "--radius", ranges::kRadius);
+    s.hi = Length::dome(b, "--radius", ranges::kRadius);
+    return s;
 }
 
-// The unit a range was typed in: its first side's, else its second's.
-std::optional<Unit> rangeUnit(const std::string& text) {
+// fit --hub-offset: one offset, or LO..HI (each side a part's length: mm if bare).
+Searched readOffsets(const std::string& text) {
+    Searched s;
+    s.text = text;
     const std::size_t dots = text.find("..");
     if (dots == std::string::npos) {
-        return std::nullopt;
+        s.one = Length::part(text, "--hub-offset", ranges::kStrutEnd);
+        return s;
     }
-    if (const auto u = typedUnit(text.substr(0, dots))) {
-        return u;
+    s.range = true;
+    s.lo = Length::part(text.substr(0, dots), "--hub-offset", ranges::kStrutEnd);
+    s.hi = Length::part(text.substr(dots + 2), "--hub-offset", ranges::kStrutEnd);
+    return s;
+}
+
+struct FitArgs {
+    PolyhedronArgs poly;
+    FabricationArgs fab;
+    Searched radius = readRadii("1"), hubOffset = readOffsets("0");
+    std::size_t best = 5;
+    Length step; // default 0.1 mm, or 1/64 in
+    std::string out;
+    bool apply = false;
+};
+
+std::string fitRadiusText; // --apply: the radius that build is run with, as typed
+std::string fitOffsetText; // --apply with a --hub-offset range: the offset
+
+// The rounding step of a search in `units`: --step, else 0.1 mm, or 1/64 in.
+double stepIn(const FitArgs& a, Unit units) {
+    if (a.step.given()) {
+        return a.step.in(units);
     }
-    return typedUnit(text.substr(dots + 2));
+    return units == Unit::Inch || units == Unit::Foot ? 25.4 / 64 / millimetresPer(units)
+                                                      : 0.1 / millimetresPer(units);
 }
 
 // The sticks of a plan by what each holds: "17 x B+B, 1 x B+A, 15 x A+A".
@@ -74,30 +94,21 @@ std::string sticksText(const CuttingPlan& plan, const CutList& cl) {
 // slopes > 0 over positive values, so it searches x = HI + step - offset, and an x rounded
 // down is an offset rounded up (a strut never cut too long).
 void runOffsetFit(const FitArgs& a) {
-    const Unit units = a.fab.outputUnits(a.poly);
-    const std::size_t dots = a.fab.hubOffset.find("..");
-    const std::string loText = a.fab.hubOffset.substr(0, dots),
-                      hiText = a.fab.hubOffset.substr(dots + 2);
-    const double lo = parsePartLength(loText, units, "--hub-offset", ranges::kStrutEnd);
-    const double hi = parsePartLength(hiText, units, "--hub-offset", ranges::kStrutEnd);
+    FitArgs probe = a;
+    probe.poly.radius = a.radius.one;
+    const Unit units = a.fab.outputUnits(probe.poly);
+    const double lo = a.hubOffset.lo.in(units), hi = a.hubOffset.hi.in(units);
     if (!(hi > lo)) {
         throw Error(ErrorCode::InvalidInput,
                     "--hub-offset LO..HI must run from the smaller offset to the larger: got '" +
-                        a.fab.hubOffset + "'");
+                        a.hubOffset.text + "'");
     }
-    FitArgs probe = a;
-    probe.fab.hubOffset = fmt::format("{:.17g}{}", hi, unitName(units));
-    probe.fab.stock.clear();
+    probe.fab.hubOffset = Length::of(hi, units);
+    probe.fab.stock = Length();
     const Polyhedron p = probe.poly.build(units);
     const Dome dome = makeDome(p, probe.fab.dome(units));
     const CutList cl = makeCutList(dome, probe.fab.fabrication(units, dome));
-    double step = 0.1 / millimetresPer(units);
-    if (units == Unit::Inch || units == Unit::Foot) {
-        step = 25.4 / 64 / millimetresPer(units);
-    }
-    if (!a.step.empty()) {
-        step = parseLength(a.step, units, "--step", {1e-3, 1e4});
-    }
+    const double step = stepIn(a, units);
     const double top = std::ceil(hi / step - 1e-9) * step + step;
     std::vector<AffineStrut> struts;
     for (const StrutType& t : cl.struts) {
@@ -138,26 +149,37 @@ void runOffsetFit(const FitArgs& a) {
 }
 
 void runFit(const FitArgs& a) {
-    if (a.fab.stock.empty()) {
+    if (!a.fab.stock.given()) {
         throw Error(ErrorCode::InvalidInput,
                     "fit needs the --stock length the struts are cut from, like --stock 10ft");
     }
-    if (a.fab.hubOffset.find("..") != std::string::npos) {
-        if (a.poly.radius.find("..") != std::string::npos) {
+    if (a.hubOffset.range) {
+        if (a.radius.range) {
             throw Error(ErrorCode::InvalidInput,
                         "fit searches the radius or the hub offset, not both: give one --radius");
         }
         runOffsetFit(a);
         return;
     }
+    if (!a.radius.range) {
+        throw Error(ErrorCode::InvalidInput,
+                    "fit takes a range of radii, --radius LO..HI, like 2m..3m: got '" +
+                        a.radius.text + "'");
+    }
     FitArgs probe = a;
-    const Unit units = a.fab.units.empty() ? rangeUnit(a.poly.radius).value_or(Unit::Metre)
-                                           : a.fab.outputUnits(a.poly);
-    const auto [lo, hi] = parseRange(a.poly.radius, units);
+    probe.fab.hubOffset = a.hubOffset.one; // plate hubs at one offset, if given
+    const Unit units = a.fab.units.value_or(
+        a.radius.lo.typedUnit().value_or(a.radius.hi.typedUnit().value_or(Unit::Metre)));
+    const double lo = a.radius.lo.in(units), hi = a.radius.hi.in(units);
+    if (!(hi > lo)) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--radius LO..HI must run from the smaller radius to the larger: got '" +
+                        a.radius.text + "'");
+    }
     // The cut list at the top of the range, without a plan: each strut's cut is its chord,
     // which scales with the radius, less what its hubs take, which does not.
-    probe.poly.radius = fmt::format("{:.17g}", hi);
-    probe.fab.stock.clear();
+    probe.poly.radius = Length::of(hi, units);
+    probe.fab.stock = Length();
     const Polyhedron p = probe.poly.build(units);
     const Dome dome = makeDome(p, probe.fab.dome(units));
     const CutList cl = makeCutList(dome, probe.fab.fabrication(units, dome));
@@ -165,15 +187,10 @@ void runFit(const FitArgs& a) {
     for (const StrutType& t : cl.struts) {
         struts.push_back({t.length / hi, t.cutLength - t.length, t.count});
     }
-    const FabricationOptions fo = a.fab.fabrication(units, dome);
+    probe.fab.stock = a.fab.stock;
+    const FabricationOptions fo = probe.fab.fabrication(units, dome);
     const double stock = *fo.stock, kerf = fo.kerf;
-    double step = 0.1 / millimetresPer(units); // 0.1 mm, or 1/64 in
-    if (units == Unit::Inch || units == Unit::Foot) {
-        step = 25.4 / 64 / millimetresPer(units);
-    }
-    if (!a.step.empty()) {
-        step = parseLength(a.step, units, "--step", {1e-3, 1e4});
-    }
+    const double step = stepIn(a, units);
     const std::vector<RadiusFit> fits = fitRadius(struts, stock, kerf, lo, hi, step, a.best);
     std::size_t pieces = 0;
     for (const AffineStrut& s : struts) {
@@ -215,21 +232,27 @@ Command addFitCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "fit", "find the radius, in a range, at which the struts waste least of their --stock "
                "(where a set of struts fills a stick exactly, less the kerf)");
-    a->poly.addTo(cmd);
-    a->fab.addTo(cmd);
-    cmd->get_option("--radius")
-        ->description("the range of radii to search, LO..HI, like 2m..3m or 7ft..9ft; or one "
-                      "radius, with a --hub-offset range");
-    cmd->get_option("--hub-offset")
-        ->description("plate hubs: with one --radius, the range of offsets to search, LO..HI, "
-                      "like 20mm..60mm (mm if bare)");
+    Declarations d(cmd);
+    a->poly.addTo(d, true, [a](Declarations& own) {
+        own.value<Searched>("--radius,-r", a->radius, readRadii, ValueShape::Length,
+                            "the range of radii to search, LO..HI, like 2m..3m or 7ft..9ft; or "
+                            "one radius, with a --hub-offset range",
+                            "1");
+    });
+    a->fab.addTo(d, [a](Declarations& own) {
+        own.value<Searched>("--hub-offset", a->hubOffset, readOffsets, ValueShape::Length,
+                            "plate hubs: with one --radius, the range of offsets to search, "
+                            "LO..HI, like 20mm..60mm (mm if bare)",
+                            "0");
+    });
     cmd->add_option("--best", a->best, "how many radii to list, the least waste first")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
-    cmd->add_option("--step", a->step,
-                    "radii are rounded down to a multiple of this (default 0.1 mm, or 1/64 in)");
+    d.domeLength("--step", a->step, ranges::kStep,
+                 "radii are rounded down to a multiple of this (default 0.1 mm, or 1/64 in)");
     cmd->add_flag("--apply", a->apply, "build the best radius into -o DIR, as geodome build");
-    cmd->add_option("-o,--output", a->out, "with --apply, the project folder to write");
+    d.whereOrHow(
+        cmd->add_option("-o,--output", a->out, "with --apply, the project folder to write"));
     return {cmd, [a] { runFit(*a); }};
 }
 

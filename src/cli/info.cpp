@@ -116,6 +116,7 @@ void runInfo(const InfoArgs& a) {
     // A file read before any heavy work: a bad one is refused at once (issue 35).
     const std::map<std::string, double> prices =
         a.prices.empty() ? std::map<std::string, double>{} : parsePrices(readPrices(a.prices));
+    a.analysis.checkUnused();
     const Unit units = a.fab.outputUnits(a.poly);
     const Polyhedron p = a.poly.build(units, a.analysis.given() ? kMaxAnalysisTriangulationNumber
                                                                 : kMaxPartsTriangulationNumber);
@@ -128,9 +129,6 @@ void runInfo(const InfoArgs& a) {
         analysis = analyze(dome, cl, a.analysis.options(), a.analysis.cases());
         analysisView.emplace(AnalysisView{view, analysis->model, analysis->options, analysis->cases,
                                           analysis->hubs});
-    } else if (!a.analysis.section.empty() || !a.analysis.material.empty()) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--section and --material are for the structural check: add a --load");
     }
     if (!a.csvDir.empty()) {
         writeCsvFiles(a, view, analysisView ? &*analysisView : nullptr);
@@ -139,7 +137,7 @@ void runInfo(const InfoArgs& a) {
     fmt::print("\n{}", cutListTables(view));
     BomInputs bomIn;
     a.fab.fabrication(units, dome, &bomIn.scad);
-    bomIn.strutWall = tubeWall(a.analysis.section);
+    bomIn.strutWall = a.analysis.tubeWall();
     bomIn.prices = prices;
     fmt::print("\n{}", bomTable(billOfMaterials(view, bomIn)));
     if (analysisView) {
@@ -154,21 +152,25 @@ Command addInfoCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "info", "print a summary (T, class, counts, edge lengths, planarity) and the cut list "
                 "as tables");
-    a->poly.addTo(cmd);
-    a->fab.addTo(cmd);
-    a->analysis.addTo(cmd, false);
-    cmd->add_option(
+    Declarations d(cmd);
+    a->poly.addTo(d);
+    a->fab.addTo(d);
+    a->analysis.addTo(d, false);
+    d.whereOrHow(cmd->add_option(
         "--csv", a->csvDir,
-        "also write struts.csv, hubs.csv, panels.csv (and for a dome, footing.csv) here");
-    cmd->add_flag("--force", a->force,
-                  "with --csv: replace files in the way that geodome did not write, or that "
-                  "were changed since (each is moved into .geodome-replaced/<UTC time>/)");
-    cmd->add_flag("--wait", a->wait,
-                  "with --csv: wait for another geodome writing that folder, instead of "
-                  "stopping");
-    cmd->add_option("--prices", a->prices,
-                    "a CSV of item,price (an item of the bill of materials, or a kind: strut, "
-                    "bolt): each line costed and totalled");
+        "also write struts.csv, hubs.csv, panels.csv (and for a dome, footing.csv) here"));
+    d.whereOrHow(
+        cmd->add_flag("--force", a->force,
+                      "with --csv: replace files in the way that geodome did not write, or that "
+                      "were changed since (each is moved into .geodome-replaced/<UTC time>/)"));
+    d.whereOrHow(
+        cmd->add_flag("--wait", a->wait,
+                      "with --csv: wait for another geodome writing that folder, instead of "
+                      "stopping"));
+    d.whereOrHow(
+        cmd->add_option("--prices", a->prices,
+                        "a CSV of item,price (an item of the bill of materials, or a kind: strut, "
+                        "bolt): each line costed and totalled"));
     return {cmd, [a] { runInfo(*a); }};
 }
 

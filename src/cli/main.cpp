@@ -193,6 +193,23 @@ std::vector<std::string> joinSplitValues(const std::vector<std::string>& argv) {
     return out;
 }
 
+// The command line with a "gd3" that ran the kind and its index together written apart
+// ("geodome info gd 3 0"), if it has one.
+std::optional<std::string> withKindApart(const std::vector<std::string>& args) {
+    std::string fixed = "geodome";
+    bool joined = false;
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        const bool kindAndNumber = a.size() > 2 &&
+                                   (a.compare(0, 2, "gd") == 0 || a.compare(0, 2, "gp") == 0 ||
+                                    a.compare(0, 2, "GD") == 0 || a.compare(0, 2, "GP") == 0) &&
+                                   a.find_first_not_of("0123456789", 2) == std::string::npos;
+        fixed += " " + (kindAndNumber ? a.substr(0, 2) + " " + a.substr(2) : a);
+        joined = joined || kindAndNumber;
+    }
+    return joined ? std::optional(fixed) : std::nullopt;
+}
+
 // Parses args into app's options (CLI11 reads them in reverse); a missing argument says
 // what the command takes, with an example. Returns the exit code of --help or --version,
 // or nullopt to go on and run the command.
@@ -213,22 +230,15 @@ std::optional<int> parseArguments(CLI::App& app, const std::vector<std::string>&
             });
         }
         if (positional) {
-            std::string fixed = "geodome";
-            bool joined = false;
-            for (std::size_t i = 1; i < args.size(); ++i) {
-                const std::string& a = args[i];
-                const bool kindAndNumber =
-                    a.size() > 2 &&
-                    (a.compare(0, 2, "gd") == 0 || a.compare(0, 2, "gp") == 0 ||
-                     a.compare(0, 2, "GD") == 0 || a.compare(0, 2, "GP") == 0) &&
-                    a.find_first_not_of("0123456789", 2) == std::string::npos;
-                fixed += " " + (kindAndNumber ? a.substr(0, 2) + " " + a.substr(2) : a);
-                joined = joined || kindAndNumber;
-            }
-            why += joined ? "; write the kind and the numbers apart: " + fixed
-                          : "; " + argumentsOf(first);
+            const std::optional<std::string> fixed = withKindApart(args);
+            why += fixed ? "; write the kind and the numbers apart: " + *fixed
+                         : "; " + argumentsOf(first);
         }
         throw Usage(why);
+    } catch (const KindJoined& e) {
+        // The kind is read as it is parsed, before CLI11 finds the missing index.
+        throw Usage(std::string(e.what()) + "; write the kind and the numbers apart: " +
+                    withKindApart(args).value_or("geodome"));
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {

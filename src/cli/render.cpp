@@ -57,11 +57,13 @@ Command addRenderCommand(CLI::App& app) {
     auto a = std::make_shared<RenderCommandArgs>();
     CLI::App* cmd =
         app.add_subcommand("render", "render a build folder's parts to STL with openscad");
-    cmd->add_option("dir", a->dir, "a folder written by geodome build")->required();
-    a->render.addTo(cmd);
-    cmd->add_flag("--force", a->force,
-                  "replace files in the way that geodome did not write, or that were changed "
-                  "since (each is moved into .geodome-replaced/<UTC time>/, never deleted)");
+    Declarations d(cmd);
+    d.whereOrHow(cmd->add_option("dir", a->dir, "a folder written by geodome build")->required());
+    a->render.addTo(d);
+    d.whereOrHow(
+        cmd->add_flag("--force", a->force,
+                      "replace files in the way that geodome did not write, or that were changed "
+                      "since (each is moved into .geodome-replaced/<UTC time>/, never deleted)"));
     return {cmd, [a] { runRender(*a); }};
 }
 

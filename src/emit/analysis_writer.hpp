@@ -21,23 +21,10 @@ struct AnalysisView {
     const std::vector<HubStiffness>& hubs; // hubStiffness(model, options), computed once
 };
 
-/// Over every case: the worst member, the largest deflection against its limit, and the
-/// hub whose own struts hold it least (against the median hub). The verdict fails on any.
-struct AnalysisSummary {
-    std::size_t worstCase = 0, worstMember = 0;
-    double worstUtilization = 0;
-    std::size_t deflectionCase = 0, deflectionNode = 0;
-    double deflection = 0, deflectionLimit = 0, floorDiameter = 0;
-    std::optional<HubStiffness> weakestHub; // the weakest free hub
-    double buckling = INFINITY;             // the lowest case's linear buckling factor
-    std::size_t bucklingCase = 0;
-    bool ok = true;
-    /// "OK: worst utilization 0.41 (strut C at hubs 12-31, compression, buckling); largest
-    /// deflection 3.1 mm, within 27.4 mm (the floor diameter / 200)", or "FAILS: " and each
-    /// reason.
-    std::string verdict;
-};
-AnalysisSummary summarize(const AnalysisView& v);
+/// The verdict on the view's cases (analysis.hpp's summarize).
+inline AnalysisSummary summarize(const AnalysisView& v) {
+    return summarize(v.model, v.options, v.cases, v.hubs);
+}
 
 /// Per strut type, over every case: the largest tension and compression (N), and the
 /// largest utilization with what governs it.

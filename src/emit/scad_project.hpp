@@ -26,22 +26,10 @@ struct ScadOptions {
     bool supportFree = true;   // socket hubs that print without support, in print orientation
     int frameSides = 16;       // sides of each strut prism in the fused frame
     double nodeFactor = 1.25;  // see FrameMeshOptions
+
+    /// What sets the sockets' size (fab/hubs/socket.hpp).
+    SocketSizes socket() const { return {strutDiameter, clearance, wall}; }
 };
-
-/// Socket hub offsets are rounded up to this many mm, so that hubs whose angles nearly agree
-/// share an offset and their struts a cut length.
-inline constexpr double kHubOffsetStep = 0.5;
-
-/// Where the struts end in each socket hub (per sphere vertex, 0 off the dome), in the
-/// dome's units: far enough out that its neighbouring sockets keep half a wall apart,
-/// (d/2 + clearance + wall/2) / sin(its smallest strut angle / 2), rounded up to
-/// kHubOffsetStep mm. Each hub its own, so a riser's tight corner does not grow the others.
-std::vector<double> socketHubOffsets(const Dome& dome, const ScadOptions& options, Unit units);
-
-/// The largest strut diameter whose socket hubs (socketHubOffsets) leave every strut some
-/// length, given the overlap added at each end; <= 0 when even the thinnest does not.
-double largestSocketStrutDiameter(const Dome& dome, const ScadOptions& options, double overlap,
-                                  Unit units);
 
 struct ProjectFile {
     std::string name; // file name inside the project folder

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/measure.hpp"
 #include "detail/row_grouper.hpp"
+#include "hubs/plate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -224,23 +225,7 @@ void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
             }
             t.plateEnd = o.flatPlateEnd;
         } else if (o.boltCircle > 0) {
-            // Plate hubs have one offset, so both ends are drilled alike.
-            PlateEnd end;
-            end.holeFromEnd = o.boltCircle - (t.hubOffsets[1] - o.overlap);
-            end.flatLength = end.holeFromEnd + 1.5 * o.boltHole;
-            // The hole needs a hole's width of strut between it and the end, and must lie
-            // on the strut.
-            if (end.holeFromEnd < o.boltHole || end.flatLength > t.cutLength / 2) {
-                throw Error(ErrorCode::InvalidInput,
-                            "--bolt-circle " + formatLength(o.boltCircle, o.units) +
-                                " puts strut " + t.name + "'s bolt hole " +
-                                formatLength(end.holeFromEnd, o.units) +
-                                " from its end, which needs from " +
-                                formatLength(o.boltHole, o.units) + " (a hole's width) to " +
-                                formatLength(t.cutLength / 2 - 1.5 * o.boltHole, o.units) +
-                                "; change --bolt-circle, --hub-offset or --overlap");
-            }
-            t.plateEnd = end;
+            t.plateEnd = plateEnd(t, o); // plate hubs have one offset: both ends alike
         }
     }
 }

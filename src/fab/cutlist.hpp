@@ -22,7 +22,7 @@ struct PlateEnd {
     bool seat = false;      // flat plates, timber: flatLength is the seat's length
 };
 
-/// Flat-plate hubs (flat_plate.hpp): the struts and the plates' fixings.
+/// Flat-plate hubs (hubs/flat_plate.hpp): the struts and the plates' fixings.
 struct FlatPlateOptions {
     bool timber = false;  // rect:WxH; else a flattened tube
     double width = 0;     // across the plates: W, or a flattened tube's pi d / 2
@@ -49,7 +49,7 @@ struct FabricationOptions {
     double boltCircle = 0;
     double boltHole = 0;
     double strutDiameter = 0; // for the flattened length of a conduit end
-    /// Flat-plate hubs (flat_plate.hpp): per sphere vertex, where its struts leave the
+    /// Flat-plate hubs (hubs/flat_plate.hpp): per sphere vertex, where its struts leave the
     /// plates, in the plates' plane; hubOffsets then holds where they end, in the same
     /// plane. A strut end's offset along the strut follows from its bend b there:
     /// end / cos(b) for a timber strut cut parallel to the hub's axis, else

@@ -279,8 +279,7 @@ std::optional<Unit> typedUnit(std::string_view text) {
     }
 }
 
-double parseLength(std::string_view text, Unit units, std::string_view what) {
-    const LengthReading r = readLength(text, what);
+double lengthIn(const LengthReading& r, Unit units, std::string_view what, std::string_view text) {
     if (!r.unit || *r.unit == units) {
         return r.value; // no conversion to round (or to overflow: 1e308cm in cm)
     }
@@ -301,17 +300,27 @@ double parseLength(std::string_view text, Unit units, std::string_view what) {
     return converted;
 }
 
-double parseLength(std::string_view text, Unit units, std::string_view what, LengthRange range) {
-    const double v = parseLength(text, units, what);
+void checkLengthRange(double v, Unit units, std::string_view what, LengthRange range,
+                      std::string_view text) {
     const double mm = v * millimetresPer(units);
     if ((range.zero && v == 0) || (mm >= range.least && mm <= range.most)) {
-        return v;
+        return;
     }
     throw Error(ErrorCode::InvalidInput, std::string(what) + " must be " +
                                              (range.zero ? "0 or " : "") + "from " +
                                              formatLength(range.least, Unit::Millimetre) + " to " +
                                              formatLength(range.most, Unit::Millimetre) +
                                              ": got '" + std::string(text) + "'");
+}
+
+double parseLength(std::string_view text, Unit units, std::string_view what) {
+    return lengthIn(readLength(text, what), units, what, text);
+}
+
+double parseLength(std::string_view text, Unit units, std::string_view what, LengthRange range) {
+    const double v = parseLength(text, units, what);
+    checkLengthRange(v, units, what, range, text);
+    return v;
 }
 
 double parsePartLength(std::string_view text, Unit units, std::string_view what,

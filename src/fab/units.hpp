@@ -47,6 +47,14 @@ struct LengthRange {
     bool zero = false;
 };
 
+/// A reading in `units` (a bare one is taken as in them), as parseLength converts it;
+/// Error(InvalidInput) naming `what` and the `text` typed if it overflows.
+double lengthIn(const LengthReading& reading, Unit units, std::string_view what,
+                std::string_view text);
+/// Throws Error(InvalidInput) naming the limits if `value` (in `units`) is out of `range`.
+void checkLengthRange(double value, Unit units, std::string_view what, LengthRange range,
+                      std::string_view text);
+
 /// parseLength, then the range: out of it throws Error(InvalidInput) naming the limits.
 double parseLength(std::string_view text, Unit units, std::string_view what, LengthRange range);
 

@@ -16,8 +16,8 @@
 //   end and 5 d past the screws).
 #pragma once
 
-#include "cutlist.hpp"
-#include "layout/polygon2d.hpp"
+#include "fab/cutlist.hpp"
+#include "fab/layout/polygon2d.hpp"
 
 #include <cstddef>
 #include <vector>

@@ -1,0 +1,15 @@
+// Plate hubs: a printed plate with a bolt for each strut end, the ends flattened (flattened
+// conduit). Every hub takes the same --hub-offset off each strut, so both ends of a strut
+// are drilled and flattened alike. The SCAD of the plates is src/emit's.
+#pragma once
+
+#include "fab/cutlist.hpp"
+
+namespace geodome {
+
+/// Where strut type `t` is drilled and flattened for plate hubs whose bolt holes lie on
+/// o.boltCircle: Error(InvalidInput) naming the options to change when the hole would
+/// leave less than a hole's width of strut beyond it, or would not lie on the strut.
+PlateEnd plateEnd(const StrutType& t, const FabricationOptions& o);
+
+} // namespace geodome
