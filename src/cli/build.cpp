@@ -237,6 +237,42 @@ NetOptions netOf(const BuildArgs& b, Unit units, const SheetOptions& sheet) {
     return n;
 }
 
+// A paper model's files: its net's sheets as SVG and DXF, net.pdf, and the short page.
+std::vector<ProjectFile> paperFiles(const CutListView& view, const Net& net,
+                                    const NetOptions& netOptions) {
+    const Dome& dome = view.dome;
+    const Unit units = view.units;
+    const SheetOptions& sheet = netOptions.sheet;
+    std::vector<SvgFile> svgs = netSvg(view, net, netOptions);
+    const std::string name = polyhedronName(dome.sphere);
+    std::vector<std::string> sheets;
+    std::string list;
+    for (const SvgFile& f : svgs) {
+        sheets.push_back(f.text);
+        const std::string stem = f.name.substr(0, f.name.size() - 4);
+        list += fmt::format("<h3>{}: <a href=\"{}\">SVG</a>, <a href=\"{}.dxf\">DXF</a></h3>\n"
+                            "<img src=\"{}\" alt=\"net sheet {}\">\n",
+                            stem, f.name, stem, f.name, stem.substr(4));
+    }
+    const std::string summary = fmt::format(
+        "{} of radius {}: {} faces in {} pieces on {} sheets of {} x {}, a glue tab on each of "
+        "its {} glued pairs.",
+        name, humanLengthWithUnit(dome.sphere.radius, units), dome.panels.size(), net.pieces.size(),
+        net.sheetCount, humanLength(sheet.width, units), humanLengthWithUnit(sheet.height, units),
+        net.gluedPairs);
+    std::vector<ProjectFile> files;
+    files.push_back({"net.pdf", pdfFromSvgs(sheets, name + " net")});
+    files.push_back({"index.html", fillTemplate(templateText("paper.html.in"),
+                                                {{"TITLE", name + ": a paper model"},
+                                                 {"SUMMARY", summary},
+                                                 {"SHEETS", list}})});
+    for (SvgFile& f : svgs) {
+        files.push_back({f.name.substr(0, f.name.size() - 4) + ".dxf", dxfFromSvg(f.text)});
+        files.push_back({std::move(f.name), std::move(f.text)});
+    }
+    return files;
+}
+
 // build --paper (geodome paper): a paper model, its net alone (issue 24). The net's sheets
 // as SVG and DXF, net.pdf, and a short page, in a folder kept as build keeps its own.
 void runPaper(const BuildArgs& b, const CLI::App& cmd) {
@@ -264,33 +300,7 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
     const CutList cl = makeCutList(dome, fo);
     const CutListView view{dome, cl, units};
     const Net net = unfoldNet(dome, netOptions);
-    std::vector<SvgFile> svgs = netSvg(view, net, netOptions);
-    const std::string name = polyhedronName(dome.sphere);
-    std::vector<std::string> sheets;
-    std::string list;
-    for (const SvgFile& f : svgs) {
-        sheets.push_back(f.text);
-        const std::string stem = f.name.substr(0, f.name.size() - 4);
-        list += fmt::format("<h3>{}: <a href=\"{}\">SVG</a>, <a href=\"{}.dxf\">DXF</a></h3>\n"
-                            "<img src=\"{}\" alt=\"net sheet {}\">\n",
-                            stem, f.name, stem, f.name, stem.substr(4));
-    }
-    const std::string summary = fmt::format(
-        "{} of radius {}: {} faces in {} pieces on {} sheets of {} x {}, a glue tab on each of "
-        "its {} glued pairs.",
-        name, humanLengthWithUnit(p.radius, units), dome.panels.size(), net.pieces.size(),
-        net.sheetCount, humanLength(sheet.width, units), humanLengthWithUnit(sheet.height, units),
-        net.gluedPairs);
-    std::vector<ProjectFile> files;
-    files.push_back({"net.pdf", pdfFromSvgs(sheets, name + " net")});
-    files.push_back({"index.html", fillTemplate(templateText("paper.html.in"),
-                                                {{"TITLE", name + ": a paper model"},
-                                                 {"SUMMARY", summary},
-                                                 {"SHEETS", list}})});
-    for (SvgFile& f : svgs) {
-        files.push_back({f.name.substr(0, f.name.size() - 4) + ".dxf", dxfFromSvg(f.text)});
-        files.push_back({std::move(f.name), std::move(f.text)});
-    }
+    const std::vector<ProjectFile> files = paperFiles(view, net, netOptions);
     Manifest manifest = describe(cmd, b);
     const Folder dir = Folder::open(b.out, true);
     dir.lock(b.render.wait);
