@@ -132,7 +132,8 @@ TEST_CASE("an unwritable output path fails cleanly") {
 
 TEST_CASE("cutlist: the 3V 5/8 dome of the issue, in metres from the radius's unit") {
     const Run r = runGeodome(
-        "cutlist gd 3 0 --radius 2.5m --cut 5/8 --hub-offset 30mm --stock 6m --kerf 3mm");
+        "cutlist gd 3 0 --radius 2.5m --cut 5/8 --hub-offset 30mm --strut-diameter 16mm --stock 6m "
+        "--kerf 3mm"); // a 16 mm tube: flattened, its ends clear each other from 24.5 mm out
     REQUIRE(r.code == 0);
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["schema"] == "geodome.cutlist/1");
@@ -169,7 +170,7 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
         "gp 2 1 --cut 1/2 --radius 1200mm",
         "gp 3 0 --dual centroid",
         "gd 5 2 --cut 0.5 --up face --flat-base --radius 8ft --units ft",
-        "gd 2 2 --cut 3/8 --up edge --hub-offset 10mm --overlap 20mm",
+        "gd 2 2 --cut 3/8 --up edge --hub-offset 10mm --overlap 20mm --strut-diameter 6mm",
         "gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m",
         "gp 2 1 --cut 1/2 --riser 0.2 --riser-bracing none --strut-diameter 10mm",
         "gd 3 0 --cut 5/8 --radius 3m --hub-style flat-plate --strut-section rect:38x89",
@@ -263,12 +264,12 @@ TEST_CASE("messages a maker can act on") {
     CHECK(unknown.err.find("export, info, cutlist, build, render") != std::string::npos);
 
     // Lengths carry units and four digits. The longest strut of a 3V 5/8 dome of radius 2 m
-    // is C, chord factor 0.41241 (the published table): 824.8 mm, cut to its full chord by
-    // plate hubs with no hub offset.
-    const Run stock =
-        runGeodome("info gd 3 0 --cut 5/8 --radius 2m --units m --stock 10mm --hub-style plate");
+    // is C, chord factor 0.41241 (the published table): 824.8 mm, cut 2 x 40 mm shorter by
+    // plate hubs with a 40 mm hub offset: 744.8 mm.
+    const Run stock = runGeodome("info gd 3 0 --cut 5/8 --radius 2m --units m --stock 10mm "
+                                 "--hub-style plate --hub-offset 40 --bolt-circle 60");
     CHECK(stock.code == 2);
-    CHECK(stock.err.find("--stock 10 mm is shorter than the longest strut plus kerf (824.8 mm)") !=
+    CHECK(stock.err.find("--stock 10 mm is shorter than the longest strut plus kerf (744.8 mm)") !=
           std::string::npos);
     const Run cut = runGeodome("info gd 3 0 --cut 1.5");
     CHECK(cut.err.find("got 1.5\n") != std::string::npos);
@@ -429,8 +430,9 @@ TEST_CASE("plate hubs: --bolt-hole and --bolt-circle, and where to drill and fla
     // By hand: the strut ends at hub offset - overlap = 10 - 20 = -10 mm from the hub centre
     // (past it), so the hole on the 40 mm circle is 40 + 10 = 50 mm from the strut's end; the
     // end is flattened one and a half holes past it, 50 + 1.5 x 6 = 59 mm.
+    // (A 6 mm tube, whose flattened ends clear each other from 9 mm out.)
     const std::string dome = "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --hub-offset 10 "
-                             "--overlap 20 --bolt-hole 6 --bolt-circle 40";
+                             "--overlap 20 --bolt-hole 6 --bolt-circle 40 --strut-diameter 6";
     const Run r = runGeodome("cutlist " + dome);
     INFO(r.err);
     REQUIRE(r.code == 0);
@@ -631,19 +633,21 @@ TEST_CASE("input as people type it: suggestions, lengths, sheets, pressures (iss
 }
 
 TEST_CASE("fit: the radius that wastes least stock, listed and built (issue 25)") {
-    // The 2V 1/2 dome of test_fab's hand calculation, through the program: 2465.8 mm first,
-    // 33 sticks; --apply builds it, and the folder's cut list packs as fit said.
+    // The 2V 1/2 dome of test_fab's hand calculation, through the program, with plate hubs
+    // on a 4 mm rod at a 20 mm offset: two B (0.618034 R - 40 mm) fill a 10 ft stick at
+    // R = (1524 + 40) / 0.618034 = 2530.60 mm, 2530.6 mm first, 33 sticks; --apply builds it,
+    // and the folder's cut list packs as fit said.
     const fs::path out = scratch() / "fit";
     fs::remove_all(out);
-    const Run r = runGeodome("fit gd 2 0 --cut 1/2 --hub-style plate --stock 10ft --radius "
-                             "2m..3m --best 3 --apply -o " +
+    const Run r = runGeodome("fit gd 2 0 --cut 1/2 --hub-style plate --strut-diameter 4mm "
+                             "--hub-offset 20mm --stock 10ft --radius 2m..3m --best 3 --apply -o " +
                              out.string());
     INFO(r.err);
     REQUIRE(r.code == 0);
-    CHECK(r.out.find("\n2.4658 m           33") != std::string::npos);
+    CHECK(r.out.find("\n2.5306 m           33") != std::string::npos);
     CHECK(r.out.find("17 x B+B, 1 x B+A, 14 x A+A, 1 x A") != std::string::npos);
     const auto cut = nlohmann::json::parse(slurp(out / "cutlist.json"));
-    CHECK(cut["radius"].get<double>() == doctest::Approx(2.4658).epsilon(1e-12));
+    CHECK(cut["radius"].get<double>() == doctest::Approx(2.5306).epsilon(1e-12));
     CHECK(cut["plan"]["pieces"].get<std::size_t>() == 33);
     // Refused: no range, no stock, a range no strut fits.
     CHECK(runGeodome("fit gd 2 0 --cut 1/2 --stock 10ft --radius 2m").code == 2);
@@ -656,9 +660,10 @@ TEST_CASE("fit: the radius that wastes least stock, listed and built (issue 25)"
     // up to 10.6 mm so that no strut is cut too long.
     const fs::path off = scratch() / "fit-offset";
     fs::remove_all(off);
-    const Run o = runGeodome("fit gd 2 0 --cut 1/2 --radius 2500mm --units mm --stock 10ft "
-                             "--hub-offset 0..40 --bolt-circle 60mm --apply -o " +
-                             off.string());
+    const Run o =
+        runGeodome("fit gd 2 0 --cut 1/2 --radius 2500mm --units mm --stock 10ft "
+                   "--hub-offset 0..40 --bolt-circle 60mm --strut-diameter 4mm --apply -o " +
+                   off.string());
     INFO(o.err);
     REQUIRE(o.code == 0);
     CHECK(o.out.find("\n10.6 mm            33") != std::string::npos);
@@ -1162,4 +1167,42 @@ TEST_CASE("options are read once, as the command line is parsed (issue 36)") {
     CHECK(man.out.find("socket|plate|flat\\-plate") != std::string::npos);
     const Run completion = runGeodome("--help-bash-completion");
     CHECK(completion.out.find("--hub-style") != std::string::npos);
+}
+
+TEST_CASE("plate hubs without --hub-offset: the least that keeps the flattened ends apart "
+          "(issue 37)") {
+    // GD(1,0): every hub five struts, 72 degrees apart in the plate. A 21.3 mm tube
+    // flattened is pi 21.3 / 2 = 33.46 mm wide; two such ends 72 degrees apart clear each
+    // other (and the 0.3 mm --clearance) from (33.46 / 2) / tan 36 + 0.3 / (2 sin 36)
+    // = 23.026 + 0.255 = 23.28 mm out, 23.5 mm rounded up to the half millimetre.
+    const Run least = runGeodome("cutlist gd 1 0 --radius 1000mm --hub-style plate");
+    REQUIRE(least.code == 0);
+    const auto j = nlohmann::json::parse(least.out);
+    CHECK(j["options"]["hubOffset"].get<double>() == doctest::Approx(23.5).epsilon(1e-12));
+    CHECK(j["options"]["hubOffsetIsLeast"].get<bool>());
+    for (const auto& s : j["struts"]) {
+        CHECK(s["cutLength"].get<double>() ==
+              doctest::Approx(s["length"].get<double>() - 2 * 23.5).epsilon(1e-12));
+    }
+    const Run table = runGeodome("info gd 1 0 --radius 1000mm --hub-style plate");
+    CHECK(table.out.find("every strut ends 23.5 mm from its hub centre, the least") !=
+          std::string::npos);
+    // Less than that is refused, naming the least; more is the maker's to choose.
+    const Run tight =
+        runGeodome("cutlist gd 1 0 --radius 1000mm --hub-style plate --hub-offset 20");
+    CHECK(tight.code == 2);
+    CHECK(lines(tight.err) == 1);
+    CHECK(tight.err.find("the least that keeps every hub's ends 0.3 mm (--clearance) apart is "
+                         "23.5 mm") != std::string::npos);
+    const Run more = runGeodome("cutlist gd 1 0 --radius 1000mm --hub-offset 30");
+    REQUIRE(more.code == 0);
+    const auto k = nlohmann::json::parse(more.out);
+    CHECK(k["options"]["hubOffset"].get<double>() == doctest::Approx(30.0).epsilon(1e-12));
+    CHECK_FALSE(k["options"]["hubOffsetIsLeast"].get<bool>());
+    // fit searches only offsets that assemble.
+    const Run fit = runGeodome(
+        "fit gd 1 0 --radius 1000mm --hub-offset 10mm..40mm --bolt-circle 60 --stock 3m");
+    REQUIRE(fit.code == 0);
+    CHECK(fit.out.find("hub offset 23.5 mm to 40.0 mm (a smaller offset lets the flattened ends "
+                       "overlap)") != std::string::npos);
 }

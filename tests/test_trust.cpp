@@ -881,7 +881,7 @@ TEST_CASE("issue 35.7: control characters from a file or a child reach the termi
 TEST_CASE("issue 35.8: every hub style's folder rebuilds from its own manifest, byte for byte") {
     const std::vector<std::string> styles = {
         "build gd 2 0 --cut 1/2 --radius 1m --strut-diameter 10mm",
-        "build gd 2 0 --cut 1/2 --radius 1m --hub-style plate --hub-offset 30mm --bolt-hole 6mm",
+        "build gd 2 0 --cut 1/2 --radius 1m --hub-style plate --hub-offset 35mm --bolt-hole 6mm",
         "build gd 2 0 --cut 1/2 --radius 1.5m --hub-style flat-plate --strut-section rect:38x64 "
         "--plate-thickness 10mm --screw 4mm --sheet 1200x1200",
         "build gd 2 0 --cut 1/2 --radius 1.5m --hub-style flat-plate --strut-diameter 21.3mm "

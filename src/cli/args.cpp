@@ -352,6 +352,28 @@ void FabricationArgs::flatPlateOptions(FabricationOptions& o, ScadOptions& so, c
     o = withFlatPlates(o, dome, fp);
 }
 
+void FabricationArgs::plateHubOffset(FabricationOptions& o, const Dome& dome, const ScadOptions& so,
+                                     Unit u) const {
+    // Plate hubs' ends lie flat on the plate: at no offset they overlap at the centre.
+    const double least = leastPlateHubOffset(dome, so.strutDiameter, so.clearance, u);
+    // A part's length, in mm or inches (never a clearance in feet).
+    const Unit part = u == Unit::Foot || u == Unit::Inch ? Unit::Inch : Unit::Millimetre;
+    const auto shown = [&](double x) {
+        return formatLength(x * millimetresPer(u) / millimetresPer(part), part);
+    };
+    if (o.hubOffset == 0) {
+        o.hubOffset = least;
+        o.leastHubOffset = true;
+    } else if (o.hubOffset < least) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--hub-offset " + shown(o.hubOffset) +
+                        " lets the flattened strut ends overlap at the plate hubs: the least "
+                        "that keeps every hub's ends " +
+                        shown(so.clearance) + " (--clearance) apart is " + shown(least) +
+                        " (leave --hub-offset out to get it)");
+    }
+}
+
 FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOptions* scad) const {
     FabricationOptions o;
     o.hubOffset = hubOffset.in(u);
@@ -383,6 +405,7 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
         o.boltHole = so.boltHole > 0 ? so.boltHole : 6.5 / millimetresPer(u);
         o.boltCircle = so.boltCircle;
         o.strutDiameter = so.strutDiameter;
+        plateHubOffset(o, dome, so, u);
     }
     const double radius = dome.sphere.radius;
     for (const auto& [what, typed, value] :

@@ -144,6 +144,10 @@ struct FabricationArgs {
     FabricationOptions fabrication(Unit u, const Dome& dome, ScadOptions* scad = nullptr) const;
 
   private:
+    /// Plate hubs: no --hub-offset is the least that keeps the flattened ends apart; one
+    /// under it is refused, naming it.
+    void plateHubOffset(FabricationOptions& o, const Dome& dome, const ScadOptions& so,
+                        Unit u) const;
     void flatPlateOptions(FabricationOptions& o, ScadOptions& so, const Dome& dome, Unit u) const;
 };
 

@@ -608,10 +608,14 @@ void printSummary(const CutListView& view, const ScadProject& project, std::size
             ? humanLengthWithUnit(furthest, units)
             : humanLength(nearest, units) + " to " + humanLengthWithUnit(furthest, units);
     fmt::print("wrote {} files to {}: {} hub types{}, {} panel types, {} strut types, the frame; "
-               "struts end {} from hub centres{}\n",
+               "struts end {} from hub centres{}{}\n",
                files + 1, dir.path(), cl.options.flatPlates ? cl.hubs.size() : hubs,
                cl.options.flatPlates ? " (flat plates, cut from sheet)" : "", panels,
-               cl.struts.size(), ends, drawingsNote);
+               cl.struts.size(), ends,
+               cl.options.leastHubOffset ? " (plate hubs: the least that keeps the flattened ends "
+                                           "apart; --hub-offset sets more)"
+                                         : "",
+               drawingsNote);
 }
 
 // The folder written (as writeBuild writes it, the STLs' names claimed first), and what

@@ -97,7 +97,8 @@ void runOffsetFit(const FitArgs& a) {
     FitArgs probe = a;
     probe.poly.radius = a.radius.one;
     const Unit units = a.fab.outputUnits(probe.poly);
-    const double lo = a.hubOffset.lo.in(units), hi = a.hubOffset.hi.in(units);
+    double lo = a.hubOffset.lo.in(units);
+    const double hi = a.hubOffset.hi.in(units);
     if (!(hi > lo)) {
         throw Error(ErrorCode::InvalidInput,
                     "--hub-offset LO..HI must run from the smaller offset to the larger: got '" +
@@ -108,6 +109,16 @@ void runOffsetFit(const FitArgs& a) {
     const Polyhedron p = probe.poly.build(units);
     const Dome dome = makeDome(p, probe.fab.dome(units));
     const CutList cl = makeCutList(dome, probe.fab.fabrication(units, dome));
+    // Only offsets whose flattened ends clear each other assemble (the probe at HI was
+    // refused if HI does not).
+    const ScadOptions sizes = [&] {
+        ScadOptions so;
+        probe.fab.fabrication(units, dome, &so);
+        return so;
+    }();
+    const double least = leastPlateHubOffset(dome, sizes.strutDiameter, sizes.clearance, units);
+    const bool clipped = lo < least;
+    lo = std::max(lo, least);
     const double step = stepIn(a, units);
     const double top = std::ceil(hi / step - 1e-9) * step + step;
     std::vector<AffineStrut> struts;
@@ -126,10 +137,11 @@ void runOffsetFit(const FitArgs& a) {
         pieces += s.count;
     }
     fmt::print("{} radius {}: {} struts of {} types from {} stock, kerf {}; hub offset {} "
-               "to {}\n",
+               "to {}{}\n",
                polyhedronName(dome.sphere), humanLengthWithUnit(p.radius, units), pieces,
                struts.size(), humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
-               humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units));
+               humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units),
+               clipped ? " (a smaller offset lets the flattened ends overlap)" : "");
     fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "hub offset", "sticks", "waste", "waste%");
     for (const RadiusFit& f : fits) {
         const double total = stock * static_cast<double>(f.plan.pieces.size());
@@ -170,7 +182,8 @@ void runFit(const FitArgs& a) {
     probe.fab.hubOffset = a.hubOffset.one; // plate hubs at one offset, if given
     const Unit units = a.fab.units.value_or(
         a.radius.lo.typedUnit().value_or(a.radius.hi.typedUnit().value_or(Unit::Metre)));
-    const double lo = a.radius.lo.in(units), hi = a.radius.hi.in(units);
+    double lo = a.radius.lo.in(units);
+    const double hi = a.radius.hi.in(units);
     if (!(hi > lo)) {
         throw Error(ErrorCode::InvalidInput,
                     "--radius LO..HI must run from the smaller radius to the larger: got '" +
@@ -191,15 +204,31 @@ void runFit(const FitArgs& a) {
     const FabricationOptions fo = probe.fab.fabrication(units, dome);
     const double stock = *fo.stock, kerf = fo.kerf;
     const double step = stepIn(a, units);
+    // The hubs take the same off each strut end at every radius: below some radius a strut
+    // has no length left between them, and there is no dome to plan.
+    double shortest = 0;
+    for (const AffineStrut& s : struts) {
+        shortest = std::max(shortest, -s.intercept / s.slope);
+    }
+    const bool clipped = lo <= shortest;
+    if (clipped) {
+        lo = (std::floor(shortest / step) + 1) * step;
+        if (!(hi > lo)) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--radius " + a.radius.text + ": below " + humanLengthWithUnit(lo, units) +
+                            " the hubs leave a strut no length; give a larger range");
+        }
+    }
     const std::vector<RadiusFit> fits = fitRadius(struts, stock, kerf, lo, hi, step, a.best);
     std::size_t pieces = 0;
     for (const AffineStrut& s : struts) {
         pieces += s.count;
     }
-    fmt::print("{}: {} struts of {} types from {} stock, kerf {}; radius {} to {}\n",
+    fmt::print("{}: {} struts of {} types from {} stock, kerf {}; radius {} to {}{}\n",
                polyhedronName(dome.sphere), pieces, struts.size(),
                humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
-               humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units));
+               humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units),
+               clipped ? " (a smaller radius leaves a strut no length between its hubs)" : "");
     fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "radius", "sticks", "waste", "waste%");
     for (const RadiusFit& f : fits) {
         const double total = stock * static_cast<double>(f.plan.pieces.size());

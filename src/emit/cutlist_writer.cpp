@@ -386,6 +386,7 @@ Json cutListJson(const CutListView& v) {
     j["options"] = {
         // One offset at every hub (plate hubs), or null: socket hubs each have their own.
         {"hubOffset", cl.options.hubOffsets.empty() ? Json(cl.options.hubOffset) : Json(nullptr)},
+        {"hubOffsetIsLeast", cl.options.leastHubOffset},
         {"overlap", cl.options.overlap},
         {"panelThickness", cl.options.panelThickness},
         {"stock", optionalNumber(cl.options.stock)},
@@ -459,6 +460,12 @@ std::string strutsText(const CutListView& v) {
     std::string s;
     // Riser and door parts are marked in a last column.
     const bool marks = v.dome.riser || v.dome.door;
+    if (cl.options.leastHubOffset) {
+        s +=
+            fmt::format("plate hubs: every strut ends {} from its hub centre, the least that "
+                        "keeps the flattened ends apart at every hub (set --hub-offset for more)\n",
+                        humanLengthWithUnit(cl.options.hubOffset, v.units));
+    }
     s += fmt::format("STRUTS ({}; cut = chord less the hub offsets at its two ends)\n"
                      "{:<5}{:>6}{:>14}{:>10}{:>14}{:>20}{:>16}{:>16}{:>16}{}\n",
                      u, "type", "count", "chord", "factor", "cut", "hub offsets", "bend deg",

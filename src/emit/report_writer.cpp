@@ -291,9 +291,12 @@ std::string hubsTable(const CutListView& v) {
                                    angles));
     }
     return table("hubs",
-                 fmt::format("Hubs (offset: hub centre to strut end, {}; socket "
+                 fmt::format("Hubs (offset: hub centre to strut end, {}{}; socket "
                              "azimuth/elevation, degrees)",
-                             u),
+                             u,
+                             cl.options.leastHubOffset
+                                 ? ", the least that keeps the flattened ends apart at every hub"
+                                 : ""),
                  {"type", "count", "struts", "offset", "where", "sockets"}, rows);
 }
 

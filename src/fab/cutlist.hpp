@@ -35,7 +35,8 @@ struct FlatPlateOptions {
 };
 
 struct FabricationOptions {
-    double hubOffset = 0; // subtracted from each strut end (hub centre to strut end), >= 0
+    double hubOffset = 0;        // subtracted from each strut end (hub centre to strut end), >= 0
+    bool leastHubOffset = false; // plate hubs: hubOffset is the least that keeps ends apart
     /// Per sphere vertex, each hub's own offset (socket hubs: what its own struts' angles
     /// need); empty: hubOffset at every hub. A strut's cut length subtracts its two hubs'.
     std::vector<double> hubOffsets;

@@ -2,10 +2,21 @@
 
 #include "core/error.hpp"
 #include "fab/units.hpp"
+#include "flat_plate.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace geodome {
+
+double leastPlateHubOffset(const Dome& dome, double strutDiameter, double clearance, Unit units) {
+    FlatPlateOptions flat;
+    flat.width = 3.14159265358979323846 * strutDiameter / 2; // flattened: half the girth
+    flat.gap = clearance;
+    flat.units = units;
+    const std::vector<double> radii = flatPlateEndRadii(dome, flat);
+    return radii.empty() ? 0 : *std::max_element(radii.begin(), radii.end());
+}
 
 PlateEnd plateEnd(const StrutType& t, const FabricationOptions& o) {
     PlateEnd end;
