@@ -1206,3 +1206,57 @@ TEST_CASE("plate hubs without --hub-offset: the least that keeps the flattened e
     CHECK(fit.out.find("hub offset 23.5 mm to 40.0 mm (a smaller offset lets the flattened ends "
                        "overlap)") != std::string::npos);
 }
+
+TEST_CASE("sheets by job: --plate-sheet for hub plates, --sheet for panels, info counts both "
+          "(issue 37)") {
+    // The issue's dome: its 0.93 m panels do not fit 600 x 400 mm, its plates do.
+    const std::string dome = "gd 2 0 --cut 1/2 --radius 1.5m --hub-style flat-plate";
+    const fs::path dir = scratch() / "plate-sheet";
+    fs::remove_all(dir);
+    const Run r = runGeodome("build " + dome + " --plate-sheet 600x400 -o " + dir.string());
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    // The panels, on the default sheet they do not fit, are skipped with a note; the plates
+    // are laid out on theirs.
+    CHECK(r.out.find("no panel sheets or net: the panels do not fit the default") !=
+          std::string::npos);
+    std::size_t plateSheets = 0, panelSheets = 0;
+    for (const auto& f : fs::directory_iterator(dir)) {
+        const std::string name = f.path().filename().string();
+        plateSheets += name.rfind("plates-", 0) == 0 && name.ends_with(".svg");
+        panelSheets += name.rfind("panels-", 0) == 0 && name.ends_with(".svg");
+    }
+    CHECK(panelSheets == 0);
+    REQUIRE(plateSheets > 0);
+    CHECK(slurp(dir / "plates-1.svg").find("width=\"600.000mm\" height=\"400.000mm\"") !=
+          std::string::npos);
+    const std::string bomLine =
+        fmt::format("plate sheet 0.6000 x 0.4000 m x 0.0120 m,plate sheet,{},pcs", plateSheets);
+    CHECK(slurp(dir / "bom.csv").find(bomLine) != std::string::npos);
+    // info, given the same sheet, counts the same sheets in its bill.
+    const Run info = runGeodome("info " + dome + " --plate-sheet 600x400");
+    REQUIRE(info.code == 0);
+    CHECK(info.out.find(fmt::format("plate sheet 0.6000 x 0.4000 m x 0.0120 m{:>10} pcs",
+                                    plateSheets)) != std::string::npos);
+    // A --sheet for the panels is the maker's: too small, it is refused, naming the panel.
+    const Run small = runGeodome("build " + dome + " --sheet 600x400 -o " + dir.string());
+    CHECK(small.code == 2);
+    CHECK(small.err.find("is smaller than panel P") != std::string::npos);
+    // And info lays the panels out as build does.
+    const fs::path big = scratch() / "panel-sheet";
+    fs::remove_all(big);
+    const std::string panels = "gd 2 0 --cut 1/2 --radius 1.5m --sheet 1200x1200";
+    REQUIRE(runGeodome("build " + panels + " --net off -o " + big.string()).code == 0);
+    std::size_t built = 0;
+    for (const auto& f : fs::directory_iterator(big)) {
+        const std::string name = f.path().filename().string();
+        built += name.rfind("panels-", 0) == 0 && name.ends_with(".svg");
+    }
+    CHECK(runGeodome("info " + panels)
+              .out.find(fmt::format("sheet 1.2000 x 1.2000 m{:>13} pcs", built)) !=
+          std::string::npos);
+    // Plates without flat plates are refused, not ignored.
+    const Run socket = runGeodome("info gd 2 0 --plate-sheet 600x400");
+    CHECK(socket.code == 2);
+    CHECK(socket.err.find("--plate-sheet is for flat plates") != std::string::npos);
+}

@@ -447,6 +447,46 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     return o;
 }
 
+void SheetArgs::addTo(Declarations& d) {
+    d.value<Sizes>("--sheet", sheet, readSheet, ValueShape::Sheet,
+                   "sheet size WxH for panel sheets and nets, in mm unless a unit "
+                   "follows (600x400, 24x12in), or a paper size: A0-A5, Letter, Legal, "
+                   "Tabloid, portrait unless -landscape follows (default 600x400)");
+    plateSheetOption = d.value<Sizes>(
+        "--plate-sheet", plateSheet, readSheet, ValueShape::Sheet,
+        "flat-plate hubs: the sheet the hub plates are cut from, as --sheet reads it "
+        "(default: the panel sheet)");
+    d.partLength("--margin", margin, ranges::kSheetSpace,
+                 "no cut nearer the sheet's edge than this (mm if bare)", "10mm");
+    d.partLength("--gap", gap, ranges::kSheetSpace, "space between panels on a sheet (mm if bare)",
+                 "3mm");
+}
+
+namespace {
+
+SheetOptions sheetIn(const Sizes& size, const SheetArgs& a, Unit units, double kerf) {
+    SheetOptions s;
+    const std::vector<double> side = size.in(units);
+    s.width = side[0];
+    s.height = side[1];
+    s.margin = a.margin.in(units);
+    s.gap = a.gap.in(units);
+    s.kerf = kerf;
+    s.units = units;
+    return s;
+}
+
+} // namespace
+
+SheetOptions SheetArgs::panels(Unit units, const std::string& fallback, double kerf) const {
+    return sheetIn(sheet.given() ? sheet : readSheet(fallback), *this, units, kerf);
+}
+
+SheetOptions SheetArgs::plates(Unit units, const std::string& fallback, double kerf) const {
+    return plateSheet.given() ? sheetIn(plateSheet, *this, units, kerf)
+                              : panels(units, fallback, kerf);
+}
+
 namespace {
 
 double readLayerHeight(const std::string& text) {

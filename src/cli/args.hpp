@@ -151,6 +151,23 @@ struct FabricationArgs {
     void flatPlateOptions(FabricationOptions& o, ScadOptions& so, const Dome& dome, Unit u) const;
 };
 
+/// The sheets panels, nets and hub plates are laid out on: --sheet (panels and nets),
+/// --plate-sheet (flat hub plates; default: the panel sheet), --margin and --gap.
+struct SheetArgs {
+    Sizes sheet, plateSheet; // none: the job's default (600x400, A4 for paper)
+    Length margin, gap;
+    CLI::Option* plateSheetOption = nullptr;
+
+    void addTo(Declarations& d);
+    /// The panel sheet in `units`: --sheet, else `fallback`.
+    SheetOptions panels(Unit units, const std::string& fallback, double kerf) const;
+    /// The plate sheet: --plate-sheet, else the panel sheet.
+    SheetOptions plates(Unit units, const std::string& fallback, double kerf) const;
+    /// No sheet given for the job: a part too big for the default is skipped with a note.
+    bool panelsByDefault() const { return !sheet.given(); }
+    bool platesByDefault() const { return !sheet.given() && !plateSheet.given(); }
+};
+
 /// -j and --openscad, for the commands that render.
 struct RenderArgs {
     int jobs = 0; // 0: -j left out, every core

@@ -40,8 +40,8 @@ struct BuildArgs {
     std::unique_ptr<Declarations> declared; // what a manifest may carry comes from them
     PolyhedronArgs poly;
     FabricationArgs fab;
-    Length socketDepth, margin, gap, tabHeight, minTab;
-    Sizes sheet; // none: the default for the job (600x400, A4 for paper)
+    Length socketDepth, tabHeight, minTab;
+    SheetArgs sheets;
     bool cylinderCore = false, supportFree = true;
     NetMode net = NetMode::Auto;
     std::string out;
@@ -87,14 +87,7 @@ struct BuildArgs {
                                 "apart")
                     ->capture_default_str(),
                 ValueShape::Number);
-        d.value<Sizes>("--sheet", sheet, readSheet, ValueShape::Sheet,
-                       "sheet size WxH for panel sheets and nets, in mm unless a unit "
-                       "follows (600x400, 24x12in), or a paper size: A0-A5, Letter, Legal, "
-                       "Tabloid, portrait unless -landscape follows (default 600x400)");
-        d.partLength("--margin", margin, ranges::kSheetSpace,
-                     "no cut nearer the sheet's edge than this (mm if bare)", "10mm");
-        d.partLength("--gap", gap, ranges::kSheetSpace,
-                     "space between panels on a sheet (mm if bare)", "3mm");
+        sheets.addTo(d);
         d.plain(cmd->add_flag("--paper", paper,
                               "a paper model (also: geodome paper ...): only the net, with glue "
                               "tabs, its sheets as SVG and DXF, net.pdf to print, and a short "
@@ -205,19 +198,6 @@ Manifest describe(const CLI::App& cmd, const BuildArgs& b) {
     return m;
 }
 
-// --sheet (else `fallback`), --margin and --gap as the sheet every layout uses.
-SheetOptions sheetOf(const BuildArgs& b, Unit units, const char* fallback, double kerf) {
-    SheetOptions sheet;
-    const std::vector<double> side = (b.sheet.given() ? b.sheet : readSheet(fallback)).in(units);
-    sheet.width = side[0];
-    sheet.height = side[1];
-    sheet.margin = b.margin.in(units);
-    sheet.gap = b.gap.in(units);
-    sheet.kerf = kerf;
-    sheet.units = units;
-    return sheet;
-}
-
 // The net's options on `sheet`: --tabs, --tab-height and --min-tab, checked.
 NetOptions netOf(const BuildArgs& b, Unit units, const SheetOptions& sheet) {
     NetOptions n;
@@ -283,6 +263,7 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
           {b.fab.hubStyleOption && b.fab.hubStyleOption->count() > 0, "--hub-style"},
           {b.fab.strutDiameterOption && b.fab.strutDiameterOption->count() > 0, "--strut-diameter"},
           {!b.prices.empty(), "--prices"},
+          {b.sheets.plateSheet.given(), "--plate-sheet"},
           {b.net == NetMode::Off, "--net off"}}) {
         if (given) {
             throw Error(ErrorCode::InvalidInput,
@@ -291,7 +272,7 @@ void runPaper(const BuildArgs& b, const CLI::App& cmd) {
         }
     }
     const Unit units = b.fab.outputUnits(b.poly);
-    const SheetOptions sheet = sheetOf(b, units, "A4", 0);
+    const SheetOptions sheet = b.sheets.panels(units, "A4", 0);
     const NetOptions netOptions = netOf(b, units, sheet);
     const Polyhedron p = b.poly.build(units, kMaxBuildTriangulationNumber);
     const Dome dome = makeDome(p, b.fab.dome(units));
@@ -332,7 +313,9 @@ struct BuildPlan {
     ScadOptions scad;                     // the parts; the strut and hub sizes join it later
     SheetOptions sheet;                   // panels, nets, plates and the anchor plan
     NetOptions net;
+    SheetOptions plateSheet;  // flat hub plates
     bool defaultSheet = true; // no --sheet: a dome too big for it skips its drawings
+    bool defaultPlateSheet = true;
     RenderOptions render;
     std::optional<AnalysisOptions> analysis; // with --load
     std::vector<LoadCase> loadCases;
@@ -350,8 +333,14 @@ BuildPlan readPlan(const BuildArgs& b) {
     so.cylinderCore = b.cylinderCore;
     so.frameSides = b.frameSides;
     so.nodeFactor = b.nodeSize;
-    plan.sheet = sheetOf(b, units, "600x400", b.fab.kerf.in(units));
-    plan.defaultSheet = !b.sheet.given();
+    plan.sheet = b.sheets.panels(units, "600x400", b.fab.kerf.in(units));
+    plan.plateSheet = b.sheets.plates(units, "600x400", b.fab.kerf.in(units));
+    plan.defaultSheet = b.sheets.panelsByDefault();
+    plan.defaultPlateSheet = b.sheets.platesByDefault();
+    if (b.sheets.plateSheet.given() && !b.fab.flatPlates()) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--plate-sheet is for flat plates: add --hub-style flat-plate");
+    }
     plan.net = netOf(b, units, plan.sheet);
     plan.render = b.render.options();
     if (b.stl) {
@@ -398,11 +387,11 @@ struct Drawings {
 // On the default sheet, a drawing that does not fit is skipped with a note; on a --sheet
 // the maker chose, it is an error.
 template <typename Draw>
-void drawOrSkip(const BuildPlan& plan, Drawings& d, const std::string& skipped, Draw draw) {
+void drawOrSkip(bool defaultSheet, Drawings& d, const std::string& skipped, Draw draw) {
     try {
         draw();
     } catch (const Error&) {
-        if (!plan.defaultSheet) {
+        if (!defaultSheet) {
             throw;
         }
         d.note += skipped;
@@ -447,20 +436,11 @@ void drawPanelsAndNet(const CutListView& view, const BuildPlan& plan, NetMode ne
     }
 }
 
-// Flat hub plates, both of every hub, on the sheet as the panels.
+// Flat hub plates, both of every hub, on the plate sheet.
 void drawPlates(const CutListView& view, const BuildPlan& plan, Drawings& d) {
-    const CutList& cl = view.cutList;
-    const std::vector<FlatPlate> plates = flatPlates(cl);
-    std::vector<Polygon2> outlines;
-    std::vector<std::size_t> counts;
-    std::vector<std::string> names;
-    for (const FlatPlate& pl : plates) {
-        outlines.push_back(pl.outline);
-        counts.push_back(cl.hubs[pl.hub].count);
-        names.push_back(cl.hubs[pl.hub].name);
-    }
-    const PlateLayout layout = layOutPlates(outlines, counts, names, plan.sheet);
-    for (SvgFile& f : plateSheetsSvg(view, plates, layout, plan.sheet)) {
+    const std::vector<FlatPlate> plates = flatPlates(view.cutList);
+    const PlateLayout layout = layOutFlatPlates(view.cutList, plates, plan.plateSheet);
+    for (SvgFile& f : plateSheetsSvg(view, plates, layout, plan.plateSheet)) {
         d.svgs.push_back(std::move(f));
     }
     d.note += fmt::format("; {} hub plate sheet(s), {:.0f}% of their area used", layout.sheetCount,
@@ -471,6 +451,7 @@ Drawings makeDrawings(const CutListView& view, const BuildPlan& plan, NetMode ne
     // Panel sheets and nets need panels that fit the sheet: a --sheet that is too small is an
     // error; the default sheet is only skipped, with a note, for a dome too big to cut from it.
     checkSheetOptions(plan.sheet);
+    checkSheetOptions(plan.plateSheet);
     Drawings d{{schematicSvg(view, plan.sheet)}, {}, {}};
     try {
         drawPanelsAndNet(view, plan, netMode, d);
@@ -482,14 +463,14 @@ Drawings makeDrawings(const CutListView& view, const BuildPlan& plan, NetMode ne
                  "(set --sheet)";
     }
     if (view.cutList.options.flatPlates) {
-        drawOrSkip(plan, d,
+        drawOrSkip(plan.defaultPlateSheet, d,
                    "; no hub plate sheets: the plates do not fit the default 600x400 mm "
-                   "sheet (set --sheet)",
+                   "sheet (set --plate-sheet)",
                    [&] { drawPlates(view, plan, d); });
     }
     // The anchor plan, for a dome with a ground ring, on the sheet as the rest.
     if (!view.dome.groundHubs.empty()) {
-        drawOrSkip(plan, d,
+        drawOrSkip(plan.defaultSheet, d,
                    "; no footing.svg: the anchor plan does not fit the default 600x400 mm "
                    "sheet at 1:100 (set --sheet)",
                    [&] { d.svgs.push_back(footingSvg(view, plan.sheet)); });
@@ -534,6 +515,8 @@ std::vector<BomLine> billOf(const CutListView& view, const BuildPlan& plan, cons
     }
     in.sheetWidth = plan.sheet.width;
     in.sheetHeight = plan.sheet.height;
+    in.plateSheetWidth = plan.plateSheet.width;
+    in.plateSheetHeight = plan.plateSheet.height;
     in.strutWall = b.analysis.tubeWall();
     in.prices = plan.prices;
     return billOfMaterials(view, in);

@@ -17,6 +17,7 @@ struct InfoArgs {
     PolyhedronArgs poly;
     FabricationArgs fab;
     AnalysisArgs analysis; // with --load, footing.csv carries the anchors' reactions
+    SheetArgs sheets;      // with --sheet or --plate-sheet, the bill counts sheets
     std::string csvDir, prices;
     bool force = false, wait = false; // for --csv's folder, as build takes them
 };
@@ -112,6 +113,30 @@ void writeCsvFiles(const InfoArgs& a, const CutListView& view, const AnalysisVie
     }
 }
 
+// With --sheet, the panel sheets the build lays out; with --plate-sheet (or --sheet), the
+// flat hub plates' sheets: counted for the bill as build counts them.
+void countSheets(const InfoArgs& a, const CutListView& view, BomInputs& in) {
+    const CutList& cl = view.cutList;
+    const SheetOptions panels = a.sheets.panels(view.units, "600x400", cl.options.kerf);
+    const SheetOptions plates = a.sheets.plates(view.units, "600x400", cl.options.kerf);
+    if (a.sheets.plateSheet.given() && !cl.options.flatPlates) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--plate-sheet is for flat plates: add --hub-style flat-plate");
+    }
+    if (!a.sheets.panelsByDefault()) {
+        checkSheetOptions(panels);
+        in.sheets = layOutPanels(view.dome, cl, panels).sheetCount;
+        in.sheetWidth = panels.width;
+        in.sheetHeight = panels.height;
+    }
+    if (cl.options.flatPlates && !a.sheets.platesByDefault()) {
+        checkSheetOptions(plates);
+        in.plateSheets = layOutFlatPlates(cl, flatPlates(cl), plates).sheetCount;
+        in.plateSheetWidth = plates.width;
+        in.plateSheetHeight = plates.height;
+    }
+}
+
 void runInfo(const InfoArgs& a) {
     // A file read before any heavy work: a bad one is refused at once (issue 35).
     const std::map<std::string, double> prices =
@@ -137,6 +162,7 @@ void runInfo(const InfoArgs& a) {
     fmt::print("\n{}", cutListTables(view));
     BomInputs bomIn;
     a.fab.fabrication(units, dome, &bomIn.scad);
+    countSheets(a, view, bomIn);
     bomIn.strutWall = a.analysis.tubeWall();
     bomIn.prices = prices;
     fmt::print("\n{}", bomTable(billOfMaterials(view, bomIn)));
@@ -156,6 +182,7 @@ Command addInfoCommand(CLI::App& app) {
     a->poly.addTo(d);
     a->fab.addTo(d);
     a->analysis.addTo(d, false);
+    a->sheets.addTo(d);
     d.whereOrHow(cmd->add_option(
         "--csv", a->csvDir,
         "also write struts.csv, hubs.csv, panels.csv (and for a dome, footing.csv) here"));

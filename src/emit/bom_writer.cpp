@@ -94,8 +94,8 @@ void flatPlateLines(const CutListView& v, const BomInputs& in, std::vector<BomLi
                        {}});
     }
     if (in.plateSheets > 0) {
-        out.push_back({"plate sheet " + humanLength(in.sheetWidth, v.units) + " x " +
-                           humanLengthWithUnit(in.sheetHeight, v.units) + " x " +
+        out.push_back({"plate sheet " + humanLength(in.plateSheetWidth, v.units) + " x " +
+                           humanLengthWithUnit(in.plateSheetHeight, v.units) + " x " +
                            humanLengthWithUnit(fp.thickness, v.units),
                        "plate sheet",
                        static_cast<double>(in.plateSheets),
@@ -107,7 +107,7 @@ void flatPlateLines(const CutListView& v, const BomInputs& in, std::vector<BomLi
                        "plate stock",
                        plateArea,
                        std::string(unitName(v.units)) + "^2",
-                       "the hub plates' area; give --sheet to lay them out",
+                       "the hub plates' area; give --plate-sheet (or --sheet) to lay them out",
                        {}});
     }
     const std::optional<Metric> bolt = boltFor(fp.boltHole * mm);

@@ -171,4 +171,17 @@ std::vector<FlatPlate> flatPlates(const CutList& cl) {
     return out;
 }
 
+PlateLayout layOutFlatPlates(const CutList& cl, const std::vector<FlatPlate>& plates,
+                             const SheetOptions& sheet) {
+    std::vector<Polygon2> outlines;
+    std::vector<std::size_t> counts;
+    std::vector<std::string> names;
+    for (const FlatPlate& pl : plates) {
+        outlines.push_back(pl.outline);
+        counts.push_back(cl.hubs[pl.hub].count);
+        names.push_back(cl.hubs[pl.hub].name);
+    }
+    return layOutPlates(outlines, counts, names, sheet);
+}
+
 } // namespace geodome

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "fab/cutlist.hpp"
+#include "fab/layout/layout.hpp"
 #include "fab/layout/polygon2d.hpp"
 
 #include <cstddef>
@@ -77,5 +78,9 @@ struct FlatPlate {
 /// (FabricationOptions::flatPlates; none otherwise). Throws Error(InvalidInput) when a
 /// timber seat would keep less than a third of the strut's depth.
 std::vector<FlatPlate> flatPlates(const CutList& cutList);
+
+/// Both plates of every hub, each hub type's count of each, laid out on `sheet`.
+PlateLayout layOutFlatPlates(const CutList& cutList, const std::vector<FlatPlate>& plates,
+                             const SheetOptions& sheet);
 
 } // namespace geodome
