@@ -1260,3 +1260,63 @@ TEST_CASE("sheets by job: --plate-sheet for hub plates, --sheet for panels, info
     CHECK(socket.code == 2);
     CHECK(socket.err.find("--plate-sheet is for flat plates") != std::string::npos);
 }
+
+namespace {
+
+// fit's rows: the value (radius or offset) as printed, and its sticks.
+std::vector<std::pair<std::string, std::size_t>> fitRows(const std::string& out) {
+    std::vector<std::pair<std::string, std::size_t>> rows;
+    std::istringstream in(out);
+    std::string line;
+    std::getline(in, line); // the summary
+    std::getline(in, line); // the header
+    while (std::getline(in, line) && line.size() > 21) {
+        std::string value = line.substr(0, 14);
+        value.erase(value.find_last_not_of(' ') + 1);
+        rows.emplace_back(value, std::stoul(line.substr(15, 6)));
+    }
+    return rows;
+}
+
+std::size_t planPieces(const std::string& infoOut) {
+    const auto at = infoOut.find("CUTTING PLAN");
+    const auto colon = infoOut.find(": ", infoOut.find("kerf", at));
+    return std::stoul(infoOut.substr(colon + 2));
+}
+
+} // namespace
+
+TEST_CASE("fit is exact when typed back: every row's value cuts its plan (issue 37)") {
+    // The issue's flat-plate dome in feet and inches (its 8' 8 1/8" needed 59 sticks where
+    // fit said 55), a metric socket dome with a kerf, and a plate hub offset search: each
+    // printed value, typed into info, gives the printed number of sticks.
+    const std::vector<std::pair<std::string, std::string>> searches = {
+        {"gd 3 0 --cut 5/8 --hub-style flat-plate --strut-diameter 23.4mm --stock 10ft",
+         "--radius 7ft..9ft"},
+        {"gd 3 0 --cut 5/8 --stock 3m --kerf 3", "--radius 2m..3m"},
+        {"gd 2 0 --cut 1/2 --radius 8ft --hub-style plate --bolt-circle 70mm --stock 10ft",
+         "--hub-offset 30mm..60mm"},
+    };
+    for (const auto& [dome, searched] : searches) {
+        const Run fit = runGeodome("fit " + dome + " " + searched + " --best 8");
+        INFO(dome << " " << searched << ": " << fit.err);
+        REQUIRE(fit.code == 0);
+        const auto rows = fitRows(fit.out);
+        REQUIRE(rows.size() >= 2);
+        std::size_t previous = 0;
+        for (const auto& [value, sticks] : rows) {
+            const std::string option = searched.substr(0, searched.find(' '));
+            std::string quoted = "'"; // for the shell: 7' 8 13/16" has both quotes
+            for (const char c : value) {
+                quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+            }
+            const Run back = runGeodome("info " + dome + " " + option + " " + quoted + "'");
+            INFO(option << " " << value << ": " << back.err);
+            REQUIRE(back.code == 0);
+            CHECK(planPieces(back.out) == sticks);
+            // The fewest sticks bought first.
+            CHECK(sticks >= previous);
+            previous = sticks;
+        }
+    }
+}

@@ -76,6 +76,48 @@ double stepIn(const FitArgs& a, Unit units) {
                                                       : 0.1 / millimetresPer(units);
 }
 
+// A searched radius or hub offset as it is typed back: the very value the plan was made at
+// (a multiple of the step), so that info, build or --apply at the printed value cut the
+// printed plan (issue 37). Imperial: feet and inches to the step's fraction of an inch (64ths
+// by default); metric: the step's decimals. Where the step has no short exact form, rounded
+// toward shorter struts: down for a radius, up (`up`) for an offset.
+std::string searchedLength(double v, Unit u, double step, bool up) {
+    const auto toward = [up](double x) { return up ? std::ceil(x - 1e-6) : std::floor(x + 1e-6); };
+    if (u == Unit::Inch || u == Unit::Foot) {
+        const double per = u == Unit::Foot ? 12 : 1, inches = v * per, stepIn = step * per;
+        for (long long den = 1; den <= 1024; den *= 2) {
+            if (std::abs(stepIn * den - std::round(stepIn * den)) > 1e-6) {
+                continue;
+            }
+            auto n = static_cast<long long>(toward(inches * den));
+            long long whole = n / den, frac = n % den, d = den;
+            while (frac != 0 && frac % 2 == 0) {
+                frac /= 2;
+                d /= 2;
+            }
+            std::string s;
+            if (u == Unit::Foot && whole >= 12) {
+                s = fmt::format("{}' ", whole / 12);
+                whole %= 12;
+            }
+            if (frac == 0) {
+                return s + fmt::format("{}\"", whole);
+            }
+            return s + (whole ? fmt::format("{} {}/{}\"", whole, frac, d)
+                              : fmt::format("{}/{}\"", frac, d));
+        }
+        return fmt::format("{:.6f}in", toward(inches * 1e6) / 1e6);
+    }
+    const int least = u == Unit::Metre ? 4 : u == Unit::Centimetre ? 2 : 1;
+    for (int d = least; d <= 9; ++d) {
+        const double scale = std::pow(10.0, d);
+        if (std::abs(step * scale - std::round(step * scale)) < 1e-6 || d == 9) {
+            return fmt::format("{:.{}f} {}", toward(v * scale) / scale, d, unitName(u));
+        }
+    }
+    return {};
+}
+
 // The sticks of a plan by what each holds: "17 x B+B, 1 x B+A, 15 x A+A".
 std::string sticksText(const CuttingPlan& plan, const CutList& cl) {
     std::string text;
@@ -146,7 +188,7 @@ void runOffsetFit(const FitArgs& a) {
     for (const RadiusFit& f : fits) {
         const double total = stock * static_cast<double>(f.plan.pieces.size());
         fmt::print("{:<14} {:>6} {:>14} {:>6.1f}%  {}\n",
-                   humanLengthWithUnit(top - f.radius, units), f.plan.pieces.size(),
+                   searchedLength(top - f.radius, units, step, true), f.plan.pieces.size(),
                    humanLengthWithUnit(f.plan.waste, units), 100 * f.plan.waste / total,
                    sticksText(f.plan, cl));
     }
@@ -156,7 +198,7 @@ void runOffsetFit(const FitArgs& a) {
         }
         fitOffsetText = fmt::format("{:.12g}{}", top - fits.front().radius, unitName(units));
         fmt::print("building the best, hub offset {}, in {}\n",
-                   humanLengthWithUnit(top - fits.front().radius, units), a.out);
+                   searchedLength(top - fits.front().radius, units, step, true), a.out);
     }
 }
 
@@ -232,9 +274,10 @@ void runFit(const FitArgs& a) {
     fmt::print("{:<14} {:>6} {:>14} {:>7}  sticks\n", "radius", "sticks", "waste", "waste%");
     for (const RadiusFit& f : fits) {
         const double total = stock * static_cast<double>(f.plan.pieces.size());
-        fmt::print("{:<14} {:>6} {:>14} {:>6.1f}%  {}\n", humanLengthWithUnit(f.radius, units),
-                   f.plan.pieces.size(), humanLengthWithUnit(f.plan.waste, units),
-                   100 * f.plan.waste / total, sticksText(f.plan, cl));
+        fmt::print("{:<14} {:>6} {:>14} {:>6.1f}%  {}\n",
+                   searchedLength(f.radius, units, step, false), f.plan.pieces.size(),
+                   humanLengthWithUnit(f.plan.waste, units), 100 * f.plan.waste / total,
+                   sticksText(f.plan, cl));
     }
     if (a.apply) {
         if (a.out.empty()) {
@@ -242,7 +285,7 @@ void runFit(const FitArgs& a) {
         }
         fitRadiusText = fmt::format("{:.12g}{}", fits.front().radius, unitName(units));
         fmt::print("building the best, radius {}, in {}\n",
-                   humanLengthWithUnit(fits.front().radius, units), a.out);
+                   searchedLength(fits.front().radius, units, step, false), a.out);
     }
 }
 
@@ -274,7 +317,8 @@ Command addFitCommand(CLI::App& app) {
                             "LO..HI, like 20mm..60mm (mm if bare)",
                             "0");
     });
-    cmd->add_option("--best", a->best, "how many radii to list, the least waste first")
+    cmd->add_option("--best", a->best,
+                    "how many radii to list, the fewest sticks first, then the least waste")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
     d.domeLength("--step", a->step, ranges::kStep,

@@ -98,10 +98,13 @@ std::vector<RadiusFit> fitRadius(const std::vector<AffineStrut>& struts, double 
             lengths[t] = cut(t, r);
         }
         CuttingPlan plan = packStock(lengths, counts, stock, kerf);
-        // After every kept one of no more waste: the smaller radius first among equals.
+        // The fewest sticks bought first, then the least waste; after every kept one that is
+        // no worse: the smaller radius first among equals.
         const auto at =
-            std::upper_bound(fits.begin(), fits.end(), plan.waste,
-                             [](double waste, const RadiusFit& f) { return waste < f.plan.waste; });
+            std::upper_bound(fits.begin(), fits.end(), std::pair{plan.pieces.size(), plan.waste},
+                             [](const std::pair<std::size_t, double>& key, const RadiusFit& f) {
+                                 return key < std::pair{f.plan.pieces.size(), f.plan.waste};
+                             });
         if (static_cast<std::size_t>(at - fits.begin()) < best) {
             fits.insert(at, {r, std::move(plan)});
             if (fits.size() > best) {

@@ -33,9 +33,10 @@ inline constexpr std::size_t kMostPackingWork = 20'000'000;
 /// Every radius in [lo, hi] at which some set of struts (any types, each no more often than
 /// it occurs) fills a stock piece exactly with a kerf per cut, rounded down to a multiple
 /// of `step`, and the two ends; each packed by first fit decreasing (packStock), the least
-/// waste first (then the smaller radius), at most `best` of them (only those are kept). A set is
-/// taken only when it fits a stock piece at all in the range. Throws Error(InvalidInput) for an
-/// empty or reversed range, or a strut that no radius in it lets fit the stock.
+/// sticks first, then the least waste (then the smaller radius), at most `best` of them (only those
+/// are kept). A set is taken only when it fits a stock piece at all in the range. Throws
+/// Error(InvalidInput) for an empty or reversed range, or a strut that no radius in it lets fit the
+/// stock.
 std::vector<RadiusFit> fitRadius(const std::vector<AffineStrut>& struts, double stock, double kerf,
                                  double lo, double hi, double step, std::size_t best);
 
