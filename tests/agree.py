@@ -26,7 +26,7 @@ DOMES = [
      "--tabs", ""),
     ("paper-gd52", "gd 5 2 --radius 120mm --strut-diameter 2mm", "--sheet 8.5x11in --tabs", ""),
     ("plate-conduit", "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --bolt-hole 6mm "
-     "--stock 3m --kerf 3mm", "", ""),
+     "--stock 3m --saw-kerf 3mm", "", ""),
     ("shelter", "gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m --strut-diameter 29.54mm", "",
      "--section emt-1 --material steel --load self+snow=1kPa --combine 1.35*self+1.5*snow=1kPa"),
     ("greenhouse", "gd 4 0 --cut 5/8 --radius 3m --riser 0.8m --door 2m", "", ""),

@@ -265,11 +265,12 @@ TEST_CASE("messages a maker can act on") {
 
     // Lengths carry units and four digits. The longest strut of a 3V 5/8 dome of radius 2 m
     // is C, chord factor 0.41241 (the published table): 824.8 mm, cut 2 x 40 mm shorter by
-    // plate hubs with a 40 mm hub offset: 744.8 mm.
+    // plate hubs with a 40 mm hub offset: 744.8 mm, and 3 mm for the saw (--saw-kerf's
+    // default): 747.8 mm.
     const Run stock = runGeodome("info gd 3 0 --cut 5/8 --radius 2m --units m --stock 10mm "
                                  "--hub-style plate --hub-offset 40 --bolt-circle 60");
     CHECK(stock.code == 2);
-    CHECK(stock.err.find("--stock 10 mm is shorter than the longest strut plus kerf (744.8 mm)") !=
+    CHECK(stock.err.find("--stock 10 mm is shorter than the longest strut plus kerf (747.8 mm)") !=
           std::string::npos);
     const Run cut = runGeodome("info gd 3 0 --cut 1.5");
     CHECK(cut.err.find("got 1.5\n") != std::string::npos);
@@ -566,9 +567,9 @@ TEST_CASE("input as people type it: suggestions, lengths, sheets, pressures (iss
         CHECK(same.code == 0);
         CHECK(same.out == inches.out);
     }
-    // Fractions of an inch for a part: 1/8in of kerf is 3.175 mm.
+    // Fractions of an inch for a part: 1/8in of saw kerf is 3.175 mm.
     const Run kerf = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 2m --units mm --stock 6m "
-                                "--kerf 1/8in --hub-style plate");
+                                "--saw-kerf 1/8in --hub-style plate");
     REQUIRE(kerf.code == 0);
     const auto k = nlohmann::json::parse(kerf.out);
     CHECK(k["options"]["kerf"].get<double>() == doctest::Approx(3.175).epsilon(1e-12));
@@ -640,7 +641,8 @@ TEST_CASE("fit: the radius that wastes least stock, listed and built (issue 25)"
     const fs::path out = scratch() / "fit";
     fs::remove_all(out);
     const Run r = runGeodome("fit gd 2 0 --cut 1/2 --hub-style plate --strut-diameter 4mm "
-                             "--hub-offset 20mm --stock 10ft --radius 2m..3m --best 3 --apply -o " +
+                             "--hub-offset 20mm --saw-kerf 0 --stock 10ft --radius 2m..3m --best 3 "
+                             "--apply -o " +
                              out.string());
     INFO(r.err);
     REQUIRE(r.code == 0);
@@ -660,10 +662,10 @@ TEST_CASE("fit: the radius that wastes least stock, listed and built (issue 25)"
     // up to 10.6 mm so that no strut is cut too long.
     const fs::path off = scratch() / "fit-offset";
     fs::remove_all(off);
-    const Run o =
-        runGeodome("fit gd 2 0 --cut 1/2 --radius 2500mm --units mm --stock 10ft "
-                   "--hub-offset 0..40 --bolt-circle 60mm --strut-diameter 4mm --apply -o " +
-                   off.string());
+    const Run o = runGeodome(
+        "fit gd 2 0 --cut 1/2 --radius 2500mm --units mm --stock 10ft "
+        "--hub-offset 0..40 --bolt-circle 60mm --strut-diameter 4mm --saw-kerf 0 --apply -o " +
+        off.string());
     INFO(o.err);
     REQUIRE(o.code == 0);
     CHECK(o.out.find("\n10.6 mm            33") != std::string::npos);
@@ -1319,4 +1321,40 @@ TEST_CASE("fit is exact when typed back: every row's value cuts its plan (issue 
             previous = sticks;
         }
     }
+}
+
+TEST_CASE("--saw-kerf for the sticks (3 mm unless given), --kerf for the laser (issue 37)") {
+    const fs::path dir = scratch() / "kerfs";
+    fs::remove_all(dir);
+    const std::string dome = "gd 2 0 --cut 1/2 --radius 1m --units mm --stock 3m";
+    REQUIRE(runGeodome("build " + dome +
+                       " --sheet 1200x1200 --saw-kerf 5 --kerf 0.2 --net off -o " + dir.string())
+                .code == 0);
+    const auto j = nlohmann::json::parse(slurp(dir / "cutlist.json"));
+    CHECK(j["options"]["kerf"].get<double>() == doctest::Approx(5.0));
+    CHECK(j["plan"]["kerf"].get<double>() == doctest::Approx(5.0));
+    CHECK(slurp(dir / "panels-1.svg").find("kerf 0.200 mm") != std::string::npos);
+    // A stick's cuts and kerfs fit it: every pattern's cut lengths plus a 5 mm kerf each.
+    std::map<std::string, double> cutOf;
+    for (const auto& t : j["struts"]) {
+        cutOf[t["type"].get<std::string>()] = t["cutLength"].get<double>();
+    }
+    REQUIRE(!j["plan"]["patterns"].empty());
+    for (const auto& pattern : j["plan"]["patterns"]) {
+        double used = 0;
+        for (const auto& c : pattern["cuts"]) {
+            used += cutOf.at(c.get<std::string>()) + 5.0;
+        }
+        CHECK(pattern["used"].get<double>() == doctest::Approx(used).epsilon(1e-12));
+        CHECK(used <= 3000.0 + 1e-9);
+    }
+    // Without --saw-kerf, the saw takes 3 mm; the laser, without --kerf, none.
+    const auto d = nlohmann::json::parse(runGeodome("cutlist " + dome).out);
+    CHECK(d["options"]["kerf"].get<double>() == doctest::Approx(3.0));
+    // A rebuild from the manifest carries both.
+    const fs::path again = scratch() / "kerfs-again";
+    fs::remove_all(again);
+    REQUIRE(runGeodome("build --from " + (dir / "geodome.json").string() + " -o " + again.string())
+                .code == 0);
+    CHECK(slurp(again / "cutlist.json") == slurp(dir / "cutlist.json"));
 }

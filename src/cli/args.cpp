@@ -290,7 +290,13 @@ void FabricationArgs::addTo(Declarations& d,
     d.domeLength("--stock", stock, ranges::kStock,
                  "stock length to plan strut cuts from (in the output units if bare, like "
                  "the radius)");
-    d.partLength("--kerf", kerf, ranges::kKerf, "saw kerf per cut (mm if bare)", "0");
+    d.partLength("--saw-kerf", sawKerf, ranges::kKerf,
+                 "the saw's kerf per cut, in the cutting plan of --stock and in fit (mm if bare)",
+                 "3mm");
+    d.partLength("--kerf", kerf, ranges::kKerf,
+                 "the laser's kerf on panel and plate sheets: each cut path moves out by half "
+                 "of it (mm if bare)",
+                 "0");
 }
 
 Unit FabricationArgs::outputUnits(const PolyhedronArgs& poly) const {
@@ -382,7 +388,7 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     if (stock.given()) {
         o.stock = stock.in(u);
     }
-    o.kerf = kerf.in(u);
+    o.kerf = sawKerf.in(u);
     o.units = u;
     if (!flatPlates()) {
         for (const auto& [option, name] : flatPlateOnly) {
@@ -415,7 +421,8 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
           {"--hub-offset", &hubOffset, o.hubOffset},
           {"--overlap", &overlap, o.overlap},
           {"--panel-thickness", &panelThickness, o.panelThickness},
-          {"--kerf", &kerf, o.kerf},
+          {"--saw-kerf", &sawKerf, o.kerf},
+          {"--kerf", &kerf, kerf.in(u)},
           {"--bolt-hole", &boltHole, so.boltHole},
           {"--bolt-circle", &boltCircle, so.boltCircle}}) {
         checkPartScale(what, typed->text(), value, radius, u);

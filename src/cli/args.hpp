@@ -121,8 +121,8 @@ struct StrutSection {
 struct FabricationArgs {
     DomeArgs shape;
     std::optional<Unit> units;
-    Length hubOffset, overlap, panelThickness, stock, kerf, strutDiameter, clearance, wall,
-        boltHole, boltCircle, plateThickness, screw;
+    Length hubOffset, overlap, panelThickness, stock, kerf, sawKerf, strutDiameter, clearance,
+        wall, boltHole, boltCircle, plateThickness, screw; // kerf: the laser's; sawKerf: the saw's
     HubStyle hubStyle = HubStyle::Socket;
     StrutSection strutSection;
     CLI::Option* hubStyleOption = nullptr;

@@ -178,7 +178,7 @@ void runOffsetFit(const FitArgs& a) {
     for (const AffineStrut& s : struts) {
         pieces += s.count;
     }
-    fmt::print("{} radius {}: {} struts of {} types from {} stock, kerf {}; hub offset {} "
+    fmt::print("{} radius {}: {} struts of {} types from {} stock, saw kerf {}; hub offset {} "
                "to {}{}\n",
                polyhedronName(dome.sphere), humanLengthWithUnit(p.radius, units), pieces,
                struts.size(), humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
@@ -266,7 +266,7 @@ void runFit(const FitArgs& a) {
     for (const AffineStrut& s : struts) {
         pieces += s.count;
     }
-    fmt::print("{}: {} struts of {} types from {} stock, kerf {}; radius {} to {}{}\n",
+    fmt::print("{}: {} struts of {} types from {} stock, saw kerf {}; radius {} to {}{}\n",
                polyhedronName(dome.sphere), pieces, struts.size(),
                humanLengthWithUnit(stock, units), humanLengthWithUnit(kerf, units),
                humanLengthWithUnit(lo, units), humanLengthWithUnit(hi, units),

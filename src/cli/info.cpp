@@ -117,8 +117,9 @@ void writeCsvFiles(const InfoArgs& a, const CutListView& view, const AnalysisVie
 // flat hub plates' sheets: counted for the bill as build counts them.
 void countSheets(const InfoArgs& a, const CutListView& view, BomInputs& in) {
     const CutList& cl = view.cutList;
-    const SheetOptions panels = a.sheets.panels(view.units, "600x400", cl.options.kerf);
-    const SheetOptions plates = a.sheets.plates(view.units, "600x400", cl.options.kerf);
+    const double laser = a.fab.kerf.in(view.units); // the sheets' kerf, not the saw's
+    const SheetOptions panels = a.sheets.panels(view.units, "600x400", laser);
+    const SheetOptions plates = a.sheets.plates(view.units, "600x400", laser);
     if (a.sheets.plateSheet.given() && !cl.options.flatPlates) {
         throw Error(ErrorCode::InvalidInput,
                     "--plate-sheet is for flat plates: add --hub-style flat-plate");

@@ -578,7 +578,7 @@ std::string planText(const CutListView& v) {
     if (cl.plan) {
         const CuttingPlan& pl = *cl.plan;
         const double total = pl.stock * static_cast<double>(pl.pieces.size());
-        s += fmt::format("\nCUTTING PLAN: stock {}, kerf {}: {} pieces, waste {} ({:.1f}%)\n",
+        s += fmt::format("\nCUTTING PLAN: stock {}, saw kerf {}: {} pieces, waste {} ({:.1f}%)\n",
                          lenU(pl.stock), lenU(pl.kerf), pl.pieces.size(), lenU(pl.waste),
                          total > 0 ? 100 * pl.waste / total : 0.0);
         for (const auto& [piece, count] : patterns(pl)) {

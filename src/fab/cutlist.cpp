@@ -79,7 +79,7 @@ void checkOptions(const FabricationOptions& o) {
     }
     nonNegative(o.overlap, "--overlap");
     nonNegative(o.panelThickness, "--panel-thickness");
-    nonNegative(o.kerf, "--kerf");
+    nonNegative(o.kerf, "--saw-kerf");
     if (o.stock && (!std::isfinite(*o.stock) || *o.stock <= 0)) {
         throw Error(ErrorCode::InvalidInput,
                     "--stock must be a length > 0: got " + formatLength(*o.stock, o.units));

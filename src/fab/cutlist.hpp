@@ -43,7 +43,7 @@ struct FabricationOptions {
     double overlap = 0;          // added at each strut end (flattened conduit), >= 0
     double panelThickness = 0;   // > 0: bevels and inner outlines, outer faces on the sphere
     std::optional<double> stock; // stock length to cut struts from; none: no plan
-    double kerf = 0;             // saw kerf per cut, >= 0
+    double kerf = 0;             // saw kerf per cut (--saw-kerf), >= 0
     Unit units = Unit::Metre;    // the unit of these lengths and the radius, for messages
     /// Plate hubs: each strut end is bolted to its hub's plate through a hole on this
     /// circle round the hub centre (0: not plate hubs, nothing to drill), the hole this wide.
