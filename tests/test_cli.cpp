@@ -1299,14 +1299,18 @@ TEST_CASE("fit is exact when typed back: every row's value cuts its plan (issue 
         {"gd 2 0 --cut 1/2 --radius 8ft --hub-style plate --bolt-circle 70mm --stock 10ft",
          "--hub-offset 30mm..60mm"},
     };
-    for (const auto& [dome, searched] : searches) {
+    for (const auto& search : searches) {
+        const std::string& dome = search.first; // no structured bindings: clang 14's INFO
+        const std::string& searched = search.second;
         const Run fit = runGeodome("fit " + dome + " " + searched + " --best 8");
         INFO(dome << " " << searched << ": " << fit.err);
         REQUIRE(fit.code == 0);
         const auto rows = fitRows(fit.out);
         REQUIRE(rows.size() >= 2);
         std::size_t previous = 0;
-        for (const auto& [value, sticks] : rows) {
+        for (const auto& row : rows) {
+            const std::string& value = row.first;
+            const std::size_t sticks = row.second;
             const std::string option = searched.substr(0, searched.find(' '));
             std::string quoted = "'"; // for the shell: 7' 8 13/16" has both quotes
             for (const char c : value) {
