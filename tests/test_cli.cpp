@@ -1362,3 +1362,28 @@ TEST_CASE("--saw-kerf for the sticks (3 mm unless given), --kerf for the laser (
                 .code == 0);
     CHECK(slurp(again / "cutlist.json") == slurp(dir / "cutlist.json"));
 }
+
+TEST_CASE("nothing non-finite is a verdict (issue 38)") {
+    const std::string dome = "analyze gd 3 0 --cut 5/8 --radius 3m --material steel ";
+    // 1e308 x the self weight overflows: refused, not "OK: worst utilization 0.00".
+    for (const std::string& bad : {std::string("--section emt-3/4 --combine 1e308*self"),
+                                   std::string("--section auto --combine 1e308*self")}) {
+        const Run r = runGeodome(dome + bad);
+        INFO(bad << ": " << r.out << r.err);
+        CHECK(r.code == 2);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find("the case '1e308*self' (--load or --combine) gives loads that are not "
+                         "finite") != std::string::npos);
+        CHECK(r.out.find("OK") == std::string::npos);
+    }
+    // An azimuth past a turn is the same direction within one: 1e308 degrees is
+    // fmod(1e308, 360) degrees, and its verdict that one's.
+    const Run far = runGeodome(dome + "--section emt-3/4 --load wind=1kPa@1e308");
+    REQUIRE(far.code == 0);
+    const Run near = runGeodome(
+        dome + fmt::format("--section emt-3/4 --load wind=1kPa@{:.17g}", std::fmod(1e308, 360.0)));
+    REQUIRE(near.code == 0);
+    const auto verdict = [](const std::string& out) { return out.substr(out.rfind("\nOK")); };
+    CHECK(verdict(far.out) == verdict(near.out));
+    CHECK(far.out.find("worst utilization 0.00") == std::string::npos);
+}

@@ -499,11 +499,26 @@ CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const 
     CaseResult r;
     r.name = name;
     r.loads = std::move(loads);
+    // A load that overflowed (1e308*self, a wind speed of 1e308) is no load: refused, never a
+    // verdict of infinities and NaNs that compare as "OK" (issue 38).
+    const auto refuse = [&](const char* what) {
+        throw Error(ErrorCode::InvalidInput,
+                    "the case '" + name + "' (--load or --combine) " + what +
+                        ": a factor, pressure, speed or azimuth in it is too large");
+    };
+    for (const Vec3& f : r.loads) {
+        if (!std::isfinite(f.x) || !std::isfinite(f.y) || !std::isfinite(f.z)) {
+            refuse("gives loads that are not finite");
+        }
+    }
     const Eigen::VectorXd F = loadVector(st, r.loads);
 
     Eigen::VectorXd U = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(free));
     if (free > 0) {
         U = st.llt->solve(F);
+    }
+    if (!U.allFinite()) {
+        refuse("gives displacements that are not finite");
     }
 
     auto nodeDofs = [&](std::uint32_t v) {
@@ -569,6 +584,11 @@ CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const 
     }
     for (std::uint32_t s : m.supports) {
         r.reactions.push_back(internal[s] - r.loads[s]);
+    }
+    if (!std::all_of(r.forces.begin(), r.forces.end(), [](double f) { return std::isfinite(f); }) ||
+        !std::all_of(r.utilization.begin(), r.utilization.end(),
+                     [](double u) { return std::isfinite(u); })) {
+        refuse("gives strut forces that are not finite");
     }
     addEquilibrium(r);
     if (o.buckling) {

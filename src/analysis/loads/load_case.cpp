@@ -12,6 +12,16 @@
 namespace geodome {
 using namespace detail;
 
+namespace {
+
+// An azimuth past a whole turn, as the same direction within one: 1e308 degrees is a
+// direction, not a reason for the loads to come out as NaN (issue 38).
+double turned(double degrees) {
+    return std::abs(degrees) > 360 ? std::fmod(degrees, 360.0) : degrees;
+}
+
+} // namespace
+
 LoadCase parseLoadCase(std::string_view text) {
     LoadCase c;
     c.name = std::string(text);
@@ -30,7 +40,7 @@ LoadCase parseLoadCase(std::string_view text) {
         const auto az = quantity(value.substr(at + 1), {}, 1.0);
         need(az.has_value(), std::string(what) + "=Q@AZ takes an azimuth in degrees");
         p.value = *q;
-        p.azimuth = *az;
+        p.azimuth = turned(*az);
     };
     for (std::string_view part : split(text, '+')) {
         LoadPart p;
@@ -73,7 +83,7 @@ LoadCase parseLoadCase(std::string_view text) {
             p.value = q ? *q : *v;
             const auto az = quantity(value.substr(at + 1), {}, 1.0);
             need(az.has_value(), std::string(key) + "=V@AZ takes an azimuth in degrees");
-            p.azimuth = *az;
+            p.azimuth = turned(*az);
         } else if (key == "point") {
             p.kind = LoadPart::Point;
             const auto q = quantity(value, kForces, 1.0);
