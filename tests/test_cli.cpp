@@ -1387,3 +1387,32 @@ TEST_CASE("nothing non-finite is a verdict (issue 38)") {
     CHECK(verdict(far.out) == verdict(near.out));
     CHECK(far.out.find("worst utilization 0.00") == std::string::npos);
 }
+
+TEST_CASE("uplift is never silently zero: a verdict without suction says it did not check it "
+          "(issue 38)") {
+    const std::string dome =
+        "analyze gd 3 0 --cut 1/2 --radius 3m --section emt-3/4 --material steel ";
+    // Self weight and snow press down: nothing could lift the dome, so its zero uplift is no
+    // finding, and the line says how to check it.
+    const Run down = runGeodome(dome + "--load self --load self+snow=1kPa");
+    REQUIRE(down.code == 0);
+    CHECK(down.out.find("anchors: uplift not checked: no case pulls the dome up") !=
+          std::string::npos);
+    CHECK(down.out.find("no anchor is pulled up") == std::string::npos);
+    // The dome procedure's wind, with its suction at the crown, lifts the windward anchors.
+    const Run wind = runGeodome(dome + "--load self+wind-a=26m/s@0 --wind-cp 0.8,-1.2,-0.4");
+    REQUIRE(wind.code == 0);
+    CHECK(wind.out.find("uplift not checked") == std::string::npos);
+    CHECK(wind.out.find("anchors: each anchor must hold") != std::string::npos);
+    // The build's summary and its report page say the same.
+    const fs::path dir = scratch() / "uplift";
+    fs::remove_all(dir);
+    const Run build = runGeodome(
+        "build gd 3 0 --cut 1/2 --radius 3m --section emt-3/4 --material steel --load self "
+        "--riser 0.5m -o " +
+        dir.string());
+    INFO(build.err);
+    REQUIRE(build.code == 0);
+    CHECK(build.out.find("anchors: uplift not checked") != std::string::npos);
+    CHECK(slurp(dir / "index.html").find("anchors: uplift not checked") != std::string::npos);
+}

@@ -109,10 +109,26 @@ AnchorDemand anchorDemand(const AnalysisView& v) {
     const std::string shear =
         fmt::format("{} sideways (anchor {}, case {})", kilonewtons(d.shear), d.shearAnchor,
                     v.cases.empty() ? "" : v.cases[d.shearCase].name);
-    d.text = d.uplift > 0 ? fmt::format("each anchor must hold {} up (anchor {}, case {}) and {}",
-                                        kilonewtons(d.uplift), d.upliftAnchor,
-                                        v.cases[d.upliftCase].name, shear)
-                          : "no anchor is pulled up in any case; each must hold " + shear;
+    // No case with a load that pulls up (suction) cannot lift the dome: its zero uplift is
+    // no finding, and is not said as one (issue 38).
+    for (const CaseResult& c : v.cases) {
+        for (const Vec3& f : c.loads) {
+            d.upliftChecked = d.upliftChecked || f.z > 0;
+        }
+    }
+    if (d.uplift > 0) {
+        d.text =
+            fmt::format("each anchor must hold {} up (anchor {}, case {}) and {}",
+                        kilonewtons(d.uplift), d.upliftAnchor, v.cases[d.upliftCase].name, shear);
+    } else if (d.upliftChecked) {
+        d.text = "no anchor is pulled up in any case; each must hold " + shear;
+    } else {
+        d.text = "uplift not checked: no case pulls the dome up (self weight and snow press "
+                 "down, wind= pushes the windward panels in); a wind case with suction checks it, "
+                 "--load self+wind-a=V@AZ with --wind-cp (EN 1991-1-4 7.2.8); each anchor must "
+                 "hold " +
+                 shear;
+    }
     return d;
 }
 

@@ -40,6 +40,7 @@ std::map<std::string, StrutTypeResult> strutTypeResults(const AnalysisView& v);
 struct AnchorDemand {
     double uplift = 0, shear = 0;
     std::size_t upliftAnchor = 0, shearAnchor = 0, upliftCase = 0, shearCase = 0;
+    bool upliftChecked = false; // some case pulls a node up: its uplift is a finding
     /// "each anchor must hold 1.9 kN up (anchor 4, case wind=...) and 1.6 kN sideways
     /// (anchor 9, case ...)", or "no anchor is pulled up; each must hold ..."
     std::string text;
