@@ -38,24 +38,12 @@ double readSafety(const std::string& text) {
     return f;
 }
 
-double readFactor(const std::string& text, const char* what, double low, double high) {
-    double x = 0;
-    const auto* e = text.data() + text.size();
-    const auto [p, err] = std::from_chars(text.data(), e, x);
-    if (err != std::errc() || p != e || !(x >= low && x <= high)) {
-        throw Error(
-            ErrorCode::InvalidInput,
-            fmt::format("{} must be a number from {} to {}: got '{}'", what, low, high, text));
-    }
-    return x;
-}
-
 std::array<double, 3> readWindCp(const std::string& text) {
     std::array<double, 3> abc{};
     std::size_t from = 0, i = 0;
     for (; i < 3; ++i) {
         const std::size_t comma = text.find(',', from);
-        abc[i] = readFactor(text.substr(from, comma - from), "each of --wind-cp A,B,C", -3, 3);
+        abc[i] = readNumber(text.substr(from, comma - from), "each of --wind-cp A,B,C", -3, 3);
         if (comma == std::string::npos) {
             break;
         }
@@ -137,21 +125,13 @@ void AnalysisArgs::addTo(Declarations& d, bool required) {
         [](const std::string& t) { return std::optional(readDeflectionLimit(t)); },
         ValueShape::Length,
         "the largest deflection that passes (default: the floor diameter / 200)");
-    auto factor = [&](const char* name, double& to, const char* what, double low, double high,
-                      const char* help, const char* fallback) {
-        d.value<double>(
-            name, to,
-            [what, low, high](const std::string& t) { return readFactor(t, what, low, high); },
-            ValueShape::Number, help, fallback);
-    };
-    factor("--snow-exposure", snowExposure, "--snow-exposure", 0.1, 5,
-           "EN 1991-1-3's exposure coefficient Ce", "1");
-    factor("--snow-thermal", snowThermal, "--snow-thermal", 0.1, 5,
-           "EN 1991-1-3's thermal coefficient Ct", "1");
-    factor("--buckling-factor", bucklingFactor, "--buckling-factor", 1, 100,
-           "the linear (global) buckling factor each case must reach", "5");
-    factor("--panel-weight", panelWeight, "--panel-weight (kg/m2)", 0, 1000,
-           "the cladding's weight per area, kg/m2, carried with self", "0");
+    d.number("--snow-exposure", snowExposure, 0.1, 5, "EN 1991-1-3's exposure coefficient Ce", "1");
+    d.number("--snow-thermal", snowThermal, 0.1, 5, "EN 1991-1-3's thermal coefficient Ct", "1");
+    d.number("--buckling-factor", bucklingFactor, 1, 100,
+             "the linear (global) buckling factor each case must reach", "5");
+    d.number("--panel-weight", panelWeight, 0, 1000,
+             "the cladding's weight per area, kg/m2, carried with self", "0",
+             "--panel-weight (kg/m2)");
     d.value<std::optional<std::array<double, 3>>>(
          "--wind-cp", windCp, [](const std::string& t) { return std::optional(readWindCp(t)); },
          ValueShape::Numbers,
@@ -160,10 +140,10 @@ void AnalysisArgs::addTo(Declarations& d, bool required) {
          "Figure 7.12 at the dome's f/d and h/d (a wind case without them names "
          "both)")
         ->option_text("A,B,C");
-    factor("--wind-cpi", windCpi, "--wind-cpi", -1, 1,
-           "the internal pressure coefficient cpi (EN 1991-1-4 7.2.9: +0.2 and -0.3 "
-           "when the openings are not known)",
-           "0");
+    d.number("--wind-cpi", windCpi, -1, 1,
+             "the internal pressure coefficient cpi (EN 1991-1-4 7.2.9: +0.2 and -0.3 "
+             "when the openings are not known)",
+             "0");
     d.value<int>("--terrain", terrain, readTerrain, ValueShape::Text,
                  "EN 1991-1-4 terrain category for qp from a wind speed: 0 (sea), I, II, "
                  "III or IV (Table 4.1)",

@@ -489,6 +489,13 @@ SheetOptions SheetArgs::panels(Unit units, const std::string& fallback, double k
     return sheetIn(sheet.given() ? sheet : readSheet(fallback), *this, units, kerf);
 }
 
+void SheetArgs::checkPlates(bool flatPlates) const {
+    if (plateSheet.given() && !flatPlates) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--plate-sheet is for flat plates: add --hub-style flat-plate");
+    }
+}
+
 SheetOptions SheetArgs::plates(Unit units, const std::string& fallback, double kerf) const {
     return plateSheet.given() ? sheetIn(plateSheet, *this, units, kerf)
                               : panels(units, fallback, kerf);

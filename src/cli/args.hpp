@@ -121,8 +121,8 @@ struct StrutSection {
 struct FabricationArgs {
     DomeArgs shape;
     std::optional<Unit> units;
-    Length hubOffset, overlap, panelThickness, stock, kerf, sawKerf, strutDiameter, clearance,
-        wall, boltHole, boltCircle, plateThickness, screw; // kerf: the laser's; sawKerf: the saw's
+    Length hubOffset, overlap, panelThickness, stock, kerf, sawKerf, strutDiameter, clearance, wall,
+        boltHole, boltCircle, plateThickness, screw; // kerf: the laser's; sawKerf: the saw's
     HubStyle hubStyle = HubStyle::Socket;
     StrutSection strutSection;
     CLI::Option* hubStyleOption = nullptr;
@@ -166,6 +166,8 @@ struct SheetArgs {
     /// No sheet given for the job: a part too big for the default is skipped with a note.
     bool panelsByDefault() const { return !sheet.given(); }
     bool platesByDefault() const { return !sheet.given() && !plateSheet.given(); }
+    /// A --plate-sheet without flat plates is refused, not ignored.
+    void checkPlates(bool flatPlates) const;
 };
 
 /// -j and --openscad, for the commands that render.

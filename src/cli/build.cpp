@@ -337,10 +337,7 @@ BuildPlan readPlan(const BuildArgs& b) {
     plan.plateSheet = b.sheets.plates(units, "600x400", b.fab.kerf.in(units));
     plan.defaultSheet = b.sheets.panelsByDefault();
     plan.defaultPlateSheet = b.sheets.platesByDefault();
-    if (b.sheets.plateSheet.given() && !b.fab.flatPlates()) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--plate-sheet is for flat plates: add --hub-style flat-plate");
-    }
+    b.sheets.checkPlates(b.fab.flatPlates());
     plan.net = netOf(b, units, plan.sheet);
     plan.render = b.render.options();
     if (b.stl) {

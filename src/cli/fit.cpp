@@ -89,22 +89,7 @@ std::string searchedLength(double v, Unit u, double step, bool up) {
             if (std::abs(stepIn * den - std::round(stepIn * den)) > 1e-6) {
                 continue;
             }
-            auto n = static_cast<long long>(toward(inches * den));
-            long long whole = n / den, frac = n % den, d = den;
-            while (frac != 0 && frac % 2 == 0) {
-                frac /= 2;
-                d /= 2;
-            }
-            std::string s;
-            if (u == Unit::Foot && whole >= 12) {
-                s = fmt::format("{}' ", whole / 12);
-                whole %= 12;
-            }
-            if (frac == 0) {
-                return s + fmt::format("{}\"", whole);
-            }
-            return s + (whole ? fmt::format("{} {}/{}\"", whole, frac, d)
-                              : fmt::format("{}/{}\"", frac, d));
+            return inchesText(static_cast<long long>(toward(inches * den)), den, u);
         }
         return fmt::format("{:.6f}in", toward(inches * 1e6) / 1e6);
     }
@@ -150,14 +135,10 @@ void runOffsetFit(const FitArgs& a) {
     probe.fab.stock = Length();
     const Polyhedron p = probe.poly.build(units);
     const Dome dome = makeDome(p, probe.fab.dome(units));
-    const CutList cl = makeCutList(dome, probe.fab.fabrication(units, dome));
+    ScadOptions sizes; // the strut and clearance the least offset depends on
+    const CutList cl = makeCutList(dome, probe.fab.fabrication(units, dome, &sizes));
     // Only offsets whose flattened ends clear each other assemble (the probe at HI was
     // refused if HI does not).
-    const ScadOptions sizes = [&] {
-        ScadOptions so;
-        probe.fab.fabrication(units, dome, &so);
-        return so;
-    }();
     const double least = leastPlateHubOffset(dome, sizes.strutDiameter, sizes.clearance, units);
     const bool clipped = lo < least;
     lo = std::max(lo, least);

@@ -120,10 +120,7 @@ void countSheets(const InfoArgs& a, const CutListView& view, BomInputs& in) {
     const double laser = a.fab.kerf.in(view.units); // the sheets' kerf, not the saw's
     const SheetOptions panels = a.sheets.panels(view.units, "600x400", laser);
     const SheetOptions plates = a.sheets.plates(view.units, "600x400", laser);
-    if (a.sheets.plateSheet.given() && !cl.options.flatPlates) {
-        throw Error(ErrorCode::InvalidInput,
-                    "--plate-sheet is for flat plates: add --hub-style flat-plate");
-    }
+    a.sheets.checkPlates(cl.options.flatPlates.has_value());
     if (!a.sheets.panelsByDefault()) {
         checkSheetOptions(panels);
         in.sheets = layOutPanels(view.dome, cl, panels).sheetCount;

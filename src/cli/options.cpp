@@ -74,6 +74,18 @@ CLI::Option* Declarations::domeLength(const std::string& name, Length& to, Lengt
         ValueShape::Length, help, fallback);
 }
 
+double readNumber(const std::string& text, const std::string& what, double least, double most) {
+    double x = 0;
+    const auto* e = text.data() + text.size();
+    const auto [p, err] = std::from_chars(text.data(), e, x);
+    if (err != std::errc() || p != e || !(x >= least && x <= most)) {
+        throw Error(
+            ErrorCode::InvalidInput,
+            fmt::format("{} must be a number from {} to {}: got '{}'", what, least, most, text));
+    }
+    return x;
+}
+
 CLI::Option* Declarations::number(const std::string& name, double& to, double least, double most,
                                   const std::string& help, const std::string& fallback,
                                   const std::string& what) {
@@ -81,15 +93,7 @@ CLI::Option* Declarations::number(const std::string& name, double& to, double le
     return value<double>(
         name, to,
         [shown, least, most](const std::string& text) {
-            double x = 0;
-            const auto* e = text.data() + text.size();
-            const auto [p, err] = std::from_chars(text.data(), e, x);
-            if (err != std::errc() || p != e || !(x >= least && x <= most)) {
-                throw Error(ErrorCode::InvalidInput,
-                            fmt::format("{} must be a number from {} to {}: got '{}'", shown, least,
-                                        most, text));
-            }
-            return x;
+            return readNumber(text, shown, least, most);
         },
         ValueShape::Number, help, fallback);
 }

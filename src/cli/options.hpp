@@ -28,6 +28,10 @@ bool onlyOf(std::string_view v, std::string_view allowed);
 /// Whether `value` has `shape`: the manifest's check of each value it carries.
 bool hasShape(std::string_view value, ValueShape shape);
 
+/// A number from `least` to `most`: else Error(InvalidInput), "WHAT must be a number from L
+/// to M: got 'x'".
+double readNumber(const std::string& text, const std::string& what, double least, double most);
+
 /// The words of an enumerated option and what each means.
 template <class T> using Words = std::vector<std::pair<std::string, T>>;
 

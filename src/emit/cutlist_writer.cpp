@@ -84,6 +84,24 @@ std::vector<std::pair<const StockPiece*, std::size_t>> patterns(const CuttingPla
     return out;
 }
 
+std::string inchesText(long long n, long long den, Unit units) {
+    long long whole = n / den, frac = n % den;
+    while (frac != 0 && frac % 2 == 0) {
+        frac /= 2;
+        den /= 2;
+    }
+    std::string s;
+    if (units == Unit::Foot && whole >= 12) {
+        s += fmt::format("{}' ", whole / 12);
+        whole %= 12;
+    }
+    if (frac == 0) {
+        return s + fmt::format("{}\"", whole);
+    }
+    return s + (whole ? fmt::format("{} {}/{}\"", whole, frac, den)
+                      : fmt::format("{}/{}\"", frac, den));
+}
+
 std::string humanLength(double value, Unit units) {
     switch (units) {
     case Unit::Millimetre:
@@ -96,23 +114,7 @@ std::string humanLength(double value, Unit units) {
     case Unit::Foot: {
         const double inches = units == Unit::Foot ? value * 12.0 : value;
         const auto sixteenths = static_cast<long long>(std::llround(std::abs(inches) * 16.0));
-        long long whole = sixteenths / 16, frac = sixteenths % 16, den = 16;
-        while (frac != 0 && frac % 2 == 0) {
-            frac /= 2;
-            den /= 2;
-        }
-        std::string s = inches < 0 ? "-" : "";
-        if (units == Unit::Foot && whole >= 12) {
-            s += fmt::format("{}' ", whole / 12);
-            whole %= 12;
-        }
-        if (frac == 0) {
-            s += fmt::format("{}\"", whole);
-        } else {
-            s += whole ? fmt::format("{} {}/{}\"", whole, frac, den)
-                       : fmt::format("{}/{}\"", frac, den);
-        }
-        return s;
+        return (inches < 0 ? "-" : "") + inchesText(sixteenths, 16, units);
     }
     }
     return fmt::format("{}", value);

@@ -37,6 +37,9 @@ std::vector<std::pair<const StockPiece*, std::size_t>> patterns(const CuttingPla
 
 /// A length for people: fixed decimals by unit, or feet and inches to 1/16 for in and ft.
 std::string humanLength(double value, Unit units);
+/// n / den inches (n >= 0, den a power of two) as humanLength writes them: in feet
+/// (units Foot) 7' 10 1/2", else 94 1/2".
+std::string inchesText(long long n, long long den, Unit units);
 /// The same with its unit where the text has none: "2.0000 m", "96 1/2\"", "8' 0\"".
 std::string humanLengthWithUnit(double value, Unit units);
 
