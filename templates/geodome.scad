@@ -61,7 +61,7 @@ $fn = 32;
 
 // The data a project's dome_data.scad replaces; empty here so the library parses alone.
 strut_types = [];   // [name, chord: hub centre to hub centre]
-hub_types = [];     // [name, count, base, [[azimuth, elevation, strut], ...]]
+hub_types = [];     // [name, count, base, [[azimuth, elevation, strut, end], ...], offset]
 panel_types = [];   // [name, count, outline [[x, y], ...], bevels [...], struts [...]]
 panel_places = [];  // [name, 4x4 matrix from the panel's plane to the dome]
 frame_hubs = [];    // hub centres
@@ -86,9 +86,10 @@ function smallest_angle(dirs) =
 socket_radius = strut_diameter / 2 + clearance;
 socket_outer = socket_radius + wall;
 // Where a hub's struts end: far enough out that its neighbouring sockets keep half a wall
-// apart, at least. geodome writes each hub's own (h[4], rounded up to half a millimetre) and
-// each strut's cut length, its chord less its two hubs' offsets; a -D that makes the sockets
-// too big for the written offset stops here rather than print hubs whose sockets collide.
+// apart, at least. geodome writes each hub's own (h[4], rounded up to half a millimetre),
+// where each socket's strut ends (at least that), and each strut type's one cut length; a -D
+// that makes the sockets too big for the written offset stops here rather than print hubs
+// whose sockets collide.
 function socket_offset_needed(h) = (socket_radius + wall / 2) / sin(smallest_angle(hub_dirs(h)) / 2);
 function hub_offset_of(h) =
     assert(socket_offset_needed(h) <= h[4] + 1e-6,
@@ -96,6 +97,9 @@ function hub_offset_of(h) =
                " mm, more than the ", h[4], " mm its struts are cut for; run geodome again"))
     h[4];
 function strut_cut_length(name) = strut_type(name)[2];
+// Where a socket's strut ends: its type's end, which one cut length a type sets from the
+// type's furthest-out hub, so this hub's socket may start past its own offset.
+function socket_end(s) = len(s) > 3 ? s[3] : $hub_offset;
 // The hub being made: hub() sets it, and the modules and functions below it read it.
 $hub_offset = 0;
 
@@ -123,11 +127,11 @@ function hub_flip(h) = let(dirs = hub_dirs(h)) sum_z(dirs, 0) > 0;
 function sum_z(dirs, i) = i >= len(dirs) ? 0 : dirs[i][2] + sum_z(dirs, i + 1);
 function flipped(d, flip) = flip ? [d[0], -d[1], -d[2]] : d;
 // The lowest point of a socket's tube along d, and of the core.
-function tube_low(d) = min(socket_start() * d[2], ($hub_offset + socket_depth) * d[2])
+function tube_low(d, at) = min(socket_start() * d[2], (at + socket_depth) * d[2])
     - socket_outer * sqrt(max(0, 1 - d[2] * d[2]));
 function core_low() = core == "cylinder" ? -socket_outer : -$hub_offset * sin(core_cut);
 function hub_bed(h) = let(f = hub_flip(h))
-    min(concat([core_low()], [for (d = hub_dirs(h)) tube_low(flipped(d, f))]));
+    min(concat([core_low()], [for (s = h[3]) tube_low(flipped(socket_dir(s), f), socket_end(s))]));
 // From the hub frame (the cut list's) to the print frame: turned, then lifted onto z = 0.
 function hub_print_matrix(h) = let(f = hub_flip(h), s = f ? -1 : 1)
     [[1, 0, 0, 0], [0, s, 0, 0], [0, 0, s, -hub_bed(h)], [0, 0, 0, 1]];
@@ -185,18 +189,18 @@ module hub_support_free(h) {
             // The shadow is cast by the tube shortened so that, for a tube that points down,
             // it reaches no further out than the bottom of the mouth: the whole tube's would
             // reach out in front of the mouth and wall the bore in.
-            for (d = dirs) hull() {
-                along(d) tube_support_free(f, 0);
-                down() along(d) tube_support_free(f, shadow_short(flipped(d, f)));
+            for (s = h[3]) let(d = socket_dir(s), at = socket_end(s)) hull() {
+                along(d) tube_support_free(f, 0, at);
+                down() along(d) tube_support_free(f, shadow_short(flipped(d, f)), at);
             }
         }
-        for (d = dirs) along(d) {
+        for (s = h[3]) along(socket_dir(s)) {
             // along() puts the hub frame's +z at local -x; the print frame's up is +-z.
-            translate([0, 0, $hub_offset]) linear_extrude(socket_depth + 1)
+            translate([0, 0, socket_end(s)]) linear_extrude(socket_depth + 1)
                 rotate(f ? 180 : 0) teardrop(socket_radius);
         }
         if (bolt_hole > 0)
-            for (d = dirs) along(d) translate([0, 0, $hub_offset + socket_depth / 2])
+            for (s = h[3]) along(socket_dir(s)) translate([0, 0, socket_end(s) + socket_depth / 2])
                 rotate([90, 0, 0]) linear_extrude(2 * socket_outer + 2, center = true)
                     rotate(f ? 180 : 0) teardrop(bolt_hole / 2);
         if (labels) {
@@ -209,8 +213,8 @@ module hub_support_free(h) {
 }
 
 // A socket's tube, short of its mouth by `short`.
-module tube_support_free(f, short) translate([0, 0, socket_start()])
-    linear_extrude(max(1, $hub_offset + socket_depth - socket_start() - short))
+module tube_support_free(f, short, at) translate([0, 0, socket_start()])
+    linear_extrude(max(1, at + socket_depth - socket_start() - short))
         rotate(f ? 180 : 0) teardrop(socket_outer);
 // How much shorter a tube along d (print frame) casts its shadow: its mouth, from the roof's
 // ridge to its bottom, leans out by this much over the bed when d points down.
@@ -223,19 +227,20 @@ module hub_round(h) {
     difference() {
         union() {
             hub_core();
-            for (d = dirs) along(d) translate([0, 0, socket_start()])
-                cylinder(r = socket_outer, h = $hub_offset + socket_depth - socket_start());
+            for (s = h[3]) along(socket_dir(s)) translate([0, 0, socket_start()])
+                cylinder(r = socket_outer, h = socket_end(s) + socket_depth - socket_start());
         }
-        for (d = dirs) along(d) translate([0, 0, $hub_offset]) cylinder(r = socket_radius, h = socket_depth + 1);
+        for (s = h[3]) along(socket_dir(s)) translate([0, 0, socket_end(s)])
+            cylinder(r = socket_radius, h = socket_depth + 1);
         if (bolt_hole > 0)
-            for (d = dirs) along(d) translate([0, 0, $hub_offset + socket_depth / 2])
+            for (s = h[3]) along(socket_dir(s)) translate([0, 0, socket_end(s) + socket_depth / 2])
                 rotate([90, 0, 0]) cylinder(d = bolt_hole, h = 2 * socket_outer + 2, center = true);
         if (labels) {
             top = core == "cylinder" ? socket_outer : $hub_offset;
             translate([0, 0, top - label_depth]) linear_extrude(label_depth + 1)
                 text(name, size = label_size, halign = "center", valign = "center");
             for (i = [0:len(dirs) - 1]) along(dirs[i])
-                translate([-socket_outer + label_depth, 0, $hub_offset + socket_depth / 2]) rotate([0, -90, 0])
+                translate([-socket_outer + label_depth, 0, socket_end(h[3][i]) + socket_depth / 2]) rotate([0, -90, 0])
                     linear_extrude(label_depth + 1)
                         text(h[3][i][2], size = min(label_size, socket_outer), halign = "center", valign = "center");
         }

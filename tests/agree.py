@@ -113,6 +113,19 @@ for name, dome, extra, loads in DOMES:
         check(close(float(rows[0]["hub_offset"]), h.get("hubOffset", -1)), tag(f"hub {t}: offset"))
         check([r["strut"] for r in rows] == [x["strut"] for x in h.get("struts", [])],
               tag(f"hub {t}: its struts"))
+        check(all(close(float(r["strut_end"]), x["end"])
+                  for r, x in zip(rows, h.get("struts", []))), tag(f"hub {t}: where its struts end"))
+        # One cut length a type: a socket starts where its type ends, at or past the hub's
+        # own offset, and the hub grows by the most it reaches past.
+        ends = [x["end"] for x in h.get("struts", [])]
+        check(min(ends) >= h["hubOffset"] - 1e-12 and close(max(ends) - h["hubOffset"], h["growth"]),
+              tag(f"hub {t}: its growth"))
+        if j.get("plates") is None:
+            def at_type_end(x):
+                a, b = struts[x["strut"]]["hubOffsets"]
+                return any(close(x["end"], e) for e in (a, b, (a + b) / 2))
+            check(all(at_type_end(x) for x in h["struts"]),
+                  tag(f"hub {t}: a socket that does not start where its strut type ends"))
 
     # panels.csv: a row per edge; type, sides, count.
     by_panel = {}
@@ -158,6 +171,8 @@ for name, dome, extra, loads in DOMES:
     for h in json.loads(scad.split("hub_types = ")[1].split(";")[0]):
         check(h[1] == hubs[h[0]]["count"], tag(f"dome_data.scad: count of {h[0]}"))
         check(close(h[4], hubs[h[0]]["hubOffset"] * mm), tag(f"dome_data.scad: offset of {h[0]}"))
+        check(all(close(s[3], x["end"] * mm) for s, x in zip(h[3], hubs[h[0]]["struts"])),
+              tag(f"dome_data.scad: where {h[0]}'s sockets start"))
 
     # The report page's data: every type with its count, length and cut length.
     page = (build / "index.html").read_text()
@@ -175,6 +190,7 @@ for name, dome, extra, loads in DOMES:
           {t: h["count"] for t, h in hubs.items()}, tag("report: hub types"))
     for h in island["hubTypes"]:
         check(close(h["hubOffset"], hubs[h["name"]]["hubOffset"]), tag(f"report: offset of {h['name']}"))
+        check(close(h["growth"], hubs[h["name"]]["growth"]), tag(f"report: growth of {h['name']}"))
     check({p["name"]: p["count"] for p in island["panelTypes"]} ==
           {t: p["count"] for t, p in panels.items()}, tag("report: panel types"))
     check(island["totals"] == {k: j["counts"][k] for k in ("struts", "hubs", "panels")},

@@ -2,6 +2,7 @@
 #include "cli_harness.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -1032,21 +1033,43 @@ TEST_CASE("--stretch c/a: every hub on the spheroid, cuts by its height, new typ
         CHECK(std::abs(cl["cut"]["kept"].get<double>() - cl["cut"]["requested"].get<double>()) <
               1.0 / 16);
     }
-    // The symmetry is only about the axis now: the 3V 5/8 dome's 6 strut, 8 hub and 6 panel
-    // types become 18, 13 and 21, and the report, the SCAD project and the SVGs say so.
+    // The symmetry is only about the axis now: the 3V 5/8 dome's 3 strut, 6 hub and 6 panel
+    // types become 15, 13 and 21, and the report, the SCAD project and the SVGs say so. A
+    // strut type is a chord class: counted here from the exported mesh, each strut's chord
+    // and the angles it makes with the rays through its ends (the hubs' axes), to 1e-6.
     const fs::path out = scratch() / "stretched";
     r = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --stretch 1.25 --sheet 2440x1220mm -o " +
                    out.string());
     REQUIRE(r.code == 0);
     cl = nlohmann::json::parse(slurp(out / "cutlist.json"));
-    CHECK(cl["struts"].size() == 18);
+    r = runGeodome("export gd 3 0 --cut 5/8 --radius 2m --stretch 1.25 --format json");
+    REQUIRE(r.code == 0);
+    const nlohmann::json built = nlohmann::json::parse(r.out);
+    std::set<std::array<long, 3>> chords;
+    for (const auto& e : built["edges"]) {
+        const auto& p = built["vertices"][e[0].get<std::size_t>()];
+        const auto& q = built["vertices"][e[1].get<std::size_t>()];
+        const double d[3] = {q[0].get<double>() - p[0].get<double>(),
+                             q[1].get<double>() - p[1].get<double>(),
+                             q[2].get<double>() - p[2].get<double>()};
+        const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        auto sine = [&](const nlohmann::json& at) { // |cos| of the strut to the ray at `at`
+            const double x = at[0], y = at[1], z = at[2];
+            return std::abs(d[0] * x + d[1] * y + d[2] * z) / length /
+                   std::sqrt(x * x + y * y + z * z);
+        };
+        const long s1 = std::lround(sine(p) * 1e6), s2 = std::lround(sine(q) * 1e6);
+        chords.insert({std::lround(length * 1e6), std::min(s1, s2), std::max(s1, s2)});
+    }
+    CHECK(chords.size() == 15);
+    CHECK(cl["struts"].size() == chords.size());
     CHECK(cl["hubs"].size() == 13);
     CHECK(cl["panels"].size() == 21);
     CHECK(slurp(out / "index.html").find("GD(3,0) stretched 1.25 dome") != std::string::npos);
     CHECK(slurp(out / "dome_data.scad").find("GD(3,0) stretched 1.25") != std::string::npos);
     CHECK(slurp(out / "schematic.svg").find("GD(3,0) stretched 1.25") != std::string::npos);
     r = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 2m");
-    CHECK(nlohmann::json::parse(r.out)["struts"].size() == 6);
+    CHECK(nlohmann::json::parse(r.out)["struts"].size() == 3);
     // A GD's panels stay flat; a planar GP's no longer are, and the cut list says by how much.
     auto flattest = [](const std::string& dome) {
         const Run c = runGeodome("cutlist " + dome);
@@ -1415,4 +1438,75 @@ TEST_CASE("uplift is never silently zero: a verdict without suction says it did 
     REQUIRE(build.code == 0);
     CHECK(build.out.find("anchors: uplift not checked") != std::string::npos);
     CHECK(slurp(dir / "index.html").find("anchors: uplift not checked") != std::string::npos);
+}
+
+TEST_CASE("the published part counts: one cut length per chord class, every hub style (issue 37)") {
+    // The guides' tables (../shared/reference/class-I-published.md for 2V and 3V; 4V 1/2 has
+    // 6 lengths, 5V 5/8 and 6V 1/2 have 9): a strut type per chord, whatever the hubs, and
+    // letters by cut length (A the shortest). A hub whose own angles would let a strut end
+    // nearer grows its socket instead, never below its own offset.
+    struct Published {
+        const char* dome;
+        std::size_t types;
+        std::multiset<std::pair<long, int>> counts; // chord factor x 1e5, struts; empty: unlisted
+    };
+    const std::vector<Published> published = {
+        {"gd 2 0 --cut 1/2", 2, {{54653, 30}, {61803, 35}}},
+        {"gd 3 0 --cut 3/8", 3, {{34862, 30}, {40355, 40}, {41241, 50}}},
+        {"gd 3 0 --cut 5/8", 3, {{34862, 30}, {40355, 55}, {41241, 80}}},
+        {"gd 4 0 --cut 1/2", 6, {}},
+        {"gd 5 0 --cut 5/8", 9, {}},
+        {"gd 6 0 --cut 1/2", 9, {}},
+    };
+    for (const Published& p : published) {
+        for (const char* style : {"socket", "plate", "flat-plate"}) {
+            const std::string command =
+                std::string("cutlist ") + p.dome + " --radius 3m --hub-style " + style;
+            INFO(command);
+            const Run r = runGeodome(command);
+            REQUIRE(r.code == 0);
+            const nlohmann::json cl = nlohmann::json::parse(r.out);
+            CHECK(cl["struts"].size() == p.types);
+            std::multiset<std::pair<long, int>> counts;
+            double last = 0;
+            for (const auto& s : cl["struts"]) {
+                CHECK(s["role"] == "dome");
+                counts.insert({std::lround(s["chordFactor"].get<double>() * 1e5), s["count"]});
+                CHECK(s["cutLength"].get<double>() >= last);
+                last = s["cutLength"];
+            }
+            if (!p.counts.empty()) {
+                CHECK(counts == p.counts);
+            }
+            for (const auto& h : cl["hubs"]) {
+                double furthest = 0;
+                for (const auto& s : h["struts"]) {
+                    CHECK(s["end"].get<double>() >= h["hubOffset"].get<double>() - 1e-12);
+                    furthest = std::max(furthest, s["end"].get<double>());
+                }
+                CHECK(h["growth"].get<double>() ==
+                      doctest::Approx(furthest - h["hubOffset"].get<double>()));
+            }
+        }
+    }
+    // A riser's braces crowd its top hubs: the struts that meet them are types of their own,
+    // so the dome's other hubs grow by at most a rounding step, and its other struts come in
+    // the plain dome's three chords.
+    const Run r = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 3m --strut-diameter 29.5mm "
+                             "--riser 0.6m");
+    REQUIRE(r.code == 0);
+    const nlohmann::json cl = nlohmann::json::parse(r.out);
+    std::set<long> plainChords;
+    for (const auto& s : cl["struts"]) {
+        if (s["role"] == "dome" && !s["atRiser"].get<bool>()) {
+            plainChords.insert(std::lround(s["chordFactor"].get<double>() * 1e5));
+        }
+    }
+    CHECK(plainChords == std::set<long>{34862, 40355, 41241});
+    for (const auto& h : cl["hubs"]) {
+        if (!h["base"].get<bool>() && !h["ground"].get<bool>()) {
+            INFO(h["type"]);
+            CHECK(h["growth"].get<double>() <= 0.0025 + 1e-12);
+        }
+    }
 }

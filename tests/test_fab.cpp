@@ -749,11 +749,23 @@ TEST_CASE("flat hub plates (issue 25): ends as close in as the angles allow, by 
         }
         const double t = step * kPi / 360;
         const double need = w / 2 / std::tan(t) + gap / (2 * std::sin(t));
-        CHECK(p.endRadius >= need);
-        CHECK(p.endRadius < need + 0.5);
-        CHECK(std::fmod(p.endRadius, 0.5) == doctest::Approx(0).epsilon(1e-9));
+        CHECK(h.hubOffset >= need);
+        CHECK(h.hubOffset < need + 0.5);
+        CHECK(std::fmod(h.hubOffset, 0.5) == doctest::Approx(0).epsilon(1e-9));
         if (h.valence == 5 && !h.base) {
-            CHECK(p.endRadius == 26.5);
+            CHECK(h.hubOffset == 26.5);
+        }
+        // One cut length a strut type: each arm ends where its type ends along the strut
+        // (its nearer or further end, or their mean), r = offset cos e in the plates'
+        // plane; never nearer than the hub's own.
+        REQUIRE(p.ends.size() == h.valence);
+        for (std::size_t i = 0; i < h.valence; ++i) {
+            const HubStrut& s = h.struts[i];
+            const auto& ends = cl.struts[s.strutType].hubOffsets;
+            const double along = p.ends[i] / std::cos(s.elevation * kPi / 180);
+            CHECK(std::min({std::abs(along - ends[0]), std::abs(along - ends[1]),
+                            std::abs(along - (ends[0] + ends[1]) / 2)}) < 1e-9);
+            CHECK(p.ends[i] >= h.hubOffset - 1e-12);
         }
         // Every hole on the plate, clear of its edge by 1.5 diameters, and of each other.
         for (const PlateHole& a : p.holes) {
@@ -769,30 +781,40 @@ TEST_CASE("flat hub plates (issue 25): ends as close in as the angles allow, by 
             }
         }
         CHECK(p.holes.size() == 3 * h.valence);
-        // The seat, by hand where every strut falls alike (e = asin(chord / 2R)): the
-        // plates are H / cos e - (r1 - r0) tan e apart, and each face loses (r1 - r0) tan e
-        // at its deep end.
+        // The seat, by hand where every strut falls alike (e = asin(chord / 2R)), arm i from
+        // r0_i to r1_i = r0_i + 137: the plates are H / cos e - (max r1 - min r0) tan e
+        // apart, and arm i's outer face loses (max r1 - r0_i) tan e at its end, its inner
+        // face (r1_i - min r0) tan e where it leaves the plates.
         const double e = h.struts.front().elevation * kPi / 180;
         const bool alike = std::all_of(h.struts.begin(), h.struts.end(), [&](const HubStrut& s) {
             return std::abs(s.elevation - h.struts.front().elevation) < 1e-9;
         });
         if (alike) {
-            CHECK(p.seatThickness == doctest::Approx(89 / std::cos(e) - 137 * std::tan(e)));
-            for (const PlateSeat& s : p.seats) {
-                CHECK(s.outerAtEnd == doctest::Approx(137 * std::tan(e)));
-                CHECK(s.innerAtReach == doctest::Approx(137 * std::tan(e)));
+            const double r0 = *std::min_element(p.ends.begin(), p.ends.end());
+            const double r1 = *std::max_element(p.ends.begin(), p.ends.end()) + 137;
+            CHECK(p.seatThickness == doctest::Approx(89 / std::cos(e) - (r1 - r0) * std::tan(e)));
+            for (std::size_t i = 0; i < p.seats.size(); ++i) {
+                CHECK(p.seats[i].outerAtEnd == doctest::Approx((r1 - p.ends[i]) * std::tan(e)));
+                CHECK(p.seats[i].innerAtReach ==
+                      doctest::Approx((p.ends[i] + 137 - r0) * std::tan(e)));
             }
         }
     }
     // A strut's cut length at its centre line: the chord less r0 / cos e at each end. Strut
     // A of the 3V dome (chord 0.348615 R, e = 10.04 deg) joins a pentagonal hub (26.5 mm)
     // and a hexagonal one whose narrowest step is 55.69 deg: 19 / tan 27.845 + 0.3 /
-    // (2 sin 27.845) = 36.28 -> 36.5 mm; 1045.85 - 63.0 / cos 10.04 = 981.87 mm.
+    // (2 sin 27.845) = 36.28 -> 36.5 mm. Every A joins one of each, so one cut length
+    // ends each A there, and no plate grows: 1045.85 - 63.0 / cos 10.04 = 981.87 mm.
     const StrutType& a = cl.struts.front();
     const double ea = std::asin(a.length / 6000);
     CHECK(a.bend[0] == doctest::Approx(ea * 180 / kPi));
     CHECK(a.cutLength == doctest::Approx(a.length - (26.5 + 36.5) / std::cos(ea)));
     CHECK(a.cutLength == doctest::Approx(981.87).epsilon(1e-4));
+    for (const HubType& h : cl.hubs) {
+        if (h.valence == 5 && !h.base) {
+            CHECK(h.growth < 1e-9);
+        }
+    }
 }
 
 TEST_CASE("flat plates for a flattened tube: bent flat at the plate's edge, by hand") {

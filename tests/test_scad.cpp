@@ -91,8 +91,9 @@ void checkPrintable(const TriangleSoup& soup, const std::string& what) {
 }
 
 // Every hub of a project: printable, the size the geometry says, sockets where struts go.
-// Each strut type's cut length is its chord less the offsets of the hubs at its two ends:
-// every hub that holds it has one of the type's two offsets, and both are held.
+// Each strut type has one cut length, its chord less its two ends' offsets: every socket
+// that holds it starts at one of the two (or, between hubs that need alike, their mean),
+// never nearer than its hub's own offset, and some hub needs the further one.
 void checkStrutEnds(const Project& p) {
     CHECK(p.cut["options"]["hubOffset"].is_null());
     for (const auto& strut : p.cut["struts"]) {
@@ -101,19 +102,19 @@ void checkStrutEnds(const Project& p) {
         const double a = strut["hubOffsets"][0], b = strut["hubOffsets"][1];
         CHECK(strut["cutLength"].get<double>() ==
               doctest::Approx(strut["length"].get<double>() - a - b).epsilon(1e-12));
-        bool heldA = false, heldB = false;
+        bool needsFurther = false;
         for (const auto& hub : p.cut["hubs"]) {
             for (const auto& s : hub["struts"]) {
                 if (s["strut"] == name) {
-                    const double h = hub["hubOffset"];
-                    CHECK((std::abs(h - a) < 1e-12 || std::abs(h - b) < 1e-12));
-                    heldA = heldA || std::abs(h - a) < 1e-12;
-                    heldB = heldB || std::abs(h - b) < 1e-12;
+                    const double h = hub["hubOffset"], end = s["end"];
+                    CHECK((std::abs(end - a) < 1e-12 || std::abs(end - b) < 1e-12 ||
+                           std::abs(end - (a + b) / 2) < 1e-12));
+                    CHECK(end >= h - 1e-12);
+                    needsFurther = needsFurther || std::abs(h - b) < 1e-12;
                 }
             }
         }
-        CHECK(heldA);
-        CHECK(heldB);
+        CHECK(needsFurther);
     }
 }
 
@@ -129,10 +130,11 @@ void checkHubs(const Project& p) {
         const TriangleSoup soup = readStl(p.dir / ("hub_" + name + ".stl"));
         checkPrintable(soup, name);
         // Bounding box: the core sphere (radius h) and each socket tube, a cylinder of radius
-        // ro from the core out to h + depth along its direction.
+        // ro from the core out to where its strut ends, plus the depth, along its direction.
         Vec3 lo{-h, -h, -h}, hi{h, h, h};
         for (const auto& s : hub["struts"]) {
-            const Vec3 d = socketDir(s), end = (h + kDepth) * d;
+            const double at = s["end"].get<double>() * mmPerUnit(p.cut);
+            const Vec3 d = socketDir(s), end = (at + kDepth) * d;
             const Vec3 spread{ro * std::sqrt(1 - d.x * d.x), ro * std::sqrt(1 - d.y * d.y),
                               ro * std::sqrt(1 - d.z * d.z)};
             lo = {std::min(lo.x, end.x - spread.x), std::min(lo.y, end.y - spread.y),
@@ -151,7 +153,7 @@ void checkHubs(const Project& p) {
         for (const auto& s : hub["struts"]) {
             const Vec3 d = socketDir(s);
             const Vec3 side = normalized(cross(d, Vec3{0.3, -0.7, 0.64}));
-            const Vec3 mid = (h + kDepth / 2) * d;
+            const Vec3 mid = (s["end"].get<double>() * mmPerUnit(p.cut) + kDepth / 2) * d;
             CHECK_FALSE(insideSolid(soup, mid));
             CHECK(insideSolid(soup, mid + (rb + kWall / 2) * side));
             CHECK_FALSE(insideSolid(soup, mid + (ro + 1) * side));
@@ -256,7 +258,8 @@ void checkSupportFreeHubs(const Project& p, double strut, double mostOverhang = 
             const Vec3 up0 = Vec3{0, 0, 1} - d.z * d;
             const Vec3 up = norm(up0) > 1e-6 ? normalized(up0) : normalized(cross(d, {1, 0, 0}));
             const Vec3 across = cross(d, up);
-            for (const double t : {h + 1, h + kDepth / 2, h + kDepth - 1}) {
+            const double at = s["end"].get<double>() * mmPerUnit(p.cut);
+            for (const double t : {at + 1, at + kDepth / 2, at + kDepth - 1}) {
                 const Vec3 axis = place(t * socketDir(s));
                 CHECK_FALSE(insideSolid(soup, axis));
                 for (int k = 0; k < 12; ++k) {
@@ -511,7 +514,7 @@ TEST_CASE("-D overrides reach the render: a thinner strut makes thinner sockets,
     // In the 15 mm socket's wall, inside the 21.3 mm socket's bore; both at the written offset.
     const Vec3 d = socketDir(hubJson["struts"][0]);
     const Vec3 side = normalized(cross(d, Vec3{0.3, -0.7, 0.64}));
-    const double h = hubJson["hubOffset"].get<double>() * mmPerUnit(p.cut);
+    const double h = hubJson["struts"][0]["end"].get<double>() * mmPerUnit(p.cut);
     const double probe = 15.0 / 2 + kClearance + kWall / 2;
     CHECK_FALSE(insideSolid(normal, (h + kDepth / 2) * d + probe * side));
     CHECK(insideSolid(small, (h + kDepth / 2) * d + probe * side));

@@ -579,8 +579,10 @@ void printSummary(const CutListView& view, const ScadProject& project, std::size
     }
     double nearest = INFINITY, furthest = 0;
     for (const HubType& h : cl.hubs) {
-        nearest = std::min(nearest, h.hubOffset);
-        furthest = std::max(furthest, h.hubOffset);
+        for (const HubStrut& s : h.struts) {
+            nearest = std::min(nearest, s.end);
+            furthest = std::max(furthest, s.end);
+        }
     }
     const Unit units = view.units;
     const std::string ends =

@@ -239,6 +239,8 @@ Json strutsJson(const CutList& cl) {
             {{"type", s.name},
              {"role", strutRoleName(s.role)},
              {"door", s.door},
+             {"atDoor", s.atDoor},
+             {"atRiser", s.atRiser},
              {"count", s.count},
              {"length", s.length},
              {"chordFactor", s.chordFactor},
@@ -260,7 +262,8 @@ Json hubsJson(const CutList& cl) {
         for (const HubStrut& s : h.struts) {
             hs.push_back({{"strut", cl.struts[s.strutType].name},
                           {"azimuth", s.azimuth},
-                          {"elevation", s.elevation}});
+                          {"elevation", s.elevation},
+                          {"end", s.end}});
         }
         hubs.push_back({{"type", h.name},
                         {"valence", h.valence},
@@ -269,6 +272,7 @@ Json hubsJson(const CutList& cl) {
                         {"ground", h.ground},
                         {"door", h.door},
                         {"hubOffset", h.hubOffset},
+                        {"growth", h.growth},
                         {"struts", std::move(hs)},
                         {"neighbourAngles", h.neighbourAngles}});
     }
@@ -477,6 +481,8 @@ std::string strutsText(const CutListView& v) {
         if (marks) {
             where = t.role == StrutRole::Dome ? "" : std::string("  ") + strutRoleName(t.role);
             where += t.door ? "  door" : "";
+            where += t.atDoor ? "  at door" : "";
+            where += t.atRiser ? "  riser top" : "";
         }
         s += fmt::format("{:<5}{:>6}{:>14}{:>10.5f}{:>14}{:>20}{:>16}{:>16}{:>16}{}\n", t.name,
                          t.count, len(t.length), t.chordFactor, len(t.cutLength),
@@ -525,19 +531,20 @@ std::string hubsText(const CutListView& v) {
     const std::string u(unitName(v.units));
     auto len = [&](double x) { return humanLength(x, v.units); };
     std::string s;
-    s += fmt::format("\nHUBS (offset: hub centre to strut end, {}; struts counter-clockwise "
-                     "from outside: type azimuth/elevation in degrees)\n",
+    s += fmt::format("\nHUBS (offset: hub centre to the nearest strut end, {}; grows: the most a "
+                     "socket or arm reaches past it, to where its strut type ends; struts "
+                     "counter-clockwise from outside: type azimuth/elevation in degrees)\n",
                      u);
-    s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}  {}\n", "type", "valence", "count", "base",
-                     "offset", "struts");
+    s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}{:>10}  {}\n", "type", "valence", "count", "base",
+                     "offset", "grows", "struts");
     for (const HubType& h : cl.hubs) {
         std::string st;
         for (const HubStrut& x : h.struts) {
             st += fmt::format("{}{} {:.2f}/{:.2f}", st.empty() ? "" : ", ",
                               cl.struts[x.strutType].name, x.azimuth, x.elevation);
         }
-        s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}  {}{}{}\n", h.name, h.valence, h.count,
-                         h.base ? "yes" : "", len(h.hubOffset), st,
+        s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}{:>10}  {}{}{}\n", h.name, h.valence, h.count,
+                         h.base ? "yes" : "", len(h.hubOffset), len(h.growth), st,
                          h.ground ? "  (ground, axis level)" : "", h.door ? "  door" : "");
     }
     return s;
@@ -642,34 +649,36 @@ std::string flatPlatesText(const CutListView& v) {
 std::string strutsCsv(const CutListView& v) {
     std::string s =
         "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
-        "dihedral_max,units,role,door,hole_from_end,flat_length,hub_offset_a,hub_offset_b\n";
+        "dihedral_max,units,role,door,hole_from_end,flat_length,hub_offset_a,hub_offset_b,at_door,"
+        "at_riser\n";
     for (const StrutType& t : v.cutList.struts) {
-        s += fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},"
-                         "{},{:.6f},{:.6f}\n",
-                         t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0],
-                         t.bend[1], t.axial[0], t.axial[1],
-                         t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
-                         t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "",
-                         unitName(v.units), strutRoleName(t.role), t.door ? "yes" : "no",
-                         t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeFromEnd) : "",
-                         t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->flatLength) : "",
-                         t.hubOffsets[0], t.hubOffsets[1]);
+        s += fmt::format(
+            "{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},"
+            "{},{:.6f},{:.6f},{},{}\n",
+            t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0], t.bend[1], t.axial[0],
+            t.axial[1], t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
+            t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "", unitName(v.units),
+            strutRoleName(t.role), t.door ? "yes" : "no",
+            t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeFromEnd) : "",
+            t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->flatLength) : "", t.hubOffsets[0],
+            t.hubOffsets[1], t.atDoor ? "yes" : "no", t.atRiser ? "yes" : "no");
     }
     return s;
 }
 
 std::string hubsCsv(const CutListView& v) {
     std::string s = "type,valence,count,base,strut_index,strut,azimuth,elevation,angle_to_next,"
-                    "ground,door,hub_offset,units\n";
+                    "ground,door,hub_offset,strut_end,units\n";
     for (const HubType& h : v.cutList.hubs) {
         for (std::size_t i = 0; i < h.struts.size(); ++i) {
             const HubStrut& x = h.struts[i];
             s += fmt::format(
-                "{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{:.6f},{}\n", h.name, h.valence, h.count,
-                h.base ? "yes" : "no", i, v.cutList.struts[x.strutType].name, x.azimuth,
+                "{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{:.6f},{:.6f},{}\n", h.name, h.valence,
+                h.count, h.base ? "yes" : "no", i, v.cutList.struts[x.strutType].name, x.azimuth,
                 x.elevation,
                 i < h.neighbourAngles.size() ? fmt::format("{:.4f}", h.neighbourAngles[i]) : "",
-                h.ground ? "yes" : "no", h.door ? "yes" : "no", h.hubOffset, unitName(v.units));
+                h.ground ? "yes" : "no", h.door ? "yes" : "no", h.hubOffset, x.end,
+                unitName(v.units));
         }
     }
     return s;

@@ -257,7 +257,11 @@ std::string strutsTable(const CutListView& v) {
             "</td><td>{:.2f} / {:.2f}</td>{}<td>{}</td></tr>",
             s.name, reportColour(t), s.name, s.count, len(s.length), len(s.cutLength), s.bend[0],
             s.bend[1], ends,
-            s.role == StrutRole::Dome ? (s.door ? "door" : "") : strutRoleName(s.role)));
+            s.role == StrutRole::Dome ? (s.door      ? "door"
+                                         : s.atDoor  ? "at door"
+                                         : s.atRiser ? "riser top"
+                                                     : "")
+                                      : strutRoleName(s.role)));
     }
     std::vector<std::string> heads = {"type", "count", "length", "cut length", "bends (deg)"};
     if (plates) {
@@ -283,21 +287,23 @@ std::string hubsTable(const CutListView& v) {
         }
         rows.push_back(fmt::format("<tr data-kind=\"hub\" data-type=\"{}\"><td>{}</td><td "
                                    "class=\"count\">{}</td><td>{}</td><td>{}</td><td>{}</td>"
-                                   "<td>{}</td></tr>",
+                                   "<td>{}</td><td>{}</td></tr>",
                                    h.name, h.name, h.count, h.valence, len(h.hubOffset),
+                                   len(h.growth),
                                    h.ground ? "ground"
                                    : h.base ? "base"
                                             : (h.door ? "door" : ""),
                                    angles));
     }
     return table("hubs",
-                 fmt::format("Hubs (offset: hub centre to strut end, {}{}; socket "
-                             "azimuth/elevation, degrees)",
+                 fmt::format("Hubs (offset: hub centre to the nearest strut end, {}{}; grows: "
+                             "the most a socket or arm reaches past it, to where its strut type "
+                             "ends; socket azimuth/elevation, degrees)",
                              u,
                              cl.options.leastHubOffset
                                  ? ", the least that keeps the flattened ends apart at every hub"
                                  : ""),
-                 {"type", "count", "struts", "offset", "where", "sockets"}, rows);
+                 {"type", "count", "struts", "offset", "grows", "where", "sockets"}, rows);
 }
 
 // Flat hub plates, two a hub; "" for other hubs.
@@ -585,6 +591,7 @@ std::string dataIsland(const ReportView& r, const std::string& title) {
                       {"count", h.count},
                       {"valence", h.valence},
                       {"hubOffset", h.hubOffset},
+                      {"growth", h.growth},
                       {"sockets", std::move(angles)}});
     }
     for (const PanelType& t : cl.panels) {

@@ -144,7 +144,7 @@ TypesJson typesJson(const CutList& cl, double mm) {
     for (const HubType& h : cl.hubs) {
         Json sockets = Json::array();
         for (const HubStrut& s : h.struts) {
-            sockets.push_back({s.azimuth, s.elevation, cl.struts[s.strutType].name});
+            sockets.push_back({s.azimuth, s.elevation, cl.struts[s.strutType].name, s.end * mm});
         }
         hubTypes.push_back({h.name, h.count, h.base, sockets, h.hubOffset * mm});
     }

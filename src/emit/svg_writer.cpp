@@ -217,8 +217,9 @@ std::vector<SvgFile> plateSheetsSvg(const CutListView& v, const std::vector<Flat
         const double small = std::clamp(0.5 * room, 3 / mm, 8 / mm);
         for (std::size_t i = 0; i < h.struts.size(); ++i) {
             const Vec2 dir = (1 / norm(plate.armEnds[i])) * plate.armEnds[i];
-            const double r = room >= 1.6 * small ? plate.endRadius + room / 2
-                                                 : std::max(plate.endRadius - small, 1.2 * big);
+            const double end = plate.ends[i];
+            const double r =
+                room >= 1.6 * small ? end + room / 2 : std::max(end - small, 1.2 * big);
             const Vec2 along = p.place(dir) - p.place({0, 0});
             engrave[p.sheet] += text(pg, p.place(r * dir), {-along.y, along.x}, small,
                                      cl.struts[h.struts[i].strutType].name);

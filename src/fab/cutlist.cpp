@@ -137,9 +137,23 @@ double hubOffsetAt(const FabricationOptions& o, std::uint32_t v) {
     return o.hubOffsets.empty() ? o.hubOffset : o.hubOffsets[v];
 }
 
-struct StrutKey {
-    double length, bendMin, bendMax, offsetMin, offsetMax;
-};
+// A strut the door changed, or one that meets a hub it changed: the door's hubs have angles
+// of their own, which must not set where the dome's other struts end.
+bool meetsDoor(const Dome& d, std::uint32_t e) {
+    const auto [a, b] = d.adjacency.edgeVertices[e];
+    return d.doorChanged(d.doorStrut, e) || d.doorChanged(d.doorHub, a) ||
+           d.doorChanged(d.doorHub, b);
+}
+
+// How many ends of a dome strut meet the top of a riser wall, whose braces make tight
+// corners there: 0, 1 (a strut up from it) or 2 (along it).
+int riserEnds(const Dome& d, std::uint32_t e) {
+    const auto [a, b] = d.adjacency.edgeVertices[e];
+    if (d.wallFoot.empty() || strutRole(d, e) != StrutRole::Dome) {
+        return 0;
+    }
+    return (d.baseHub[a] != 0 ? 1 : 0) + (d.baseHub[b] != 0 ? 1 : 0);
+}
 
 // Where a strut ends along itself, from the hub centre, at a hub where it bends by `bend`.
 double endOffset(const FabricationOptions& o, std::uint32_t v, double bend) {
@@ -147,52 +161,74 @@ double endOffset(const FabricationOptions& o, std::uint32_t v, double bend) {
     if (o.plateReach.empty()) {
         return end;
     }
-    const double c = std::cos(bend * 3.14159265358979323846 / 180);
+    const double c = std::cos(bend * kPi / 180);
     return o.flatPlates->timber ? end / c : end - o.plateReach[v] * (1 - c);
 }
 
-StrutKey strutKey(const Dome& d, const FabricationOptions& o, std::uint32_t e) {
+// The strut's chord and the bends at its two ends, smaller first.
+struct StrutChord {
+    double length, bendMin, bendMax;
+};
+
+StrutChord strutChord(const Dome& d, std::uint32_t e) {
     const auto [a, b] = d.adjacency.edgeVertices[e];
     const StrutEnds s = strutEnds(d, a, b);
-    const double oa = endOffset(o, a, s.bendA), ob = endOffset(o, b, s.bendB);
     return {norm(d.sphere.positions[b] - d.sphere.positions[a]), std::min(s.bendA, s.bendB),
-            std::max(s.bendA, s.bendB), std::min(oa, ob), std::max(oa, ob)};
+            std::max(s.bendA, s.bendB)};
+}
+
+// A type's order: by role, then by cut length (A the shortest); door and riser struts after
+// others of their length.
+bool typeBefore(const StrutType& a, const StrutType& b) {
+    if (a.role != b.role) {
+        return a.role < b.role;
+    }
+    if (a.cutLength != b.cutLength) {
+        return a.cutLength < b.cutLength;
+    }
+    if (a.door != b.door) {
+        return !a.door;
+    }
+    if (a.atDoor != b.atDoor) {
+        return !a.atDoor;
+    }
+    if (a.atRiser != b.atRiser) {
+        return !a.atRiser;
+    }
+    return a.edges.front() < b.edges.front();
 }
 
 void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
-    const Polyhedron& p = d.sphere;
     const Adjacency& adj = d.adjacency;
-    const double tolLength = 1e-9 * p.radius;
     const FabricationOptions& o = out.options;
-    RowTable rows(d.struts.size(), 6);
-    for (std::uint32_t e : d.struts) {
-        const StrutKey k = strutKey(d, o, e);
-        // A wall strut, or one the door changed, is a type of its own; so is one that ends
-        // at hubs of other offsets (its cut length differs).
-        rows.values().insert(rows.values().end(),
-                             {2.0 * static_cast<double>(strutRole(d, e)) +
-                                  (d.doorChanged(d.doorStrut, e) ? 1.0 : 0.0),
-                              k.length, k.bendMin, k.bendMax, k.offsetMin, k.offsetMax});
-        rows.endRow();
-    }
-    const auto group = groupRows(rows, {0.5, tolLength, kAngleTol, kAngleTol, tolLength});
+    const std::vector<std::uint32_t> group = strutClasses(d);
     const std::size_t types =
         d.struts.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
-    out.struts.assign(types, {});
-    out.strutTypeOfEdge.assign(adj.edgeVertices.size(), -1);
+    std::vector<StrutType> found(types);
+    // Where each strut's own two hubs would let it end, at edgeVertices[0] and [1].
+    std::vector<std::array<double, 2>> own(d.struts.size());
     for (std::size_t i = 0; i < d.struts.size(); ++i) {
         const std::uint32_t e = d.struts[i];
-        StrutType& t = out.struts[group[i]];
-        out.strutTypeOfEdge[e] = static_cast<std::int32_t>(group[i]);
+        StrutType& t = found[group[i]];
+        const auto [a, b] = adj.edgeVertices[e];
+        const StrutEnds ends = strutEnds(d, a, b);
+        own[i] = {endOffset(o, a, ends.bendA), endOffset(o, b, ends.bendB)};
+        // One cut length a class: its nearer ends where the furthest-out of them needs, and
+        // its further ends likewise.
+        const double nearer = std::min(own[i][0], own[i][1]);
+        const double further = std::max(own[i][0], own[i][1]);
         if (t.edges.empty()) {
-            const StrutKey k = strutKey(d, o, e);
+            const StrutChord k = strutChord(d, e);
             t.length = k.length;
-            t.hubOffsets = {k.offsetMin, k.offsetMax};
             t.bend = {k.bendMin, k.bendMax};
             t.axial = {90.0 - k.bendMin, 90.0 - k.bendMax};
             t.door = d.doorChanged(d.doorStrut, e);
+            t.atDoor = !t.door && meetsDoor(d, e);
+            t.atRiser = riserEnds(d, e) > 0;
             t.role = strutRole(d, e);
+            t.hubOffsets = {nearer, further};
         }
+        t.hubOffsets = {std::max(t.hubOffsets[0], nearer), std::max(t.hubOffsets[1], further)};
         t.edges.push_back(e);
         if (!std::isnan(fold[e]) && !d.isBrace(e)) {
             const double dihedral = 180.0 - fold[e];
@@ -200,12 +236,40 @@ void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
             t.dihedralMax = std::max(t.dihedralMax.value_or(dihedral), dihedral);
         }
     }
+    for (StrutType& t : found) {
+        t.cutLength = t.length - t.hubOffsets[0] - t.hubOffsets[1] + 2 * o.overlap;
+    }
+    std::vector<std::size_t> order(types);
+    for (std::size_t i = 0; i < types; ++i) {
+        order[i] = i;
+    }
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t x, std::size_t y) { return typeBefore(found[x], found[y]); });
+    std::vector<std::int32_t> rank(types);
+    out.struts.clear();
+    for (std::size_t i = 0; i < types; ++i) {
+        rank[order[i]] = static_cast<std::int32_t>(i);
+        out.struts.push_back(std::move(found[order[i]]));
+    }
+    out.strutTypeOfEdge.assign(adj.edgeVertices.size(), -1);
+    out.strutEnds.assign(adj.edgeVertices.size(), {0.0, 0.0});
+    const double tie = 1e-9 * d.sphere.radius;
+    for (std::size_t i = 0; i < d.struts.size(); ++i) {
+        const std::uint32_t e = d.struts[i];
+        out.strutTypeOfEdge[e] = rank[group[i]];
+        // The end at the hub that needs more takes the type's further end; where both need
+        // alike, either could, and each takes half the two.
+        const auto& h = out.struts[static_cast<std::size_t>(rank[group[i]])].hubOffsets;
+        const double mid = (h[0] + h[1]) / 2;
+        out.strutEnds[e] = std::abs(own[i][0] - own[i][1]) <= tie ? std::array{mid, mid}
+                           : own[i][0] < own[i][1]                ? std::array{h[0], h[1]}
+                                                                  : std::array{h[1], h[0]};
+    }
     for (std::size_t i = 0; i < types; ++i) {
         StrutType& t = out.struts[i];
         t.name = strutLetter(i);
         t.count = t.edges.size();
-        t.chordFactor = t.length / p.radius;
-        t.cutLength = t.length - t.hubOffsets[0] - t.hubOffsets[1] + 2 * o.overlap;
+        t.chordFactor = t.length / d.sphere.radius;
         if (!(t.cutLength > 0)) {
             const std::string ends =
                 o.hubOffsets.empty() ? "--hub-offset " + formatLength(o.hubOffset, o.units)
@@ -228,6 +292,20 @@ void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
             t.plateEnd = plateEnd(t, o); // plate hubs have one offset: both ends alike
         }
     }
+}
+
+// Where a strut of `type` ends at hub v, as HubType::hubOffset measures it: along the strut,
+// or for flat plates in their plane (endOffset solved for the plates' end radius).
+double strutEndAt(const CutList& cl, std::uint32_t v, std::uint32_t e, const Adjacency& adj,
+                  double elevation) {
+    const FabricationOptions& o = cl.options;
+    const double along = cl.strutEnds[e][adj.edgeVertices[e][0] == v ? 0 : 1];
+    if (o.plateReach.empty()) {
+        return along;
+    }
+    const double c = std::cos(elevation * kPi / 180);
+    const double reach = o.plateReach[v] - hubOffsetAt(o, v); // the plates' edge past the end
+    return o.flatPlates->timber ? along * c : (along + reach * (1 - c)) / c;
 }
 
 // ---- hubs ------------------------------------------------------------------------------
@@ -297,9 +375,9 @@ void hubGeometry(const Dome& d, std::uint32_t v, const std::vector<std::uint32_t
     }
 }
 
-// A hub's row: (door, valence, base, then a token per strut: its type, elevation and the
-// azimuth step to the next strut), rotated to the smallest start for a full ring. Returns
-// the start.
+// A hub's row: (door, valence, base, then a token per strut: its type, elevation, the
+// azimuth step to the next strut and where it ends), rotated to the smallest start for a full ring.
+// Returns the start.
 std::size_t hubRow(const Dome& d, const CutList& out, std::uint32_t v, const HubShape& h,
                    HubGeometry& g, std::vector<double>& tokens, std::vector<double>& row) {
     const std::size_t k = h.ringIndex.size();
@@ -308,15 +386,15 @@ std::size_t hubRow(const Dome& d, const CutList& out, std::uint32_t v, const Hub
     for (std::size_t j = 0; j < k; ++j) {
         const double step =
             j + 1 < k ? g.azimuth[j + 1] - g.azimuth[j] : (h.base ? 0.0 : 360.0 - g.azimuth[j]);
-        tokens.insert(
-            tokens.end(),
-            {static_cast<double>(out.strutTypeOfEdge[d.adjacency.ringEdge(v, h.ringIndex[j])]),
-             g.elevation[j], step});
+        const std::uint32_t e = d.adjacency.ringEdge(v, h.ringIndex[j]);
+        tokens.insert(tokens.end(),
+                      {static_cast<double>(out.strutTypeOfEdge[e]), g.elevation[j], step,
+                       out.strutEnds[e][d.adjacency.edgeVertices[e][0] == v ? 0 : 1]});
     }
-    const std::size_t first = h.base ? 0 : smallestRotation(tokens, 3, kAngleTol);
+    const std::size_t first = h.base ? 0 : smallestRotation(tokens, 4, kAngleTol);
     row.insert(row.end(), {d.doorChanged(d.doorHub, v) ? 1.0 : 0.0, static_cast<double>(k),
                            h.base ? 1.0 : 0.0});
-    appendRotated(tokens, 3, first, row);
+    appendRotated(tokens, 4, first, row);
     return first;
 }
 
@@ -329,7 +407,7 @@ void typeHubs(const Dome& d, CutList& out) {
     for (std::uint32_t v : d.hubs) {
         valence = std::max(valence, adj.valence(v));
     }
-    RowTable rows(d.hubs.size(), 3 + 3 * valence);
+    RowTable rows(d.hubs.size(), 3 + 4 * valence);
     std::vector<double> tokens;
     HubShape h;
     HubGeometry g;
@@ -362,9 +440,12 @@ void typeHubs(const Dome& d, CutList& out) {
             std::vector<Vec3> dirs;
             for (std::size_t j = 0; j < t.valence; ++j) {
                 const std::uint32_t ri = h.ringIndex[(first + j) % t.valence];
-                t.struts.push_back(
-                    {static_cast<std::size_t>(out.strutTypeOfEdge[adj.ringEdge(v, ri)]),
-                     g.azimuth[j], g.elevation[j]});
+                const std::uint32_t edge = adj.ringEdge(v, ri);
+                const auto type = static_cast<std::size_t>(out.strutTypeOfEdge[edge]);
+                const double end =
+                    std::max(t.hubOffset, strutEndAt(out, v, edge, adj, g.elevation[j]));
+                t.struts.push_back({type, g.azimuth[j], g.elevation[j], end});
+                t.growth = std::max(t.growth, end - t.hubOffset);
                 dirs.push_back(
                     normalized(p.positions[adj.ringVertices[adj.ringStart[v] + ri]] - hub));
             }
@@ -623,6 +704,21 @@ CutList makeCutList(const Dome& dome, const FabricationOptions& options) {
         cl.plan = planCuts(cl);
     }
     return cl;
+}
+
+std::vector<std::uint32_t> strutClasses(const Dome& d) {
+    RowTable rows(d.struts.size(), 4);
+    for (std::uint32_t e : d.struts) {
+        const StrutChord k = strutChord(d, e);
+        rows.values().insert(rows.values().end(), {16.0 * static_cast<double>(strutRole(d, e)) +
+                                                       (d.doorChanged(d.doorStrut, e) ? 1
+                                                        : meetsDoor(d, e)             ? 2
+                                                                                      : 0) +
+                                                       4 * riserEnds(d, e),
+                                                   k.length, k.bendMin, k.bendMax});
+        rows.endRow();
+    }
+    return groupRows(rows, {0.5, 1e-9 * d.sphere.radius, kAngleTol});
 }
 
 const char* strutRoleName(StrutRole r) {

@@ -69,16 +69,26 @@ enum class StrutRole : std::uint8_t {
 };
 const char* strutRoleName(StrutRole r); // "dome", "vertical", "ground", "brace"
 
+/// A strut type is a chord class: one role, the door's or not, at the riser or not, one chord
+/// and the same bends
+/// (to 1e-9 of the radius, 1e-7 degrees). It has one cut length: each of its ends is where
+/// the furthest-out hub it meets needs it, and a hub whose own angles would let a strut end
+/// nearer grows its socket or arm by the difference (HubStrut::end).
 struct StrutType {
-    std::string name; // A, B, ... in ascending length
+    std::string name; // A, B, ... by role, then by ascending cut length
     StrutRole role = StrutRole::Dome;
-    bool door = false; // at the raised door hub
+    bool door = false;    // changed by the raised door
+    bool atDoor = false;  // not changed by it, but meeting a hub it changed
+    bool atRiser = false; // a dome strut meeting the riser's top, where its braces crowd the hubs
     std::size_t count = 0;
-    double length = 0;                  // chord, hub centre to hub centre
-    double chordFactor = 0;             // length / radius
-    double cutLength = 0;               // length - hubOffsets[0] - hubOffsets[1] + 2 overlap
-    std::array<double, 2> hubOffsets{}; // where it ends at its two hubs, smaller first
-    std::optional<PlateEnd> plateEnd;   // with plate hubs: the same at both ends
+    double length = 0;      // chord, hub centre to hub centre
+    double chordFactor = 0; // length / radius
+    double cutLength = 0;   // length - hubOffsets[0] - hubOffsets[1] + 2 overlap
+    /// Where it ends along itself, from the hub centre: the nearer and the further end. Its
+    /// struts' ends at the hubs that need more are at the further, the others at the
+    /// nearer; a strut whose two hubs need alike ends at their mean at both (strutEnds).
+    std::array<double, 2> hubOffsets{};
+    std::optional<PlateEnd> plateEnd; // with plate hubs: the same at both ends
     /// At each end, smaller first: the angle between the strut and the hub's tangent plane
     /// (the bend for flattened conduit; asin(chord / 2R) on a sphere), and the angle
     /// between the strut and the hub's radius line (90 degrees minus the bend).
@@ -94,6 +104,9 @@ struct HubStrut {
     std::size_t strutType = 0; // index into CutList::struts
     double azimuth = 0;        // around the hub axis, counter-clockwise from outside, from strut 0
     double elevation = 0;      // below the hub's tangent plane
+    /// Where the strut ends, as HubType::hubOffset measures: its type's end (along the
+    /// strut; flat plates: in their plane), at least the hub's own offset.
+    double end = 0;
 };
 
 struct HubType {
@@ -103,7 +116,8 @@ struct HubType {
     bool base = false;    // a base hub: its struts are a fan, not a full ring
     bool door = false;    // changed by the door
     bool ground = false;  // at the foot of the riser wall (its axis is level)
-    double hubOffset = 0; // from the hub's centre to where its struts end
+    double hubOffset = 0; // from the hub's centre to where its struts may end, by its angles
+    double growth = 0;    // the most a strut ends past hubOffset (its type's other hubs)
     /// Counter-clockwise seen from outside, from the marked first strut (for a base hub,
     /// from one base strut round to the other).
     std::vector<HubStrut> struts;
@@ -165,11 +179,18 @@ struct CutList {
 
     // Per element of the sphere, -1 where the dome does not keep it.
     std::vector<std::int32_t> strutTypeOfEdge, hubTypeOfVertex, panelTypeOfFace;
+    /// Per edge: where the strut ends along itself at edgeVertices[0] and [1] (0 off the
+    /// dome); the two add up to its type's hubOffsets.
+    std::vector<std::array<double, 2>> strutEnds;
     /// Per vertex: the ring index (into Adjacency::ring) of the hub's marked first strut.
     std::vector<std::uint32_t> hubFirstStrut;
     /// Per face: the face corner that is the panel type's corner 0.
     std::vector<std::uint32_t> panelFirstCorner;
 };
+
+/// Per kept strut (Dome::struts order), its chord class: the strut types before they are
+/// ordered and named.
+std::vector<std::uint32_t> strutClasses(const Dome& dome);
 
 /// Throws Error(InvalidInput) for a negative offset, overlap, thickness or kerf, an offset
 /// that leaves a strut no length, or stock shorter than the longest strut plus a kerf.

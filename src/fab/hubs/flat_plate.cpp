@@ -97,7 +97,6 @@ std::vector<FlatPlate> flatPlates(const CutList& cl) {
     }
     const FlatPlateOptions& o = *cl.options.flatPlates;
     const PlateFixings f = plateFixings(o);
-    const std::vector<double>& end = cl.options.hubOffsets;
     for (std::size_t i = 0; i < cl.hubs.size(); ++i) {
         const HubType& h = cl.hubs[i];
         double steepest = 0;
@@ -115,22 +114,26 @@ std::vector<FlatPlate> flatPlates(const CutList& cl) {
         }
         FlatPlate p;
         p.hub = i;
-        p.endRadius = end[h.vertices.front()];
-        p.boltRadius = p.endRadius + f.bolt;
-        p.reachRadius = p.endRadius + f.reach;
+        p.endRadius = INFINITY;
         std::vector<Vec2> pts;
         for (const HubStrut& s : h.struts) {
             const double a = s.azimuth * kPi / 180;
             const Vec2 along{std::cos(a), std::sin(a)}, across{-std::sin(a), std::cos(a)};
-            for (double r : {p.endRadius, p.reachRadius}) {
+            // Each arm from where its strut type ends (one cut length a type: at least the
+            // hub's own end radius), its fixings as far on from there as at every hub.
+            p.ends.push_back(s.end);
+            p.endRadius = std::min(p.endRadius, s.end);
+            p.boltRadius = std::max(p.boltRadius, s.end + f.bolt);
+            p.reachRadius = std::max(p.reachRadius, s.end + f.reach);
+            for (double r : {s.end, s.end + f.reach}) {
                 pts.push_back(r * along + f.halfWidth * across);
                 pts.push_back(r * along - f.halfWidth * across);
             }
-            p.holes.push_back({p.boltRadius * along, o.boltHole, true});
+            p.holes.push_back({(s.end + f.bolt) * along, o.boltHole, true});
             for (double sc : f.screws) {
-                p.holes.push_back({(p.endRadius + sc) * along, o.screw, false});
+                p.holes.push_back({(s.end + sc) * along, o.screw, false});
             }
-            p.armEnds.push_back(p.reachRadius * along);
+            p.armEnds.push_back((s.end + f.reach) * along);
         }
         p.outline = convexHull(std::move(pts), 1e-12 * p.reachRadius * p.reachRadius);
         if (o.timber) {
@@ -147,8 +150,8 @@ std::vector<FlatPlate> flatPlates(const CutList& cl) {
                 const double e = s.elevation * kPi / 180;
                 // Both ends of the seat: a strut that rises from its hub (a riser's foot)
                 // is highest at the plate's edge.
-                outer = std::min({outer, top(e, p.endRadius), top(e, p.reachRadius)});
-                inner = std::max({inner, bottom(e, p.endRadius), bottom(e, p.reachRadius)});
+                outer = std::min({outer, top(e, s.end), top(e, s.end + f.reach)});
+                inner = std::max({inner, bottom(e, s.end), bottom(e, s.end + f.reach)});
             }
             p.seatThickness = outer - inner;
             if (p.seatThickness < o.depth / 3) {
@@ -163,7 +166,7 @@ std::vector<FlatPlate> flatPlates(const CutList& cl) {
             }
             for (const HubStrut& s : h.struts) {
                 const double e = s.elevation * kPi / 180;
-                p.seats.push_back({top(e, p.endRadius) - outer, inner - bottom(e, p.reachRadius)});
+                p.seats.push_back({top(e, s.end) - outer, inner - bottom(e, s.end + f.reach)});
             }
         }
         out.push_back(std::move(p));

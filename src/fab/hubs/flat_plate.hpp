@@ -64,9 +64,10 @@ struct PlateHole {
 /// mirror image seen from inside, so that its engraved face shows inside the dome).
 struct FlatPlate {
     std::size_t hub = 0;      // index into CutList::hubs
-    double endRadius = 0;     // where its struts end
-    double boltRadius = 0;    // its bolt circle
-    double reachRadius = 0;   // where its struts leave the plates
+    std::vector<double> ends; // per hub strut: where it ends (HubStrut::end)
+    double endRadius = 0;     // where its nearest struts end
+    double boltRadius = 0;    // its furthest bolt hole's centre
+    double reachRadius = 0;   // where its furthest struts leave the plates
     double seatThickness = 0; // timber: between the plates; 0 for flattened tubes
     Polygon2 outline;         // counter-clockwise, hub centre at the origin, strut 0 along +x
     std::vector<PlateHole> holes;

@@ -1,9 +1,11 @@
 #include "socket.hpp"
 
 #include "core/measure.hpp"
+#include "fab/cutlist.hpp"
 #include "fab/frame_mesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace geodome {
@@ -32,17 +34,32 @@ std::vector<double> socketHubOffsets(const Dome& dome, const SocketSizes& o, Uni
 
 double largestSocketStrutDiameter(const Dome& dome, const SocketSizes& o, double overlap,
                                   Unit units) {
-    // A strut from a to b keeps length while
-    // length - (d/2 + clearance + wall/2) (k_a + k_b) + 2 overlap > 0, with k_v its hub's
-    // socketFactor; the offsets' rounding up to a step costs at most a step at each end.
+    // A strut type (a chord class) ends its struts where the furthest-out of its hubs need:
+    // at its nearer ends by the largest nearer socketFactor k1 of its struts' two hubs, at
+    // its further ends by the largest further k2. It keeps length while
+    // length - (d/2 + clearance + wall/2) (k1 + k2) + 2 overlap > 0; the offsets' rounding
+    // up to a step costs at most a step at each end.
     const double step = kHubOffsetStep / millimetresPer(units);
+    const std::vector<std::uint32_t> group = strutClasses(dome);
+    std::vector<std::array<double, 2>> factor;
+    std::vector<double> length;
+    for (std::size_t i = 0; i < dome.struts.size(); ++i) {
+        const auto [a, b] = dome.adjacency.edgeVertices[dome.struts[i]];
+        const std::size_t c = group[i];
+        if (c >= factor.size()) {
+            factor.resize(c + 1, {0.0, 0.0});
+            length.resize(c + 1, 0.0);
+        }
+        const double ka = socketFactor(dome, a), kb = socketFactor(dome, b);
+        factor[c] = {std::max(factor[c][0], std::min(ka, kb)),
+                     std::max(factor[c][1], std::max(ka, kb))};
+        length[c] = norm(dome.sphere.positions[a] - dome.sphere.positions[b]);
+    }
     double widest = INFINITY;
-    for (std::uint32_t e : dome.struts) {
-        const auto [a, b] = dome.adjacency.edgeVertices[e];
-        const double length = norm(dome.sphere.positions[a] - dome.sphere.positions[b]);
-        widest = std::min(widest, 2 * ((length + 2 * overlap - 2 * step) /
-                                           (socketFactor(dome, a) + socketFactor(dome, b)) -
-                                       o.clearance - o.wall / 2));
+    for (std::size_t c = 0; c < factor.size(); ++c) {
+        widest = std::min(
+            widest, 2 * ((length[c] + 2 * overlap - 2 * step) / (factor[c][0] + factor[c][1]) -
+                         o.clearance - o.wall / 2));
     }
     return widest;
 }

@@ -1,6 +1,8 @@
-// Socket hubs (the default): a printed hub with a socket for each strut end. Each hub's
-// sockets are set as far out as keeps its neighbouring sockets half a wall apart, so the
-// hub's own angles set where its struts end. The SCAD of the hubs is src/emit's.
+// Socket hubs (the default): a printed hub with a socket for each strut end. Each hub's own
+// offset is as far out as keeps its neighbouring sockets half a wall apart; a strut type's
+// one cut length then ends it where the furthest-out hub of its type needs, and the other
+// hubs' sockets start that much further out (CutList, HubStrut::end). The SCAD of the hubs
+// is src/emit's.
 #pragma once
 
 #include "fab/dome.hpp"
@@ -17,8 +19,7 @@ struct SocketSizes {
     double wall = 0;
 };
 
-/// Socket hub offsets are rounded up to this many mm, so that hubs whose angles nearly agree
-/// share an offset and their struts a cut length.
+/// Socket hub offsets are rounded up to this many mm, so that cut lengths are round numbers.
 inline constexpr double kHubOffsetStep = 0.5;
 
 /// Where the struts end in each socket hub (per sphere vertex, 0 off the dome), in the
