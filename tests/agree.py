@@ -88,6 +88,10 @@ for name, dome, extra, loads in DOMES:
             check(close(float(row["hole_from_end"]), s["plateEnd"]["holeFromEnd"]) and
                   close(float(row["flat_length"]), s["plateEnd"]["flatLength"]),
                   tag(f"strut {row['type']}: where to drill and flatten"))
+            check(close(float(row["hole_to_hole"]), s["plateEnd"]["holeToHole"]) and
+                  close(s["plateEnd"]["holeToHole"],
+                        s["cutLength"] - 2 * s["plateEnd"]["holeFromEnd"]),
+                  tag(f"strut {row['type']}: hole to hole"))
         else:
             check(row["hole_from_end"] == "" and row["flat_length"] == "",
                   tag(f"strut {row['type']}: a hole to drill for a socket hub"))

@@ -447,6 +447,10 @@ TEST_CASE("plate hubs: --bolt-hole and --bolt-circle, and where to drill and fla
         // The cut length is the chord less the offsets plus the overlaps: + 20 mm.
         CHECK(s["cutLength"].get<double>() ==
               doctest::Approx(s["length"].get<double>() + 0.020).epsilon(1e-12));
+        // The drilling jig's setting: the holes sit on the bolt circle round each hub
+        // centre, so they are the chord less two bolt circles apart, whatever the offset.
+        CHECK(s["plateEnd"]["holeToHole"].get<double>() ==
+              doctest::Approx(s["length"].get<double>() - 2 * 0.040).epsilon(1e-12));
     }
     // The plates get the same holes on the same circle.
     const fs::path dir = scratch() / "plates";
@@ -459,8 +463,14 @@ TEST_CASE("plate hubs: --bolt-hole and --bolt-circle, and where to drill and fla
     const fs::path csv = scratch() / "plates-csv";
     fs::remove_all(csv);
     const Run info = runGeodome("info " + dome + " --units mm --csv " + csv.string());
-    CHECK(info.out.find("STRUT ENDS on plate hubs (mm): at each end, drill a 6 mm hole") !=
+    CHECK(info.out.find("STRUT ENDS on plate hubs: at each end, drill a 6.0 mm hole") !=
           std::string::npos);
+    // In mm to a tenth, as a rule reads, in metric; to 1/32 in in imperial, never in feet:
+    // 50 mm is 1 31/32" (1.9685 in, 62.99 / 32), 59 mm 2 5/16" (2.3228 in, 74.33 / 32).
+    CHECK(info.out.find("     50.0 mm") != std::string::npos);
+    const Run inches = runGeodome("info " + dome + " --units ft");
+    CHECK(inches.out.find("1 31/32\"") != std::string::npos);
+    CHECK(inches.out.find("2 5/16\"") != std::string::npos);
     CHECK(slurp(csv / "struts.csv").find(",50.000000,59.000000,") != std::string::npos);
     // A hole with less than its own width of strut before the end is refused, saying how.
     const Run tight = runGeodome(

@@ -120,6 +120,15 @@ std::string humanLength(double value, Unit units) {
     return fmt::format("{}", value);
 }
 
+std::string benchLength(double value, Unit units) {
+    if (units != Unit::Inch && units != Unit::Foot) {
+        return fmt::format("{:.1f} mm", value * millimetresPer(units));
+    }
+    const double inches = units == Unit::Foot ? value * 12.0 : value;
+    const auto n = static_cast<long long>(std::llround(std::abs(inches) * 32.0));
+    return (inches < 0 ? "-" : "") + inchesText(n, 32, units);
+}
+
 std::string humanLengthWithUnit(double value, Unit units) {
     const std::string s = humanLength(value, units);
     return units == Unit::Inch || units == Unit::Foot ? s : s + " " + std::string(unitName(units));
@@ -230,6 +239,7 @@ Json strutsJson(const CutList& cl) {
         if (s.plateEnd) {
             plate = {{"holeFromEnd", s.plateEnd->holeFromEnd},
                      {"flatLength", s.plateEnd->flatLength},
+                     {"holeToHole", s.plateEnd->holeToHole},
                      {"boltHole", cl.options.boltHole}};
             if (cl.options.flatPlates) {
                 plate["seat"] = s.plateEnd->seat;
@@ -470,7 +480,7 @@ std::string strutsText(const CutListView& v) {
         s +=
             fmt::format("plate hubs: every strut ends {} from its hub centre, the least that "
                         "keeps the flattened ends apart at every hub (set --hub-offset for more)\n",
-                        humanLengthWithUnit(cl.options.hubOffset, v.units));
+                        benchLength(cl.options.hubOffset, v.units));
     }
     s += fmt::format("STRUTS ({}; cut = chord less the hub offsets at its two ends)\n"
                      "{:<5}{:>6}{:>14}{:>10}{:>14}{:>20}{:>16}{:>16}{:>16}{}\n",
@@ -497,31 +507,37 @@ std::string strutsText(const CutListView& v) {
 // Where to drill, flatten or seat each strut end, for plate and flat-plate hubs.
 std::string strutEndsText(const CutListView& v) {
     const CutList& cl = v.cutList;
-    const std::string u(unitName(v.units));
-    auto len = [&](double x) { return humanLength(x, v.units); };
     std::string s;
+    // At the bench, in the units a rule reads (benchLength): where to drill, how far apart
+    // the holes are (a drilling jig's setting), how far to flatten, and the bend.
+    auto rows = [&](const char* flat) {
+        std::string r = fmt::format("{:<5}{:>14}{:>16}{:>14}{:>14}\n", "type", "from end",
+                                    "hole to hole", flat, "bend deg");
+        for (const StrutType& t : cl.struts) {
+            r += fmt::format("{:<5}{:>14}{:>16}{:>14}{:>14}\n", t.name,
+                             benchLength(t.plateEnd->holeFromEnd, v.units),
+                             benchLength(t.plateEnd->holeToHole, v.units),
+                             benchLength(t.plateEnd->flatLength, v.units),
+                             fmt::format("{:.1f} {:.1f}", t.bend[0], t.bend[1]));
+        }
+        return r;
+    };
     if (const auto& fp = cl.options.flatPlates) {
         s += fmt::format(
-            "\nSTRUT ENDS on flat plates ({}): at each end, drill a {} bolt hole this far from "
-            "the end; {}\n{:<5}{:>14}{:>14}\n",
-            u, formatLength(cl.options.boltHole, v.units),
+            "\nSTRUT ENDS on flat plates: at each end, drill a {} bolt hole this far from the "
+            "end; {}\n",
+            benchLength(cl.options.boltHole, v.units),
             fp->timber ? "the end is cut parallel to the hub's axis, and its seat between the "
                          "plates runs this far (PLATES)"
                        : "flatten the end this far and bend it by the strut's bend where it "
-                         "leaves the plates",
-            "type", "hole", fp->timber ? "seat" : "flatten");
-        for (const StrutType& t : cl.struts) {
-            s += fmt::format("{:<5}{:>14}{:>14}\n", t.name, len(t.plateEnd->holeFromEnd),
-                             len(t.plateEnd->flatLength));
-        }
+                         "leaves the plates");
+        s += rows(fp->timber ? "seat" : "flatten");
     } else if (!cl.struts.empty() && cl.struts.front().plateEnd) {
-        s += fmt::format("\nSTRUT ENDS on plate hubs ({}): at each end, drill a {} hole this far "
-                         "from the end; flatten conduit this far\n{:<5}{:>14}{:>14}\n",
-                         u, formatLength(cl.options.boltHole, v.units), "type", "hole", "flatten");
-        for (const StrutType& t : cl.struts) {
-            s += fmt::format("{:<5}{:>14}{:>14}\n", t.name, len(t.plateEnd->holeFromEnd),
-                             len(t.plateEnd->flatLength));
-        }
+        s += fmt::format("\nSTRUT ENDS on plate hubs: at each end, drill a {} hole this far from "
+                         "the end; flatten conduit this far and bend it by the strut's bend at "
+                         "the flat's end\n",
+                         benchLength(cl.options.boltHole, v.units));
+        s += rows("flatten");
     }
     return s;
 }
@@ -650,18 +666,19 @@ std::string strutsCsv(const CutListView& v) {
     std::string s =
         "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
         "dihedral_max,units,role,door,hole_from_end,flat_length,hub_offset_a,hub_offset_b,at_door,"
-        "at_riser\n";
+        "at_riser,hole_to_hole\n";
     for (const StrutType& t : v.cutList.struts) {
         s += fmt::format(
             "{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},"
-            "{},{:.6f},{:.6f},{},{}\n",
+            "{},{:.6f},{:.6f},{},{},{}\n",
             t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0], t.bend[1], t.axial[0],
             t.axial[1], t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
             t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "", unitName(v.units),
             strutRoleName(t.role), t.door ? "yes" : "no",
             t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeFromEnd) : "",
             t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->flatLength) : "", t.hubOffsets[0],
-            t.hubOffsets[1], t.atDoor ? "yes" : "no", t.atRiser ? "yes" : "no");
+            t.hubOffsets[1], t.atDoor ? "yes" : "no", t.atRiser ? "yes" : "no",
+            t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeToHole) : "");
     }
     return s;
 }

@@ -42,6 +42,9 @@ std::string humanLength(double value, Unit units);
 std::string inchesText(long long n, long long den, Unit units);
 /// The same with its unit where the text has none: "2.0000 m", "96 1/2\"", "8' 0\"".
 std::string humanLengthWithUnit(double value, Unit units);
+/// A length to mark, drill or set a jig to, as a tape or rule reads: metric domes in mm
+/// to 0.1 mm ("13.0 mm"), imperial in inches to 1/32 ("1 17/32\"", "3' 1 1/2\"" in ft).
+std::string benchLength(double value, Unit units);
 
 /// A door's clear opening for people: "0.62 m wide x 1.45 m high between strut centres
 /// (the largest upright rectangle); the opening is 0.9 m at 1 m, ...".

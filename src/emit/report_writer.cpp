@@ -247,9 +247,12 @@ std::string strutsTable(const CutListView& v) {
     for (std::size_t t = 0; t < cl.struts.size(); ++t) {
         const StrutType& s = cl.struts[t];
         const std::string ends =
-            plates ? fmt::format("<td>{} hole {} from each end, {} {}</td>",
-                                 len(cl.options.boltHole), len(s.plateEnd->holeFromEnd),
-                                 s.plateEnd->seat ? "seat" : "flat", len(s.plateEnd->flatLength))
+            plates ? fmt::format("<td>{} hole {} from each end, holes {} apart, {} {}</td>",
+                                 benchLength(cl.options.boltHole, v.units),
+                                 benchLength(s.plateEnd->holeFromEnd, v.units),
+                                 benchLength(s.plateEnd->holeToHole, v.units),
+                                 s.plateEnd->seat ? "seat" : "flat",
+                                 benchLength(s.plateEnd->flatLength, v.units))
                    : "";
         rows.push_back(fmt::format(
             "<tr data-kind=\"strut\" data-type=\"{}\"><td><span class=\"swatch\" "

@@ -291,6 +291,10 @@ void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
         } else if (o.boltCircle > 0) {
             t.plateEnd = plateEnd(t, o); // plate hubs have one offset: both ends alike
         }
+        if (t.plateEnd) {
+            // Along the strut before its ends are bent, which bending does not change.
+            t.plateEnd->holeToHole = t.cutLength - 2 * t.plateEnd->holeFromEnd;
+        }
     }
 }
 

@@ -20,6 +20,7 @@ struct PlateEnd {
     double holeFromEnd = 0; // boltCircle - (the hub's offset - overlap)
     double flatLength = 0;  // holeFromEnd + 1.5 boltHole
     bool seat = false;      // flat plates, timber: flatLength is the seat's length
+    double holeToHole = 0;  // the drilling jig's setting: cutLength - 2 holeFromEnd
 };
 
 /// Flat-plate hubs (hubs/flat_plate.hpp): the struts and the plates' fixings.
