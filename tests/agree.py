@@ -115,6 +115,9 @@ for name, dome, extra, loads in DOMES:
         for key in ("base", "ground", "door"):
             check((rows[0][key] == "yes") == bool(h.get(key)), tag(f"hub {t}: {key}"))
         check(close(float(rows[0]["hub_offset"]), h.get("hubOffset", -1)), tag(f"hub {t}: offset"))
+        check(all(r["mirror_of"] == (h.get("mirrorOf") or "") for r in rows), tag(f"hub {t}: its mirror"))
+        if h.get("mirrorOf"):
+            check(f"mirror of {h['mirrorOf']}" in info, tag(f"info: hub {t} is not called a mirror"))
         check([r["strut"] for r in rows] == [x["strut"] for x in h.get("struts", [])],
               tag(f"hub {t}: its struts"))
         check(all(close(float(r["strut_end"]), x["end"])
@@ -195,6 +198,7 @@ for name, dome, extra, loads in DOMES:
     for h in island["hubTypes"]:
         check(close(h["hubOffset"], hubs[h["name"]]["hubOffset"]), tag(f"report: offset of {h['name']}"))
         check(close(h["growth"], hubs[h["name"]]["growth"]), tag(f"report: growth of {h['name']}"))
+        check(h["mirrorOf"] == hubs[h["name"]]["mirrorOf"], tag(f"report: mirror of {h['name']}"))
     check({p["name"]: p["count"] for p in island["panelTypes"]} ==
           {t: p["count"] for t, p in panels.items()}, tag("report: panel types"))
     check(island["totals"] == {k: j["counts"][k] for k in ("struts", "hubs", "panels")},

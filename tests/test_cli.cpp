@@ -1520,3 +1520,80 @@ TEST_CASE("the published part counts: one cut length per chord class, every hub 
         }
     }
 }
+
+TEST_CASE("a mirror twin is named as the mirror of its pair (issue 37)") {
+    // Independently of the cut list's rows: a hub type's mirror image runs its struts in the
+    // other turn, so its (strut, elevation) sequence reversed, with the angles between
+    // neighbours reversed, is its twin's, up to where the ring starts (a base fan starts at
+    // one end). The 3V 5/8 base has one such pair; a hub that is its own mirror image is
+    // named no one's mirror.
+    for (const char* dome : {"gd 3 0 --cut 5/8", "gd 4 0 --cut 1/2", "gd 2 1 --cut 1/2"}) {
+        INFO(dome);
+        const Run r = runGeodome(std::string("cutlist ") + dome + " --radius 3m");
+        REQUIRE(r.code == 0);
+        const nlohmann::json cl = nlohmann::json::parse(r.out);
+        using Seq = std::vector<std::pair<std::string, long>>; // strut, angle x 1e4 (deg)
+        auto sequence = [](const nlohmann::json& h, bool mirrored) {
+            const std::size_t k = h["struts"].size();
+            Seq s;
+            for (std::size_t j = 0; j < k; ++j) {
+                const std::size_t i = !mirrored               ? j
+                                      : h["base"].get<bool>() ? k - 1 - j
+                                                              : (k - j) % k;
+                // the angle to the next strut in this order
+                const auto& angles = h["neighbourAngles"];
+                double next = 0;
+                if (!mirrored && j < angles.size()) {
+                    next = angles[j];
+                } else if (mirrored) {
+                    const std::size_t before = (i + k - 1) % k;
+                    if (h["base"].get<bool>() ? j + 1 < k : true) {
+                        next = angles[before];
+                    }
+                }
+                s.push_back({h["struts"][i]["strut"].get<std::string>() +
+                                 std::to_string(
+                                     std::lround(h["struts"][i]["elevation"].get<double>() * 1e4)),
+                             std::lround(next * 1e4)});
+            }
+            return s;
+        };
+        auto sameUpToStart = [](const nlohmann::json& h, const Seq& a, const Seq& b) {
+            if (a.size() != b.size()) {
+                return false;
+            }
+            const std::size_t starts = h["base"].get<bool>() ? 1 : a.size();
+            for (std::size_t s = 0; s < starts; ++s) {
+                bool same = true;
+                for (std::size_t i = 0; i < a.size() && same; ++i) {
+                    same = a[(s + i) % a.size()] == b[i];
+                }
+                if (same) {
+                    return true;
+                }
+            }
+            return false;
+        };
+        std::size_t pairs = 0;
+        for (std::size_t j = 0; j < cl["hubs"].size(); ++j) {
+            const auto& h = cl["hubs"][j];
+            std::string twin;
+            for (std::size_t i = 0; i < j && twin.empty(); ++i) {
+                const auto& g = cl["hubs"][i];
+                if (g["base"] == h["base"] && g["door"] == h["door"] &&
+                    !sameUpToStart(g, sequence(g, true), sequence(g, false)) &&
+                    sameUpToStart(g, sequence(g, true), sequence(h, false))) {
+                    twin = g["type"];
+                }
+            }
+            INFO(h["type"]);
+            CHECK(h["mirrorOf"] == (twin.empty() ? nlohmann::json(nullptr) : nlohmann::json(twin)));
+            pairs += !twin.empty();
+        }
+        if (std::string(dome) == "gd 3 0 --cut 5/8") {
+            CHECK(pairs == 1);
+            const Run info = runGeodome(std::string("info ") + dome + " --radius 3m");
+            CHECK(info.out.find("mirror of H1") != std::string::npos);
+        }
+    }
+}

@@ -244,10 +244,12 @@ std::size_t hubLines(const CutListView& v, const BomInputs& in, std::vector<BomL
                        "hub",
                        static_cast<double>(h.count),
                        "pcs",
-                       fmt::format("{} struts, {}", h.valence,
+                       fmt::format("{} struts, {}{}", h.valence,
                                    cl.options.flatPlates ? "two flat plates"
                                    : in.scad.plateHubs   ? "plate hub"
-                                                         : "printed socket hub"),
+                                                         : "printed socket hub",
+                                   h.mirrorOf ? ", the mirror of " + cl.hubs[*h.mirrorOf].name
+                                              : std::string()),
                        {}});
     }
     return ends;

@@ -283,6 +283,7 @@ Json hubsJson(const CutList& cl) {
                         {"door", h.door},
                         {"hubOffset", h.hubOffset},
                         {"growth", h.growth},
+                        {"mirrorOf", h.mirrorOf ? Json(cl.hubs[*h.mirrorOf].name) : Json(nullptr)},
                         {"struts", std::move(hs)},
                         {"neighbourAngles", h.neighbourAngles}});
     }
@@ -559,9 +560,10 @@ std::string hubsText(const CutListView& v) {
             st += fmt::format("{}{} {:.2f}/{:.2f}", st.empty() ? "" : ", ",
                               cl.struts[x.strutType].name, x.azimuth, x.elevation);
         }
-        s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}{:>10}  {}{}{}\n", h.name, h.valence, h.count,
+        s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}{:>10}  {}{}{}{}\n", h.name, h.valence, h.count,
                          h.base ? "yes" : "", len(h.hubOffset), len(h.growth), st,
-                         h.ground ? "  (ground, axis level)" : "", h.door ? "  door" : "");
+                         h.ground ? "  (ground, axis level)" : "", h.door ? "  door" : "",
+                         h.mirrorOf ? "  mirror of " + cl.hubs[*h.mirrorOf].name : "");
     }
     return s;
 }
@@ -685,17 +687,17 @@ std::string strutsCsv(const CutListView& v) {
 
 std::string hubsCsv(const CutListView& v) {
     std::string s = "type,valence,count,base,strut_index,strut,azimuth,elevation,angle_to_next,"
-                    "ground,door,hub_offset,strut_end,units\n";
+                    "ground,door,hub_offset,strut_end,units,mirror_of\n";
     for (const HubType& h : v.cutList.hubs) {
         for (std::size_t i = 0; i < h.struts.size(); ++i) {
             const HubStrut& x = h.struts[i];
             s += fmt::format(
-                "{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{:.6f},{:.6f},{}\n", h.name, h.valence,
+                "{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{:.6f},{:.6f},{},{}\n", h.name, h.valence,
                 h.count, h.base ? "yes" : "no", i, v.cutList.struts[x.strutType].name, x.azimuth,
                 x.elevation,
                 i < h.neighbourAngles.size() ? fmt::format("{:.4f}", h.neighbourAngles[i]) : "",
                 h.ground ? "yes" : "no", h.door ? "yes" : "no", h.hubOffset, x.end,
-                unitName(v.units));
+                unitName(v.units), h.mirrorOf ? v.cutList.hubs[*h.mirrorOf].name : "");
         }
     }
     return s;

@@ -288,15 +288,16 @@ std::string hubsTable(const CutListView& v) {
             angles += fmt::format("{}{} {:.1f}/{:.1f}", angles.empty() ? "" : ", ",
                                   cl.struts[x.strutType].name, x.azimuth, x.elevation);
         }
-        rows.push_back(fmt::format("<tr data-kind=\"hub\" data-type=\"{}\"><td>{}</td><td "
-                                   "class=\"count\">{}</td><td>{}</td><td>{}</td><td>{}</td>"
-                                   "<td>{}</td><td>{}</td></tr>",
-                                   h.name, h.name, h.count, h.valence, len(h.hubOffset),
-                                   len(h.growth),
-                                   h.ground ? "ground"
-                                   : h.base ? "base"
-                                            : (h.door ? "door" : ""),
-                                   angles));
+        rows.push_back(
+            fmt::format("<tr data-kind=\"hub\" data-type=\"{}\"><td>{}</td><td "
+                        "class=\"count\">{}</td><td>{}</td><td>{}</td><td>{}</td>"
+                        "<td>{}</td><td>{}</td></tr>",
+                        h.name, h.name, h.count, h.valence, len(h.hubOffset), len(h.growth),
+                        std::string(h.ground ? "ground"
+                                    : h.base ? "base"
+                                             : (h.door ? "door" : "")) +
+                            (h.mirrorOf ? " mirror of " + cl.hubs[*h.mirrorOf].name : ""),
+                        angles));
     }
     return table("hubs",
                  fmt::format("Hubs (offset: hub centre to the nearest strut end, {}{}; grows: "
@@ -595,6 +596,7 @@ std::string dataIsland(const ReportView& r, const std::string& title) {
                       {"valence", h.valence},
                       {"hubOffset", h.hubOffset},
                       {"growth", h.growth},
+                      {"mirrorOf", h.mirrorOf ? Json(cl.hubs[*h.mirrorOf].name) : Json(nullptr)},
                       {"sockets", std::move(angles)}});
     }
     for (const PanelType& t : cl.panels) {

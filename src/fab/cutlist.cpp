@@ -402,6 +402,56 @@ std::size_t hubRow(const Dome& d, const CutList& out, std::uint32_t v, const Hub
     return first;
 }
 
+// A hub row's mirror image: the same struts in the opposite turn (hubRow's tokens of 4,
+// unrotated), as hubRow would write the mirrored hub's row after `header`.
+std::vector<double> mirroredRow(const std::vector<double>& tokens, bool base,
+                                const std::vector<double>& header) {
+    const std::size_t k = tokens.size() / 4;
+    std::vector<double> mirrored;
+    for (std::size_t j = 0; j < k; ++j) {
+        const std::size_t i = base ? k - 1 - j : (k - j) % k;
+        // The step from mirrored strut j to j + 1 is the original's from i - 1 to i.
+        const double step =
+            base ? (j + 1 < k ? tokens[4 * (i - 1) + 2] : 0.0) : tokens[4 * ((i + k - 1) % k) + 2];
+        mirrored.insert(mirrored.end(),
+                        {tokens[4 * i], tokens[4 * i + 1], step, tokens[4 * i + 3]});
+    }
+    std::vector<double> row = header;
+    appendRotated(mirrored, 4, base ? 0 : smallestRotation(mirrored, 4, kAngleTol), row);
+    return row;
+}
+
+bool sameRow(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) {
+        return false;
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (std::abs(a[i] - b[i]) > kAngleTol) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// Names each chiral hub type's mirror twin: a later type whose row is the mirror image of an
+// earlier one's is its mirror (rows[i] and tokens[i]: type i's, from hubRow).
+void nameMirrors(CutList& out, const std::vector<std::vector<double>>& rows,
+                 const std::vector<std::vector<double>>& tokens) {
+    for (std::size_t i = 0; i < out.hubs.size(); ++i) {
+        const std::vector<double> header(rows[i].begin(), rows[i].begin() + 3);
+        const std::vector<double> mirror = mirroredRow(tokens[i], out.hubs[i].base, header);
+        if (sameRow(mirror, rows[i])) {
+            continue; // its own mirror image
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if (!out.hubs[j].mirrorOf && sameRow(mirror, rows[j])) {
+                out.hubs[i].mirrorOf = j;
+                break;
+            }
+        }
+    }
+}
+
 void typeHubs(const Dome& d, CutList& out) {
     const Polyhedron& p = d.sphere;
     const Adjacency& adj = d.adjacency;
@@ -426,6 +476,7 @@ void typeHubs(const Dome& d, CutList& out) {
         d.hubs.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     out.hubs.assign(types, {});
     std::vector<double> row;
+    std::vector<std::vector<double>> typeRows(types), typeTokens(types);
     for (std::size_t i = 0; i < d.hubs.size(); ++i) {
         const std::uint32_t v = d.hubs[i];
         HubType& t = out.hubs[group[i]];
@@ -434,6 +485,8 @@ void typeHubs(const Dome& d, CutList& out) {
             hubShape(d, v, h);
             row.clear();
             const std::size_t first = hubRow(d, out, v, h, g, tokens, row);
+            typeRows[group[i]] = row;
+            typeTokens[group[i]] = tokens;
             hubGeometry(d, v, h.ringIndex, first, g);
             t.valence = h.ringIndex.size();
             t.base = h.base;
@@ -463,6 +516,7 @@ void typeHubs(const Dome& d, CutList& out) {
         out.hubs[i].name = "H" + std::to_string(i + 1);
         out.hubs[i].count = out.hubs[i].vertices.size();
     }
+    nameMirrors(out, typeRows, typeTokens);
 }
 
 // ---- panels ----------------------------------------------------------------------------

@@ -119,6 +119,9 @@ struct HubType {
     bool ground = false;  // at the foot of the riser wall (its axis is level)
     double hubOffset = 0; // from the hub's centre to where its struts may end, by its angles
     double growth = 0;    // the most a strut ends past hubOffset (its type's other hubs)
+    /// A chiral hub's twin: this type is the mirror image of that earlier one (index into
+    /// CutList::hubs), its struts in the opposite turn; none for a hub that is its own.
+    std::optional<std::size_t> mirrorOf;
     /// Counter-clockwise seen from outside, from the marked first strut (for a base hub,
     /// from one base strut round to the other).
     std::vector<HubStrut> struts;
