@@ -93,6 +93,9 @@ for name, dome, extra, loads in DOMES:
                         s["cutLength"] - 2 * s["plateEnd"]["holeFromEnd"]),
                   tag(f"strut {row['type']}: hole to hole"))
         else:
+            check((row["insertion_mark"] == "") == (s.get("insertionMark") is None) and
+                  (s.get("insertionMark") is None or close(float(row["insertion_mark"]), s["insertionMark"])),
+                  tag(f"strut {row['type']}: the insertion mark"))
             check(row["hole_from_end"] == "" and row["flat_length"] == "",
                   tag(f"strut {row['type']}: a hole to drill for a socket hub"))
         check(close(float(row["cut_length"]), s["cutLength"]),

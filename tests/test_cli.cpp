@@ -1597,3 +1597,28 @@ TEST_CASE("a mirror twin is named as the mirror of its pair (issue 37)") {
         }
     }
 }
+
+TEST_CASE("socket struts' insertion mark, in every file that lists the struts (issue 37)") {
+    // The mark is the socket depth from each end: pushed home, it meets the socket's mouth.
+    // A bolt across the socket goes through the strut at half the depth.
+    const std::string dome = "gd 2 0 --cut 1/2 --radius 1.5m --socket-depth 25mm --bolt-hole 5";
+    const Run r = runGeodome("cutlist " + dome);
+    REQUIRE(r.code == 0);
+    for (const auto& s : nlohmann::json::parse(r.out)["struts"]) {
+        CHECK(s["insertionMark"].get<double>() == doctest::Approx(0.025).epsilon(1e-12));
+    }
+    const fs::path csv = scratch() / "marks";
+    fs::remove_all(csv);
+    const Run info = runGeodome("info " + dome + " --csv " + csv.string());
+    REQUIRE(info.code == 0);
+    CHECK(info.out.find("mark 25.0 mm from each end, drill a 5.0 mm hole 12.5 mm from each end") !=
+          std::string::npos);
+    CHECK(slurp(csv / "struts.csv").find(",0.025000\n") != std::string::npos);
+    CHECK(info.out.find("); mark 25.0 mm from each end") != std::string::npos); // the bill
+    // In inches to 1/32 on an imperial dome.
+    const Run inches = runGeodome("info gd 2 0 --cut 1/2 --radius 5ft --socket-depth 1.25in");
+    CHECK(inches.out.find("mark 1 1/4\" from each end") != std::string::npos);
+    // Plate hubs have no socket to mark.
+    const Run plates = runGeodome("cutlist gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate");
+    CHECK(nlohmann::json::parse(plates.out)["struts"][0]["insertionMark"].is_null());
+}

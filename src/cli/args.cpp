@@ -250,6 +250,10 @@ void FabricationArgs::addTo(Declarations& d,
     d.partLength("--clearance", clearance, ranges::kFit,
                  "added to each socket's radius (mm if bare)", "0.3mm");
     d.partLength("--wall", wall, ranges::kWall, "socket wall thickness (mm if bare)", "3mm");
+    d.partLength("--socket-depth", socketDepth, ranges::kStrut,
+                 "how far a strut goes into its socket: the insertion mark this far from each "
+                 "end meets the socket's mouth (mm if bare)",
+                 "30mm");
     d.partLength("--bolt-hole", boltHole, ranges::kFit,
                  "socket hubs: a bolt hole across each socket, 0 for none; plate hubs: the "
                  "bolt holes in the plates and the struts, 0 for 6.5 mm (mm if bare)",
@@ -407,6 +411,11 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     so.panelThickness = o.panelThickness;
     so.boltHole = boltHole.in(u);
     so.boltCircle = boltCircle.in(u);
+    so.socketDepth = socketDepth.in(u);
+    if (!so.plateHubs && !flatPlates()) {
+        o.socketDepth = so.socketDepth;
+        o.boltHole = so.boltHole; // across each socket, through the strut at half the depth
+    }
     if (so.plateHubs) {
         o.boltHole = so.boltHole > 0 ? so.boltHole : 6.5 / millimetresPer(u);
         o.boltCircle = so.boltCircle;
@@ -418,6 +427,7 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
          {std::tuple{"--strut-diameter", &strutDiameter, so.strutDiameter},
           {"--clearance", &clearance, so.clearance},
           {"--wall", &wall, so.wall},
+          {"--socket-depth", &socketDepth, so.socketDepth},
           {"--hub-offset", &hubOffset, o.hubOffset},
           {"--overlap", &overlap, o.overlap},
           {"--panel-thickness", &panelThickness, o.panelThickness},

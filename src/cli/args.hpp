@@ -122,7 +122,8 @@ struct FabricationArgs {
     DomeArgs shape;
     std::optional<Unit> units;
     Length hubOffset, overlap, panelThickness, stock, kerf, sawKerf, strutDiameter, clearance, wall,
-        boltHole, boltCircle, plateThickness, screw; // kerf: the laser's; sawKerf: the saw's
+        boltHole, boltCircle, plateThickness, screw, // kerf: the laser's; sawKerf: the saw's
+        socketDepth;
     HubStyle hubStyle = HubStyle::Socket;
     StrutSection strutSection;
     CLI::Option* hubStyleOption = nullptr;

@@ -40,7 +40,7 @@ struct BuildArgs {
     std::unique_ptr<Declarations> declared; // what a manifest may carry comes from them
     PolyhedronArgs poly;
     FabricationArgs fab;
-    Length socketDepth, tabHeight, minTab;
+    Length tabHeight, minTab;
     SheetArgs sheets;
     bool cylinderCore = false, supportFree = true;
     NetMode net = NetMode::Auto;
@@ -65,8 +65,6 @@ struct BuildArgs {
                                    "geodome did not write"));
         fab.addTo(d);
         analysis.addTo(d, false);
-        d.partLength("--socket-depth", socketDepth, ranges::kStrut,
-                     "how far a strut goes into its socket (mm if bare)", "30mm");
         d.choice<bool>("--core", cylinderCore, {{"sphere", false}, {"cylinder", true}},
                        "hub core: sphere or cylinder", "sphere");
         d.choice<bool>("--support-free", supportFree, {{"on", true}, {"off", false}},
@@ -327,7 +325,7 @@ BuildPlan readPlan(const BuildArgs& b) {
         b.prices.empty() ? std::map<std::string, double>{} : parsePrices(readPrices(b.prices));
     const Unit units = plan.units = b.fab.outputUnits(b.poly);
     ScadOptions& so = plan.scad;
-    so.socketDepth = b.socketDepth.in(units);
+    so.socketDepth = b.fab.socketDepth.in(units);
     so.labels = b.labels;
     so.supportFree = b.supportFree;
     so.cylinderCore = b.cylinderCore;
@@ -368,8 +366,6 @@ BuiltModel makeModel(const BuildArgs& b, const BuildPlan& plan) {
     const Polyhedron p = b.poly.build(plan.units, kMaxBuildTriangulationNumber);
     BuiltModel m{makeDome(p, b.fab.dome(plan.units)), {}, plan.scad};
     const FabricationOptions fo = b.fab.fabrication(plan.units, m.dome, &m.scad);
-    checkPartScale("--socket-depth", b.socketDepth.text(), m.scad.socketDepth, p.radius,
-                   plan.units);
     m.cutList = makeCutList(m.dome, fo);
     return m;
 }

@@ -129,6 +129,18 @@ std::string benchLength(double value, Unit units) {
     return (inches < 0 ? "-" : "") + inchesText(n, 32, units);
 }
 
+std::string socketEndText(const FabricationOptions& o, Unit units) {
+    if (!(o.socketDepth > 0)) {
+        return "";
+    }
+    std::string s = "mark " + benchLength(o.socketDepth, units) + " from each end";
+    if (o.boltHole > 0) {
+        s += ", drill a " + benchLength(o.boltHole, units) + " hole " +
+             benchLength(o.socketDepth / 2, units) + " from each end";
+    }
+    return s;
+}
+
 std::string humanLengthWithUnit(double value, Unit units) {
     const std::string s = humanLength(value, units);
     return units == Unit::Inch || units == Unit::Foot ? s : s + " " + std::string(unitName(units));
@@ -260,7 +272,9 @@ Json strutsJson(const CutList& cl) {
              {"axial", {s.axial[0], s.axial[1]}},
              {"dihedral",
               {{"min", optionalNumber(s.dihedralMin)}, {"max", optionalNumber(s.dihedralMax)}}},
-             {"plateEnd", std::move(plate)}});
+             {"plateEnd", std::move(plate)},
+             {"insertionMark",
+              cl.options.socketDepth > 0 ? Json(cl.options.socketDepth) : Json(nullptr)}});
     }
     return struts;
 }
@@ -539,6 +553,10 @@ std::string strutEndsText(const CutListView& v) {
                          "the flat's end\n",
                          benchLength(cl.options.boltHole, v.units));
         s += rows("flatten");
+    } else if (cl.options.socketDepth > 0) {
+        s += fmt::format("\nSTRUT ENDS in socket hubs, every strut alike: {}; pushed home, a "
+                         "strut's mark meets its socket's mouth (--socket-depth)\n",
+                         socketEndText(cl.options, v.units));
     }
     return s;
 }
@@ -668,11 +686,11 @@ std::string strutsCsv(const CutListView& v) {
     std::string s =
         "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
         "dihedral_max,units,role,door,hole_from_end,flat_length,hub_offset_a,hub_offset_b,at_door,"
-        "at_riser,hole_to_hole\n";
+        "at_riser,hole_to_hole,insertion_mark\n";
     for (const StrutType& t : v.cutList.struts) {
         s += fmt::format(
             "{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},"
-            "{},{:.6f},{:.6f},{},{},{}\n",
+            "{},{:.6f},{:.6f},{},{},{},{}\n",
             t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0], t.bend[1], t.axial[0],
             t.axial[1], t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
             t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "", unitName(v.units),
@@ -680,7 +698,9 @@ std::string strutsCsv(const CutListView& v) {
             t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeFromEnd) : "",
             t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->flatLength) : "", t.hubOffsets[0],
             t.hubOffsets[1], t.atDoor ? "yes" : "no", t.atRiser ? "yes" : "no",
-            t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeToHole) : "");
+            t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeToHole) : "",
+            v.cutList.options.socketDepth > 0 ? fmt::format("{:.6f}", v.cutList.options.socketDepth)
+                                              : "");
     }
     return s;
 }

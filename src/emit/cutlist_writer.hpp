@@ -45,6 +45,10 @@ std::string humanLengthWithUnit(double value, Unit units);
 /// A length to mark, drill or set a jig to, as a tape or rule reads: metric domes in mm
 /// to 0.1 mm ("13.0 mm"), imperial in inches to 1/32 ("1 17/32\"", "3' 1 1/2\"" in ft).
 std::string benchLength(double value, Unit units);
+/// Socket hubs: where to mark (and drill) each strut end, "mark 30.0 mm from each end" (and
+/// ", drill a 6.0 mm hole 15.0 mm from each end" with a bolt across the socket); empty for
+/// other hubs.
+std::string socketEndText(const FabricationOptions& options, Unit units);
 
 /// A door's clear opening for people: "0.62 m wide x 1.45 m high between strut centres
 /// (the largest upright rectangle); the opening is 0.9 m at 1 m, ...".

@@ -244,16 +244,18 @@ std::string strutsTable(const CutListView& v) {
     std::vector<std::string> rows;
     // Plate hubs: where to drill each end and how far to flatten it, as the cut list says.
     const bool plates = !cl.struts.empty() && cl.struts.front().plateEnd.has_value();
+    const bool sockets = !plates && cl.options.socketDepth > 0;
     for (std::size_t t = 0; t < cl.struts.size(); ++t) {
         const StrutType& s = cl.struts[t];
         const std::string ends =
-            plates ? fmt::format("<td>{} hole {} from each end, holes {} apart, {} {}</td>",
-                                 benchLength(cl.options.boltHole, v.units),
-                                 benchLength(s.plateEnd->holeFromEnd, v.units),
-                                 benchLength(s.plateEnd->holeToHole, v.units),
+            plates    ? fmt::format("<td>{} hole {} from each end, holes {} apart, {} {}</td>",
+                                    benchLength(cl.options.boltHole, v.units),
+                                    benchLength(s.plateEnd->holeFromEnd, v.units),
+                                    benchLength(s.plateEnd->holeToHole, v.units),
                                  s.plateEnd->seat ? "seat" : "flat",
-                                 benchLength(s.plateEnd->flatLength, v.units))
-                   : "";
+                                    benchLength(s.plateEnd->flatLength, v.units))
+            : sockets ? "<td>" + socketEndText(cl.options, v.units) + "</td>"
+                      : "";
         rows.push_back(fmt::format(
             "<tr data-kind=\"strut\" data-type=\"{}\"><td><span class=\"swatch\" "
             "style=\"background:{}\"></span>{}</td><td class=\"count\">{}</td><td>{}</td><td>{}"
@@ -271,6 +273,8 @@ std::string strutsTable(const CutListView& v) {
         heads.push_back(cl.options.flatPlates && cl.options.flatPlates->timber
                             ? "drill and seat (flat plates)"
                             : "drill and flatten (plate hubs)");
+    } else if (sockets) {
+        heads.push_back("insertion mark (socket hubs)");
     }
     heads.push_back("where");
     std::string tables = table("struts", fmt::format("Struts ({})", u), heads, rows);

@@ -51,6 +51,10 @@ struct FabricationOptions {
     double boltCircle = 0;
     double boltHole = 0;
     double strutDiameter = 0; // for the flattened length of a conduit end
+    /// Socket hubs: how far each strut end goes into its socket; the insertion mark is this
+    /// far from each end (0: not socket hubs). A --bolt-hole across the socket (boltHole)
+    /// goes through the strut at half of it.
+    double socketDepth = 0;
     /// Flat-plate hubs (hubs/flat_plate.hpp): per sphere vertex, where its struts leave the
     /// plates, in the plates' plane; hubOffsets then holds where they end, in the same
     /// plane. A strut end's offset along the strut follows from its bend b there:
