@@ -1075,7 +1075,8 @@ TEST_CASE("--stretch c/a: every hub on the spheroid, cuts by its height, new typ
     CHECK(cl["struts"].size() == chords.size());
     CHECK(cl["hubs"].size() == 13);
     CHECK(cl["panels"].size() == 21);
-    CHECK(slurp(out / "index.html").find("GD(3,0) stretched 1.25 dome") != std::string::npos);
+    CHECK(slurp(out / "index.html").find("3V 5/8 dome (GD(3,0) stretched 1.25, ") !=
+          std::string::npos);
     CHECK(slurp(out / "dome_data.scad").find("GD(3,0) stretched 1.25") != std::string::npos);
     CHECK(slurp(out / "schematic.svg").find("GD(3,0) stretched 1.25") != std::string::npos);
     r = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 2m");

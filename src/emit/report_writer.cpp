@@ -634,12 +634,40 @@ std::string dataIsland(const ReportView& r, const std::string& title) {
 
 } // namespace
 
+// A fraction as builders write a cut: 5/8, 1/2, 3/8 (to sixteenths), else 0.6.
+std::string cutFraction(double f) {
+    for (const int den : {2, 4, 8, 16}) {
+        const double num = f * den;
+        if (std::abs(num - std::round(num)) < 1e-9) {
+            const int n = static_cast<int>(std::lround(num));
+            if (n % 2 != 0 || den == 2) {
+                return fmt::format("{}/{}", n, den);
+            }
+        }
+    }
+    return fmt::format("{}", f);
+}
+
+// The page's title as builders say it: a Class I geodesic dome is "3V 5/8 dome (GD(3,0),
+// 0.5938 of the sphere's height)"; others by their indices.
+std::string reportTitle(const CutListView& v) {
+    const Polyhedron& p = v.dome.sphere;
+    const std::string radius = humanLengthWithUnit(p.radius, v.units);
+    if (!v.dome.cut) {
+        return fmt::format("{} sphere, radius {}", polyhedronName(p), radius);
+    }
+    const CutReport& c = *v.dome.cut;
+    if (p.kind == PolyhedronKind::Geodesic && p.n == 0) {
+        return fmt::format("{}V {} dome ({}, {:.4f} of the sphere's height), radius {}", p.m,
+                           cutFraction(c.requested), polyhedronName(p), c.kept, radius);
+    }
+    return fmt::format("{} dome ({:.4f} of the sphere's height), radius {}", polyhedronName(p),
+                       c.kept, radius);
+}
+
 std::string reportHtml(const ReportView& r) {
     const CutListView& v = r.dome;
-    const Polyhedron& p = v.dome.sphere;
-    const std::string title =
-        fmt::format("{} {}, radius {}", polyhedronName(p), v.dome.cut ? "dome" : "sphere",
-                    humanLengthWithUnit(p.radius, v.units));
+    const std::string title = reportTitle(v);
     const std::string summary = reportSummary(r);
     // Tables; every count cell is marked so a reader (and the test) can add them up.
     const std::string tables = strutsTable(v) + hubsTable(v) + platesTable(v) + panelsTable(v) +
