@@ -30,6 +30,8 @@ DOMES = [
     ("shelter", "gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m --strut-diameter 29.54mm", "",
      "--section emt-1 --material steel --load self+snow=1kPa --combine 1.35*self+1.5*snow=1kPa"),
     ("greenhouse", "gd 4 0 --cut 5/8 --radius 3m --riser 0.8m --door 2m", "", ""),
+    ("timber-plates", "gd 3 0 --cut 5/8 --radius 4m --hub-style flat-plate "
+     "--strut-section rect:38x89", "--plate-sheet 2440x1220mm", ""),
 ]
 
 failures = []
@@ -88,6 +90,12 @@ for name, dome, extra, loads in DOMES:
             check(close(float(row["hole_from_end"]), s["plateEnd"]["holeFromEnd"]) and
                   close(float(row["flat_length"]), s["plateEnd"]["flatLength"]),
                   tag(f"strut {row['type']}: where to drill and flatten"))
+            saw = s.get("saw")
+            check((row["long_point"] == "") == (saw is None) and
+                  (saw is None or (close(float(row["long_point"]), saw["longPoint"]) and
+                                   close(float(row["short_point"]), saw["shortPoint"]) and
+                                   abs(float(row["mitre_a"]) - saw["mitre"][0]) < 1e-4)),
+                  tag(f"strut {row['type']}: the saw's settings"))
             check(close(float(row["hole_to_hole"]), s["plateEnd"]["holeToHole"]) and
                   close(s["plateEnd"]["holeToHole"],
                         s["cutLength"] - 2 * s["plateEnd"]["holeFromEnd"]),
@@ -167,6 +175,8 @@ for name, dome, extra, loads in DOMES:
         for t, x in types.items():
             if kind == "panel" and x.get("door"):
                 continue
+            if kind == "hub" and j.get("plates") is not None:
+                continue  # flat plates are cut from sheet (plates-N.svg), not printed
             check(parts.get((kind, t)) == x["count"], tag(f"parts.csv: {kind} {t}"))
 
     # dome_data.scad: each strut type's chord and cut length in mm, each hub type's count

@@ -1605,7 +1605,8 @@ TEST_CASE("socket struts' insertion mark, in every file that lists the struts (i
     const std::string dome = "gd 2 0 --cut 1/2 --radius 1.5m --socket-depth 25mm --bolt-hole 5";
     const Run r = runGeodome("cutlist " + dome);
     REQUIRE(r.code == 0);
-    for (const auto& s : nlohmann::json::parse(r.out)["struts"]) {
+    const nlohmann::json cl = nlohmann::json::parse(r.out); // kept: the loop runs over a part
+    for (const auto& s : cl["struts"]) {
         CHECK(s["insertionMark"].get<double>() == doctest::Approx(0.025).epsilon(1e-12));
     }
     const fs::path csv = scratch() / "marks";
@@ -1614,7 +1615,7 @@ TEST_CASE("socket struts' insertion mark, in every file that lists the struts (i
     REQUIRE(info.code == 0);
     CHECK(info.out.find("mark 25.0 mm from each end, drill a 5.0 mm hole 12.5 mm from each end") !=
           std::string::npos);
-    CHECK(slurp(csv / "struts.csv").find(",0.025000\n") != std::string::npos);
+    CHECK(slurp(csv / "struts.csv").find(",0.025000,") != std::string::npos);
     CHECK(info.out.find("); mark 25.0 mm from each end") != std::string::npos); // the bill
     // In inches to 1/32 on an imperial dome.
     const Run inches = runGeodome("info gd 2 0 --cut 1/2 --radius 5ft --socket-depth 1.25in");

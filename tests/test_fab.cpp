@@ -731,7 +731,20 @@ TEST_CASE("flat hub plates (issue 25): ends as close in as the angles allow, by 
         REQUIRE(t.plateEnd);
         CHECK(t.plateEnd->holeFromEnd == doctest::Approx(117.5));
         CHECK(t.plateEnd->seat);
+        // The saw: each end a mitre of its bend; the outer face longer than the centre line
+        // by (89 / 2) tan(bend) at each end, the inner shorter by as much.
+        REQUIRE(t.saw);
+        CHECK(t.saw->mitre == t.bend);
+        CHECK(t.saw->longPoint - t.saw->shortPoint ==
+              doctest::Approx(89 *
+                              (std::tan(t.bend[0] * kPi / 180) + std::tan(t.bend[1] * kPi / 180))));
+        CHECK(t.saw->longPoint + t.saw->shortPoint == doctest::Approx(2 * t.cutLength));
     }
+    // Strut A by hand: bend asin(0.348615 / 2) = 10.040 deg both ends, tan 10.040 = 0.17706:
+    // the long point 89 x 0.17706 = 15.76 mm past the centre-line cut, the short point as
+    // much short of it.
+    CHECK(cl.struts.front().saw->longPoint - cl.struts.front().cutLength ==
+          doctest::Approx(15.76).epsilon(1e-3));
     const std::vector<FlatPlate> plates = flatPlates(cl);
     REQUIRE(plates.size() == cl.hubs.size());
     for (const FlatPlate& p : plates) {

@@ -273,6 +273,11 @@ Json strutsJson(const CutList& cl) {
              {"dihedral",
               {{"min", optionalNumber(s.dihedralMin)}, {"max", optionalNumber(s.dihedralMax)}}},
              {"plateEnd", std::move(plate)},
+             {"saw", s.saw ? Json{{"mitre", {s.saw->mitre[0], s.saw->mitre[1]}},
+                                  {"bevel", 0},
+                                  {"longPoint", s.saw->longPoint},
+                                  {"shortPoint", s.saw->shortPoint}}
+                           : Json(nullptr)},
              {"insertionMark",
               cl.options.socketDepth > 0 ? Json(cl.options.socketDepth) : Json(nullptr)}});
     }
@@ -537,6 +542,20 @@ std::string strutEndsText(const CutListView& v) {
         }
         return r;
     };
+    if (const auto& fp = cl.options.flatPlates; fp && fp->timber) {
+        s += fmt::format(
+            "\nSAW (mitre saw, the strut on its side: an H face on the table, a W face against "
+            "the fence): each end a mitre of its bend, bevel 0; the outer face is the long "
+            "point, the inner the short\n{:<5}{:>14}{:>16}{:>16}{:>16}\n",
+            "type", "mitre deg", "cut (centre)", "long point", "short point");
+        for (const StrutType& t : cl.struts) {
+            s += fmt::format("{:<5}{:>14}{:>16}{:>16}{:>16}\n", t.name,
+                             fmt::format("{:.1f} {:.1f}", t.saw->mitre[0], t.saw->mitre[1]),
+                             benchLength(t.cutLength, v.units),
+                             benchLength(t.saw->longPoint, v.units),
+                             benchLength(t.saw->shortPoint, v.units));
+        }
+    }
     if (const auto& fp = cl.options.flatPlates) {
         s += fmt::format(
             "\nSTRUT ENDS on flat plates: at each end, drill a {} bolt hole this far from the "
@@ -686,11 +705,11 @@ std::string strutsCsv(const CutListView& v) {
     std::string s =
         "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
         "dihedral_max,units,role,door,hole_from_end,flat_length,hub_offset_a,hub_offset_b,at_door,"
-        "at_riser,hole_to_hole,insertion_mark\n";
+        "at_riser,hole_to_hole,insertion_mark,mitre_a,mitre_b,long_point,short_point\n";
     for (const StrutType& t : v.cutList.struts) {
         s += fmt::format(
             "{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},"
-            "{},{:.6f},{:.6f},{},{},{},{}\n",
+            "{},{:.6f},{:.6f},{},{},{},{},{},{}\n",
             t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0], t.bend[1], t.axial[0],
             t.axial[1], t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
             t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "", unitName(v.units),
@@ -700,7 +719,9 @@ std::string strutsCsv(const CutListView& v) {
             t.hubOffsets[1], t.atDoor ? "yes" : "no", t.atRiser ? "yes" : "no",
             t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeToHole) : "",
             v.cutList.options.socketDepth > 0 ? fmt::format("{:.6f}", v.cutList.options.socketDepth)
-                                              : "");
+                                              : "",
+            t.saw ? fmt::format("{:.4f},{:.4f}", t.saw->mitre[0], t.saw->mitre[1]) : ",",
+            t.saw ? fmt::format("{:.6f},{:.6f}", t.saw->longPoint, t.saw->shortPoint) : ",");
     }
     return s;
 }

@@ -248,7 +248,13 @@ std::string strutsTable(const CutListView& v) {
     for (std::size_t t = 0; t < cl.struts.size(); ++t) {
         const StrutType& s = cl.struts[t];
         const std::string ends =
-            plates    ? fmt::format("<td>{} hole {} from each end, holes {} apart, {} {}</td>",
+            plates    ? fmt::format("<td>{}{} hole {} from each end, holes {} apart, {} {}</td>",
+                                 s.saw ? fmt::format("mitre {:.1f}/{:.1f} deg, long point {} "
+                                                           "(outer face), short point {}; ",
+                                                        s.saw->mitre[0], s.saw->mitre[1],
+                                                        benchLength(s.saw->longPoint, v.units),
+                                                        benchLength(s.saw->shortPoint, v.units))
+                                          : std::string(),
                                     benchLength(cl.options.boltHole, v.units),
                                     benchLength(s.plateEnd->holeFromEnd, v.units),
                                     benchLength(s.plateEnd->holeToHole, v.units),
@@ -271,7 +277,7 @@ std::string strutsTable(const CutListView& v) {
     std::vector<std::string> heads = {"type", "count", "length", "cut length", "bends (deg)"};
     if (plates) {
         heads.push_back(cl.options.flatPlates && cl.options.flatPlates->timber
-                            ? "drill and seat (flat plates)"
+                            ? "saw, drill and seat (flat plates)"
                             : "drill and flatten (plate hubs)");
     } else if (sockets) {
         heads.push_back("insertion mark (socket hubs)");

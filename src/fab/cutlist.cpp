@@ -295,6 +295,11 @@ void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
             // Along the strut before its ends are bent, which bending does not change.
             t.plateEnd->holeToHole = t.cutLength - 2 * t.plateEnd->holeFromEnd;
         }
+        if (o.flatPlates && o.flatPlates->timber) {
+            const double lean = o.flatPlates->depth / 2 *
+                                (std::tan(t.bend[0] * kPi / 180) + std::tan(t.bend[1] * kPi / 180));
+            t.saw = SawCuts{t.bend, t.cutLength + lean, t.cutLength - lean};
+        }
     }
 }
 

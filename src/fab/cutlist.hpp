@@ -23,6 +23,18 @@ struct PlateEnd {
     double holeToHole = 0;  // the drilling jig's setting: cutLength - 2 holeFromEnd
 };
 
+/// A timber strut's end cuts on a mitre saw (flat plates, rect:WxH). Each end is cut
+/// parallel to its hub's axis: square across the W faces (those against the plates), and
+/// leaning by the end's bend through the depth H. With the strut on its side (an H face on
+/// the table, a W face against the fence) that is a mitre of the bend and no bevel. The
+/// outer face, on the dome's outside, is the longer: each end adds (H / 2) tan(bend) to it
+/// and takes as much off the inner face, from the centre-line cut length.
+struct SawCuts {
+    std::array<double, 2> mitre{}; // degrees, at each end (the type's bends)
+    double longPoint = 0;          // the outer face: cutLength + (H/2)(tan b0 + tan b1)
+    double shortPoint = 0;         // the inner face: cutLength - (H/2)(tan b0 + tan b1)
+};
+
 /// Flat-plate hubs (hubs/flat_plate.hpp): the struts and the plates' fixings.
 struct FlatPlateOptions {
     bool timber = false;  // rect:WxH; else a flattened tube
@@ -94,6 +106,7 @@ struct StrutType {
     /// nearer; a strut whose two hubs need alike ends at their mean at both (strutEnds).
     std::array<double, 2> hubOffsets{};
     std::optional<PlateEnd> plateEnd; // with plate hubs: the same at both ends
+    std::optional<SawCuts> saw;       // timber on flat plates: the end cuts
     /// At each end, smaller first: the angle between the strut and the hub's tangent plane
     /// (the bend for flattened conduit; asin(chord / 2R) on a sphere), and the angle
     /// between the strut and the hub's radius line (90 degrees minus the bend).
