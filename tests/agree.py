@@ -196,6 +196,18 @@ for name, dome, extra, loads in DOMES:
 
     # The report page's data: every type with its count, length and cut length.
     page = (build / "index.html").read_text()
+    # Its anchor plan: footing.csv's anchors, hubs and heights, row for row.
+    anchors = re.search(r'<table id="anchors">(.*?)</table>', page, re.S)
+    if (build / "footing.csv").exists() and anchors:
+        cells = re.findall(r"<tr><td>(\d+)</td><td>(H\d+)</td><td>[^<]*</td><td>[^<]*</td>"
+                           r"<td>([^<]*)</td>", anchors.group(1))
+        footing_rows = csv_rows(build / "footing.csv")
+        check(len(cells) == len(footing_rows), tag("the report's anchor plan and footing.csv"))
+        for (number, hub, height), row in zip(cells, footing_rows):
+            check(number == row["number"] and hub == row["hub_type"], tag(f"anchor {number}"))
+            if j["units"] in ("m", "mm", "cm"):
+                check(abs(float(height) - float(row["height"])) < 1e-3,
+                      tag(f"anchor {number}'s height: {height} in the report, {row['height']}"))
     door = re.search(r"door clear opening: (.*)", info)
     check((door is None) == (j["door"] is None), tag("info's door clear opening"))
     if door:

@@ -468,24 +468,33 @@ std::string anchorsTable(const CutListView& v) {
         rows.clear();
         for (const Anchor& a : anchorPlan(d, cl)) {
             rows.push_back(fmt::format(
-                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2f}</td><td>{}"
-                "</td></tr>",
-                a.number, a.hubType, len(a.x), len(a.y), len(a.distance), a.azimuth,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2f}"
+                "</td><td>{}</td></tr>",
+                a.number, a.hubType, len(a.x), len(a.y), len(a.height), len(a.distance), a.azimuth,
                 len(a.toNext)));
         }
-        tables += table("anchors", fmt::format("Anchor plan ({}): footing.csv", u),
-                        {"anchor", "hub", "x", "y", "from centre", "azimuth", "to next"}, rows);
+        tables +=
+            table("anchors",
+                  fmt::format("Anchor plan ({}): footing.csv; height above the lowest "
+                              "anchor",
+                              u),
+                  {"anchor", "hub", "x", "y", "height", "from centre", "azimuth", "to next"}, rows);
     }
 
     return tables;
 }
 
-// The one-sheet drawings first (schematic, footing, forces), then the numbered sheets.
+// The one-sheet drawings first (schematic, footing, forces), then a plate build's hub plates
+// (what it cuts first), then the other numbered sheets.
 std::string drawingsHtml(const ReportView& r) {
     std::vector<std::pair<std::string, std::string>> drawings = r.drawings;
-    std::stable_partition(drawings.begin(), drawings.end(), [](const auto& drawing) {
-        return drawing.first.find_first_of("0123456789") == std::string::npos;
-    });
+    auto rank = [](const std::string& name) {
+        return name.find_first_of("0123456789") == std::string::npos ? 0
+               : name.rfind("plates-", 0) == 0                       ? 1
+                                                                     : 2;
+    };
+    std::stable_sort(drawings.begin(), drawings.end(),
+                     [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
     std::string images, more;
     for (std::size_t i = 0; i < drawings.size(); ++i) {
         const auto& [name, svg] = drawings[i];
