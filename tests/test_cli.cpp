@@ -773,7 +773,7 @@ TEST_CASE("flat hub plates in every file: cut list, sheets, DXF, SCAD, bill, rep
     CHECK(html.find("id=\"plates\"") != std::string::npos);
     CHECK(html.find("plates-1.dxf") != std::string::npos);
     const Run info = runGeodome("info " + dome);
-    CHECK(info.out.find("PLATES (mm; two a hub") != std::string::npos);
+    CHECK(info.out.find("PLATES (two a hub") != std::string::npos);
     CHECK(info.out.find("STRUT ENDS on flat plates") != std::string::npos);
     // The cut list's cut lengths and the plates' radii are the same in every file.
     const std::string json = slurp(out / "cutlist.json");

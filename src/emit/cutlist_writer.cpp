@@ -514,12 +514,12 @@ std::string strutsText(const CutListView& v) {
             where += t.atDoor ? "  at door" : "";
             where += t.atRiser ? "  riser top" : "";
         }
-        s += fmt::format("{:<5}{:>6}{:>14}{:>10.5f}{:>14}{:>20}{:>16}{:>16}{:>16}{}\n", t.name,
-                         t.count, len(t.length), t.chordFactor, len(t.cutLength),
-                         len(t.hubOffsets[0]) + " " + len(t.hubOffsets[1]),
-                         fmt::format("{:.2f} {:.2f}", t.bend[0], t.bend[1]),
-                         fmt::format("{:.2f} {:.2f}", t.axial[0], t.axial[1]), dihedralText(t),
-                         where);
+        s += fmt::format(
+            "{:<5}{:>6}{:>14}{:>10.5f}{:>14}{:>20}{:>16}{:>16}{:>16}{}\n", t.name, t.count,
+            len(t.length), t.chordFactor, len(t.cutLength),
+            benchLength(t.hubOffsets[0], v.units) + " " + benchLength(t.hubOffsets[1], v.units),
+            fmt::format("{:.2f} {:.2f}", t.bend[0], t.bend[1]),
+            fmt::format("{:.2f} {:.2f}", t.axial[0], t.axial[1]), dihedralText(t), where);
     }
     return s;
 }
@@ -582,13 +582,10 @@ std::string strutEndsText(const CutListView& v) {
 
 std::string hubsText(const CutListView& v) {
     const CutList& cl = v.cutList;
-    const std::string u(unitName(v.units));
-    auto len = [&](double x) { return humanLength(x, v.units); };
     std::string s;
-    s += fmt::format("\nHUBS (offset: hub centre to the nearest strut end, {}; grows: the most a "
-                     "socket or arm reaches past it, to where its strut type ends; struts "
-                     "counter-clockwise from outside: type azimuth/elevation in degrees)\n",
-                     u);
+    s += "\nHUBS (offset: hub centre to the nearest strut end; grows: the most a socket or arm "
+         "reaches past it, to where its strut type ends; struts counter-clockwise from outside: "
+         "type azimuth/elevation in degrees)\n";
     s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}{:>10}  {}\n", "type", "valence", "count", "base",
                      "offset", "grows", "struts");
     for (const HubType& h : cl.hubs) {
@@ -598,7 +595,8 @@ std::string hubsText(const CutListView& v) {
                               cl.struts[x.strutType].name, x.azimuth, x.elevation);
         }
         s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}{:>10}  {}{}{}{}\n", h.name, h.valence, h.count,
-                         h.base ? "yes" : "", len(h.hubOffset), len(h.growth), st,
+                         h.base ? "yes" : "", benchLength(h.hubOffset, v.units),
+                         benchLength(h.growth, v.units), st,
                          h.ground ? "  (ground, axis level)" : "", h.door ? "  door" : "",
                          h.mirrorOf ? "  mirror of " + cl.hubs[*h.mirrorOf].name : "");
     }
@@ -664,25 +662,26 @@ std::string cutListTables(const CutListView& v) {
 std::string flatPlatesText(const CutListView& v) {
     const CutList& cl = v.cutList;
     const FlatPlateOptions& fp = *cl.options.flatPlates;
-    auto len = [&](double x) { return humanLength(x, v.units); };
-    const std::string u(unitName(v.units));
+    auto len = [&](double x) { return benchLength(x, v.units); };
     std::string s = fmt::format(
-        "\nPLATES ({}; two a hub, outer and inner, {} thick, cut as plates-N.svg and .dxf; "
-        "radii from the hub centre in the plates' plane: where the struts end, the bolt "
-        "circle, where they leave the plates)\n",
-        u, humanLengthWithUnit(fp.thickness, v.units));
+        "\nPLATES (two a hub, outer and inner, {} thick, cut as plates-N.svg and .dxf; radii "
+        "from the hub centre in the plates' plane: where the nearest struts end, the furthest "
+        "bolt hole, where the furthest struts leave the plates)\n",
+        benchLength(fp.thickness, v.units));
     if (fp.timber) {
         s += fmt::format(
             "Struts {} x {}: each end cut parallel to the hub's axis; over the plates "
             "both faces cut parallel to them (the seat), taking off, measured "
             "parallel to the hub's axis, 'outer' at the end and 'inner' where the strut leaves the "
-            "plates.{}\n",
+            "plates. Each seat is a taper at the strut's bend at that hub: on a sled tilted by "
+            "the bend, the outer face's cut runs out toward the plate's edge, the inner face's "
+            "toward the end.{}\n",
             len(fp.width), len(fp.depth),
             fp.screw > 0 ? fmt::format(" Two {} screws a plate at each end.",
                                        humanLengthWithUnit(fp.screw, v.units))
                          : std::string());
     }
-    s += fmt::format("{:<5}{:>7}{:>10}{:>10}{:>10}{:>18}{}\n", "hub", "plates", "end", "bolts",
+    s += fmt::format("{:<5}{:>7}{:>10}{:>10}{:>11}{:>24}{}\n", "hub", "plates", "end", "bolts",
                      "reach", "size", fp.timber ? "      seat  strut outer/inner" : "");
     for (const FlatPlate& p : flatPlates(cl)) {
         const HubType& h = cl.hubs[p.hub];
@@ -693,8 +692,9 @@ std::string flatPlatesText(const CutListView& v) {
                                  cl.struts[h.struts[i].strutType].name, len(p.seats[i].outerAtEnd),
                                  len(p.seats[i].innerAtReach));
         }
-        s += fmt::format("{:<5}{:>7}{:>10}{:>10}{:>10}{:>18}{}\n", h.name, 2 * h.count,
-                         len(p.endRadius), len(p.boltRadius), len(p.reachRadius),
+        s += fmt::format("{:<5}{:>7}{:>10}{:>10}{:>11}{:>24}{}\n", h.name, 2 * h.count,
+                         benchLength(p.endRadius, v.units), benchLength(p.boltRadius, v.units),
+                         benchLength(p.reachRadius, v.units),
                          len(b.max.x - b.min.x) + " x " + len(b.max.y - b.min.y),
                          fp.timber ? fmt::format("{:>10}  {}", len(p.seatThickness), seats) : "");
     }

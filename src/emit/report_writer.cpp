@@ -289,8 +289,6 @@ std::string strutsTable(const CutListView& v) {
 
 std::string hubsTable(const CutListView& v) {
     const CutList& cl = v.cutList;
-    const std::string u(unitName(v.units));
-    auto len = [&](double x) { return humanLength(x, v.units); };
     std::vector<std::string> rows;
     for (const HubType& h : cl.hubs) {
         std::string angles;
@@ -302,7 +300,8 @@ std::string hubsTable(const CutListView& v) {
             fmt::format("<tr data-kind=\"hub\" data-type=\"{}\"><td>{}</td><td "
                         "class=\"count\">{}</td><td>{}</td><td>{}</td><td>{}</td>"
                         "<td>{}</td><td>{}</td></tr>",
-                        h.name, h.name, h.count, h.valence, len(h.hubOffset), len(h.growth),
+                        h.name, h.name, h.count, h.valence, benchLength(h.hubOffset, v.units),
+                        benchLength(h.growth, v.units),
                         std::string(h.ground ? "ground"
                                     : h.base ? "base"
                                              : (h.door ? "door" : "")) +
@@ -310,10 +309,9 @@ std::string hubsTable(const CutListView& v) {
                         angles));
     }
     return table("hubs",
-                 fmt::format("Hubs (offset: hub centre to the nearest strut end, {}{}; grows: "
+                 fmt::format("Hubs (offset: hub centre to the nearest strut end{}; grows: "
                              "the most a socket or arm reaches past it, to where its strut type "
                              "ends; socket azimuth/elevation, degrees)",
-                             u,
                              cl.options.leastHubOffset
                                  ? ", the least that keeps the flattened ends apart at every hub"
                                  : ""),
@@ -323,9 +321,7 @@ std::string hubsTable(const CutListView& v) {
 // Flat hub plates, two a hub; "" for other hubs.
 std::string platesTable(const CutListView& v) {
     const CutList& cl = v.cutList;
-    const std::string u(unitName(v.units));
-    auto len = [&](double x) { return humanLength(x, v.units); };
-    auto lenU = [&](double x) { return humanLengthWithUnit(x, v.units); };
+    auto len = [&](double x) { return benchLength(x, v.units); }; // lengths to cut and drill
     std::vector<std::string> rows;
     std::string tables;
     if (const auto& fp = cl.options.flatPlates) {
@@ -348,11 +344,13 @@ std::string platesTable(const CutListView& v) {
         }
         tables += table(
             "plates",
-            fmt::format("Hub plates ({}; two a hub, {} thick, cut from plates-N.svg or .dxf; "
-                        "radii from the hub centre; seat: between the plates, then what comes "
-                        "off each strut's outer face at its end / inner face at the plate's edge)",
-                        u, lenU(fp->thickness)),
-            {"hub", "plates", "struts end", "bolt circle", "plate edge", "size", "seat"}, rows);
+            fmt::format("Hub plates (two a hub, {} thick, cut from plates-N.svg or .dxf; "
+                        "radii from the hub centre, to the nearest strut end and the furthest "
+                        "bolt and edge; seat: between the plates, then what comes off each "
+                        "strut's outer face at its end / inner face at the plate's edge, a taper "
+                        "at the strut's bend)",
+                        len(fp->thickness)),
+            {"hub", "plates", "struts end", "bolts", "plate edge", "size", "seat"}, rows);
         rows.clear();
     }
     return tables;
