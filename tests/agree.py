@@ -155,6 +155,21 @@ for name, dome, extra, loads in DOMES:
         check(len(rows) == p.get("sides") and int(rows[0]["count"]) == p.get("count"),
               tag(f"panel {t}: sides or count"))
 
+    # info's bench table (mm on a metric dome): each plate strut's hole from its end, the
+    # hole-to-hole length and the flat, as cutlist.json has them.
+    if j["units"] in ("m", "mm", "cm") and re.search(r"STRUT ENDS on (plate hubs|flat plates)", info):
+        bench = info.split("STRUT ENDS on", 1)[1].split("\n\n", 1)[0]
+        rows_seen = 0
+        for name, hole, apart, flat in re.findall(
+                r"^(\w+)\s+([0-9.]+) mm\s+([0-9.]+) mm\s+([0-9.]+) mm", bench, re.M):
+            e = struts[name]["plateEnd"]
+            to_mm = {"mm": 1, "cm": 10, "m": 1000}[j["units"]]
+            check(all(abs(float(x) - y * to_mm) <= 0.051 for x, y in
+                      ((hole, e["holeFromEnd"]), (apart, e["holeToHole"]), (flat, e["flatLength"]))),
+                  tag(f"info's bench row for {name}"))
+            rows_seen += 1
+        check(rows_seen == len(struts), tag("info's bench table lists other strut types"))
+
     # footing.csv: the same file from info and from build.
     if (build / "footing.csv").exists():
         check((build / "footing.csv").read_text() == (csvs / "footing.csv").read_text(),

@@ -1624,3 +1624,11 @@ TEST_CASE("socket struts' insertion mark, in every file that lists the struts (i
     const Run plates = runGeodome("cutlist gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate");
     CHECK(nlohmann::json::parse(plates.out)["struts"][0]["insertionMark"].is_null());
 }
+
+TEST_CASE("feet and inches as a tape reads them: 3' 0 1/2\", never 3' 1/2\"") {
+    // 3V 5/8 of radius 8 ft on flat plates: strut C's holes are 36.5" apart, to 1/32.
+    const Run r = runGeodome("info gd 3 0 --cut 5/8 --radius 8ft --hub-style flat-plate");
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("3' 0 1/2\"") != std::string::npos);
+    CHECK(r.out.find("3' 1/2\"") == std::string::npos);
+}

@@ -98,8 +98,9 @@ std::string inchesText(long long n, long long den, Unit units) {
     if (frac == 0) {
         return s + fmt::format("{}\"", whole);
     }
-    return s + (whole ? fmt::format("{} {}/{}\"", whole, frac, den)
-                      : fmt::format("{}/{}\"", frac, den));
+    // After feet, a tape's 0 inches is said: 3' 0 1/2", not 3' 1/2".
+    return s + (whole || !s.empty() ? fmt::format("{} {}/{}\"", whole, frac, den)
+                                    : fmt::format("{}/{}\"", frac, den));
 }
 
 std::string humanLength(double value, Unit units) {
