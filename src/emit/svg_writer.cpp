@@ -522,11 +522,13 @@ void schematicLegend(const CutListView& v, double x, double pad, double line, st
               fmt::format("{} x {}: {}", s.name, s.count, humanLengthWithUnit(s.length, v.units)));
     }
     for (const HubType& h : cl.hubs) {
-        entry("#ffffff", fmt::format("{} x {}: {}-way{}{}", h.name, h.count, h.valence,
-                                     h.ground ? ", ground"
-                                     : h.base ? ", base"
-                                              : "",
-                                     h.door ? ", door" : ""));
+        entry("#ffffff",
+              fmt::format("{} x {}: {}-way{}{}{}", h.name, h.count, h.valence,
+                          h.ground ? ", ground"
+                          : h.base ? ", base"
+                                   : "",
+                          h.door ? ", door" : "",
+                          h.mirrorOf ? ", mirror of " + cl.hubs[*h.mirrorOf].name : std::string()));
     }
 }
 
