@@ -303,12 +303,17 @@ void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
     }
 }
 
-// Where a strut of `type` ends at hub v, as HubType::hubOffset measures it: along the strut,
-// or for flat plates in their plane (endOffset solved for the plates' end radius).
+// Where strut e ends along itself at its hub v (CutList::strutEnds).
+double endAlong(const CutList& cl, const Adjacency& adj, std::uint32_t e, std::uint32_t v) {
+    return cl.strutEnds[e][adj.edgeVertices[e][0] == v ? 0 : 1];
+}
+
+// Where strut e ends at its hub v, as HubType::hubOffset measures it: along the strut, or
+// for flat plates in their plane (endOffset solved for the plates' end radius).
 double strutEndAt(const CutList& cl, std::uint32_t v, std::uint32_t e, const Adjacency& adj,
                   double elevation) {
     const FabricationOptions& o = cl.options;
-    const double along = cl.strutEnds[e][adj.edgeVertices[e][0] == v ? 0 : 1];
+    const double along = endAlong(cl, adj, e, v);
     if (o.plateReach.empty()) {
         return along;
     }
@@ -396,9 +401,8 @@ std::size_t hubRow(const Dome& d, const CutList& out, std::uint32_t v, const Hub
         const double step =
             j + 1 < k ? g.azimuth[j + 1] - g.azimuth[j] : (h.base ? 0.0 : 360.0 - g.azimuth[j]);
         const std::uint32_t e = d.adjacency.ringEdge(v, h.ringIndex[j]);
-        tokens.insert(tokens.end(),
-                      {static_cast<double>(out.strutTypeOfEdge[e]), g.elevation[j], step,
-                       out.strutEnds[e][d.adjacency.edgeVertices[e][0] == v ? 0 : 1]});
+        tokens.insert(tokens.end(), {static_cast<double>(out.strutTypeOfEdge[e]), g.elevation[j],
+                                     step, endAlong(out, d.adjacency, e, v)});
     }
     const std::size_t first = h.base ? 0 : smallestRotation(tokens, 4, kAngleTol);
     row.insert(row.end(), {d.doorChanged(d.doorHub, v) ? 1.0 : 0.0, static_cast<double>(k),
