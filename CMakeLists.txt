@@ -73,7 +73,7 @@ target_link_libraries(geodome_core PRIVATE geodome::options)
 # Fabrication: domes, struts, hubs, panels, cutting plans. No fmt, JSON, files or argv.
 # Folders where a concern has several files: layout/ (sheets, polygons, their spatial
 # index), net/ (the paper net).
-add_library(geodome_fab src/fab/cutlist.cpp src/fab/dome.cpp src/fab/fit.cpp src/fab/hubs/flat_plate.cpp src/fab/hubs/plate.cpp src/fab/hubs/socket.cpp src/fab/frame_mesh.cpp
+add_library(geodome_fab src/fab/bolts.cpp src/fab/cutlist.cpp src/fab/dome.cpp src/fab/fit.cpp src/fab/hubs/flat_plate.cpp src/fab/hubs/plate.cpp src/fab/hubs/socket.cpp src/fab/frame_mesh.cpp
   src/fab/layout/layout.cpp src/fab/layout/polygon2d.cpp src/fab/layout/detail/convex_hull.cpp
   src/fab/layout/detail/occupied.cpp src/fab/net/net.cpp src/fab/units.cpp
   src/fab/detail/row_grouper.cpp src/fab/detail/shelter.cpp)

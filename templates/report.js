@@ -93,7 +93,9 @@
   const hubGeometry = new THREE.SphereBufferGeometry(radius * 1.8, 12, 8);
   // Hubs coloured by type (light, so that the struts stand out), as in dome.glb.
   const hubColour = function (t) { return new THREE.Color(data.hubTypes[t].colour); };
+  // Without a frame (--hub-style none) the hubs are only the panels' corners: type -1.
   data.hubs.forEach(function (h, i) {
+    if (h[3] < 0) { return; }
     const mesh = new THREE.Mesh(hubGeometry, new THREE.MeshLambertMaterial({ color: hubColour(h[3]) }));
     mesh.position.copy(at[i]);
     mesh.userData = { kind: "hub", index: i, type: h[3] };
@@ -118,6 +120,7 @@
   });
   // Hub labels: their type names, as sprites.
   data.hubs.forEach(function (h, i) {
+    if (h[3] < 0) { return; }
     const c = document.createElement("canvas");
     c.width = 128; c.height = 48;
     const g = c.getContext("2d");
@@ -212,6 +215,12 @@
       return;
     }
     const type = data.hubTypes.findIndex(function (t) { return t.name.toLowerCase() === text.toLowerCase(); });
+    if (data.hubTypes.length === 0) {
+      lit = [];
+      info.textContent = "This dome has no hubs: its panels alone were made.";
+      render();
+      return;
+    }
     if (type < 0) {
       lit = [];
       info.textContent = "No hub " + text + ": type a hub's number (0 to " + (data.hubs.length - 1) +

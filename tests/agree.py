@@ -22,9 +22,9 @@ GEODOME, SCRATCH = sys.argv[1], Path(sys.argv[2])
 # (name, dome and part options, build-only options, analysis options for build and info)
 DOMES = [
     ("hub-dome-3v", "gd 3 0 --cut 5/8 --radius 2m --strut-diameter 21.3mm", "", ""),
-    ("lamp-gp21", "gp 2 1 --radius 150mm --strut-diameter 4mm --panel-thickness 3mm --kerf 0.15mm",
+    ("lamp-gp21", "gp 2 1 --radius 150mm --hub-style none --panel-thickness 3mm --kerf 0.15mm",
      "--tabs", ""),
-    ("paper-gd52", "gd 5 2 --radius 120mm --strut-diameter 2mm", "--sheet 8.5x11in --tabs", ""),
+    ("paper-gd52", "gd 5 2 --radius 120mm --hub-style none", "--sheet 8.5x11in --tabs", ""),
     ("plate-conduit", "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --bolt-hole 6mm "
      "--stock 3m --saw-kerf 3mm", "", ""),
     ("shelter", "gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m --strut-diameter 29.54mm", "",
@@ -160,15 +160,31 @@ for name, dome, extra, loads in DOMES:
     if j["units"] in ("m", "mm", "cm") and re.search(r"STRUT ENDS on (plate hubs|flat plates)", info):
         bench = info.split("STRUT ENDS on", 1)[1].split("\n\n", 1)[0]
         rows_seen = 0
-        for name, hole, apart, flat in re.findall(
+        for typ, hole, apart, flat in re.findall(
                 r"^(\w+)\s+([0-9.]+) mm\s+([0-9.]+) mm\s+([0-9.]+) mm", bench, re.M):
-            e = struts[name]["plateEnd"]
+            e = struts[typ]["plateEnd"]
             to_mm = {"mm": 1, "cm": 10, "m": 1000}[j["units"]]
             check(all(abs(float(x) - y * to_mm) <= 0.051 for x, y in
                       ((hole, e["holeFromEnd"]), (apart, e["holeToHole"]), (flat, e["flatLength"]))),
-                  tag(f"info's bench row for {name}"))
+                  tag(f"info's bench row for {typ}"))
             rows_seen += 1
         check(rows_seen == len(struts), tag("info's bench table lists other strut types"))
+
+    # The bolt at each strut end (plate hubs, round flat plates): cutlist.json's size and
+    # length in struts.csv, info's bench line, the bill and the report alike.
+    bolt = j["bolt"]
+    if bolt is not None and bolt["size"] is not None:
+        said = f"bolt {bolt['size']}" + (f" x {bolt['length']}" if bolt["length"] else "")
+        check(all(r["bolt"] == said for r in csv_rows(csvs / "struts.csv")),
+              tag("struts.csv's bolt column differs from cutlist.json's bolt"))
+        check(f"at each end, {said}:" in info, tag("info's bench line names another bolt"))
+        bom_items = [r["item"] for r in csv_rows(build / "bom.csv")]
+        check(said in bom_items, tag(f"bom.csv has no line for {said}"))
+        check(f"; {said}</td>" in (build / "index.html").read_text(),
+              tag(f"the report's strut table does not name {said}"))
+    else:
+        check(all(r["bolt"] in ("", "bolt") for r in csv_rows(csvs / "struts.csv")),
+              tag("struts.csv names a bolt the cut list has not"))
 
     # footing.csv: the same file from info and from build.
     if (build / "footing.csv").exists():
@@ -177,7 +193,15 @@ for name, dome, extra, loads in DOMES:
 
     # info's summary line: "N struts, M hubs, K panels".
     m = re.search(r"(\d+) struts, (\d+) hubs, (\d+) panels", info)
-    check(m is not None, tag("info prints no count line"))
+    if "noFrame" in j:
+        # Panels alone: info says so, and why, and the cut list has no strut or hub.
+        check(f"{j['counts']['panels']} panels; {j['noFrame']}" in info,
+              tag("info does not say the dome has no struts or hubs"))
+        check(not struts and not hubs and j["counts"]["struts"] == 0 and j["counts"]["hubs"] == 0,
+              tag("a cut list without a frame lists struts or hubs"))
+        check(not (build / "frame.scad").exists() and not list(build.glob("hub_*.scad")),
+              tag("a build without a frame writes frame or hub parts"))
+    check(m is not None or "noFrame" in j, tag("info prints no count line"))
     if m:
         check([int(g) for g in m.groups()] ==
               [j["counts"]["struts"], j["counts"]["hubs"], j["counts"]["panels"]],

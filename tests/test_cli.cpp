@@ -176,6 +176,8 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
         "gp 2 1 --cut 1/2 --riser 0.2 --riser-bracing none --strut-diameter 10mm",
         "gd 3 0 --cut 5/8 --radius 3m --hub-style flat-plate --strut-section rect:38x89",
         "gd 2 0 --cut 1/2 --radius 2m --hub-style flat-plate --plate-thickness 3mm",
+        "gp 2 1 --radius 150mm --hub-style none",
+        "gd 5 2 --radius 200mm", // the default strut cannot reach: panels alone
     };
     std::string files;
     int i = 0;
@@ -193,7 +195,7 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
     const int status = std::system(cmd.c_str());
     INFO(slurp(scratch() / "schema.log"));
     CHECK(status == 0);
-    CHECK(slurp(scratch() / "schema.log") == "10 valid\n");
+    CHECK(slurp(scratch() / "schema.log") == "12 valid\n");
 }
 
 TEST_CASE("info prints the cut list as tables, inches to 1/16, and writes CSV") {
@@ -276,11 +278,12 @@ TEST_CASE("messages a maker can act on") {
     const Run cut = runGeodome("info gd 3 0 --cut 1.5");
     CHECK(cut.err.find("got 1.5\n") != std::string::npos);
 
-    // Struts too thick for a small dome: name the option the maker gave (or the default),
-    // and the largest diameter that fits, which does fit.
+    // Struts too thick for a small dome: name the option the maker gave, and the largest
+    // diameter that fits, which does fit. (The default strut makes a panel job instead.)
     const fs::path out = scratch() / "too-thick";
     fs::remove_all(out);
-    const Run thick = runGeodome("build gd 5 2 --radius 200mm -o " + out.string());
+    const Run thick =
+        runGeodome("build gd 5 2 --radius 200mm --strut-diameter 21.3mm -o " + out.string());
     CHECK(thick.code == 2);
     CHECK(lines(thick.err) == 1);
     CHECK(thick.err.find("--strut-diameter 21.3 mm is too thick") != std::string::npos);
@@ -1631,4 +1634,103 @@ TEST_CASE("feet and inches as a tape reads them: 3' 0 1/2\", never 3' 1/2\"") {
     REQUIRE(r.code == 0);
     CHECK(r.out.find("3' 0 1/2\"") != std::string::npos);
     CHECK(r.out.find("3' 1/2\"") == std::string::npos);
+}
+
+TEST_CASE("panels without struts: --hub-style none, and a panel job the default strut cannot "
+          "reach (issue 37)") {
+    // A 200 mm GD(5,2): the default 21.3 mm strut has no length left between socket hubs.
+    const fs::path lamp = scratch() / "no-frame";
+    fs::remove_all(lamp);
+    const Run b = runGeodome("build gd 5 2 --radius 200mm -o " + lamp.string());
+    REQUIRE(b.code == 0);
+    CHECK(b.out.find("no struts or hubs: the default 21.3 mm strut is too thick") !=
+          std::string::npos);
+    CHECK(b.out.find("give --strut-diameter for them, or --hub-style none") != std::string::npos);
+    CHECK(fs::exists(lamp / "panels-1.svg"));
+    CHECK(fs::exists(lamp / "index.html"));
+    CHECK_FALSE(fs::exists(lamp / "hub_H1.scad"));
+    CHECK_FALSE(fs::exists(lamp / "frame.scad"));
+    CHECK_FALSE(fs::exists(lamp / "strut_A.scad"));
+    CHECK(slurp(lamp / "parts.csv").find(",hub,") == std::string::npos);
+    CHECK(slurp(lamp / "bom.csv").find("strut") == std::string::npos);
+    const std::string cutlist = slurp(lamp / "cutlist.json");
+    const nlohmann::json cl = nlohmann::json::parse(cutlist);
+    CHECK(cl["struts"].empty());
+    CHECK(cl["hubs"].empty());
+    CHECK(cl["counts"]["panels"] == 780);
+    CHECK(cl["counts"]["struts"] == 0);
+    CHECK_FALSE(cl["panels"][0]["edges"][0].contains("strut"));
+    // A strut chosen, or a hub style, is still refused when it cannot reach.
+    for (const char* chosen : {"--strut-diameter 21.3mm", "--hub-style socket"}) {
+        const Run r = runGeodome(std::string("build gd 5 2 --radius 200mm ") + chosen + " -o " +
+                                 (scratch() / "no-frame-refused").string());
+        CHECK(r.code == 2);
+        CHECK(r.err.find("is too thick for this dome's socket hubs") != std::string::npos);
+        CHECK_FALSE(fs::exists(scratch() / "no-frame-refused"));
+    }
+    // A job that needs the struts says so, naming the option.
+    const Run analyze = runGeodome("analyze gd 5 2 --radius 200mm --section tube:4mm,0.5mm "
+                                   "--material steel --load self");
+    CHECK(analyze.code == 2);
+    CHECK(analyze.err.find("is too thick for this dome's socket hubs") != std::string::npos);
+    const Run stock = runGeodome("info gd 5 2 --radius 200mm --stock 1m");
+    CHECK(stock.code == 2);
+    // --hub-style none: the panels, nets and report alone, whatever the radius.
+    const fs::path none = scratch() / "hub-style-none";
+    fs::remove_all(none);
+    const Run n =
+        runGeodome("build gd 3 0 --cut 5/8 --radius 2m --hub-style none -o " + none.string());
+    REQUIRE(n.code == 0);
+    CHECK(n.out.find("no struts or hubs (--hub-style none)") != std::string::npos);
+    CHECK_FALSE(fs::exists(none / "hub_H1.scad"));
+    CHECK_FALSE(fs::exists(none / "footing.csv")); // no hubs to anchor
+    CHECK(slurp(none / "index.html").find("Struts (") == std::string::npos);
+    CHECK(slurp(none / "schematic.svg").find("no struts or hubs") != std::string::npos);
+    const Run info = runGeodome("info gd 3 0 --cut 5/8 --radius 2m --hub-style none");
+    CHECK(info.code == 0);
+    CHECK(info.out.find("STRUTS") == std::string::npos);
+    CHECK(info.out.find("HUBS") == std::string::npos);
+    CHECK(info.out.find("PANELS") != std::string::npos);
+    for (const char* frameOnly : {"--strut-diameter 20mm", "--hub-offset 30mm", "--stock 3m"}) {
+        const Run r =
+            runGeodome(std::string("info gd 3 0 --radius 2m --hub-style none ") + frameOnly);
+        CHECK(r.code == 2);
+        CHECK(r.err.find("does not apply to --hub-style none") != std::string::npos);
+    }
+    const Run fit = runGeodome("fit gd 3 0 --radius 2m..3m --hub-style none --stock 3m");
+    CHECK(fit.code == 2);
+}
+
+TEST_CASE("plate hubs' bolt length without an analysis, from the tube's wall (issue 37)") {
+    // An M6 bolt (ISO 4032 nut 5.2 mm, ISO 7089 washers 1.6 mm, pitch 1 mm) through the 5 mm
+    // printed plate and a flattened 3/4 in EMT end, 2 x 0.049 in: 5 + 2.4892 + 3.2 + 5.2 + 2
+    // = 17.889 mm, so the preferred M6 x 20.
+    const std::string dome = "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate ";
+    const Run emt = runGeodome("cutlist " + dome + "--strut-diameter 23.4mm");
+    REQUIRE(emt.code == 0);
+    const nlohmann::json b = nlohmann::json::parse(emt.out)["bolt"];
+    CHECK(b["size"] == "M6");
+    CHECK(b["length"] == 20);
+    CHECK(b["need"].get<double>() == doctest::Approx(17.8892).epsilon(1e-6));
+    CHECK(b["wallFrom"] == "EMT 3/4");
+    // A wall given: 5 + 6 + 10.4 = 21.4 mm, M6 x 25; in info's bench table and its bill.
+    const Run wall = runGeodome("info " + dome + "--strut-diameter 23.4mm --strut-wall 3mm");
+    CHECK(wall.out.find("at each end, bolt M6 x 25: through the 5 mm plate and the flattened "
+                        "end, 2 x 3.00 mm of wall (--strut-wall)") != std::string::npos);
+    CHECK(wall.out.find("bolt M6 x 25 ") != std::string::npos);
+    // A tube nobody stocks at that diameter: no length, and the option that gives one.
+    const Run odd = runGeodome("cutlist " + dome + "--strut-diameter 19mm");
+    CHECK(nlohmann::json::parse(odd.out)["bolt"]["length"].is_null());
+    const Run oddInfo = runGeodome("info " + dome + "--strut-diameter 19mm");
+    CHECK(oddInfo.out.find("give --strut-wall, the tube's wall, for its length") !=
+          std::string::npos);
+    // Round struts on flat plates: both 12 mm plates and 1/2 in EMT's two 0.042 in walls,
+    // 24 + 2.1336 + 10.4 = 36.53 mm: M6 x 40.
+    const Run flat = runGeodome("cutlist gd 2 0 --cut 1/2 --radius 1.5m --hub-style flat-plate "
+                                "--strut-diameter 17.9mm");
+    const nlohmann::json fb = nlohmann::json::parse(flat.out)["bolt"];
+    CHECK(fb["length"] == 40);
+    CHECK(fb["need"].get<double>() == doctest::Approx(36.5336).epsilon(1e-6));
+    // Socket hubs have no such bolt.
+    CHECK(nlohmann::json::parse(runGeodome("cutlist gd 2 0 --radius 1.5m").out)["bolt"].is_null());
 }

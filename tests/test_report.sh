@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The report page and the glTF of two real build folders, a 3V 5/8 dome with its structural
-# check, rendered and sliced (prusa-slicer), and a GP(2,1) lamp, in headless chromium and the Khronos validator
+# check, rendered and sliced (prusa-slicer), a GP(2,1) lamp and its panels alone, in headless chromium and the Khronos validator
 # (tests/browser/report.test.js; tools/setup installs its node packages from the lock file).
 # Usage: tests/test_report.sh GEODOME SOURCE_DIR
 set -euo pipefail
@@ -16,5 +16,7 @@ trap 'rm -rf "$work"' EXIT
 "$geodome" render "$work/dome" --slice >/dev/null
 "$geodome" build gp 2 1 --radius 150mm --strut-diameter 4mm --panel-thickness 3mm --tabs \
   -o "$work/lamp" >/dev/null
+# Panels alone (--hub-style none): no strut or hub anywhere on the page.
+"$geodome" build gp 2 1 --radius 150mm --hub-style none -o "$work/panels" >/dev/null
 cd "$src/tests/browser"
-node report.test.js "$work/dome" "$work/lamp"
+node report.test.js "$work/dome" "$work/lamp" "$work/panels"

@@ -232,7 +232,9 @@ void runAnalyze(const AnalyzeArgs& a) {
     const std::vector<double> page = a.sheet.in(units);
     const Polyhedron p = a.poly.build(units, kMaxAnalysisTriangulationNumber);
     const Dome dome = makeDome(p, a.fab.dome(units));
-    const CutList cl = makeCutList(dome, a.fab.fabrication(units, dome));
+    const FabricationOptions fo = a.fab.fabrication(units, dome);
+    requireFrame(fo); // the struts are what is analysed
+    const CutList cl = makeCutList(dome, fo);
     const Analysis r = analyze(dome, cl, options, cases);
     const CutListView dv{dome, cl, units};
     const AnalysisView view{dv, r.model, r.options, r.cases, r.hubs};

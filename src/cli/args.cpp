@@ -1,5 +1,6 @@
 #include "args.hpp"
 
+#include "fab/bolts.hpp"
 #include "folder.hpp"
 
 #include <cctype>
@@ -237,27 +238,39 @@ void FabricationArgs::addTo(Declarations& d,
     hubStyleOption = d.choice<HubStyle>("--hub-style", hubStyle,
                                         {{"socket", HubStyle::Socket},
                                          {"plate", HubStyle::Plate},
-                                         {"flat-plate", HubStyle::FlatPlate}},
+                                         {"flat-plate", HubStyle::FlatPlate},
+                                         {"none", HubStyle::None}},
                                         "socket (printed sockets, which set where each strut "
                                         "ends), plate (a printed bolted plate, flattened conduit: "
                                         "--hub-offset sets it; a --hub-offset alone means plate) "
                                         "or flat-plate (two plates cut from sheet, the strut ends "
-                                        "between them, as close in as their angles allow)",
+                                        "between them, as close in as their angles allow), or "
+                                        "none (panels, nets and the report alone: no struts or "
+                                        "hubs)",
                                         "socket");
+    frameOnly.clear();
     strutDiameterOption =
         d.partLength("--strut-diameter", strutDiameter, ranges::kStrut,
                      "outer diameter of the struts (a bare number is mm)", "21.3mm");
-    d.partLength("--clearance", clearance, ranges::kFit,
-                 "added to each socket's radius (mm if bare)", "0.3mm");
-    d.partLength("--wall", wall, ranges::kWall, "socket wall thickness (mm if bare)", "3mm");
-    d.partLength("--socket-depth", socketDepth, ranges::kStrut,
-                 "how far a strut goes into its socket: the insertion mark this far from each "
-                 "end meets the socket's mouth (mm if bare)",
-                 "30mm");
-    d.partLength("--bolt-hole", boltHole, ranges::kFit,
-                 "socket hubs: a bolt hole across each socket, 0 for none; plate hubs: the "
-                 "bolt holes in the plates and the struts, 0 for 6.5 mm (mm if bare)",
-                 "0");
+    frameOnly.emplace_back(strutDiameterOption, "--strut-diameter");
+    frameOnly.emplace_back(d.partLength("--clearance", clearance, ranges::kFit,
+                                        "added to each socket's radius (mm if bare)", "0.3mm"),
+                           "--clearance");
+    frameOnly.emplace_back(
+        d.partLength("--wall", wall, ranges::kWall, "socket wall thickness (mm if bare)", "3mm"),
+        "--wall");
+    frameOnly.emplace_back(
+        d.partLength("--socket-depth", socketDepth, ranges::kStrut,
+                     "how far a strut goes into its socket: the insertion mark this far from each "
+                     "end meets the socket's mouth (mm if bare)",
+                     "30mm"),
+        "--socket-depth");
+    frameOnly.emplace_back(
+        d.partLength("--bolt-hole", boltHole, ranges::kFit,
+                     "socket hubs: a bolt hole across each socket, 0 for none; plate hubs: the "
+                     "bolt holes in the plates and the struts, 0 for 6.5 mm (mm if bare)",
+                     "0"),
+        "--bolt-hole");
     flatPlateOnly.clear();
     flatPlateOnly.emplace_back(
         d.value<StrutSection>(
@@ -277,23 +290,37 @@ void FabricationArgs::addTo(Declarations& d,
                      "each strut end, 0 for none (mm if bare)",
                      "5mm"),
         "--screw");
+    strutWallOption = d.partLength(
+        "--strut-wall", strutWall, ranges::kFit,
+        "the struts' tube wall, for the length of the bolts through their flattened ends "
+        "(mm if bare); default: a tube --section's, else the EMT or EN 10255 medium tube of "
+        "--strut-diameter, if it is one",
+        "0");
+    frameOnly.emplace_back(strutWallOption, "--strut-wall");
     boltCircleOption = d.partLength(
         "--bolt-circle", boltCircle, ranges::kWall,
         "plate hubs: the bolt holes' distance from the hub centre (mm if bare)", "45mm");
+    frameOnly.emplace_back(boltCircleOption, "--bolt-circle");
     if (!ownHubOffset) {
-        d.partLength("--hub-offset", hubOffset, ranges::kStrutEnd,
-                     "plate hubs: length taken off each strut end (mm if bare)", "0");
+        frameOnly.emplace_back(
+            d.partLength("--hub-offset", hubOffset, ranges::kStrutEnd,
+                         "plate hubs: length taken off each strut end (mm if bare)", "0"),
+            "--hub-offset");
     } else {
         hubOffset = Length::part("0", "--hub-offset", ranges::kStrutEnd);
         ownHubOffset(d);
     }
-    d.partLength("--overlap", overlap, ranges::kStrutEnd,
-                 "length added at each strut end, flattened conduit (mm if bare)", "0");
+    frameOnly.emplace_back(
+        d.partLength("--overlap", overlap, ranges::kStrutEnd,
+                     "length added at each strut end, flattened conduit (mm if bare)", "0"),
+        "--overlap");
     d.partLength("--panel-thickness", panelThickness, ranges::kPanel,
                  "panel thickness, for edge bevels and inner outlines (mm if bare)", "3mm");
-    d.domeLength("--stock", stock, ranges::kStock,
-                 "stock length to plan strut cuts from (in the output units if bare, like "
-                 "the radius)");
+    frameOnly.emplace_back(
+        d.domeLength("--stock", stock, ranges::kStock,
+                     "stock length to plan strut cuts from (in the output units if bare, like "
+                     "the radius)"),
+        "--stock");
     d.partLength("--saw-kerf", sawKerf, ranges::kKerf,
                  "the saw's kerf per cut, in the cutting plan of --stock and in fit (mm if bare)",
                  "3mm");
@@ -384,6 +411,65 @@ void FabricationArgs::plateHubOffset(FabricationOptions& o, const Dome& dome, co
     }
 }
 
+void FabricationArgs::socketHubs(FabricationOptions& o, const Dome& dome, const ScadOptions& so,
+                                 Unit u) const {
+    if (o.hubOffset > 0) {
+        throw Error(ErrorCode::InvalidInput, "--hub-offset does not apply to socket hubs, "
+                                             "whose sockets set it; use --hub-style plate");
+    }
+    const double limit = largestSocketStrutDiameter(dome, so.socket(), o.overlap, u);
+    if (so.strutDiameter < limit) {
+        o.hubOffsets = socketHubOffsets(dome, so.socket(), u);
+        return;
+    }
+    double widest = limit; // rounded down to 4 digits, so the number shown fits
+    if (widest > 0) {
+        const double step = std::pow(10.0, std::floor(std::log10(widest)) - 3);
+        widest = std::floor(widest / step) * step;
+    }
+    const std::string fits = widest > 0 ? "at most " + formatLength(widest, u) + " fits"
+                                        : "no diameter fits with this --wall and --clearance";
+    const std::string refusal = "--strut-diameter " + formatLength(so.strutDiameter, u) +
+                                " is too thick for this dome's socket hubs: the shortest strut "
+                                "would have no length left between them; " +
+                                fits + " (or use a larger --radius)";
+    const bool chosen = (hubStyleOption && hubStyleOption->count() > 0) ||
+                        (strutDiameterOption && strutDiameterOption->count() > 0);
+    if (chosen) {
+        throw Error(ErrorCode::InvalidInput, refusal);
+    }
+    // Nobody asked for this strut: the panels are still wanted (a lamp, a model).
+    o.frame = false;
+    o.noFrame = "no struts or hubs: the default " + formatLength(so.strutDiameter, u) +
+                " strut is too thick for this dome's socket hubs (" + fits +
+                "); give --strut-diameter for them, or --hub-style none for panels alone";
+    o.noFrameRefusal = refusal;
+}
+
+void FabricationArgs::useSectionWall(FabricationOptions& o,
+                                     std::optional<double> wallMetres) const {
+    if (wallMetres && !(strutWallOption && strutWallOption->count() > 0)) {
+        o.strutWall = *wallMetres * 1000 / millimetresPer(o.units);
+        o.strutWallFrom = "the --section tube";
+    }
+}
+
+void FabricationArgs::panelsAlone(FabricationOptions& o, const Dome& dome, Unit u) const {
+    for (const auto& [option, name] : frameOnly) {
+        if (option && option->count() > 0) {
+            throw Error(ErrorCode::InvalidInput,
+                        std::string(name) +
+                            " does not apply to --hub-style none, which makes no struts or hubs");
+        }
+    }
+    o.frame = false;
+    o.noFrame = "no struts or hubs (--hub-style none)";
+    o.noFrameRefusal =
+        "--hub-style none makes no struts or hubs: choose socket, plate or flat-plate hubs";
+    checkPartScale("--panel-thickness", panelThickness.text(), o.panelThickness, dome.sphere.radius,
+                   u);
+}
+
 FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOptions* scad) const {
     FabricationOptions o;
     o.hubOffset = hubOffset.in(u);
@@ -412,6 +498,17 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     so.boltHole = boltHole.in(u);
     so.boltCircle = boltCircle.in(u);
     so.socketDepth = socketDepth.in(u);
+    if (hubStyle == HubStyle::None) {
+        panelsAlone(o, dome, u);
+        return o;
+    }
+    o.strutWall = strutWall.in(u);
+    o.strutWallFrom = "--strut-wall";
+    if (!(o.strutWall > 0)) {
+        const std::optional<StockTube> tube = stockTube(so.strutDiameter * millimetresPer(u));
+        o.strutWall = tube ? tube->wall / millimetresPer(u) : 0;
+        o.strutWallFrom = tube ? tube->name : "";
+    }
     if (!so.plateHubs && !flatPlates()) {
         o.socketDepth = so.socketDepth;
         o.boltHole = so.boltHole; // across each socket, through the strut at half the depth
@@ -440,26 +537,7 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     if (flatPlates()) {
         flatPlateOptions(o, so, dome, u);
     } else if (!so.plateHubs) {
-        if (o.hubOffset > 0) {
-            throw Error(ErrorCode::InvalidInput, "--hub-offset does not apply to socket hubs, "
-                                                 "whose sockets set it; use --hub-style plate");
-        }
-        o.hubOffsets = socketHubOffsets(dome, so.socket(), u);
-        const double limit = largestSocketStrutDiameter(dome, so.socket(), o.overlap, u);
-        if (so.strutDiameter >= limit) {
-            double widest = limit; // rounded down to 4 digits, so the number shown fits
-            if (widest > 0) {
-                const double step = std::pow(10.0, std::floor(std::log10(widest)) - 3);
-                widest = std::floor(widest / step) * step;
-            }
-            throw Error(ErrorCode::InvalidInput,
-                        "--strut-diameter " + formatLength(so.strutDiameter, u) +
-                            " is too thick for this dome's socket hubs: the shortest strut would "
-                            "have no length left between them; " +
-                            (widest > 0 ? "at most " + formatLength(widest, u) + " fits"
-                                        : "no diameter fits with this --wall and --clearance") +
-                            " (or use a larger --radius)");
-        }
+        socketHubs(o, dome, so, u);
     }
     return o;
 }

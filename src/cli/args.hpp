@@ -103,7 +103,7 @@ struct DomeArgs {
 };
 
 /// The hubs' kinds (--hub-style).
-enum class HubStyle { Socket, Plate, FlatPlate };
+enum class HubStyle { Socket, Plate, FlatPlate, None };
 
 /// --strut-section for flat plates: round (a tube) or rect:WxH (timber).
 struct StrutSection {
@@ -123,13 +123,15 @@ struct FabricationArgs {
     std::optional<Unit> units;
     Length hubOffset, overlap, panelThickness, stock, kerf, sawKerf, strutDiameter, clearance, wall,
         boltHole, boltCircle, plateThickness, screw, // kerf: the laser's; sawKerf: the saw's
-        socketDepth;
+        socketDepth, strutWall;
     HubStyle hubStyle = HubStyle::Socket;
     StrutSection strutSection;
     CLI::Option* hubStyleOption = nullptr;
     CLI::Option* boltCircleOption = nullptr;
     CLI::Option* strutDiameterOption = nullptr;
+    CLI::Option* strutWallOption = nullptr;
     std::vector<std::pair<CLI::Option*, const char*>> flatPlateOnly; // given: flat plates
+    std::vector<std::pair<CLI::Option*, const char*>> frameOnly;     // given: not none
 
     /// Its options, with --hub-offset, or in its place what `ownHubOffset` declares (fit's,
     /// a range).
@@ -141,10 +143,21 @@ struct FabricationArgs {
     /// The cut list's options for this dome, with the hub offset its hubs set; the socket
     /// sizes (diameter, clearance, wall, plate or socket) go into scad if given. Throws
     /// Error(InvalidInput) for a strut too thick for its hubs, or a part length larger than
-    /// the dome (both readings of it named).
+    /// the dome (both readings of it named). With --hub-style none, or when neither the hub
+    /// style nor the strut was given and the default strut cannot reach its socket hubs, the
+    /// options make no frame (FabricationOptions::frame), saying why: a panel job goes on
+    /// without struts, and a job that needs them calls `requireFrame`.
     FabricationOptions fabrication(Unit u, const Dome& dome, ScadOptions* scad = nullptr) const;
 
+    /// A tube --section's wall (metres) for the bolts, unless --strut-wall says otherwise.
+    void useSectionWall(FabricationOptions& o, std::optional<double> wallMetres) const;
+
   private:
+    /// --hub-style none: the options' frame-only parts refused, no frame made.
+    void panelsAlone(FabricationOptions& o, const Dome& dome, Unit u) const;
+    /// Socket hubs: each hub's offset; a strut too thick for them is refused, or with the
+    /// default strut and style, makes no frame.
+    void socketHubs(FabricationOptions& o, const Dome& dome, const ScadOptions& so, Unit u) const;
     /// Plate hubs: no --hub-offset is the least that keeps the flattened ends apart; one
     /// under it is refused, naming it.
     void plateHubOffset(FabricationOptions& o, const Dome& dome, const ScadOptions& so,

@@ -365,7 +365,8 @@ struct BuiltModel {
 BuiltModel makeModel(const BuildArgs& b, const BuildPlan& plan) {
     const Polyhedron p = b.poly.build(plan.units, kMaxBuildTriangulationNumber);
     BuiltModel m{makeDome(p, b.fab.dome(plan.units)), {}, plan.scad};
-    const FabricationOptions fo = b.fab.fabrication(plan.units, m.dome, &m.scad);
+    FabricationOptions fo = b.fab.fabrication(plan.units, m.dome, &m.scad);
+    b.fab.useSectionWall(fo, b.analysis.tubeWall());
     m.cutList = makeCutList(m.dome, fo);
     return m;
 }
@@ -462,7 +463,7 @@ Drawings makeDrawings(const CutListView& view, const BuildPlan& plan, NetMode ne
                    [&] { drawPlates(view, plan, d); });
     }
     // The anchor plan, for a dome with a ground ring, on the sheet as the rest.
-    if (!view.dome.groundHubs.empty()) {
+    if (!view.dome.groundHubs.empty() && view.cutList.options.frame) {
         drawOrSkip(plan.defaultSheet, d,
                    "; no footing.svg: the anchor plan does not fit the default 600x400 mm "
                    "sheet at 1:100 (set --sheet)",
@@ -485,6 +486,7 @@ Checked checkStructure(const CutListView& view, const BuildPlan& plan) {
     if (!plan.analysis) {
         return c;
     }
+    requireFrame(view.cutList.options);
     c.analysis = analyze(view.dome, view.cutList, *plan.analysis, plan.loadCases);
     c.view.emplace(AnalysisView{view, c.analysis->model, c.analysis->options, c.analysis->cases,
                                 c.analysis->hubs});
@@ -499,7 +501,7 @@ Checked checkStructure(const CutListView& view, const BuildPlan& plan) {
 
 // The bill of materials, from the same cut list and the sheets as laid out.
 std::vector<BomLine> billOf(const CutListView& view, const BuildPlan& plan, const ScadOptions& so,
-                            const Drawings& d, const BuildArgs& b) {
+                            const Drawings& d) {
     BomInputs in;
     in.scad = so;
     for (const SvgFile& f : d.svgs) {
@@ -510,7 +512,6 @@ std::vector<BomLine> billOf(const CutListView& view, const BuildPlan& plan, cons
     in.sheetHeight = plan.sheet.height;
     in.plateSheetWidth = plan.plateSheet.width;
     in.plateSheetHeight = plan.plateSheet.height;
-    in.strutWall = b.analysis.tubeWall();
     in.prices = plan.prices;
     return billOfMaterials(view, in);
 }
@@ -543,7 +544,7 @@ std::vector<ProjectFile> folderFiles(const CutListView& view, const ScadProject&
         files.push_back({name, std::move(text)});
     }
     files.push_back({"dome.glb", domeGlb(view, so.strutDiameter)});
-    if (!view.dome.groundHubs.empty()) {
+    if (!view.dome.groundHubs.empty() && view.cutList.options.frame) {
         files.push_back({"footing.csv", analysis ? footingCsv(*analysis) : footingCsv(view)});
     }
     // The net as one PDF to print at 100%, its sheets in order (issue 24).
@@ -572,6 +573,11 @@ void printSummary(const CutListView& view, const ScadProject& project, std::size
     for (const ProjectPart& part : project.parts) {
         hubs += part.kind == "hub";
         panels += part.kind == "panel";
+    }
+    if (!cl.options.frame) {
+        fmt::print("wrote {} files to {}: {} panel types; {}{}\n", files + 1, dir.path(), panels,
+                   cl.options.noFrame, drawingsNote);
+        return;
     }
     double nearest = INFINITY, furthest = 0;
     for (const HubType& h : cl.hubs) {
@@ -665,7 +671,7 @@ void runBuild(const BuildArgs& b, const CLI::App& cmd) {
     }
     Drawings drawings = makeDrawings(view, plan, b.net);
     Checked checked = checkStructure(view, plan);
-    const std::vector<BomLine> bom = billOf(view, plan, model.scad, drawings, b);
+    const std::vector<BomLine> bom = billOf(view, plan, model.scad, drawings);
     const std::vector<ProjectFile> files =
         folderFiles(view, project, model.scad, drawings, checked, bom, b.stl);
     Manifest manifest = describe(cmd, b);

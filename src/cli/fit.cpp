@@ -136,7 +136,9 @@ void runOffsetFit(const FitArgs& a) {
     const Polyhedron p = probe.poly.build(units);
     const Dome dome = makeDome(p, probe.fab.dome(units));
     ScadOptions sizes; // the strut and clearance the least offset depends on
-    const CutList cl = makeCutList(dome, probe.fab.fabrication(units, dome, &sizes));
+    const FabricationOptions at = probe.fab.fabrication(units, dome, &sizes);
+    requireFrame(at);
+    const CutList cl = makeCutList(dome, at);
     // Only offsets whose flattened ends clear each other assemble (the probe at HI was
     // refused if HI does not).
     const double least = leastPlateHubOffset(dome, sizes.strutDiameter, sizes.clearance, units);
@@ -218,7 +220,9 @@ void runFit(const FitArgs& a) {
     probe.fab.stock = Length();
     const Polyhedron p = probe.poly.build(units);
     const Dome dome = makeDome(p, probe.fab.dome(units));
-    const CutList cl = makeCutList(dome, probe.fab.fabrication(units, dome));
+    const FabricationOptions atTop = probe.fab.fabrication(units, dome);
+    requireFrame(atTop);
+    const CutList cl = makeCutList(dome, atTop);
     std::vector<AffineStrut> struts;
     for (const StrutType& t : cl.struts) {
         struts.push_back({t.length / hi, t.cutLength - t.length, t.count});

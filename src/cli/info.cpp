@@ -87,7 +87,7 @@ void writeCsvFiles(const InfoArgs& a, const CutListView& view, const AnalysisVie
     std::vector<ProjectFile> files{{"struts.csv", strutsCsv(view)},
                                    {"hubs.csv", hubsCsv(view)},
                                    {"panels.csv", panelsCsv(view)}};
-    if (!view.dome.groundHubs.empty()) {
+    if (!view.dome.groundHubs.empty() && view.cutList.options.frame) {
         files.push_back({"footing.csv", analysis ? footingCsv(*analysis) : footingCsv(view)});
     }
     const Folder dir = Folder::open(a.csvDir, true);
@@ -144,11 +144,14 @@ void runInfo(const InfoArgs& a) {
     const Polyhedron p = a.poly.build(units, a.analysis.given() ? kMaxAnalysisTriangulationNumber
                                                                 : kMaxPartsTriangulationNumber);
     const Dome dome = makeDome(p, a.fab.dome(units));
-    const CutList cl = makeCutList(dome, a.fab.fabrication(units, dome));
+    FabricationOptions fo = a.fab.fabrication(units, dome);
+    a.fab.useSectionWall(fo, a.analysis.tubeWall());
+    const CutList cl = makeCutList(dome, fo);
     const CutListView view{dome, cl, units};
     std::optional<Analysis> analysis;
     std::optional<AnalysisView> analysisView;
     if (a.analysis.given()) {
+        requireFrame(cl.options);
         analysis = analyze(dome, cl, a.analysis.options(), a.analysis.cases());
         analysisView.emplace(AnalysisView{view, analysis->model, analysis->options, analysis->cases,
                                           analysis->hubs});
@@ -161,7 +164,6 @@ void runInfo(const InfoArgs& a) {
     BomInputs bomIn;
     a.fab.fabrication(units, dome, &bomIn.scad);
     countSheets(a, view, bomIn);
-    bomIn.strutWall = a.analysis.tubeWall();
     bomIn.prices = prices;
     fmt::print("\n{}", bomTable(billOfMaterials(view, bomIn)));
     if (analysisView) {

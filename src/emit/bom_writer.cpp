@@ -1,6 +1,7 @@
 #include "bom_writer.hpp"
 
 #include "core/error.hpp"
+#include "fab/bolts.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,29 +10,6 @@
 
 namespace geodome {
 namespace {
-
-// ISO metric coarse bolts: size, pitch, ISO 4032 nut height m, ISO 7089 washer thickness.
-struct Metric {
-    int size;
-    double pitch, nut, washer;
-};
-constexpr Metric kMetric[] = {{3, 0.5, 2.4, 0.5},    {4, 0.7, 3.2, 0.8},  {5, 0.8, 4.7, 1.0},
-                              {6, 1.0, 5.2, 1.6},    {8, 1.25, 6.8, 1.6}, {10, 1.5, 8.4, 2.0},
-                              {12, 1.75, 10.8, 2.5}, {16, 2.0, 14.8, 3.0}};
-// ISO 4017's preferred lengths, mm.
-constexpr int kLengths[] = {6,  8,  10, 12, 16, 20,  25,  30,  35,  40,  45,  50,  55,  60,
-                            65, 70, 75, 80, 90, 100, 110, 120, 130, 140, 150, 160, 180, 200};
-
-// The largest bolt that passes a hole of this many mm with 0.2 mm to spare, if any.
-std::optional<Metric> boltFor(double holeMm) {
-    std::optional<Metric> best;
-    for (const Metric& m : kMetric) {
-        if (m.size + 0.2 <= holeMm + 1e-9) {
-            best = m;
-        }
-    }
-    return best;
-}
 
 std::size_t withSpares(std::size_t n) {
     return n + static_cast<std::size_t>(std::ceil(static_cast<double>(n) * kSpareShare - 1e-9));
@@ -51,11 +29,9 @@ std::string csvField(const std::string& s) {
 // The ISO 4017 length for a bolt through `stack` mm, with two washers, a nut and two
 // threads past it; the rounded-up need when it is longer than any.
 std::string boltLength(const Metric& bolt, double stack, double* need) {
-    *need = stack + 2 * bolt.washer + bolt.nut + 2 * bolt.pitch;
-    const int* len = std::find_if(std::begin(kLengths), std::end(kLengths),
-                                  [&](int l) { return l >= *need - 1e-9; });
-    return len == std::end(kLengths) ? fmt::format("{:.0f}", std::ceil(*need))
-                                     : fmt::format("{}", *len);
+    const BoltLength b = geodome::boltLength(bolt, stack);
+    *need = b.need;
+    return boltLengthText(b);
 }
 
 // A nut and two washers for the bolt at each of `ends` strut ends, with the spares.
@@ -114,40 +90,35 @@ void flatPlateLines(const CutListView& v, const BomInputs& in, std::vector<BomLi
     if (!bolt) {
         return;
     }
-    std::map<std::string, std::pair<std::size_t, std::string>> bolts; // length -> count, note
     std::size_t ends = 0;
+    if (!fp.timber && cl.bolt) { // one stack at every hub: both plates and two walls
+        for (const FlatPlate& p : plates) {
+            ends += cl.hubs[p.hub].count * cl.hubs[p.hub].valence;
+        }
+        out.push_back({strutBoltName(*cl.bolt),
+                       "bolt",
+                       static_cast<double>(withSpares(ends)),
+                       "pcs",
+                       strutBoltStack(*cl.bolt) + fmt::format("; {} strut ends and {:.0f}% spare",
+                                                              ends, 100 * kSpareShare),
+                       {}});
+        nutsAndWashers(*bolt, ends, out);
+        return;
+    }
+    std::map<std::string, std::pair<std::size_t, std::string>> bolts; // length -> count, note
     for (const FlatPlate& p : plates) {
         const HubType& h = cl.hubs[p.hub];
         const std::size_t n = h.count * h.valence;
         ends += n;
-        std::optional<double> between; // mm between the plates
-        if (fp.timber) {
-            between = p.seatThickness * mm;
-        } else if (in.strutWall) {
-            between = 2 * *in.strutWall * 1000;
-        }
-        if (!between) {
-            bolts["?"].first += n;
-            continue;
-        }
+        const double between = p.seatThickness * mm; // the timber's seat between the plates
         double need = 0;
-        const std::string len = boltLength(*bolt, 2 * fp.thickness * mm + *between, &need);
+        const std::string len = boltLength(*bolt, 2 * fp.thickness * mm + between, &need);
         auto& [count, note] = bolts[len];
         count += n;
         note += fmt::format("{}{} ({:.1f} mm)", note.empty() ? "" : ", ", h.name, need);
     }
     for (const auto& [len, entry] : bolts) {
         const auto& [count, hubs] = entry;
-        if (len == "?") {
-            out.push_back({fmt::format("bolt M{}", bolt->size),
-                           "bolt",
-                           static_cast<double>(withSpares(count)),
-                           "pcs",
-                           "through two plates and the flattened end: give a tube --section for "
-                           "its wall, and so the length",
-                           {}});
-            continue;
-        }
         out.push_back({fmt::format("bolt M{} x {}", bolt->size, len),
                        "bolt",
                        static_cast<double>(withSpares(count)),
@@ -203,7 +174,7 @@ void strutLines(const CutListView& v, std::vector<BomLine>& out) {
     const std::string u(unitName(v.units));
     std::size_t strutCount = 0;
     double total = 0;
-    for (const StrutType& t : cl.struts) {
+    for (const StrutType& t : frameStruts(cl)) {
         strutCount += t.count;
         total += static_cast<double>(t.count) * (t.cutLength + cl.options.kerf);
     }
@@ -223,7 +194,7 @@ void strutLines(const CutListView& v, std::vector<BomLine>& out) {
                        "the struts' cut lengths and a kerf each; give --stock for sticks",
                        {}});
     }
-    for (const StrutType& t : cl.struts) {
+    for (const StrutType& t : frameStruts(cl)) {
         out.push_back({"strut " + t.name,
                        "strut",
                        static_cast<double>(t.count),
@@ -240,7 +211,7 @@ void strutLines(const CutListView& v, std::vector<BomLine>& out) {
 std::size_t hubLines(const CutListView& v, const BomInputs& in, std::vector<BomLine>& out) {
     const CutList& cl = v.cutList;
     std::size_t ends = 0;
-    for (const HubType& h : cl.hubs) {
+    for (const HubType& h : frameHubs(cl)) {
         ends += h.count * h.valence;
         out.push_back({"hub " + h.name,
                        "hub",
@@ -269,22 +240,16 @@ void boltLines(const CutListView& v, const BomInputs& in, std::size_t ends,
         const std::optional<Metric> bolt = boltFor(hole);
         std::optional<double> stack; // what the bolt clamps, mm
         std::string stackNote;
+        std::string item = bolt ? fmt::format("bolt M{}", bolt->size) : "bolt";
         if (!in.scad.plateHubs) {
             stack = (in.scad.strutDiameter + 2 * in.scad.clearance + 2 * in.scad.wall) * mm;
             stackNote = fmt::format("across the socket, {:.1f} mm", *stack);
-        } else if (in.strutWall) {
-            constexpr double kPlate = 5; // the library's plate_thickness
-            stack = kPlate + 2 * *in.strutWall * 1000;
-            stackNote = fmt::format("through the {:.0f} mm plate and the flattened end, 2 x {:.2f} "
-                                    "mm of wall",
-                                    kPlate, *in.strutWall * 1000);
-        } else {
-            stackNote = "through the plate and the flattened end: give a tube --section for "
-                        "its wall, and so the length";
+        } else if (v.cutList.bolt) {
+            item = strutBoltName(*v.cutList.bolt); // the cut list's, as every file gives it
+            stackNote = strutBoltStack(*v.cutList.bolt);
         }
         if (bolt) {
             const std::size_t n = withSpares(ends);
-            std::string item = fmt::format("bolt M{}", bolt->size);
             std::string note = stackNote;
             if (stack) {
                 double need = 0;
@@ -311,7 +276,7 @@ void panelAndSiteLines(const CutListView& v, const BomInputs& in, std::vector<Bo
     const CutList& cl = v.cutList;
     const Dome& d = v.dome;
     const std::string u(unitName(v.units));
-    if (!d.groundHubs.empty()) {
+    if (!d.groundHubs.empty() && cl.options.frame) {
         out.push_back({"anchor",
                        "anchor",
                        static_cast<double>(d.groundHubs.size()),
@@ -358,12 +323,14 @@ void panelAndSiteLines(const CutListView& v, const BomInputs& in, std::vector<Bo
 
 std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in) {
     std::vector<BomLine> out;
-    strutLines(v, out);
-    const std::size_t ends = hubLines(v, in, out);
-    if (v.cutList.options.flatPlates) {
-        flatPlateLines(v, in, out);
+    if (v.cutList.options.frame) {
+        strutLines(v, out);
+        const std::size_t ends = hubLines(v, in, out);
+        if (v.cutList.options.flatPlates) {
+            flatPlateLines(v, in, out);
+        }
+        boltLines(v, in, ends, out);
     }
-    boltLines(v, in, ends, out);
     panelAndSiteLines(v, in, out);
     for (BomLine& l : out) {
         if (const auto it = in.prices.find(l.item); it != in.prices.end()) {

@@ -36,8 +36,7 @@ struct BomInputs {
     std::size_t plateSheets = 0; // flat hub plates' sheets laid out (0: none, their area)
     double sheetWidth = 0, sheetHeight = 0;           // in the dome's units
     double plateSheetWidth = 0, plateSheetHeight = 0; // the hub plates' (--plate-sheet)
-    std::optional<double> strutWall;      // the strut's wall (a tube --section), for a plate stack
-    std::map<std::string, double> prices; // item or kind -> price per unit
+    std::map<std::string, double> prices;             // item or kind -> price per unit
 };
 
 std::vector<BomLine> billOfMaterials(const CutListView& v, const BomInputs& in);

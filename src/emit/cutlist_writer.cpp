@@ -142,6 +142,30 @@ std::string socketEndText(const FabricationOptions& o, Unit units) {
     return s;
 }
 
+std::string strutBoltName(const StrutBolt& b) {
+    if (b.size == 0) {
+        return "bolt";
+    }
+    return fmt::format("bolt M{}", b.size) +
+           (b.wall > 0 ? fmt::format(" x {}", b.length > 0 ? b.length : std::ceil(b.need)) : "");
+}
+
+std::string strutBoltStack(const StrutBolt& b) {
+    const std::string through =
+        b.plates == 5
+            ? "through the 5 mm plate and the flattened end"
+            : fmt::format("through both {:.4g} mm plates and the flattened end", b.plates / 2);
+    if (b.size == 0) {
+        return through + ": no metric bolt passes the hole";
+    }
+    if (!(b.wall > 0)) {
+        return through + ": give --strut-wall, the tube's wall, for its length";
+    }
+    return fmt::format(
+        "{}, 2 x {:.2f} mm of wall ({}), two washers, a nut and two threads: {:.1f} mm", through,
+        b.wall, b.wallFrom, b.need);
+}
+
 std::string humanLengthWithUnit(double value, Unit units) {
     const std::string s = humanLength(value, units);
     return units == Unit::Inch || units == Unit::Foot ? s : s + " " + std::string(unitName(units));
@@ -232,6 +256,9 @@ void walkInJson(const CutListView& v, Json& j) {
 
 Json anchorsJson(const CutListView& v) {
     Json anchors = Json::array();
+    if (!v.cutList.options.frame) {
+        return anchors; // no hubs to anchor
+    }
     for (const Anchor& a : anchorPlan(v.dome, v.cutList)) {
         anchors.push_back({{"number", a.number},
                            {"hub", a.hubType},
@@ -247,7 +274,7 @@ Json anchorsJson(const CutListView& v) {
 
 Json strutsJson(const CutList& cl) {
     Json struts = Json::array();
-    for (const StrutType& s : cl.struts) {
+    for (const StrutType& s : frameStruts(cl)) {
         Json plate = nullptr;
         if (s.plateEnd) {
             plate = {{"holeFromEnd", s.plateEnd->holeFromEnd},
@@ -287,7 +314,7 @@ Json strutsJson(const CutList& cl) {
 
 Json hubsJson(const CutList& cl) {
     Json hubs = Json::array();
-    for (const HubType& h : cl.hubs) {
+    for (const HubType& h : frameHubs(cl)) {
         Json hs = Json::array();
         for (const HubStrut& s : h.struts) {
             hs.push_back({{"strut", cl.struts[s.strutType].name},
@@ -358,10 +385,14 @@ Json panelsJson(const CutList& cl) {
     for (const PanelType& t : cl.panels) {
         Json edges = Json::array();
         for (const PanelEdge& e : t.edges) {
-            edges.push_back({{"length", e.length},
-                             {"strut", cl.struts[e.strutType].name},
-                             {"bevel", e.bevel},
-                             {"dihedral", optionalNumber(e.dihedral)}});
+            Json ej = {{"length", e.length},
+                       {"strut", cl.struts[e.strutType].name},
+                       {"bevel", e.bevel},
+                       {"dihedral", optionalNumber(e.dihedral)}};
+            if (!cl.options.frame) {
+                ej.erase("strut"); // no struts: the edge meets its neighbour panel alone
+            }
+            edges.push_back(std::move(ej));
         }
         Json pj = {{"type", t.name},
                    {"wall", t.wall},
@@ -429,15 +460,28 @@ Json cutListJson(const CutListView& v) {
         {"stock", optionalNumber(cl.options.stock)},
         {"kerf", cl.options.kerf},
         {"boltCircle", cl.options.boltCircle > 0 ? Json(cl.options.boltCircle) : Json(nullptr)}};
-    j["counts"] = {{"struts", v.dome.struts.size()},
-                   {"hubs", v.dome.hubs.size()},
+    j["counts"] = {{"struts", cl.options.frame ? v.dome.struts.size() : 0},
+                   {"hubs", cl.options.frame ? v.dome.hubs.size() : 0},
                    {"panels", v.dome.panels.size()}};
+    if (!cl.options.frame) {
+        j["noFrame"] = cl.options.noFrame; // why there are no struts or hubs
+    }
     j["struts"] = strutsJson(cl);
     j["hubs"] = hubsJson(cl);
     platesJson(cl, j);
     j["panels"] = panelsJson(cl);
     j["panelArea"] = cl.panelArea;
     j["plan"] = planJson(cl);
+    j["bolt"] = nullptr; // at each strut end of plate hubs and round flat plates, in mm
+    if (cl.bolt && cl.options.frame) {
+        const StrutBolt& b = *cl.bolt;
+        j["bolt"] = {{"size", b.size > 0 ? Json(fmt::format("M{}", b.size)) : Json(nullptr)},
+                     {"length", b.length > 0 ? Json(b.length) : Json(nullptr)},
+                     {"need", b.wall > 0 ? Json(b.need) : Json(nullptr)},
+                     {"plates", b.plates},
+                     {"wall", b.wall > 0 ? Json(b.wall) : Json(nullptr)},
+                     {"wallFrom", b.wall > 0 ? Json(b.wallFrom) : Json(nullptr)}};
+    }
     return j;
 }
 
@@ -485,6 +529,10 @@ std::string headerText(const CutListView& v) {
                          lenU(r.width));
         s += "door clear opening: " + doorClearText(r, v.units) + "\n";
     }
+    if (!cl.options.frame) {
+        s += fmt::format("{} panels; {}\n\n", v.dome.panels.size(), cl.options.noFrame);
+        return s;
+    }
     s += fmt::format("{} struts, {} hubs, {} panels\n\n", v.dome.struts.size(), v.dome.hubs.size(),
                      v.dome.panels.size());
     return s;
@@ -507,7 +555,7 @@ std::string strutsText(const CutListView& v) {
                      "{:<5}{:>6}{:>14}{:>10}{:>14}{:>20}{:>16}{:>16}{:>16}{}\n",
                      u, "type", "count", "chord", "factor", "cut", "hub offsets", "bend deg",
                      "axial deg", "dihedral deg", marks ? "  where" : "");
-    for (const StrutType& t : cl.struts) {
+    for (const StrutType& t : frameStruts(cl)) {
         std::string where;
         if (marks) {
             where = t.role == StrutRole::Dome ? "" : std::string("  ") + strutRoleName(t.role);
@@ -534,7 +582,7 @@ std::string strutEndsText(const CutListView& v) {
     auto rows = [&](const char* flat) {
         std::string r = fmt::format("{:<5}{:>14}{:>16}{:>14}{:>14}\n", "type", "from end",
                                     "hole to hole", flat, "bend deg");
-        for (const StrutType& t : cl.struts) {
+        for (const StrutType& t : frameStruts(cl)) {
             r += fmt::format("{:<5}{:>14}{:>16}{:>14}{:>14}\n", t.name,
                              benchLength(t.plateEnd->holeFromEnd, v.units),
                              benchLength(t.plateEnd->holeToHole, v.units),
@@ -549,7 +597,7 @@ std::string strutEndsText(const CutListView& v) {
             "the fence): each end a mitre of its bend, bevel 0; the outer face is the long "
             "point, the inner the short\n{:<5}{:>14}{:>16}{:>16}{:>16}\n",
             "type", "mitre deg", "cut (centre)", "long point", "short point");
-        for (const StrutType& t : cl.struts) {
+        for (const StrutType& t : frameStruts(cl)) {
             s += fmt::format("{:<5}{:>14}{:>16}{:>16}{:>16}\n", t.name,
                              fmt::format("{:.1f} {:.1f}", t.saw->mitre[0], t.saw->mitre[1]),
                              benchLength(t.cutLength, v.units),
@@ -567,7 +615,7 @@ std::string strutEndsText(const CutListView& v) {
                        : "flatten the end this far and bend it by the strut's bend where it "
                          "leaves the plates");
         s += rows(fp->timber ? "seat" : "flatten");
-    } else if (!cl.struts.empty() && cl.struts.front().plateEnd) {
+    } else if (!frameStruts(cl).empty() && frameStruts(cl).front().plateEnd) {
         s += fmt::format("\nSTRUT ENDS on plate hubs: at each end, drill a {} hole this far from "
                          "the end; flatten conduit this far and bend it by the strut's bend at "
                          "the flat's end\n",
@@ -577,6 +625,9 @@ std::string strutEndsText(const CutListView& v) {
         s += fmt::format("\nSTRUT ENDS in socket hubs, every strut alike: {}; pushed home, a "
                          "strut's mark meets its socket's mouth (--socket-depth)\n",
                          socketEndText(cl.options, v.units));
+    }
+    if (cl.bolt && !frameStruts(cl).empty()) {
+        s += "at each end, " + strutBoltName(*cl.bolt) + ": " + strutBoltStack(*cl.bolt) + "\n";
     }
     return s;
 }
@@ -589,7 +640,7 @@ std::string hubsText(const CutListView& v) {
          "type azimuth/elevation in degrees)\n";
     s += fmt::format("{:<5}{:>8}{:>6}{:>6}{:>14}{:>10}  {}\n", "type", "valence", "count", "base",
                      "offset", "grows", "struts");
-    for (const HubType& h : cl.hubs) {
+    for (const HubType& h : frameHubs(cl)) {
         std::string st;
         for (const HubStrut& x : h.struts) {
             st += fmt::format("{}{} {:.2f}/{:.2f}", st.empty() ? "" : ", ",
@@ -609,14 +660,16 @@ std::string panelsText(const CutListView& v) {
     const std::string u(unitName(v.units));
     auto len = [&](double x) { return humanLength(x, v.units); };
     std::string s;
-    s += fmt::format("\nPANELS ({}; edges: strut length{}, corner angles in degrees)\n", u,
+    s += fmt::format("\nPANELS ({}; edges: {}length{}, corner angles in degrees)\n", u,
+                     cl.options.frame ? "strut " : "",
                      cl.options.panelThickness > 0 ? " bevel" : "");
     s += fmt::format("{:<5}{:>6}{:>6}{:>16}  {}\n", "type", "sides", "count", "area",
                      "edges / corner angles");
     for (const PanelType& t : cl.panels) {
         std::string e, a;
         for (std::size_t i = 0; i < t.edges.size(); ++i) {
-            e += fmt::format("{}{} {}", e.empty() ? "" : ", ", cl.struts[t.edges[i].strutType].name,
+            const std::string strut = edgeStrutName(cl, t.edges[i]);
+            e += fmt::format("{}{}{}{}", e.empty() ? "" : ", ", strut, strut.empty() ? "" : " ",
                              len(t.edges[i].length));
             if (!t.innerOutline.empty()) {
                 e += fmt::format(" bevel {:.2f}", t.edges[i].bevel);
@@ -655,6 +708,9 @@ std::string planText(const CutListView& v) {
 } // namespace
 
 std::string cutListTables(const CutListView& v) {
+    if (!v.cutList.options.frame) {
+        return headerText(v) + panelsText(v).substr(1); // panels alone
+    }
     return headerText(v) + strutsText(v) + strutEndsText(v) + hubsText(v) +
            (v.cutList.options.flatPlates ? flatPlatesText(v) : std::string()) + panelsText(v) +
            planText(v);
@@ -706,11 +762,12 @@ std::string strutsCsv(const CutListView& v) {
     std::string s =
         "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
         "dihedral_max,units,role,door,hole_from_end,flat_length,hub_offset_a,hub_offset_b,at_door,"
-        "at_riser,hole_to_hole,insertion_mark,mitre_a,mitre_b,long_point,short_point\n";
-    for (const StrutType& t : v.cutList.struts) {
+        "at_riser,hole_to_hole,insertion_mark,mitre_a,mitre_b,long_point,short_point,bolt\n";
+    const std::string bolt = v.cutList.bolt ? strutBoltName(*v.cutList.bolt) : "";
+    for (const StrutType& t : frameStruts(v.cutList)) {
         s += fmt::format(
             "{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},"
-            "{},{:.6f},{:.6f},{},{},{},{},{},{}\n",
+            "{},{:.6f},{:.6f},{},{},{},{},{},{},{}\n",
             t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0], t.bend[1], t.axial[0],
             t.axial[1], t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
             t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "", unitName(v.units),
@@ -722,7 +779,7 @@ std::string strutsCsv(const CutListView& v) {
             v.cutList.options.socketDepth > 0 ? fmt::format("{:.6f}", v.cutList.options.socketDepth)
                                               : "",
             t.saw ? fmt::format("{:.4f},{:.4f}", t.saw->mitre[0], t.saw->mitre[1]) : ",",
-            t.saw ? fmt::format("{:.6f},{:.6f}", t.saw->longPoint, t.saw->shortPoint) : ",");
+            t.saw ? fmt::format("{:.6f},{:.6f}", t.saw->longPoint, t.saw->shortPoint) : ",", bolt);
     }
     return s;
 }
@@ -730,7 +787,7 @@ std::string strutsCsv(const CutListView& v) {
 std::string hubsCsv(const CutListView& v) {
     std::string s = "type,valence,count,base,strut_index,strut,azimuth,elevation,angle_to_next,"
                     "ground,door,hub_offset,strut_end,units,mirror_of\n";
-    for (const HubType& h : v.cutList.hubs) {
+    for (const HubType& h : frameHubs(v.cutList)) {
         for (std::size_t i = 0; i < h.struts.size(); ++i) {
             const HubStrut& x = h.struts[i];
             s += fmt::format(
@@ -752,7 +809,7 @@ std::string panelsCsv(const CutListView& v) {
         for (std::size_t i = 0; i < t.edges.size(); ++i) {
             s += fmt::format("{},{},{},{:.6f},{},{},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{},{},{}\n",
                              t.name, t.sides, t.count, t.area, i,
-                             v.cutList.struts[t.edges[i].strutType].name, t.edges[i].length,
+                             edgeStrutName(v.cutList, t.edges[i]), t.edges[i].length,
                              t.cornerAngles[i], t.edges[i].bevel, t.outline[i][0], t.outline[i][1],
                              unitName(v.units), t.wall ? "yes" : "no", t.door ? "yes" : "no");
         }

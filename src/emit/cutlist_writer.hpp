@@ -49,6 +49,11 @@ std::string benchLength(double value, Unit units);
 /// ", drill a 6.0 mm hole 15.0 mm from each end" with a bolt across the socket); empty for
 /// other hubs.
 std::string socketEndText(const FabricationOptions& options, Unit units);
+/// The bolt at each strut end of plate hubs and round flat plates: "bolt M6 x 25" (no length
+/// without a wall), and what it passes, "through the 5 mm plate and the flattened end, 2 x
+/// 1.24 mm of wall (EMT 3/4), two washers, a nut and two threads: 19.3 mm".
+std::string strutBoltName(const StrutBolt& b);
+std::string strutBoltStack(const StrutBolt& b);
 
 /// A door's clear opening for people: "0.62 m wide x 1.45 m high between strut centres
 /// (the largest upright rectangle); the opening is 0.9 m at 1 m, ...".

@@ -217,12 +217,12 @@ std::string domeGlb(const CutListView& v, double strutDiameter) {
     const double r = f.metres * strutDiameter / 2;
     Builder b;
     std::vector<int> strutMesh, hubMesh, panelMesh_;
-    for (std::size_t t = 0; t < cl.struts.size(); ++t) {
+    for (std::size_t t = 0; t < frameStruts(cl).size(); ++t) {
         const int mat = b.material("strut " + cl.struts[t].name, reportColour(t), 1.0);
         strutMesh.push_back(b.mesh("strut " + cl.struts[t].name,
                                    cylinder(r, f.metres * cl.struts[t].length, 12), mat));
     }
-    for (std::size_t t = 0; t < cl.hubs.size(); ++t) {
+    for (std::size_t t = 0; t < frameHubs(cl).size(); ++t) {
         const int mat = b.material("hub " + cl.hubs[t].name, hubColour(t), 1.0);
         hubMesh.push_back(b.mesh("hub " + cl.hubs[t].name, sphere(1.6 * r, 8, 12), mat));
     }
@@ -231,14 +231,14 @@ std::string domeGlb(const CutListView& v, double strutDiameter) {
         panelMesh_.push_back(
             b.mesh("panel " + cl.panels[t].name, panelMesh(cl.panels[t].outline, f.metres), mat));
     }
-    for (std::uint32_t e : d.struts) {
+    for (std::uint32_t e : cl.options.frame ? d.struts : std::vector<std::uint32_t>{}) {
         const auto t = static_cast<std::size_t>(cl.strutTypeOfEdge[e]);
         const auto [a, c] = d.adjacency.edgeVertices[e];
         const Vec3 pa = f(p.positions[a]), pc = f(p.positions[c]);
         const Vec3 y = normalized(pc - pa), x = perpendicular(y), z = cross(x, y);
         b.node("strut " + cl.struts[t].name, strutMesh[t], x, y, z, 0.5 * (pa + pc));
     }
-    for (std::uint32_t h : d.hubs) {
+    for (std::uint32_t h : cl.options.frame ? d.hubs : std::vector<std::uint32_t>{}) {
         const auto t = static_cast<std::size_t>(cl.hubTypeOfVertex[h]);
         b.node("hub " + cl.hubs[t].name, hubMesh[t], {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
                f(p.positions[h]));

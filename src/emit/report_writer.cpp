@@ -205,14 +205,18 @@ std::string reportSummary(const ReportView& r) {
         floorRadius += std::hypot(p.positions[g].x, p.positions[g].y);
     }
     floorRadius = d.groundHubs.empty() ? 0 : floorRadius / static_cast<double>(d.groundHubs.size());
+    const std::string frame =
+        cl.options.frame
+            ? fmt::format("{} struts of {} types, {} hubs of {} types, ", d.struts.size(),
+                          cl.struts.size(), d.hubs.size(), cl.hubs.size())
+            : "";
     std::string summary = fmt::format(
-        "A {} polyhedron {}, class {}, T = {}, radius {}, {}: {} struts of {} types, {} "
-        "hubs of {} types, {} panels of {} types. Height {}",
+        "A {} polyhedron {}, class {}, T = {}, radius {}, {}: {}{} panels of {} types{}. Height {}",
         p.kind == PolyhedronKind::Geodesic ? "geodesic" : "Goldberg", polyhedronName(p),
         polyhedronClass(p.m, p.n), p.triangulationNumber(), lenU(p.radius),
         d.cut ? fmt::format("{:.4f} of the sphere's height kept", d.cut->kept) : "the whole sphere",
-        d.struts.size(), cl.struts.size(), d.hubs.size(), cl.hubs.size(), d.panels.size(),
-        cl.panels.size(), lenU(top - bottom));
+        frame, d.panels.size(), cl.panels.size(),
+        cl.options.frame ? "" : " (" + cl.options.noFrame + ")", lenU(top - bottom));
     if (!d.groundHubs.empty()) {
         summary += fmt::format(", floor diameter {} and area {} {}^2, volume {} {}^3",
                                lenU(2 * floorRadius),
@@ -243,12 +247,12 @@ std::string strutsTable(const CutListView& v) {
     auto len = [&](double x) { return humanLength(x, v.units); };
     std::vector<std::string> rows;
     // Plate hubs: where to drill each end and how far to flatten it, as the cut list says.
-    const bool plates = !cl.struts.empty() && cl.struts.front().plateEnd.has_value();
+    const bool plates = !frameStruts(cl).empty() && frameStruts(cl).front().plateEnd.has_value();
     const bool sockets = !plates && cl.options.socketDepth > 0;
-    for (std::size_t t = 0; t < cl.struts.size(); ++t) {
+    for (std::size_t t = 0; t < frameStruts(cl).size(); ++t) {
         const StrutType& s = cl.struts[t];
         const std::string ends =
-            plates    ? fmt::format("<td>{}{} hole {} from each end, holes {} apart, {} {}</td>",
+            plates    ? fmt::format("<td>{}{} hole {} from each end, holes {} apart, {} {}{}</td>",
                                  s.saw ? fmt::format("mitre {:.1f}/{:.1f} deg, long point {} "
                                                            "(outer face), short point {}; ",
                                                         s.saw->mitre[0], s.saw->mitre[1],
@@ -259,8 +263,9 @@ std::string strutsTable(const CutListView& v) {
                                     benchLength(s.plateEnd->holeFromEnd, v.units),
                                     benchLength(s.plateEnd->holeToHole, v.units),
                                  s.plateEnd->seat ? "seat" : "flat",
-                                    benchLength(s.plateEnd->flatLength, v.units))
-            : sockets ? "<td>" + socketEndText(cl.options, v.units) + "</td>"
+                                    benchLength(s.plateEnd->flatLength, v.units),
+                                 cl.bolt ? "; " + strutBoltName(*cl.bolt) : std::string())
+               : sockets ? "<td>" + socketEndText(cl.options, v.units) + "</td>"
                       : "";
         rows.push_back(fmt::format(
             "<tr data-kind=\"strut\" data-type=\"{}\"><td><span class=\"swatch\" "
@@ -290,7 +295,7 @@ std::string strutsTable(const CutListView& v) {
 std::string hubsTable(const CutListView& v) {
     const CutList& cl = v.cutList;
     std::vector<std::string> rows;
-    for (const HubType& h : cl.hubs) {
+    for (const HubType& h : frameHubs(cl)) {
         std::string angles;
         for (const HubStrut& x : h.struts) {
             angles += fmt::format("{}{} {:.1f}/{:.1f}", angles.empty() ? "" : ", ",
@@ -364,8 +369,8 @@ std::string panelsTable(const CutListView& v) {
     for (const PanelType& t : cl.panels) {
         std::string edges;
         for (const PanelEdge& e : t.edges) {
-            edges +=
-                (edges.empty() ? "" : ", ") + cl.struts[e.strutType].name + " " + len(e.length);
+            edges += (edges.empty() ? "" : ", ") + edgeStrutName(cl, e) +
+                     (cl.options.frame ? " " : "") + len(e.length);
         }
         rows.push_back(
             fmt::format("<tr data-kind=\"panel\" data-type=\"{}\"><td>{}</td><td "
@@ -462,7 +467,7 @@ std::string anchorsTable(const CutListView& v) {
     std::vector<std::string> rows;
     std::string tables;
     const Dome& d = v.dome;
-    if (!d.groundHubs.empty()) {
+    if (!d.groundHubs.empty() && cl.options.frame) {
         rows.clear();
         for (const Anchor& a : anchorPlan(d, cl)) {
             rows.push_back(fmt::format(
@@ -541,7 +546,7 @@ std::string analysisHtml(const ReportView& r) {
         }
         std::vector<std::string> forceRows;
         const auto results = strutTypeResults(*r.analysis);
-        for (const StrutType& t : cl.struts) {
+        for (const StrutType& t : frameStruts(cl)) {
             const auto it = results.find(t.name);
             if (it == results.end()) {
                 continue;
@@ -577,9 +582,9 @@ std::string dataIsland(const ReportView& r, const std::string& title) {
     for (std::uint32_t h : d.hubs) {
         index[h] = static_cast<std::int64_t>(hubs.size());
         const Vec3 q = p.positions[h];
-        hubs.push_back({q.x, q.y, q.z, cl.hubTypeOfVertex[h]});
+        hubs.push_back({q.x, q.y, q.z, cl.options.frame ? cl.hubTypeOfVertex[h] : -1});
     }
-    for (std::uint32_t e : d.struts) {
+    for (std::uint32_t e : cl.options.frame ? d.struts : std::vector<std::uint32_t>{}) {
         const auto [a, b] = d.adjacency.edgeVertices[e];
         struts.push_back({index[a], index[b], cl.strutTypeOfEdge[e]});
     }
@@ -594,7 +599,7 @@ std::string dataIsland(const ReportView& r, const std::string& title) {
     data["struts"] = std::move(struts);
     data["panels"] = std::move(panels);
     Json st = Json::array(), ht = Json::array(), pt = Json::array();
-    for (std::size_t t = 0; t < cl.struts.size(); ++t) {
+    for (std::size_t t = 0; t < frameStruts(cl).size(); ++t) {
         st.push_back({{"name", cl.struts[t].name},
                       {"count", cl.struts[t].count},
                       {"length", cl.struts[t].length},
@@ -602,7 +607,7 @@ std::string dataIsland(const ReportView& r, const std::string& title) {
                       {"role", strutRoleName(cl.struts[t].role)},
                       {"colour", reportColour(t)}});
     }
-    for (const HubType& h : cl.hubs) {
+    for (const HubType& h : frameHubs(cl)) {
         Json angles = Json::array();
         for (const HubStrut& x : h.struts) {
             angles.push_back({cl.struts[x.strutType].name, x.azimuth, x.elevation});
@@ -622,8 +627,9 @@ std::string dataIsland(const ReportView& r, const std::string& title) {
     data["strutTypes"] = std::move(st);
     data["hubTypes"] = std::move(ht);
     data["panelTypes"] = std::move(pt);
-    data["totals"] = {
-        {"struts", d.struts.size()}, {"hubs", d.hubs.size()}, {"panels", d.panels.size()}};
+    data["totals"] = {{"struts", cl.options.frame ? d.struts.size() : 0},
+                      {"hubs", cl.options.frame ? d.hubs.size() : 0},
+                      {"panels", d.panels.size()}};
     data["groundHubs"] = Json::array();
     for (std::uint32_t g : d.groundHubs) {
         data["groundHubs"].push_back(index[g]);
@@ -683,8 +689,10 @@ std::string reportHtml(const ReportView& r) {
     const std::string title = reportTitle(v);
     const std::string summary = reportSummary(r);
     // Tables; every count cell is marked so a reader (and the test) can add them up.
-    const std::string tables = strutsTable(v) + hubsTable(v) + platesTable(v) + panelsTable(v) +
-                               planTable(v) + bomHtmlTable(r) + printTable(r) + anchorsTable(v);
+    // Without a frame, no strut or hub table (and no plan: it needs struts).
+    const std::string tables =
+        (v.cutList.options.frame ? strutsTable(v) + hubsTable(v) + platesTable(v) : "") +
+        panelsTable(v) + planTable(v) + bomHtmlTable(r) + printTable(r) + anchorsTable(v);
     const std::string images = drawingsHtml(r);
     const std::string analysis = analysisHtml(r);
     const std::string island = dataIsland(r, title);

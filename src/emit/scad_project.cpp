@@ -136,12 +136,15 @@ struct TypesJson {
 };
 
 TypesJson typesJson(const CutList& cl, double mm) {
+    const bool frame = cl.options.frame; // else panels alone, their edges unnamed
     Json strutTypes = Json::array();
     for (const StrutType& s : cl.struts) {
-        strutTypes.push_back({s.name, s.length * mm, s.cutLength * mm});
+        if (frame) {
+            strutTypes.push_back({s.name, s.length * mm, s.cutLength * mm});
+        }
     }
     Json hubTypes = Json::array();
-    for (const HubType& h : cl.hubs) {
+    for (const HubType& h : frameHubs(cl)) {
         Json sockets = Json::array();
         for (const HubStrut& s : h.struts) {
             sockets.push_back({s.azimuth, s.elevation, cl.struts[s.strutType].name, s.end * mm});
@@ -154,7 +157,7 @@ TypesJson typesJson(const CutList& cl, double mm) {
         for (std::size_t i = 0; i < t.sides; ++i) {
             outline.push_back({t.outline[i][0] * mm, t.outline[i][1] * mm});
             bevels.push_back(t.edges[i].bevel);
-            struts.push_back(cl.struts[t.edges[i].strutType].name);
+            struts.push_back(frame ? cl.struts[t.edges[i].strutType].name : "");
         }
         panelTypes.push_back({t.name, t.count, outline, bevels, struts});
     }
@@ -215,46 +218,50 @@ ProjectFile domeData(const CutListView& view, const ScadOptions& o, const std::s
     frameOptions.sides = o.frameSides;
     frameOptions.nodeFactor = o.nodeFactor;
     frameOptions.units = view.units;
-    const TriangleMesh frame = fuseFrame(d, frameOptions);
+    const bool built = cl.options.frame;
+    const TriangleMesh frame = built ? fuseFrame(d, frameOptions) : TriangleMesh{};
     double node = 0;
-    for (std::uint32_t v : d.hubs) {
+    for (std::uint32_t v : built ? d.hubs : std::vector<std::uint32_t>{}) {
         node = std::max(node, nodeDistance(d, v, frameOptions));
     }
 
     const TypesJson types = typesJson(cl, mm);
     const Json places = panelPlacesJson(d, cl, mm);
-    const FrameJson fj = frameJson(d, frame, mm);
+    const FrameJson fj =
+        built ? frameJson(d, frame, mm)
+              : FrameJson{Json::array(), Json::array(), Json::array(), Json::array()};
     const Json &strutTypes = types.struts, &hubTypes = types.hubs, &panelTypes = types.panels;
     const Json &hubs = fj.hubs, &struts = fj.struts, &points = fj.points, &faces = fj.faces;
-    return {
-        "dome_data.scad",
-        fillTemplate(
-            templateText("dome_data.scad.in"),
-            {{"DOME", dome},
-             {"STRUT_DIAMETER", number(o.strutDiameter * mm)},
-             {"CLEARANCE", number(o.clearance * mm)},
-             {"SOCKET_DEPTH", number(o.socketDepth * mm)},
-             {"WALL", number(o.wall * mm)},
-             {"BOLT_HOLE", number(o.plateHubs ? 0 : o.boltHole * mm)},
-             {"PLATE_BOLT", number(o.plateHubs && o.boltHole > 0 ? o.boltHole * mm : 6.5)},
-             {"PLATE_BOLT_CIRCLE", number(o.boltCircle > 0 ? o.boltCircle * mm : 45)},
-             {"CORE", Json(o.cylinderCore ? "cylinder" : "sphere").dump()},
-             {"LABELS", o.labels ? "true" : "false"},
-             {"SUPPORT_FREE", o.supportFree ? "true" : "false"},
-             {"PANEL_THICKNESS", number(o.panelThickness * mm)},
-             {"FRAME_STRUT_DIAMETER", number(o.strutDiameter * mm)},
-             {"FRAME_NODE_DIAMETER", number(2 * std::hypot(node, o.strutDiameter / 2) * mm)},
-             {"STRUT_TYPES", strutTypes.dump()},
-             {"HUB_TYPES", hubTypes.dump()},
-             {"PANEL_TYPES", panelTypes.dump()},
-             {"PANEL_PLACES", places.dump()},
-             {"FRAME_HUBS", hubs.dump()},
-             {"FRAME_STRUTS", struts.dump()},
-             {"FRAME_SUMMARY", fmt::format("{} hubs, {} struts, {}-sided, {} points, {} triangles",
-                                           d.hubs.size(), d.struts.size(), o.frameSides,
-                                           frame.points.size(), frame.triangles.size())},
-             {"FRAME_POINTS", points.dump()},
-             {"FRAME_FACES", faces.dump()}})};
+    return {"dome_data.scad",
+            fillTemplate(
+                templateText("dome_data.scad.in"),
+                {{"DOME", dome},
+                 {"STRUT_DIAMETER", number(o.strutDiameter * mm)},
+                 {"CLEARANCE", number(o.clearance * mm)},
+                 {"SOCKET_DEPTH", number(o.socketDepth * mm)},
+                 {"WALL", number(o.wall * mm)},
+                 {"BOLT_HOLE", number(o.plateHubs ? 0 : o.boltHole * mm)},
+                 {"PLATE_BOLT", number(o.plateHubs && o.boltHole > 0 ? o.boltHole * mm : 6.5)},
+                 {"PLATE_BOLT_CIRCLE", number(o.boltCircle > 0 ? o.boltCircle * mm : 45)},
+                 {"CORE", Json(o.cylinderCore ? "cylinder" : "sphere").dump()},
+                 {"LABELS", o.labels ? "true" : "false"},
+                 {"SUPPORT_FREE", o.supportFree ? "true" : "false"},
+                 {"PANEL_THICKNESS", number(o.panelThickness * mm)},
+                 {"FRAME_STRUT_DIAMETER", number(o.strutDiameter * mm)},
+                 {"FRAME_NODE_DIAMETER", number(2 * std::hypot(node, o.strutDiameter / 2) * mm)},
+                 {"STRUT_TYPES", strutTypes.dump()},
+                 {"HUB_TYPES", hubTypes.dump()},
+                 {"PANEL_TYPES", panelTypes.dump()},
+                 {"PANEL_PLACES", places.dump()},
+                 {"FRAME_HUBS", hubs.dump()},
+                 {"FRAME_STRUTS", struts.dump()},
+                 {"FRAME_SUMMARY",
+                  built ? fmt::format("{} hubs, {} struts, {}-sided, {} points, {} triangles",
+                                      d.hubs.size(), d.struts.size(), o.frameSides,
+                                      frame.points.size(), frame.triangles.size())
+                        : cl.options.noFrame},
+                 {"FRAME_POINTS", points.dump()},
+                 {"FRAME_FACES", faces.dump()}})};
 }
 
 // The flat hub plates' .scad files (cut from sheet: not parts to render).
@@ -309,7 +316,7 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
     };
     const std::vector<FlatPlate> plates = flatPlates(cl);
     addFlatPlates(project, plates, cl, dome, mm);
-    for (const HubType& h : cl.hubs) {
+    for (const HubType& h : frameHubs(cl)) {
         if (!plates.empty()) {
             continue; // cut from sheet, not printed
         }
@@ -322,12 +329,14 @@ ScadProject makeScadProject(const CutListView& view, const ScadOptions& o) {
     for (const PanelType& t : cl.panels) {
         part("part_panel.scad.in", "panel_" + t.name, "panel", t.name, t.count, true);
     }
-    for (const StrutType& s : cl.struts) {
-        part("part_strut.scad.in", "strut_" + s.name, "strut", s.name, s.count, false);
+    if (cl.options.frame) {
+        for (const StrutType& s : cl.struts) {
+            part("part_strut.scad.in", "strut_" + s.name, "strut", s.name, s.count, false);
+        }
+        project.files.push_back({"frame.scad", fillTemplate(templateText("part_frame.scad.in"),
+                                                            {{"DOME", dome}, {"STEM", "frame"}})});
+        project.parts.push_back({"frame.scad", "frame.stl", "frame", "frame", 1});
     }
-    project.files.push_back({"frame.scad", fillTemplate(templateText("part_frame.scad.in"),
-                                                        {{"DOME", dome}, {"STEM", "frame"}})});
-    project.parts.push_back({"frame.scad", "frame.stl", "frame", "frame", 1});
     project.files.push_back(
         {"shell.scad", fillTemplate(templateText("part_shell.scad.in"), {{"DOME", dome}})});
     project.files.push_back({"parts.csv", partsCsv(project.parts)});

@@ -417,13 +417,18 @@ void schematicStruts(const CutListView& v, const SchematicMap& m, std::string& s
         }
         const auto t = static_cast<std::size_t>(cl.strutTypeOfEdge[e]);
         const Vec2 pa = at[a], pb = at[b];
-        struts += fillTemplate(templateText("svg_schematic_strut.in"), {{"TYPE", cl.struts[t].name},
-                                                                        {"X1", X(pa.x)},
-                                                                        {"Y1", Y(pa.y)},
-                                                                        {"X2", X(pb.x)},
-                                                                        {"Y2", Y(pb.y)},
-                                                                        {"COLOR", kColours[t % 12]},
-                                                                        {"WIDTH", num(stroke)}});
+        const bool frame = cl.options.frame; // else the panels' edges, unnamed and grey
+        struts += fillTemplate(templateText("svg_schematic_strut.in"),
+                               {{"TYPE", frame ? cl.struts[t].name : "edge"},
+                                {"X1", X(pa.x)},
+                                {"Y1", Y(pa.y)},
+                                {"X2", X(pb.x)},
+                                {"Y2", Y(pb.y)},
+                                {"COLOR", frame ? kColours[t % 12] : "#777777"},
+                                {"WIDTH", num(stroke)}});
+        if (!frame) {
+            continue;
+        }
         const double len = std::hypot(pb.x - pa.x, pb.y - pa.y) * scale;
         labels += fillTemplate(templateText("svg_schematic_label.in"),
                                {{"X", X((pa.x + pb.x) / 2)},
@@ -446,7 +451,7 @@ void schematicHubs(const CutListView& v, const SchematicMap& m, std::string& hub
     auto Y = [&](double y) { return m.Y(y); };
     for (std::size_t number = 0; number < d.hubs.size(); ++number) {
         const std::uint32_t h = d.hubs[number];
-        if (!shown[h]) {
+        if (!shown[h] || !cl.options.frame) {
             continue;
         }
         const auto t = static_cast<std::size_t>(cl.hubTypeOfVertex[h]);
@@ -507,7 +512,9 @@ void schematicLegend(const CutListView& v, double x, double pad, double line, st
         key.entry(colour, words);
     };
     entry("#ffffff", domeTitle(v));
-    entry("#ffffff", fmt::format("{} struts, {} hubs", d.struts.size(), d.hubs.size()));
+    entry("#ffffff", cl.options.frame
+                         ? fmt::format("{} struts, {} hubs", d.struts.size(), d.hubs.size())
+                         : fmt::format("{} panels; no struts or hubs", d.panels.size()));
     if (d.riser) {
         entry("#ffffff", fmt::format("riser wall {}: the outer ring",
                                      humanLengthWithUnit(d.riser->height, v.units)));
@@ -516,12 +523,12 @@ void schematicLegend(const CutListView& v, double x, double pad, double line, st
         entry("#d00000",
               fmt::format("door: dashed, {} wide", humanLengthWithUnit(d.door->width, v.units)));
     }
-    for (std::size_t t = 0; t < cl.struts.size(); ++t) {
+    for (std::size_t t = 0; t < frameStruts(cl).size(); ++t) {
         const StrutType& s = cl.struts[t];
         entry(kColours[t % 12],
               fmt::format("{} x {}: {}", s.name, s.count, humanLengthWithUnit(s.length, v.units)));
     }
-    for (const HubType& h : cl.hubs) {
+    for (const HubType& h : frameHubs(cl)) {
         entry("#ffffff",
               fmt::format("{} x {}: {}-way{}{}{}", h.name, h.count, h.valence,
                           h.ground ? ", ground"

@@ -3,6 +3,7 @@
 // 1e-9 of the radius for lengths, 1e-7 degrees for angles.
 #include "cutlist.hpp"
 
+#include "bolts.hpp"
 #include "core/error.hpp"
 #include "core/measure.hpp"
 #include "detail/row_grouper.hpp"
@@ -746,6 +747,33 @@ std::string strutLetter(std::size_t index) {
     return s;
 }
 
+namespace {
+
+// Plate hubs bolt each flattened end to a printed plate (the library's 5 mm); round struts
+// on flat plates are bolted between two plates. Either way the end is two walls thick.
+std::optional<StrutBolt> strutBolt(const FabricationOptions& o) {
+    const double mm = millimetresPer(o.units);
+    const bool round = o.flatPlates && !o.flatPlates->timber;
+    if (!(o.boltCircle > 0) && !round) {
+        return std::nullopt;
+    }
+    constexpr double kPrintedPlate = 5; // geodome.scad's plate_thickness
+    StrutBolt b;
+    const std::optional<Metric> m = boltFor((round ? o.flatPlates->boltHole : o.boltHole) * mm);
+    b.size = m ? m->size : 0;
+    b.plates = round ? 2 * o.flatPlates->thickness * mm : kPrintedPlate;
+    b.wall = o.strutWall * mm;
+    b.wallFrom = o.strutWallFrom;
+    if (m && b.wall > 0) {
+        const BoltLength len = boltLength(*m, b.plates + 2 * b.wall);
+        b.need = len.need;
+        b.length = len.length;
+    }
+    return b;
+}
+
+} // namespace
+
 CutList makeCutList(const Dome& dome, const FabricationOptions& options) {
     checkOptions(options);
     if (!options.hubOffsets.empty() && options.hubOffsets.size() != dome.sphere.vertexCount()) {
@@ -768,9 +796,31 @@ CutList makeCutList(const Dome& dome, const FabricationOptions& options) {
         typePanels(dome, normal, fold, cl);
     }
     if (options.stock) {
+        requireFrame(options); // a cutting plan of struts nobody makes is no plan
         cl.plan = planCuts(cl);
     }
+    cl.bolt = strutBolt(options);
     return cl;
+}
+
+const std::vector<StrutType>& frameStruts(const CutList& cl) {
+    static const std::vector<StrutType> none;
+    return cl.options.frame ? cl.struts : none;
+}
+
+const std::vector<HubType>& frameHubs(const CutList& cl) {
+    static const std::vector<HubType> none;
+    return cl.options.frame ? cl.hubs : none;
+}
+
+std::string edgeStrutName(const CutList& cl, const PanelEdge& e) {
+    return cl.options.frame ? cl.struts[e.strutType].name : "";
+}
+
+void requireFrame(const FabricationOptions& o) {
+    if (!o.frame) {
+        throw Error(ErrorCode::InvalidInput, o.noFrameRefusal);
+    }
 }
 
 std::vector<std::uint32_t> strutClasses(const Dome& d) {

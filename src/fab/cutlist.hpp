@@ -35,6 +35,17 @@ struct SawCuts {
     double shortPoint = 0;         // the inner face: cutLength - (H/2)(tan b0 + tan b1)
 };
 
+/// The bolt through each strut end of plate hubs and of round struts on flat plates: one
+/// size and one stack at every hub, the plates and the flattened end's two walls.
+struct StrutBolt {
+    int size = 0;         // M size; 0: no metric bolt passes the hole
+    double plates = 0;    // mm of plate it passes: the printed plate, or both flat plates
+    double wall = 0;      // mm, the tube's; 0: not known, and so no length
+    std::string wallFrom; // "--strut-wall", "EMT 3/4", "the --section tube"
+    double need = 0;      // mm: the stack, two washers, a nut and two threads
+    int length = 0;       // ISO 4017 preferred length, mm; 0: no wall, or longer than any
+};
+
 /// Flat-plate hubs (hubs/flat_plate.hpp): the struts and the plates' fixings.
 struct FlatPlateOptions {
     bool timber = false;  // rect:WxH; else a flattened tube
@@ -48,6 +59,11 @@ struct FlatPlateOptions {
 };
 
 struct FabricationOptions {
+    /// Struts and hubs to make (false: --hub-style none, or a panel job whose default strut
+    /// cannot reach its hubs). Without them the cut list still types each edge, which its
+    /// panels name, but no output shows a strut or a hub; `noFrame` says why.
+    bool frame = true;
+    std::string noFrame, noFrameRefusal; // the note a panel job gives; what a frame job says
     double hubOffset = 0;        // subtracted from each strut end (hub centre to strut end), >= 0
     bool leastHubOffset = false; // plate hubs: hubOffset is the least that keeps ends apart
     /// Per sphere vertex, each hub's own offset (socket hubs: what its own struts' angles
@@ -75,6 +91,10 @@ struct FabricationOptions {
     std::optional<FlatPlateOptions> flatPlates;
     std::vector<double> plateReach;
     std::optional<PlateEnd> flatPlateEnd; // flat plates: where every strut end is drilled
+    /// The struts' tube wall, for the bolts through their flattened ends (0: not known), and
+    /// where it comes from.
+    double strutWall = 0;
+    std::string strutWallFrom;
 };
 
 /// Where a strut is: in the dome's shell, or in the riser wall.
@@ -197,6 +217,7 @@ struct CutList {
     std::vector<PanelType> panels;
     double panelArea = 0; // all kept panels
     std::optional<CuttingPlan> plan;
+    std::optional<StrutBolt> bolt; // plate hubs and round struts on flat plates
 
     // Per element of the sphere, -1 where the dome does not keep it.
     std::vector<std::int32_t> strutTypeOfEdge, hubTypeOfVertex, panelTypeOfFace;
@@ -212,6 +233,16 @@ struct CutList {
 /// Per kept strut (Dome::struts order), its chord class: the strut types before they are
 /// ordered and named.
 std::vector<std::uint32_t> strutClasses(const Dome& dome);
+
+/// The strut and hub types the outputs show: none without a frame (the cut list still types
+/// its edges and vertices then, for the panels).
+const std::vector<StrutType>& frameStruts(const CutList& cl);
+const std::vector<HubType>& frameHubs(const CutList& cl);
+/// The strut type a panel edge meets, as the outputs name it: "" without a frame.
+std::string edgeStrutName(const CutList& cl, const PanelEdge& e);
+
+/// A job that needs struts (an analysis, a cutting plan, fit) refuses options without them.
+void requireFrame(const FabricationOptions& o);
 
 /// Throws Error(InvalidInput) for a negative offset, overlap, thickness or kerf, an offset
 /// that leaves a strut no length, or stock shorter than the longest strut plus a kerf.

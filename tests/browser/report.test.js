@@ -84,37 +84,40 @@ async function checkPage(browser, dir, cut) {
   check(shown >= Math.min(2, cut.struts.length),
         "the 3D view shows " + shown + " strut colours (pixels per type: " + colours.join(",") + ")");
 
-  // Click the strut nearest the eye: the page names its type and length, as the cut list.
-  await page.click("#show-hubs");
-  const target = await page.evaluate(function () {
-    // Of the struts whose middle is on the canvas and in the window, the nearest the eye.
-    const r = document.getElementById("dome").getBoundingClientRect();
-    const bottom = Math.min(r.bottom, window.innerHeight) - 5, right = Math.min(r.right, window.innerWidth) - 5;
-    let best = null;
-    window.geodome.data.struts.forEach(function (s, i) {
-      const p = window.geodome.screen("strut", i);
-      const inside = p.x > r.left + 5 && p.x < right && p.y > r.top + 5 && p.y < bottom;
-      if (inside && (!best || p.depth < best.depth)) best = { x: p.x, y: p.y, depth: p.depth, index: i };
+  // Without struts (--hub-style none) there is no strut to click.
+  if (cut.struts.length > 0) {
+    // Click the strut nearest the eye: the page names its type and length, as the cut list.
+    await page.click("#show-hubs");
+    const target = await page.evaluate(function () {
+      // Of the struts whose middle is on the canvas and in the window, the nearest the eye.
+      const r = document.getElementById("dome").getBoundingClientRect();
+      const bottom = Math.min(r.bottom, window.innerHeight) - 5, right = Math.min(r.right, window.innerWidth) - 5;
+      let best = null;
+      window.geodome.data.struts.forEach(function (s, i) {
+        const p = window.geodome.screen("strut", i);
+        const inside = p.x > r.left + 5 && p.x < right && p.y > r.top + 5 && p.y < bottom;
+        if (inside && (!best || p.depth < best.depth)) best = { x: p.x, y: p.y, depth: p.depth, index: i };
+      });
+      return best;
     });
-    return best;
-  });
-  await page.mouse.click(target.x, target.y);
-  const picked = await page.evaluate(function () {
-    const info = document.getElementById("info");
-    return { text: info.textContent, kind: info.dataset.kind, type: Number(info.dataset.type) };
-  });
-  check(picked.kind === "strut", "clicking a strut shows '" + picked.text + "'");
-  if (picked.kind === "strut") {
-    const t = cut.struts[picked.type];
-    check(picked.text.indexOf("strut " + t.type + ":") === 0, "the clicked strut's type: " + picked.text);
-    check(picked.text.indexOf(t.length.toFixed(4)) > 0, "the clicked strut's length " +
-          t.length.toFixed(4) + ": " + picked.text);
+    await page.mouse.click(target.x, target.y);
+    const picked = await page.evaluate(function () {
+      const info = document.getElementById("info");
+      return { text: info.textContent, kind: info.dataset.kind, type: Number(info.dataset.type) };
+    });
+    check(picked.kind === "strut", "clicking a strut shows '" + picked.text + "'");
+    if (picked.kind === "strut") {
+      const t = cut.struts[picked.type];
+      check(picked.text.indexOf("strut " + t.type + ":") === 0, "the clicked strut's type: " + picked.text);
+      check(picked.text.indexOf(t.length.toFixed(4)) > 0, "the clicked strut's length " +
+            t.length.toFixed(4) + ": " + picked.text);
+    }
+    // A type's row lights its parts.
+    await page.click("#struts tbody tr");
+    const lit = await page.evaluate(function () { return document.getElementById("info").textContent; });
+    check(lit.indexOf(cut.struts[0].count + " parts of strut type " + cut.struts[0].type) === 0,
+          "clicking strut type " + cut.struts[0].type + " lights its parts: " + lit);
   }
-  // A type's row lights its parts.
-  await page.click("#struts tbody tr");
-  const lit = await page.evaluate(function () { return document.getElementById("info").textContent; });
-  check(lit.indexOf(cut.struts[0].count + " parts of strut type " + cut.struts[0].type) === 0,
-        "clicking strut type " + cut.struts[0].type + " lights its parts: " + lit);
 
   // The tables add up to the cut list's totals.
   const sums = await page.evaluate(function () {
@@ -188,25 +191,34 @@ async function checkPage(browser, dir, cut) {
     check(measured.total === "", "an unrendered folder shows no print total");
   }
 
-  // Hub labels are on by default; the hub search finds a hub by number and a type by name.
-  const found = await page.evaluate(function () {
-    const g = window.geodome;
-    const out = { labels: document.getElementById("show-labels").checked };
-    g.find("3");
-    out.one = g.lit();
-    out.oneText = document.getElementById("info").textContent;
-    g.find(g.data.hubTypes[0].name.toLowerCase());
-    out.type = g.lit().length;
-    g.find("999999");
-    out.none = document.getElementById("info").textContent;
-    return out;
-  });
-  check(found.labels, "hub labels are off by default");
-  check(found.one.length === 1 && found.one[0] === 3 && /\(hub 3\)/.test(found.oneText),
-        "finding hub 3 lights " + JSON.stringify(found.one) + ": " + found.oneText);
-  check(found.type === cut.hubs[0].count,
-        "finding hub type " + cut.hubs[0].type + " lights " + found.type + " hubs, the cut list " + cut.hubs[0].count);
-  check(/^No hub 999999/.test(found.none), "a hub that is not there: " + found.none);
+  if (cut.hubs.length === 0) {
+    // Panels alone: the search says there are no hubs, and lights nothing.
+    const said = await page.evaluate(function () {
+      window.geodome.find("H1");
+      return [document.getElementById("info").textContent, window.geodome.lit().length];
+    });
+    check(/^This dome has no hubs/.test(said[0]) && said[1] === 0, "a hub search without hubs: " + said[0]);
+  } else {
+    // Hub labels are on by default; the hub search finds a hub by number and a type by name.
+    const found = await page.evaluate(function () {
+      const g = window.geodome;
+      const out = { labels: document.getElementById("show-labels").checked };
+      g.find("3");
+      out.one = g.lit();
+      out.oneText = document.getElementById("info").textContent;
+      g.find(g.data.hubTypes[0].name.toLowerCase());
+      out.type = g.lit().length;
+      g.find("999999");
+      out.none = document.getElementById("info").textContent;
+      return out;
+    });
+    check(found.labels, "hub labels are off by default");
+    check(found.one.length === 1 && found.one[0] === 3 && /\(hub 3\)/.test(found.oneText),
+          "finding hub 3 lights " + JSON.stringify(found.one) + ": " + found.oneText);
+    check(found.type === cut.hubs[0].count,
+          "finding hub type " + cut.hubs[0].type + " lights " + found.type + " hubs, the cut list " + cut.hubs[0].count);
+    check(/^No hub 999999/.test(found.none), "a hub that is not there: " + found.none);
+  }
 
   // Every thumbnail is legible: the drawing inline, with strokes a pixel wide at least, so
   // that a hairline panel sheet or anchor plan shows ink (dark pixels) at thumbnail size.
