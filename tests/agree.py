@@ -32,6 +32,7 @@ DOMES = [
     ("greenhouse", "gd 4 0 --cut 5/8 --radius 3m --riser 0.8m --door 2m", "", ""),
     ("timber-plates", "gd 3 0 --cut 5/8 --radius 4m --hub-style flat-plate "
      "--strut-section rect:38x89", "--plate-sheet 2440x1220mm", ""),
+    ("merged-5v", "gd 5 0 --cut 5/8 --radius 3m --merge-within 5mm", "", ""),
 ]
 
 failures = []
@@ -106,6 +107,9 @@ for name, dome, extra, loads in DOMES:
                   tag(f"strut {row['type']}: the insertion mark"))
             check(row["hole_from_end"] == "" and row["flat_length"] == "",
                   tag(f"strut {row['type']}: a hole to drill for a socket hub"))
+        want = " ".join(f"{m['count']}x{m['length']:.6f}" for m in s["merged"])
+        check(row["merged"] == want, tag(f"strut {row['type']}: struts.csv merges {row['merged']!r}, "
+                                         f"cutlist.json {want!r}"))
         check(close(float(row["cut_length"]), s["cutLength"]),
               tag(f"strut {row['type']} cut length: {row['cut_length']} in struts.csv, "
                   f"{s['cutLength']} in cutlist.json"))
@@ -140,8 +144,12 @@ for name, dome, extra, loads in DOMES:
               tag(f"hub {t}: its growth"))
         if j.get("plates") is None:
             def at_type_end(x):
-                a, b = struts[x["strut"]]["hubOffsets"]
-                return any(close(x["end"], e) for e in (a, b, (a + b) / 2))
+                # Its own chord's ends, or a merged chord's (moved out to the type's cut).
+                s = struts[x["strut"]]
+                for a, b in [s["hubOffsets"]] + [m["hubOffsets"] for m in s["merged"]]:
+                    if any(close(x["end"], e) for e in (a, b, (a + b) / 2)):
+                        return True
+                return False
             check(all(at_type_end(x) for x in h["struts"]),
                   tag(f"hub {t}: a socket that does not start where its strut type ends"))
 

@@ -178,6 +178,7 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
         "gd 2 0 --cut 1/2 --radius 2m --hub-style flat-plate --plate-thickness 3mm",
         "gp 2 1 --radius 150mm --hub-style none",
         "gd 5 2 --radius 200mm", // the default strut cannot reach: panels alone
+        "gd 5 0 --cut 5/8 --radius 3m --merge-within 5mm",
     };
     std::string files;
     int i = 0;
@@ -195,7 +196,7 @@ TEST_CASE("cutlist JSON validates against schema/cutlist.schema.json") {
     const int status = std::system(cmd.c_str());
     INFO(slurp(scratch() / "schema.log"));
     CHECK(status == 0);
-    CHECK(slurp(scratch() / "schema.log") == "12 valid\n");
+    CHECK(slurp(scratch() / "schema.log") == "13 valid\n");
 }
 
 TEST_CASE("info prints the cut list as tables, inches to 1/16, and writes CSV") {
@@ -1733,4 +1734,77 @@ TEST_CASE("plate hubs' bolt length without an analysis, from the tube's wall (is
     CHECK(fb["need"].get<double>() == doctest::Approx(36.5336).epsilon(1e-6));
     // Socket hubs have no such bolt.
     CHECK(nlohmann::json::parse(runGeodome("cutlist gd 2 0 --radius 1.5m").out)["bolt"].is_null());
+}
+
+TEST_CASE("--merge-within cuts near lengths to one, the sockets reaching out (issue 37)") {
+    // 5V 5/8 at 3 m has 9 dome-strut types; within 5 mm some cut lengths merge. Checked
+    // against the unmerged cut list: each run of one kind within 5 mm of its shortest is cut
+    // to the shortest, each other chord's ends move out by half its difference.
+    const std::string dome = "cutlist gd 5 0 --cut 5/8 --radius 3m";
+    const nlohmann::json plain = nlohmann::json::parse(runGeodome(dome).out);
+    const Run r = runGeodome(dome + " --merge-within 5mm");
+    REQUIRE(r.code == 0);
+    const nlohmann::json merged = nlohmann::json::parse(r.out);
+    std::vector<bool> taken(plain["struts"].size(), false);
+    std::vector<std::pair<double, std::size_t>> expected; // cut, count
+    for (std::size_t i = 0; i < taken.size(); ++i) {
+        if (taken[i]) {
+            continue;
+        }
+        const auto& t = plain["struts"][i];
+        std::size_t count = t["count"].get<std::size_t>();
+        for (std::size_t j = i + 1; j < taken.size(); ++j) {
+            const auto& m = plain["struts"][j];
+            if (!taken[j] && m["role"] == t["role"] && m["door"] == t["door"] &&
+                m["atDoor"] == t["atDoor"] && m["atRiser"] == t["atRiser"] &&
+                m["cutLength"].get<double>() - t["cutLength"].get<double>() < 0.005) {
+                taken[j] = true;
+                count += m["count"].get<std::size_t>();
+            }
+        }
+        expected.emplace_back(t["cutLength"].get<double>(), count);
+    }
+    REQUIRE(merged["struts"].size() == expected.size());
+    CHECK(expected.size() < plain["struts"].size());
+    std::size_t mergedChords = 0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const auto& t = merged["struts"][i];
+        CHECK(t["cutLength"].get<double>() == doctest::Approx(expected[i].first).epsilon(1e-12));
+        CHECK(t["count"] == expected[i].second);
+        for (const auto& m : t["merged"]) {
+            ++mergedChords;
+            CHECK(m["movedOut"].get<double>() ==
+                  doctest::Approx((m["ownCutLength"].get<double>() - t["cutLength"].get<double>()) /
+                                  2)
+                      .epsilon(1e-12));
+            CHECK(m["ownCutLength"].get<double>() - t["cutLength"].get<double>() < 0.005);
+        }
+        // What is left apart is at least 5 mm apart.
+        if (i > 0 && merged["struts"][i - 1]["role"] == t["role"]) {
+            CHECK(t["cutLength"].get<double>() -
+                      merged["struts"][i - 1]["cutLength"].get<double>() >=
+                  0.005 - 1e-12);
+        }
+    }
+    CHECK(mergedChords == plain["struts"].size() - expected.size());
+    // The sockets grow, none by more than half the difference more than it did.
+    double grewBefore = 0, grewAfter = 0, grownBefore = 0, grownAfter = 0;
+    for (const auto& h : plain["hubs"]) {
+        grewBefore = std::max(grewBefore, h["growth"].get<double>());
+        grownBefore += h["growth"].get<double>() * h["count"].get<double>();
+    }
+    for (const auto& h : merged["hubs"]) {
+        grewAfter = std::max(grewAfter, h["growth"].get<double>());
+        grownAfter += h["growth"].get<double>() * h["count"].get<double>();
+    }
+    CHECK(grownAfter > grownBefore);
+    CHECK(grewAfter <= grewBefore + 0.0025 + 1e-12);
+    // info says what each merge changed.
+    const Run info = runGeodome("info gd 5 0 --cut 5/8 --radius 3m --merge-within 5mm");
+    CHECK(info.out.find(" also: ") != std::string::npos);
+    CHECK(info.out.find("further out") != std::string::npos);
+    // Plate hubs drill each chord's own holes; fit plans each chord: both refuse.
+    CHECK(runGeodome(dome + " --hub-style plate --merge-within 5mm").code == 2);
+    CHECK(runGeodome("fit gd 3 0 --cut 5/8 --radius 2m..3m --stock 3m --merge-within 5mm").code ==
+          2);
 }

@@ -297,6 +297,12 @@ void FabricationArgs::addTo(Declarations& d,
         "--strut-diameter, if it is one",
         "0");
     frameOnly.emplace_back(strutWallOption, "--strut-wall");
+    mergeWithinOption = d.partLength(
+        "--merge-within", mergeWithin, ranges::kFit,
+        "socket hubs: cut strut types of one role whose cut lengths differ by less than this "
+        "to the shortest of them, the sockets reaching out to meet it (mm if bare; 0: none)",
+        "0");
+    frameOnly.emplace_back(mergeWithinOption, "--merge-within");
     boltCircleOption = d.partLength(
         "--bolt-circle", boltCircle, ranges::kWall,
         "plate hubs: the bolt holes' distance from the hub centre (mm if bare)", "45mm");
@@ -508,6 +514,12 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
         const std::optional<StockTube> tube = stockTube(so.strutDiameter * millimetresPer(u));
         o.strutWall = tube ? tube->wall / millimetresPer(u) : 0;
         o.strutWallFrom = tube ? tube->name : "";
+    }
+    o.mergeWithin = mergeWithin.in(u);
+    if (o.mergeWithin > 0 && (so.plateHubs || flatPlates())) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--merge-within is for socket hubs, which reach out to a shorter strut: on "
+                    "plate and flat-plate hubs each chord's holes and bends are its own");
     }
     if (!so.plateHubs && !flatPlates()) {
         o.socketDepth = so.socketDepth;

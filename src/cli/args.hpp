@@ -123,13 +123,14 @@ struct FabricationArgs {
     std::optional<Unit> units;
     Length hubOffset, overlap, panelThickness, stock, kerf, sawKerf, strutDiameter, clearance, wall,
         boltHole, boltCircle, plateThickness, screw, // kerf: the laser's; sawKerf: the saw's
-        socketDepth, strutWall;
+        socketDepth, strutWall, mergeWithin;
     HubStyle hubStyle = HubStyle::Socket;
     StrutSection strutSection;
     CLI::Option* hubStyleOption = nullptr;
     CLI::Option* boltCircleOption = nullptr;
     CLI::Option* strutDiameterOption = nullptr;
     CLI::Option* strutWallOption = nullptr;
+    CLI::Option* mergeWithinOption = nullptr;
     std::vector<std::pair<CLI::Option*, const char*>> flatPlateOnly; // given: flat plates
     std::vector<std::pair<CLI::Option*, const char*>> frameOnly;     // given: not none
 

@@ -8,6 +8,16 @@
 namespace geodome::cli {
 namespace {
 
+// fit scales each type's cut with the radius; merged types follow their shortest chord
+// only while the merge holds, so fit plans the types unmerged.
+void refuseMerged(const FabricationOptions& o) {
+    if (o.mergeWithin > 0) {
+        throw Error(ErrorCode::InvalidInput,
+                    "fit plans each chord's struts: leave --merge-within out, and give it to "
+                    "info or build with the radius fit finds");
+    }
+}
+
 // --radius or --hub-offset as fit takes them: one length, or the range LO..HI to search.
 struct Searched {
     Length one, lo, hi;
@@ -138,6 +148,7 @@ void runOffsetFit(const FitArgs& a) {
     ScadOptions sizes; // the strut and clearance the least offset depends on
     const FabricationOptions at = probe.fab.fabrication(units, dome, &sizes);
     requireFrame(at);
+    refuseMerged(at);
     const CutList cl = makeCutList(dome, at);
     // Only offsets whose flattened ends clear each other assemble (the probe at HI was
     // refused if HI does not).
@@ -222,6 +233,7 @@ void runFit(const FitArgs& a) {
     const Dome dome = makeDome(p, probe.fab.dome(units));
     const FabricationOptions atTop = probe.fab.fabrication(units, dome);
     requireFrame(atTop);
+    refuseMerged(atTop);
     const CutList cl = makeCutList(dome, atTop);
     std::vector<AffineStrut> struts;
     for (const StrutType& t : cl.struts) {

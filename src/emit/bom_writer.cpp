@@ -200,7 +200,8 @@ void strutLines(const CutListView& v, std::vector<BomLine>& out) {
                        static_cast<double>(t.count),
                        "pcs",
                        "cut to " + humanLengthWithUnit(t.cutLength, v.units) + " (" +
-                           humanLengthWithUnit(t.length, v.units) + " hub to hub)" +
+                           humanLengthWithUnit(t.length, v.units) + " hub to hub" +
+                           (t.merged.empty() ? "" : "; also " + mergedText(t, v.units)) + ")" +
                            (cl.options.socketDepth > 0 ? "; " + socketEndText(cl.options, v.units)
                                                        : std::string()),
                        {}});

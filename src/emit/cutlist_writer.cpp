@@ -142,6 +142,16 @@ std::string socketEndText(const FabricationOptions& o, Unit units) {
     return s;
 }
 
+std::string mergedText(const StrutType& t, Unit units) {
+    std::string s;
+    for (const MergedChord& m : t.merged) {
+        s += fmt::format("{}{} x {} chord (its own cut {}): each end {} further out",
+                         s.empty() ? "" : "; ", m.count, humanLengthWithUnit(m.length, units),
+                         humanLengthWithUnit(m.ownCut, units), benchLength(m.movedOut, units));
+    }
+    return s;
+}
+
 std::string strutBoltName(const StrutBolt& b) {
     if (b.size == 0) {
         return "bolt";
@@ -308,6 +318,16 @@ Json strutsJson(const CutList& cl) {
                            : Json(nullptr)},
              {"insertionMark",
               cl.options.socketDepth > 0 ? Json(cl.options.socketDepth) : Json(nullptr)}});
+        Json merged = Json::array(); // --merge-within: what each merge changed
+        for (const MergedChord& m : s.merged) {
+            merged.push_back({{"length", m.length},
+                              {"count", m.count},
+                              {"ownCutLength", m.ownCut},
+                              {"movedOut", m.movedOut},
+                              {"hubOffsets", {m.ends[0], m.ends[1]}},
+                              {"bend", {m.bend[0], m.bend[1]}}});
+        }
+        struts.back()["merged"] = std::move(merged);
     }
     return struts;
 }
@@ -569,6 +589,14 @@ std::string strutsText(const CutListView& v) {
             benchLength(t.hubOffsets[0], v.units) + " " + benchLength(t.hubOffsets[1], v.units),
             fmt::format("{:.2f} {:.2f}", t.bend[0], t.bend[1]),
             fmt::format("{:.2f} {:.2f}", t.axial[0], t.axial[1]), dihedralText(t), where);
+        if (!t.merged.empty()) {
+            s += fmt::format("     {} also: {}\n", t.name, mergedText(t, v.units));
+        }
+    }
+    if (cl.options.mergeWithin > 0) {
+        s += fmt::format("--merge-within {}: the chords a type also takes are cut to its length, "
+                         "their sockets reaching out to meet them (HUBS: grows)\n",
+                         benchLength(cl.options.mergeWithin, v.units));
     }
     return s;
 }
@@ -758,16 +786,30 @@ std::string flatPlatesText(const CutListView& v) {
     return s;
 }
 
+namespace {
+
+// struts.csv's merged column: each merged chord as count x chord, space-separated.
+std::string mergedCsv(const StrutType& t) {
+    std::string s;
+    for (const MergedChord& m : t.merged) {
+        s += fmt::format("{}{}x{:.6f}", s.empty() ? "" : " ", m.count, m.length);
+    }
+    return s;
+}
+
+} // namespace
+
 std::string strutsCsv(const CutListView& v) {
     std::string s =
         "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
         "dihedral_max,units,role,door,hole_from_end,flat_length,hub_offset_a,hub_offset_b,at_door,"
-        "at_riser,hole_to_hole,insertion_mark,mitre_a,mitre_b,long_point,short_point,bolt\n";
+        "at_riser,hole_to_hole,insertion_mark,mitre_a,mitre_b,long_point,short_point,bolt,"
+        "merged\n";
     const std::string bolt = v.cutList.bolt ? strutBoltName(*v.cutList.bolt) : "";
     for (const StrutType& t : frameStruts(v.cutList)) {
         s += fmt::format(
             "{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},"
-            "{},{:.6f},{:.6f},{},{},{},{},{},{},{}\n",
+            "{},{:.6f},{:.6f},{},{},{},{},{},{},{},{}\n",
             t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0], t.bend[1], t.axial[0],
             t.axial[1], t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
             t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "", unitName(v.units),
@@ -779,7 +821,8 @@ std::string strutsCsv(const CutListView& v) {
             v.cutList.options.socketDepth > 0 ? fmt::format("{:.6f}", v.cutList.options.socketDepth)
                                               : "",
             t.saw ? fmt::format("{:.4f},{:.4f}", t.saw->mitre[0], t.saw->mitre[1]) : ",",
-            t.saw ? fmt::format("{:.6f},{:.6f}", t.saw->longPoint, t.saw->shortPoint) : ",", bolt);
+            t.saw ? fmt::format("{:.6f},{:.6f}", t.saw->longPoint, t.saw->shortPoint) : ",", bolt,
+            mergedCsv(t));
     }
     return s;
 }

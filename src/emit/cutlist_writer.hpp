@@ -53,6 +53,9 @@ std::string socketEndText(const FabricationOptions& options, Unit units);
 /// without a wall), and what it passes, "through the 5 mm plate and the flattened end, 2 x
 /// 1.24 mm of wall (EMT 3/4), two washers, a nut and two threads: 19.3 mm".
 std::string strutBoltName(const StrutBolt& b);
+/// --merge-within: "30 x 0.7000 m chord (its own cut 0.6420 m): each end 0.8 mm further
+/// out; ...", "" for a type that merged nothing.
+std::string mergedText(const StrutType& t, Unit units);
 std::string strutBoltStack(const StrutBolt& b);
 
 /// A door's clear opening for people: "0.62 m wide x 1.45 m high between strut centres

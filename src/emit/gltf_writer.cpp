@@ -216,11 +216,22 @@ std::string domeGlb(const CutListView& v, double strutDiameter) {
     const Frame f{millimetresPer(v.units) / 1000};
     const double r = f.metres * strutDiameter / 2;
     Builder b;
-    std::vector<int> strutMesh, hubMesh, panelMesh_;
+    std::vector<int> hubMesh, panelMesh_;
+    // A mesh per strut type's chord: a merged type (--merge-within) has several.
+    std::vector<std::vector<std::pair<double, int>>> strutMesh;
     for (std::size_t t = 0; t < frameStruts(cl).size(); ++t) {
-        const int mat = b.material("strut " + cl.struts[t].name, reportColour(t), 1.0);
-        strutMesh.push_back(b.mesh("strut " + cl.struts[t].name,
-                                   cylinder(r, f.metres * cl.struts[t].length, 12), mat));
+        const StrutType& s = cl.struts[t];
+        const int mat = b.material("strut " + s.name, reportColour(t), 1.0);
+        std::vector<double> chords{s.length};
+        for (const MergedChord& m : s.merged) {
+            chords.push_back(m.length);
+        }
+        strutMesh.emplace_back();
+        for (double chord : chords) {
+            strutMesh.back().emplace_back(
+                f.metres * chord,
+                b.mesh("strut " + s.name, cylinder(r, f.metres * chord, 12), mat));
+        }
     }
     for (std::size_t t = 0; t < frameHubs(cl).size(); ++t) {
         const int mat = b.material("hub " + cl.hubs[t].name, hubColour(t), 1.0);
@@ -236,7 +247,12 @@ std::string domeGlb(const CutListView& v, double strutDiameter) {
         const auto [a, c] = d.adjacency.edgeVertices[e];
         const Vec3 pa = f(p.positions[a]), pc = f(p.positions[c]);
         const Vec3 y = normalized(pc - pa), x = perpendicular(y), z = cross(x, y);
-        b.node("strut " + cl.struts[t].name, strutMesh[t], x, y, z, 0.5 * (pa + pc));
+        const double chord = norm(pc - pa);
+        const auto mesh = std::min_element(
+            strutMesh[t].begin(), strutMesh[t].end(), [&](const auto& m, const auto& n) {
+                return std::abs(m.first - chord) < std::abs(n.first - chord);
+            });
+        b.node("strut " + cl.struts[t].name, mesh->second, x, y, z, 0.5 * (pa + pc));
     }
     for (std::uint32_t h : cl.options.frame ? d.hubs : std::vector<std::uint32_t>{}) {
         const auto t = static_cast<std::size_t>(cl.hubTypeOfVertex[h]);

@@ -273,11 +273,12 @@ std::string strutsTable(const CutListView& v) {
             "</td><td>{:.2f} / {:.2f}</td>{}<td>{}</td></tr>",
             s.name, reportColour(t), s.name, s.count, len(s.length), len(s.cutLength), s.bend[0],
             s.bend[1], ends,
-            s.role == StrutRole::Dome ? (s.door      ? "door"
-                                         : s.atDoor  ? "at door"
-                                         : s.atRiser ? "riser top"
-                                                     : "")
-                                      : strutRoleName(s.role)));
+            std::string(s.role == StrutRole::Dome ? (s.door      ? "door"
+                                                     : s.atDoor  ? "at door"
+                                                     : s.atRiser ? "riser top"
+                                                                 : "")
+                                                  : strutRoleName(s.role)) +
+                (s.merged.empty() ? "" : " also " + mergedText(s, v.units))));
     }
     std::vector<std::string> heads = {"type", "count", "length", "cut length", "bends (deg)"};
     if (plates) {

@@ -526,7 +526,8 @@ void schematicLegend(const CutListView& v, double x, double pad, double line, st
     for (std::size_t t = 0; t < frameStruts(cl).size(); ++t) {
         const StrutType& s = cl.struts[t];
         entry(kColours[t % 12],
-              fmt::format("{} x {}: {}", s.name, s.count, humanLengthWithUnit(s.length, v.units)));
+              fmt::format("{} x {}: {}{}", s.name, s.count, humanLengthWithUnit(s.length, v.units),
+                          s.merged.empty() ? "" : fmt::format(" and {} more", s.merged.size())));
     }
     for (const HubType& h : frameHubs(cl)) {
         entry("#ffffff",

@@ -199,6 +199,8 @@ bool typeBefore(const StrutType& a, const StrutType& b) {
     return a.edges.front() < b.edges.front();
 }
 
+void mergeStrutTypes(CutList& out, double within);
+
 void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
     const Adjacency& adj = d.adjacency;
     const FabricationOptions& o = out.options;
@@ -302,6 +304,66 @@ void typeStruts(const Dome& d, const std::vector<double>& fold, CutList& out) {
             t.saw = SawCuts{t.bend, t.cutLength + lean, t.cutLength - lean};
         }
     }
+    if (o.mergeWithin > 0) {
+        mergeStrutTypes(out, o.mergeWithin);
+    }
+}
+
+// --merge-within: within a role (and the door's, the riser's), each run of types whose cut
+// lengths lie within `within` of its shortest is cut to the shortest; the others' struts end
+// further out by half the difference at each end, where their sockets reach (typeHubs).
+void mergeStrutTypes(CutList& out, double within) {
+    std::vector<StrutType> kept;
+    std::vector<std::int32_t> into(out.struts.size(), -1);
+    auto sameKind = [](const StrutType& a, const StrutType& b) {
+        return a.role == b.role && a.door == b.door && a.atDoor == b.atDoor &&
+               a.atRiser == b.atRiser;
+    };
+    for (std::size_t i = 0; i < out.struts.size(); ++i) {
+        StrutType& t = out.struts[i];
+        if (into[i] >= 0) {
+            continue;
+        }
+        into[i] = static_cast<std::int32_t>(kept.size());
+        StrutType base = t;
+        for (std::size_t j = i + 1; j < out.struts.size(); ++j) {
+            StrutType& m = out.struts[j];
+            if (into[j] >= 0 || !sameKind(t, m) || !(m.cutLength - t.cutLength < within)) {
+                continue;
+            }
+            into[j] = into[i];
+            const double moved = (m.cutLength - t.cutLength) / 2;
+            base.merged.push_back({m.length,
+                                   m.count,
+                                   m.cutLength,
+                                   moved,
+                                   {m.hubOffsets[0] + moved, m.hubOffsets[1] + moved},
+                                   m.bend});
+            base.count += m.count;
+            for (std::uint32_t e : m.edges) {
+                out.strutEnds[e] = {out.strutEnds[e][0] + moved, out.strutEnds[e][1] + moved};
+                base.edges.push_back(e);
+            }
+            if (m.dihedralMin) {
+                base.dihedralMin =
+                    std::min(base.dihedralMin.value_or(*m.dihedralMin), *m.dihedralMin);
+                base.dihedralMax =
+                    std::max(base.dihedralMax.value_or(*m.dihedralMax), *m.dihedralMax);
+            }
+        }
+        kept.push_back(std::move(base));
+    }
+    // The kept types are still in order (each keeps its own cut length): letter them again.
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+        kept[i].name = strutLetter(i);
+        std::sort(kept[i].edges.begin(), kept[i].edges.end());
+    }
+    for (std::int32_t& t : out.strutTypeOfEdge) {
+        if (t >= 0) {
+            t = into[static_cast<std::size_t>(t)];
+        }
+    }
+    out.struts = std::move(kept);
 }
 
 // Where strut e ends along itself at its hub v (CutList::strutEnds).

@@ -95,6 +95,9 @@ struct FabricationOptions {
     /// where it comes from.
     double strutWall = 0;
     std::string strutWallFrom;
+    /// Socket hubs: strut types of one role whose cut lengths differ by less than this are
+    /// cut to the shortest of them, their sockets reaching out to meet it (0: none merged).
+    double mergeWithin = 0;
 };
 
 /// Where a strut is: in the dome's shell, or in the riser wall.
@@ -105,6 +108,17 @@ enum class StrutRole : std::uint8_t {
     Brace,    // a bay's diagonal
 };
 const char* strutRoleName(StrutRole r); // "dome", "vertical", "ground", "brace"
+
+/// A chord merged into a strut type by --merge-within: cut to the type's length instead of
+/// its own, each of its ends `movedOut` further from its hubs, whose sockets reach it.
+struct MergedChord {
+    double length = 0; // chord, hub centre to hub centre
+    std::size_t count = 0;
+    double ownCut = 0;            // the cut length it had as a type of its own
+    double movedOut = 0;          // at each end: (ownCut - the type's cut) / 2
+    std::array<double, 2> ends{}; // its nearer and further ends, as StrutType::hubOffsets, moved
+    std::array<double, 2> bend{};
+};
 
 /// A strut type is a chord class: one role, the door's or not, at the riser or not, one chord
 /// and the same bends
@@ -127,6 +141,7 @@ struct StrutType {
     std::array<double, 2> hubOffsets{};
     std::optional<PlateEnd> plateEnd; // with plate hubs: the same at both ends
     std::optional<SawCuts> saw;       // timber on flat plates: the end cuts
+    std::vector<MergedChord> merged;  // --merge-within: the other chords cut to this length
     /// At each end, smaller first: the angle between the strut and the hub's tangent plane
     /// (the bend for flattened conduit; asin(chord / 2R) on a sphere), and the angle
     /// between the strut and the hub's radius line (90 degrees minus the bend).
