@@ -1808,3 +1808,75 @@ TEST_CASE("--merge-within cuts near lengths to one, the sockets reaching out (is
     CHECK(runGeodome("fit gd 3 0 --cut 5/8 --radius 2m..3m --stock 3m --merge-within 5mm").code ==
           2);
 }
+
+TEST_CASE("the seat jig: one timber end from the side, and every seat's taper, take and run "
+          "(issue 37)") {
+    const fs::path out = scratch() / "seat-jig";
+    fs::remove_all(out);
+    const Run r = runGeodome("build gd 2 0 --cut 1/2 --radius 1m --hub-style flat-plate "
+                             "--strut-section rect:38x89 --units mm -o " +
+                             out.string());
+    REQUIRE(r.code == 0);
+    REQUIRE(fs::exists(out / "seat-jig.svg"));
+    CHECK(fs::exists(out / "seat-jig.dxf"));
+    CHECK(slurp(out / "index.html").find("seat-jig.dxf") != std::string::npos);
+    const std::string svg = slurp(out / "seat-jig.svg");
+    CHECK(svg.find("seen from the side at 1:1") != std::string::npos);
+    const nlohmann::json cl = nlohmann::json::parse(slurp(out / "cutlist.json"));
+    // The table's cells, in order, after its head.
+    std::vector<std::string> cells;
+    for (std::size_t at = 0; (at = svg.find("</text>", at)) != std::string::npos; ++at) {
+        const std::size_t open = svg.rfind('>', at - 1);
+        cells.push_back(svg.substr(open + 1, at - open - 1));
+    }
+    const auto head = std::find(cells.begin(), cells.end(), "at hubs");
+    REQUIRE(head != cells.end());
+    std::size_t rows = 0;
+    for (auto c = head + 1; c + 6 < cells.end() && c->size() <= 2; c += 7) {
+        ++rows;
+        const std::string strut = c[0], hubs = c[6];
+        const double taper = std::stod(c[1]), outerTake = std::stod(c[2]),
+                     outerRun = std::stod(c[3]), innerTake = std::stod(c[4]),
+                     innerRun = std::stod(c[5]);
+        // Each listed hub has such an end: its bend the taper, its seat's takes as the cut
+        // list's plates give them, and each run take / tan(bend) in the plates' plane, at most
+        // the seat's length there, then along the strut (/ cos(bend)).
+        std::istringstream names(hubs);
+        for (std::string hub; names >> hub;) {
+            const auto h = std::find_if(cl["hubs"].begin(), cl["hubs"].end(),
+                                        [&](const auto& x) { return x["type"] == hub; });
+            const auto p = std::find_if(cl["plates"]["hubs"].begin(), cl["plates"]["hubs"].end(),
+                                        [&](const auto& x) { return x["hub"] == hub; });
+            REQUIRE(h != cl["hubs"].end());
+            REQUIRE(p != cl["plates"]["hubs"].end());
+            double furthest = 0;
+            for (const auto& s : (*h)["struts"]) {
+                furthest = std::max(furthest, s["end"].get<double>());
+            }
+            const double reach = (*p)["reachRadius"].get<double>() - furthest;
+            bool found = false;
+            for (std::size_t i = 0; i < (*h)["struts"].size(); ++i) {
+                const auto& s = (*h)["struts"][i];
+                const auto& seat = (*p)["seats"][i];
+                const double e = s["elevation"].get<double>() * 3.14159265358979323846 / 180;
+                const double o = seat["outerAtEnd"].get<double>(),
+                             in = seat["innerAtReach"].get<double>();
+                const auto run = [&](double take) {
+                    return std::min(reach, take / std::tan(e)) / std::cos(e);
+                };
+                found |=
+                    s["strut"] == strut && std::abs(s["elevation"].get<double>() - taper) <= 0.05 &&
+                    std::abs(o - outerTake) <= 0.05 && std::abs(in - innerTake) <= 0.05 &&
+                    std::abs(run(o) - outerRun) <= 0.05 && std::abs(run(in) - innerRun) <= 0.05;
+            }
+            INFO(strut << " at " << hub);
+            CHECK(found);
+        }
+    }
+    CHECK(rows > 0);
+    // Socket hubs have no seat to cut.
+    const fs::path sockets = scratch() / "seat-jig-sockets";
+    fs::remove_all(sockets);
+    REQUIRE(runGeodome("build gd 2 0 --cut 1/2 --radius 1m -o " + sockets.string()).code == 0);
+    CHECK_FALSE(fs::exists(sockets / "seat-jig.svg"));
+}

@@ -439,6 +439,9 @@ void drawPlates(const CutListView& view, const BuildPlan& plan, Drawings& d) {
     }
     d.note += fmt::format("; {} hub plate sheet(s), {:.0f}% of their area used", layout.sheetCount,
                           100 * layout.usedFraction);
+    if (view.cutList.options.flatPlates->timber) { // the seats' jig, on the plate sheet
+        d.svgs.push_back(seatJigSvg(view, plates, plan.plateSheet));
+    }
 }
 
 Drawings makeDrawings(const CutListView& view, const BuildPlan& plan, NetMode netMode) {

@@ -760,7 +760,8 @@ std::string flatPlatesText(const CutListView& v) {
             "parallel to the hub's axis, 'outer' at the end and 'inner' where the strut leaves the "
             "plates. Each seat is a taper at the strut's bend at that hub: on a sled tilted by "
             "the bend, the outer face's cut runs out toward the plate's edge, the inner face's "
-            "toward the end.{}\n",
+            "toward the end (build draws seat-jig.svg: one end from the side, and every seat's "
+            "taper, take and run).{}\n",
             len(fp.width), len(fp.depth),
             fp.screw > 0 ? fmt::format(" Two {} screws a plate at each end.",
                                        humanLengthWithUnit(fp.screw, v.units))

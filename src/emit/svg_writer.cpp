@@ -565,6 +565,181 @@ SvgFile schematicSvg(const CutListView& v, const SheetOptions& o) {
                       {"LEGEND_SIZE", num(0.55 * line)}})};
 }
 
+namespace {
+
+// One timber strut end's seat, in mm: x out along the plates' plane from the hub centre, y
+// along the hub's axis (outward); the strut's axis falls by tan(bend) a unit out.
+struct SeatEnd {
+    std::size_t hub = 0, strut = 0; // cut list indices: hub type, its strut
+    double bend = 0;                // radians
+    double end = 0, reach = 0;      // where it ends, and the seat's length in the plane
+    double outerTake = 0, innerTake = 0, outerRun = 0, innerRun = 0; // runs along the strut
+    double outer = 0, inner = 0;                                     // the plates' faces
+};
+
+std::vector<SeatEnd> seatEnds(const CutList& cl, const std::vector<FlatPlate>& plates, double mm) {
+    const FlatPlateOptions& fp = *cl.options.flatPlates;
+    const double reach = plateFixings(fp).reach * mm, depth = fp.depth * mm;
+    std::vector<SeatEnd> out;
+    for (const FlatPlate& p : plates) {
+        const HubType& h = cl.hubs[p.hub];
+        for (std::size_t i = 0; i < h.struts.size(); ++i) {
+            SeatEnd e;
+            e.hub = p.hub;
+            e.strut = i;
+            e.bend = h.struts[i].elevation * kPi / 180;
+            e.end = p.ends[i] * mm;
+            e.reach = reach;
+            e.outerTake = p.seats[i].outerAtEnd * mm;
+            e.innerTake = p.seats[i].innerAtReach * mm;
+            const double t = std::tan(e.bend), c = std::cos(e.bend);
+            // Each taper runs out where the face meets the plate: take / tan(bend) in the
+            // plane, at most the seat's length; along the strut, / cos(bend).
+            const auto run = [&](double take) {
+                return (std::abs(t) > 1e-9 ? std::min(reach, take / std::abs(t)) : reach) / c;
+            };
+            e.outerRun = run(e.outerTake);
+            e.innerRun = run(e.innerTake);
+            e.outer = -e.end * t + depth / 2 / c - e.outerTake;
+            e.inner = -(e.end + reach) * t - depth / 2 / c + e.innerTake;
+            out.push_back(e);
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+SvgFile seatJigSvg(const CutListView& v, const std::vector<FlatPlate>& plates,
+                   const SheetOptions& o) {
+    const CutList& cl = v.cutList;
+    const FlatPlateOptions& fp = *cl.options.flatPlates;
+    const double mm = millimetresPer(v.units);
+    const double W = o.width * mm, H = o.height * mm, margin = o.margin * mm;
+    const double depth = fp.depth * mm, plate = fp.thickness * mm;
+    const std::vector<SeatEnd> ends = seatEnds(cl, plates, mm);
+    // The end with most to take off, drawn; every end's settings listed below it.
+    const SeatEnd& e =
+        *std::max_element(ends.begin(), ends.end(), [](const auto& a, const auto& b) {
+            return a.outerTake + a.innerTake < b.outerTake + b.innerTake;
+        });
+    const double t = std::tan(e.bend), c = std::cos(e.bend);
+    const double x0 = e.end, x1 = e.end + e.reach, xs = x1 + 0.6 * e.reach; // the strut runs on
+    auto top = [&](double x) { return -x * t + depth / 2 / c; };
+    auto bottom = [&](double x) { return -x * t - depth / 2 / c; };
+    const double yHi = std::max(top(x0), e.outer + plate),
+                 yLo = std::min(bottom(xs), e.inner - plate);
+    const double rowH = 5, titleH = 22;
+    const std::size_t rows = ends.size() + 2; // at most: the table's alike rows are merged
+    double k = 0;
+    for (double s : {1.0, 0.5, 0.2}) {
+        if ((xs + 10) * s <= W - 2 * margin &&
+            (yHi - yLo) * s + titleH + rowH * static_cast<double>(rows) <= H - 2 * margin) {
+            k = s;
+            break;
+        }
+    }
+    if (k == 0) {
+        throw Error(ErrorCode::InvalidInput, "the seat jig's side view does not fit the sheet at "
+                                             "1:5; use a larger --plate-sheet");
+    }
+    const double ox = margin + 5, oy = margin + titleH + yHi * k;
+    auto X = [&](double x) { return num(ox + x * k); };
+    auto Y = [&](double y) { return num(oy - y * k); };
+    auto rect = [&](double xa, double ya, double xb, double yb) {
+        return fmt::format("M{},{} L{},{} L{},{} L{},{} Z", X(xa), Y(ya), X(xb), Y(ya), X(xb),
+                           Y(yb), X(xa), Y(yb));
+    };
+    const std::string platesPath =
+        rect(0, e.outer, x1, e.outer + plate) + " " + rect(0, e.inner - plate, x1, e.inner);
+    // The strut as bought: its end cut parallel to the hub's axis, its faces at its bend.
+    const std::string strut = fmt::format(
+        "M{},{} L{},{} M{},{} L{},{} M{},{} L{},{}", X(xs), Y(top(xs)), X(x0), Y(top(x0)), X(x0),
+        Y(top(x0)), X(x0), Y(bottom(x0)), X(x0), Y(bottom(x0)), X(xs), Y(bottom(xs)));
+    // The seat's cuts, parallel to the plates: the outer from the end until the face meets
+    // the outer plate, the inner from where the face meets the inner plate to its edge.
+    const double runOut = e.outerRun * c, runIn = e.innerRun * c; // in the plane
+    const std::string cuts =
+        fmt::format("M{},{} L{},{} M{},{} L{},{}", X(x0), Y(e.outer), X(x0 + runOut), Y(e.outer),
+                    X(x1 - runIn), Y(e.inner), X(x1), Y(e.inner));
+    const std::string scale = k == 1 ? "1:1" : k == 0.5 ? "1:2" : "1:5";
+    const HubType& hub = cl.hubs[e.hub];
+    const std::string strutName = cl.struts[hub.struts[e.strut].strutType].name;
+    auto words = [&](double x, double y, double size, const std::string& text) {
+        return fillTemplate(templateText("svg_schematic_label.in"), {{"X", num(x)},
+                                                                     {"Y", num(y)},
+                                                                     {"SIZE", num(size)},
+                                                                     {"COLOR", "#000000"},
+                                                                     {"TEXT", text}});
+    };
+    const auto b = [&](double x) { return benchLength(x / mm, v.units); };
+    const std::string title = fmt::format(
+        "Seat jig: strut {} at hub {}, seen from the side at {} ({} x {} timber between {} plates)",
+        strutName, hub.name, scale, b(fp.width * mm), b(depth), b(plate));
+    std::string labels = words(margin, margin + 5, 4.5, title);
+    labels += words(margin, margin + 10, 3.2,
+                    "Cut each end parallel to the hub's axis (a mitre of the bend), then on a sled "
+                    "tilted by the taper angle take the outer face down to the outer plate from "
+                    "the end, and the inner face to the inner plate up to the plates' edge.");
+    labels += words(ox + x0 * k + 2, oy - top(x0) * k - 2, 3,
+                    fmt::format("end: {:.1f} deg, outer take {} running {}", e.bend * 180 / kPi,
+                                b(e.outerTake), b(e.outerRun)));
+    labels += words(
+        ox + (x1 - runIn) * k, oy - e.inner * k + 6, 3,
+        fmt::format("inner take {} running {} to the plates' edge", b(e.innerTake), b(e.innerRun)));
+    // Every end's settings, alike ends once with their hubs, in columns.
+    std::vector<std::pair<std::vector<std::string>, std::string>> table; // cells, hubs
+    for (const SeatEnd& s : ends) {
+        const HubType& h = cl.hubs[s.hub];
+        std::vector<std::string> cells = {cl.struts[h.struts[s.strut].strutType].name,
+                                          fmt::format("{:.1f}", s.bend * 180 / kPi),
+                                          b(s.outerTake),
+                                          b(s.outerRun),
+                                          b(s.innerTake),
+                                          b(s.innerRun)};
+        auto row = std::find_if(table.begin(), table.end(),
+                                [&](const auto& r) { return r.first == cells; });
+        if (row == table.end()) {
+            table.emplace_back(std::move(cells), h.name);
+        } else if (row->second.size() < h.name.size() ||
+                   row->second.compare(row->second.size() - h.name.size(), h.name.size(), h.name) !=
+                       0) {
+            row->second += " " + h.name;
+        }
+    }
+    double y = oy - yLo * k + 10;
+    const double columns[] = {0, 16, 38, 64, 90, 116, 142};
+    auto line = [&](const std::vector<std::string>& cells) {
+        for (std::size_t i = 0; i < cells.size(); ++i) {
+            labels += words(margin + columns[i], y, 3.2, cells[i]);
+        }
+    };
+    line({"strut", "taper deg", "outer take", "outer run", "inner take", "inner run", "at hubs"});
+    for (const auto& [cells, hubs] : table) {
+        y += rowH;
+        std::vector<std::string> all = cells;
+        all.push_back(hubs);
+        line(all);
+    }
+    y += rowH;
+    labels += words(margin, y, 3,
+                    "Runs along the strut: the outer from the end, the inner to the "
+                    "plates' edge. Print at 100% to set the jig from the drawing.");
+    const std::string name = polyhedronName(v.dome.sphere);
+    return {"seat-jig.svg",
+            fillTemplate(templateText("svg_seat_jig.svg.in"), {{"TITLE", name + " seat jig"},
+                                                               {"DESC", title},
+                                                               {"SCALE", scale},
+                                                               {"WIDTH", num(W)},
+                                                               {"HEIGHT", num(H)},
+                                                               {"STROKE", "0.35"},
+                                                               {"CUT_STROKE", "0.5"},
+                                                               {"PLATES", platesPath},
+                                                               {"STRUT", strut},
+                                                               {"CUTS", cuts},
+                                                               {"LABELS", labels}})};
+}
+
 SvgFile footingSvg(const CutListView& v, const SheetOptions& o) {
     const Dome& d = v.dome;
     const std::vector<Anchor> anchors = anchorPlan(d, v.cutList);

@@ -45,6 +45,14 @@ SvgFile schematicSvg(const CutListView& view, const SheetOptions& sheet);
 /// sheet too small at 1:100.
 SvgFile footingSvg(const CutListView& view, const SheetOptions& sheet);
 
+/// seat-jig.svg, timber on flat plates: one strut end seen from the side, at 1:1 (else 1:2
+/// or 1:5, the largest that fits the sheet): the plates, the strut at its bend, the end cut
+/// parallel to the hub's axis and the seat's two tapers, with each seat's taper angle, take
+/// and run (along the strut) for the jig. The end drawn is the one with most to take off.
+/// Throws Error(InvalidInput) when it does not fit at 1:5.
+SvgFile seatJigSvg(const CutListView& view, const std::vector<FlatPlate>& plates,
+                   const SheetOptions& sheet);
+
 /// forces.svg: the dome seen from above as the schematic, each strut coloured by its axial
 /// force in the case with the worst strut (blue compression, red tension, width by
 /// magnitude), the worst strut marked, with a legend and the verdict.
