@@ -97,6 +97,8 @@ for name, dome, extra, loads in DOMES:
                                    close(float(row["short_point"]), saw["shortPoint"]) and
                                    abs(float(row["mitre_a"]) - saw["mitre"][0]) < 1e-4)),
                   tag(f"strut {row['type']}: the saw's settings"))
+            check(close(float(row["hole_diameter"]), s["plateEnd"]["boltHole"]),
+                  tag(f"strut {row['type']}: the drill's size"))
             check(close(float(row["hole_to_hole"]), s["plateEnd"]["holeToHole"]) and
                   close(s["plateEnd"]["holeToHole"],
                         s["cutLength"] - 2 * s["plateEnd"]["holeFromEnd"]),

@@ -805,12 +805,12 @@ std::string strutsCsv(const CutListView& v) {
         "type,count,length,chord_factor,cut_length,bend_a,bend_b,axial_a,axial_b,dihedral_min,"
         "dihedral_max,units,role,door,hole_from_end,flat_length,hub_offset_a,hub_offset_b,at_door,"
         "at_riser,hole_to_hole,insertion_mark,mitre_a,mitre_b,long_point,short_point,bolt,"
-        "merged\n";
+        "merged,hole_diameter\n";
     const std::string bolt = v.cutList.bolt ? strutBoltName(*v.cutList.bolt) : "";
     for (const StrutType& t : frameStruts(v.cutList)) {
         s += fmt::format(
             "{},{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},"
-            "{},{:.6f},{:.6f},{},{},{},{},{},{},{},{}\n",
+            "{},{:.6f},{:.6f},{},{},{},{},{},{},{},{},{}\n",
             t.name, t.count, t.length, t.chordFactor, t.cutLength, t.bend[0], t.bend[1], t.axial[0],
             t.axial[1], t.dihedralMin ? fmt::format("{:.4f}", *t.dihedralMin) : "",
             t.dihedralMax ? fmt::format("{:.4f}", *t.dihedralMax) : "", unitName(v.units),
@@ -823,7 +823,7 @@ std::string strutsCsv(const CutListView& v) {
                                               : "",
             t.saw ? fmt::format("{:.4f},{:.4f}", t.saw->mitre[0], t.saw->mitre[1]) : ",",
             t.saw ? fmt::format("{:.6f},{:.6f}", t.saw->longPoint, t.saw->shortPoint) : ",", bolt,
-            mergedCsv(t));
+            mergedCsv(t), t.plateEnd ? fmt::format("{:.6f}", v.cutList.options.boltHole) : "");
     }
     return s;
 }
