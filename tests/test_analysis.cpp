@@ -533,9 +533,12 @@ TEST_CASE("--section auto: the lightest of the catalogue that passes, and why th
     CHECK(sized.out.find("sized (--section auto): emt-3/4, the lightest") != std::string::npos);
     CHECK(sized.out.find("the next lighter, emt-1/2, FAILS: worst utilization") !=
           std::string::npos);
-    const Run half = runGeodome(dome + " --section emt-1/2");
+    // A fixed tube --section is the strut the hubs are made for: no --strut-diameter beside.
+    const std::string fixed = "analyze gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --material steel "
+                              "--load self+snow=3kPa";
+    const Run half = runGeodome(fixed + " --section emt-1/2");
     CHECK(half.out.find("\nFAILS: worst utilization") != std::string::npos);
-    const Run three = runGeodome(dome + " --section emt-3/4");
+    const Run three = runGeodome(fixed + " --section emt-3/4");
     const auto verdict = [](const std::string& out) { return out.substr(out.rfind("\nOK: ")); };
     REQUIRE(three.out.find("\nOK: ") != std::string::npos);
     CHECK(verdict(sized.out) == verdict(three.out));

@@ -726,10 +726,12 @@ TEST_CASE("the bill of materials: counts, bolt lengths and costs by hand (issue 
     CHECK(slurp(out / "geodome.json").find("prices") == std::string::npos);
     const Run again = runGeodome("build --from " + (out / "geodome.json").string() + " --force");
     CHECK(again.code == 0);
-    // 2V 1/2 with plate hubs and EMT 1 in: the bolt clamps the 5 mm plate and the flattened
-    // end, 2 x 0.057 in: 7.90 mm, and so 18.3 mm: M6 x 20; 10 ft sticks by the plan.
+    // 2V 1/2 with plate hubs and a 21.3 mm tube of 0.057 in walls: the bolt clamps the 5 mm
+    // plate and the flattened end, 2 x 1.4478 mm: 7.90 mm, and so 18.3 mm: M6 x 20; 10 ft
+    // sticks by the plan.
     const Run plate = runGeodome("info gd 2 0 --cut 1/2 --radius 2.4658m --hub-style plate "
-                                 "--stock 10ft --section emt-1 --material steel --load self");
+                                 "--stock 10ft --section tube:21.3mm,1.4478mm --material steel "
+                                 "--load self");
     CHECK(plate.out.find("bolt M6 x 20") != std::string::npos);
     CHECK(plate.out.find("stock 3.0480 m                    33 pcs") != std::string::npos);
     // A price file that is not item,price: one line naming the line.
@@ -1670,10 +1672,10 @@ TEST_CASE("panels without struts: --hub-style none, and a panel job the default 
         CHECK_FALSE(fs::exists(scratch() / "no-frame-refused"));
     }
     // A job that needs the struts says so, naming the option.
-    const Run analyze = runGeodome("analyze gd 5 2 --radius 200mm --section tube:4mm,0.5mm "
-                                   "--material steel --load self");
+    const Run analyze = runGeodome("analyze gd 5 2 --radius 200mm --hub-style none "
+                                   "--section tube:4mm,0.5mm --material steel --load self");
     CHECK(analyze.code == 2);
-    CHECK(analyze.err.find("is too thick for this dome's socket hubs") != std::string::npos);
+    CHECK(analyze.err.find("--hub-style none makes no struts or hubs") != std::string::npos);
     const Run stock = runGeodome("info gd 5 2 --radius 200mm --stock 1m");
     CHECK(stock.code == 2);
     // --hub-style none: the panels, nets and report alone, whatever the radius.
@@ -1879,4 +1881,35 @@ TEST_CASE("the seat jig: one timber end from the side, and every seat's taper, t
     fs::remove_all(sockets);
     REQUIRE(runGeodome("build gd 2 0 --cut 1/2 --radius 1m -o " + sockets.string()).code == 0);
     CHECK_FALSE(fs::exists(sockets / "seat-jig.svg"));
+}
+
+TEST_CASE("one strut: a tube --section sets the strut the hubs are made for, and an analysis "
+          "needs no hub to fit (issue 38)") {
+    // 3/4 in EMT is 0.922 in (23.42 mm) across: the sockets are made for it.
+    const std::string dome = "gd 3 0 --cut 5/8 --radius 3m --material steel --load self ";
+    const Run own = runGeodome("cutlist gd 3 0 --cut 5/8 --radius 3m --strut-diameter 23.4188mm");
+    const fs::path out = scratch() / "one-strut";
+    fs::remove_all(out);
+    const Run b = runGeodome("build " + dome + "--section emt-3/4 -o " + out.string());
+    REQUIRE(b.code == 0);
+    CHECK(slurp(out / "cutlist.json") == own.out);
+    CHECK(slurp(out / "dome_data.scad").find("strut_diameter = 23.4188") != std::string::npos);
+    // Another --strut-diameter beside it is refused, naming both; the same one is taken.
+    const Run other = runGeodome("info " + dome + "--section emt-3/4 --strut-diameter 21.3mm");
+    CHECK(other.code == 2);
+    CHECK(other.err.find("--strut-diameter 21.3 mm is not the --section's 23.42 mm") !=
+          std::string::npos);
+    CHECK(runGeodome("info " + dome + "--section emt-3/4 --strut-diameter 23.42mm").code == 0);
+    // A dome too fine for any socket of that strut is still analysed: the struts alone.
+    const Run fine = runGeodome("analyze gd 20 0 --cut 1/2 --radius 1m --section emt-3/4 "
+                                "--material steel --load self");
+    CHECK(fine.code == 0);
+    CHECK(fine.out.find("no socket hub fits a 23.42 mm strut on this dome") != std::string::npos);
+    CHECK(fine.out.find("the struts are checked alone") != std::string::npos);
+    // Asked to build the hubs, it refuses, naming the section.
+    const Run build = runGeodome("build gd 20 0 --cut 1/2 --radius 1m --section emt-3/4 "
+                                 "--material steel --load self -o " +
+                                 (scratch() / "one-strut-fine").string());
+    CHECK(build.code == 2);
+    CHECK(build.err.find("the --section's 23.42 mm strut is too thick") != std::string::npos);
 }

@@ -10,7 +10,7 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 [ -d "$src/tests/browser/node_modules/puppeteer-core" ] ||
   { echo "test_report: run tools/setup first (npm ci in tests/browser)" >&2; exit 1; }
-"$geodome" build gd 3 0 --cut 5/8 --radius 2m --strut-diameter 21.3mm --section emt-3/4 \
+"$geodome" build gd 3 0 --cut 5/8 --radius 2m --section emt-3/4 \
   --material steel --load self+snow=1kPa -o "$work/dome" >/dev/null
 # The dome's hubs rendered and sliced, so the page shows what they cost.
 "$geodome" render "$work/dome" --slice >/dev/null

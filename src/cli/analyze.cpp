@@ -192,6 +192,16 @@ AnalysisOptions AnalysisArgs::options() const {
     return o;
 }
 
+std::optional<double> AnalysisArgs::strutOuter() const {
+    if (!section || !section->fixed) {
+        return std::nullopt;
+    }
+    const Section& s = *section->fixed;
+    return (s.shape == "tube" || s.shape == "rod") && !s.dims.empty()
+               ? std::optional<double>(s.dims[0])
+               : std::nullopt;
+}
+
 std::optional<double> AnalysisArgs::tubeWall() const {
     if (!section || !section->fixed) {
         return std::nullopt;
@@ -232,8 +242,11 @@ void runAnalyze(const AnalyzeArgs& a) {
     const std::vector<double> page = a.sheet.in(units);
     const Polyhedron p = a.poly.build(units, kMaxAnalysisTriangulationNumber);
     const Dome dome = makeDome(p, a.fab.dome(units));
-    const FabricationOptions fo = a.fab.fabrication(units, dome);
-    requireFrame(fo); // the struts are what is analysed
+    const FabricationOptions fo =
+        a.fab.fabrication(units, dome, nullptr, {a.analysis.strutOuter(), true});
+    if (a.fab.hubStyle == HubStyle::None) {
+        requireFrame(fo); // the struts are what is analysed
+    }
     const CutList cl = makeCutList(dome, fo);
     const Analysis r = analyze(dome, cl, options, cases);
     const CutListView dv{dome, cl, units};
@@ -250,6 +263,9 @@ void runAnalyze(const AnalyzeArgs& a) {
     }
     if (!a.svg.empty()) {
         writeOutput(a.svg, svg);
+    }
+    if (!fo.frame) {
+        fmt::print("{}\n", fo.noFrame);
     }
     fmt::print("{}", analysisReport(view));
 }

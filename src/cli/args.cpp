@@ -418,7 +418,7 @@ void FabricationArgs::plateHubOffset(FabricationOptions& o, const Dome& dome, co
 }
 
 void FabricationArgs::socketHubs(FabricationOptions& o, const Dome& dome, const ScadOptions& so,
-                                 Unit u) const {
+                                 Unit u, const StrutFrom& from) const {
     if (o.hubOffset > 0) {
         throw Error(ErrorCode::InvalidInput, "--hub-offset does not apply to socket hubs, "
                                              "whose sockets set it; use --hub-style plate");
@@ -435,14 +435,26 @@ void FabricationArgs::socketHubs(FabricationOptions& o, const Dome& dome, const 
     }
     const std::string fits = widest > 0 ? "at most " + formatLength(widest, u) + " fits"
                                         : "no diameter fits with this --wall and --clearance";
-    const std::string refusal = "--strut-diameter " + formatLength(so.strutDiameter, u) +
-                                " is too thick for this dome's socket hubs: the shortest strut "
-                                "would have no length left between them; " +
-                                fits + " (or use a larger --radius)";
-    const bool chosen = (hubStyleOption && hubStyleOption->count() > 0) ||
-                        (strutDiameterOption && strutDiameterOption->count() > 0);
-    if (chosen) {
-        throw Error(ErrorCode::InvalidInput, refusal);
+    const std::string tooThick = " is too thick for this dome's socket hubs: the shortest strut "
+                                 "would have no length left between them; " +
+                                 fits + " (or use a larger --radius)";
+    const std::string refusal = "--strut-diameter " + formatLength(so.strutDiameter, u) + tooThick;
+    const bool styled = hubStyleOption && hubStyleOption->count() > 0;
+    const bool given = strutDiameterOption && strutDiameterOption->count() > 0;
+    if (from.hubsOptional) {
+        // An analysis checks the struts, not the hubs: none need fit to check them.
+        o.frame = false;
+        o.noFrame = "no socket hub fits a " + formatLength(so.strutDiameter, u) +
+                    " strut on this dome (" + fits + "): the struts are checked alone";
+        o.noFrameRefusal = refusal;
+        return;
+    }
+    if (styled || given || from.sectionOuter) {
+        throw Error(ErrorCode::InvalidInput, from.sectionOuter && !given
+                                                 ? "the --section's " +
+                                                       formatLength(so.strutDiameter, u) +
+                                                       " strut" + tooThick
+                                                 : refusal);
     }
     // Nobody asked for this strut: the panels are still wanted (a lamp, a model).
     o.frame = false;
@@ -476,7 +488,8 @@ void FabricationArgs::panelsAlone(FabricationOptions& o, const Dome& dome, Unit 
                    u);
 }
 
-FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOptions* scad) const {
+FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOptions* scad,
+                                                const StrutFrom& from) const {
     FabricationOptions o;
     o.hubOffset = hubOffset.in(u);
     o.overlap = overlap.in(u);
@@ -497,6 +510,18 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     ScadOptions local; // the socket sizes go into scad, when given
     ScadOptions& so = scad ? *scad : local;
     so.strutDiameter = strutDiameter.in(u);
+    if (from.sectionOuter) { // one strut: the one the analysis checks
+        const double outer = *from.sectionOuter * 1000 / millimetresPer(u);
+        if (strutDiameterOption && strutDiameterOption->count() > 0 &&
+            std::abs(so.strutDiameter - outer) > 0.05 / millimetresPer(u)) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--strut-diameter " + formatLength(so.strutDiameter, u) +
+                            " is not the --section's " + formatLength(outer, u) +
+                            ": the hubs are made for the strut the analysis checks; leave "
+                            "--strut-diameter out or give the same");
+        }
+        so.strutDiameter = outer;
+    }
     so.clearance = clearance.in(u);
     so.wall = wall.in(u);
     so.plateHubs = plateHubs();
@@ -549,7 +574,7 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     if (flatPlates()) {
         flatPlateOptions(o, so, dome, u);
     } else if (!so.plateHubs) {
-        socketHubs(o, dome, so, u);
+        socketHubs(o, dome, so, u, from);
     }
     return o;
 }

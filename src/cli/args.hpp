@@ -111,6 +111,15 @@ struct StrutSection {
     Length width, depth; // rect: a part's lengths
 };
 
+/// Where the strut the hubs are made for comes from beyond --strut-diameter: a tube or rod
+/// --section's outer diameter (metres; a different --strut-diameter beside it is refused),
+/// and whether hubs that cannot fit it may be left out (an analysis, which checks the struts
+/// alone) rather than refused.
+struct StrutFrom {
+    std::optional<double> sectionOuter;
+    bool hubsOptional = false;
+};
+
 /// What the cut list takes beyond the polyhedron, the same for info, cutlist, analyze and
 /// build, so that every file of a folder and `info` with the same options give the same cut
 /// lengths and panel types (issue 22): the hubs (socket hubs, the default, set the hub
@@ -148,7 +157,8 @@ struct FabricationArgs {
     /// style nor the strut was given and the default strut cannot reach its socket hubs, the
     /// options make no frame (FabricationOptions::frame), saying why: a panel job goes on
     /// without struts, and a job that needs them calls `requireFrame`.
-    FabricationOptions fabrication(Unit u, const Dome& dome, ScadOptions* scad = nullptr) const;
+    FabricationOptions fabrication(Unit u, const Dome& dome, ScadOptions* scad = nullptr,
+                                   const StrutFrom& from = {}) const;
 
     /// A tube --section's wall (metres) for the bolts, unless --strut-wall says otherwise.
     void useSectionWall(FabricationOptions& o, std::optional<double> wallMetres) const;
@@ -156,9 +166,10 @@ struct FabricationArgs {
   private:
     /// --hub-style none: the options' frame-only parts refused, no frame made.
     void panelsAlone(FabricationOptions& o, const Dome& dome, Unit u) const;
-    /// Socket hubs: each hub's offset; a strut too thick for them is refused, or with the
-    /// default strut and style, makes no frame.
-    void socketHubs(FabricationOptions& o, const Dome& dome, const ScadOptions& so, Unit u) const;
+    /// Socket hubs: each hub's offset; a strut too thick for them is refused, or makes no
+    /// frame: with the default strut and style, or where the hubs are optional (`from`).
+    void socketHubs(FabricationOptions& o, const Dome& dome, const ScadOptions& so, Unit u,
+                    const StrutFrom& from) const;
     /// Plate hubs: no --hub-offset is the least that keeps the flattened ends apart; one
     /// under it is refused, naming it.
     void plateHubOffset(FabricationOptions& o, const Dome& dome, const ScadOptions& so,
@@ -230,6 +241,8 @@ struct AnalysisArgs {
     /// The wall of a tube --section (emt-1, tube:OD,WALL), in m, for a bolt's stack; none for
     /// another section, auto or none.
     std::optional<double> tubeWall() const;
+    /// A tube's or rod's outer diameter (m), the strut the hubs are made for.
+    std::optional<double> strutOuter() const;
 };
 
 /// A part length that no dome of this radius can hold (a 30 m socket on a 2 m dome):

@@ -365,7 +365,8 @@ struct BuiltModel {
 BuiltModel makeModel(const BuildArgs& b, const BuildPlan& plan) {
     const Polyhedron p = b.poly.build(plan.units, kMaxBuildTriangulationNumber);
     BuiltModel m{makeDome(p, b.fab.dome(plan.units)), {}, plan.scad};
-    FabricationOptions fo = b.fab.fabrication(plan.units, m.dome, &m.scad);
+    FabricationOptions fo =
+        b.fab.fabrication(plan.units, m.dome, &m.scad, {b.analysis.strutOuter(), false});
     b.fab.useSectionWall(fo, b.analysis.tubeWall());
     m.cutList = makeCutList(m.dome, fo);
     return m;
