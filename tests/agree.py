@@ -337,27 +337,37 @@ for name, dome, extra, loads in DOMES:
         # footing.csv: each case's up, down and shear per anchor, and the most over all;
         # per case, what the anchors bear less what they hold up is the load (equilibrium).
         feet = csv_rows(build / "footing.csv")
+        # An up column is empty where a case without suction found no pull: not checked,
+        # never a zero; the uplift column says whether any case checked it.
+        def upN(r, key):
+            return float(r[key]) if r[key] != "" else 0.0
+        for r in feet:
+            check(r["uplift"].startswith("checked") or r["uplift"].startswith("not checked"),
+                  tag(f"footing.csv: anchor {r['number']} does not say whether uplift was checked"))
+            check(r["most_up_N"] != "" or r["uplift"].startswith("not checked"),
+                  tag(f"footing.csv: anchor {r['number']}: an empty uplift said to be checked"))
         for i, c in enumerate(a["cases"], 1):
             net = 0.0
             for r in feet:
                 k = a["supports"].index(int(r["hub"]))
                 fx, fy, fz = c["reactions"][k]
-                check(abs(float(r[f"up_N_{i}"]) - max(0, -fz)) < 0.06 and
+                check((r[f"up_N_{i}"] != "" or max(0, -fz) < 0.05) and
+                      abs(upN(r, f"up_N_{i}") - max(0, -fz)) < 0.06 and
                       abs(float(r[f"down_N_{i}"]) - max(0, fz)) < 0.06 and
                       abs(float(r[f"shear_N_{i}"]) - (fx * fx + fy * fy) ** 0.5) < 0.06,
                       tag(f"footing.csv: anchor {r['number']} in case {i}"))
-                net += float(r[f"down_N_{i}"]) - float(r[f"up_N_{i}"])
+                net += float(r[f"down_N_{i}"]) - upN(r, f"up_N_{i}")
             check(abs(net + c["loadSum"][2]) < 0.06 * len(feet),
                   tag(f"footing.csv: case {i}'s anchors carry {net} N of {-c['loadSum'][2]}"))
         for r in feet:
             for what in ("up", "down", "shear"):
-                check(abs(float(r[f"most_{what}_N"]) -
-                          max(float(r[f"{what}_N_{i}"]) for i in range(1, len(a["cases"]) + 1)))
+                check(abs(upN(r, f"most_{what}_N") -
+                          max(upN(r, f"{what}_N_{i}") for i in range(1, len(a["cases"]) + 1)))
                       < 1e-9, tag(f"footing.csv: anchor {r['number']}'s most {what}"))
         demand = re.search(r"anchors: each anchor must hold ([0-9.]+) kN up .*? and ([0-9.]+) kN "
                            r"sideways", info)
         check(demand is not None and
-              abs(float(demand.group(1)) - max(float(r["most_up_N"]) for r in feet) / 1000) < 0.006
+              abs(float(demand.group(1)) - max(upN(r, "most_up_N") for r in feet) / 1000) < 0.006
               and abs(float(demand.group(2)) -
                       max(float(r["most_shear_N"]) for r in feet) / 1000) < 0.006,
               tag("info's anchor line is not footing.csv's worst"))

@@ -1455,6 +1455,48 @@ TEST_CASE("uplift is never silently zero: a verdict without suction says it did 
     REQUIRE(build.code == 0);
     CHECK(build.out.find("anchors: uplift not checked") != std::string::npos);
     CHECK(slurp(dir / "index.html").find("anchors: uplift not checked") != std::string::npos);
+    // footing.csv: an anchor no case pulled up has an empty up column, not a zero, and each
+    // row says whether uplift was checked; with suction it is, and the zeros are findings.
+    const auto feet = [](const std::string& csv) {
+        std::vector<std::vector<std::string>> rows;
+        std::istringstream in(csv);
+        for (std::string line; std::getline(in, line);) {
+            std::vector<std::string> cells;
+            std::istringstream l(line);
+            for (std::string c; std::getline(l, c, ',');) {
+                cells.push_back(c);
+            }
+            if (!line.empty() && line.back() == ',') {
+                cells.emplace_back();
+            }
+            rows.push_back(cells);
+        }
+        return rows;
+    };
+    const auto unchecked = feet(slurp(dir / "footing.csv"));
+    REQUIRE(unchecked.size() > 1);
+    const auto upAt = std::find(unchecked[0].begin(), unchecked[0].end(), "most_up_N");
+    REQUIRE(upAt != unchecked[0].end());
+    const auto up = static_cast<std::size_t>(upAt - unchecked[0].begin());
+    CHECK(unchecked[0].back() == "uplift");
+    std::size_t empty = 0;
+    for (std::size_t i = 1; i < unchecked.size(); ++i) {
+        CHECK(unchecked[i].back().rfind("not checked: no case pulls the dome up", 0) == 0);
+        CHECK(unchecked[i][up] != "0.0");
+        empty += unchecked[i][up].empty();
+    }
+    CHECK(empty > 0);
+    const fs::path csv = scratch() / "uplift-csv";
+    fs::remove_all(csv);
+    REQUIRE(runGeodome("info gd 3 0 --cut 1/2 --radius 3m --section emt-3/4 --material steel "
+                       "--load self+wind-a=26m/s@0 --wind-cp 0.8,-1.2,-0.4 --csv " +
+                       csv.string())
+                .code == 0);
+    const auto checked = feet(slurp(csv / "footing.csv"));
+    for (std::size_t i = 1; i < checked.size(); ++i) {
+        CHECK(checked[i].back() == "checked");
+        CHECK_FALSE(checked[i][up].empty());
+    }
 }
 
 TEST_CASE("the published part counts: one cut length per chord class, every hub style (issue 37)") {

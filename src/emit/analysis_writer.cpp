@@ -138,6 +138,20 @@ std::string footingCsv(const AnalysisView& v) {
     for (const auto& [number, support] : anchorSupports(v)) {
         supportOf[number] = support;
     }
+    // A case with no load that pulls up (suction) has not checked uplift: where it found
+    // none, its up column is left empty, never a zero (issue 38), and the last column says so.
+    std::vector<bool> pulls(v.cases.size(), false);
+    bool anyPulls = false;
+    for (std::size_t c = 0; c < v.cases.size(); ++c) {
+        for (const Vec3& f : v.cases[c].loads) {
+            pulls[c] = pulls[c] || f.z > 0;
+        }
+        anyPulls = anyPulls || pulls[c];
+    }
+    const std::string checked =
+        anyPulls ? "checked"
+                 : "not checked: no case pulls the dome up; a wind case with suction checks it "
+                   "(--load self+wind-a=V@AZ with --wind-cp)";
     std::string out;
     std::size_t at = 0;
     bool header = true;
@@ -150,21 +164,24 @@ std::string footingCsv(const AnalysisView& v) {
             for (std::size_t c = 1; c <= v.cases.size(); ++c) {
                 out += fmt::format(",up_N_{0},down_N_{0},shear_N_{0}", c);
             }
-            out += ",most_up_N,most_down_N,most_shear_N\n";
+            out += ",most_up_N,most_down_N,most_shear_N,uplift\n";
             header = false;
             continue;
         }
         const std::size_t number = std::stoul(line.substr(0, line.find(',')));
         double up = 0, down = 0, shear = 0;
-        for (const CaseResult& c : v.cases) {
-            const Vec3 r = c.reactions[supportOf.at(number)];
+        for (std::size_t c = 0; c < v.cases.size(); ++c) {
+            const Vec3 r = v.cases[c].reactions[supportOf.at(number)];
             const double u = std::max(0.0, -r.z), dn = std::max(0.0, r.z), s = std::hypot(r.x, r.y);
-            out += fmt::format(",{:.1f},{:.1f},{:.1f}", u, dn, s);
+            const bool shown = pulls[c] || u >= 0.05; // a pull found is shown, checked or not
+            out += (shown ? fmt::format(",{:.1f}", u) : std::string(",")) +
+                   fmt::format(",{:.1f},{:.1f}", dn, s);
             up = std::max(up, u);
             down = std::max(down, dn);
             shear = std::max(shear, s);
         }
-        out += fmt::format(",{:.1f},{:.1f},{:.1f}\n", up, down, shear);
+        out += (anyPulls || up >= 0.05 ? fmt::format(",{:.1f}", up) : std::string(",")) +
+               fmt::format(",{:.1f},{:.1f},{}\n", down, shear, checked);
     }
     return out;
 }
