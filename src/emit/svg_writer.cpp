@@ -608,6 +608,34 @@ std::vector<SeatEnd> seatEnds(const CutList& cl, const std::vector<FlatPlate>& p
     return out;
 }
 
+// The jig's table: per strut type and settings (taper, takes and runs, as a rule reads
+// them), the hubs that have such an end, alike ends once.
+std::vector<std::pair<std::vector<std::string>, std::string>>
+seatRows(const CutList& cl, const std::vector<SeatEnd>& ends, Unit units) {
+    const double mm = millimetresPer(units);
+    const auto b = [&](double x) { return benchLength(x / mm, units); };
+    std::vector<std::pair<std::vector<std::string>, std::string>> table; // cells, hubs
+    for (const SeatEnd& s : ends) {
+        const HubType& h = cl.hubs[s.hub];
+        std::vector<std::string> cells = {cl.struts[h.struts[s.strut].strutType].name,
+                                          fmt::format("{:.1f}", s.bend * 180 / kPi),
+                                          b(s.outerTake),
+                                          b(s.outerRun),
+                                          b(s.innerTake),
+                                          b(s.innerRun)};
+        auto row = std::find_if(table.begin(), table.end(),
+                                [&](const auto& r) { return r.first == cells; });
+        if (row == table.end()) {
+            table.emplace_back(std::move(cells), h.name);
+        } else if (row->second.size() < h.name.size() ||
+                   row->second.compare(row->second.size() - h.name.size(), h.name.size(), h.name) !=
+                       0) {
+            row->second += " " + h.name;
+        }
+    }
+    return table;
+}
+
 } // namespace
 
 SvgFile seatJigSvg(const CutListView& v, const std::vector<FlatPlate>& plates,
@@ -688,25 +716,7 @@ SvgFile seatJigSvg(const CutListView& v, const std::vector<FlatPlate>& plates,
         ox + (x1 - runIn) * k, oy - e.inner * k + 6, 3,
         fmt::format("inner take {} running {} to the plates' edge", b(e.innerTake), b(e.innerRun)));
     // Every end's settings, alike ends once with their hubs, in columns.
-    std::vector<std::pair<std::vector<std::string>, std::string>> table; // cells, hubs
-    for (const SeatEnd& s : ends) {
-        const HubType& h = cl.hubs[s.hub];
-        std::vector<std::string> cells = {cl.struts[h.struts[s.strut].strutType].name,
-                                          fmt::format("{:.1f}", s.bend * 180 / kPi),
-                                          b(s.outerTake),
-                                          b(s.outerRun),
-                                          b(s.innerTake),
-                                          b(s.innerRun)};
-        auto row = std::find_if(table.begin(), table.end(),
-                                [&](const auto& r) { return r.first == cells; });
-        if (row == table.end()) {
-            table.emplace_back(std::move(cells), h.name);
-        } else if (row->second.size() < h.name.size() ||
-                   row->second.compare(row->second.size() - h.name.size(), h.name.size(), h.name) !=
-                       0) {
-            row->second += " " + h.name;
-        }
-    }
+    const auto table = seatRows(cl, ends, v.units);
     double y = oy - yLo * k + 10;
     const double columns[] = {0, 16, 38, 64, 90, 116, 142};
     auto line = [&](const std::vector<std::string>& cells) {
