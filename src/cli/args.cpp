@@ -297,12 +297,13 @@ void FabricationArgs::addTo(Declarations& d,
         "--strut-diameter, if it is one",
         "0");
     frameOnly.emplace_back(strutWallOption, "--strut-wall");
-    mergeWithinOption = d.partLength(
-        "--merge-within", mergeWithin, ranges::kFit,
-        "socket hubs: cut strut types of one role whose cut lengths differ by less than this "
-        "to the shortest of them, the sockets reaching out to meet it (mm if bare; 0: none)",
-        "0");
-    frameOnly.emplace_back(mergeWithinOption, "--merge-within");
+    frameOnly.emplace_back(
+        d.partLength("--merge-within", mergeWithin, ranges::kFit,
+                     "socket hubs: cut strut types of one role whose cut lengths differ by less "
+                     "than this to the shortest of them, the sockets reaching out to meet it (mm "
+                     "if bare; 0: none)",
+                     "0"),
+        "--merge-within");
     boltCircleOption = d.partLength(
         "--bolt-circle", boltCircle, ranges::kWall,
         "plate hubs: the bolt holes' distance from the hub centre (mm if bare)", "45mm");

@@ -139,7 +139,6 @@ struct FabricationArgs {
     CLI::Option* boltCircleOption = nullptr;
     CLI::Option* strutDiameterOption = nullptr;
     CLI::Option* strutWallOption = nullptr;
-    CLI::Option* mergeWithinOption = nullptr;
     std::vector<std::pair<CLI::Option*, const char*>> flatPlateOnly; // given: flat plates
     std::vector<std::pair<CLI::Option*, const char*>> frameOnly;     // given: not none
 

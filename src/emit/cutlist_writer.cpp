@@ -1,5 +1,7 @@
 #include "cutlist_writer.hpp"
 
+#include "fab/bolts.hpp"
+
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
@@ -157,7 +159,7 @@ std::string strutBoltName(const StrutBolt& b) {
         return "bolt";
     }
     return fmt::format("bolt M{}", b.size) +
-           (b.wall > 0 ? fmt::format(" x {}", b.length > 0 ? b.length : std::ceil(b.need)) : "");
+           (b.wall > 0 ? " x " + boltLengthText({b.need, b.length}) : "");
 }
 
 std::string strutBoltStack(const StrutBolt& b) {

@@ -320,14 +320,14 @@ void mergeStrutTypes(CutList& out, double within) {
                a.atRiser == b.atRiser;
     };
     for (std::size_t i = 0; i < out.struts.size(); ++i) {
-        StrutType& t = out.struts[i];
+        const StrutType& t = out.struts[i];
         if (into[i] >= 0) {
             continue;
         }
         into[i] = static_cast<std::int32_t>(kept.size());
         StrutType base = t;
         for (std::size_t j = i + 1; j < out.struts.size(); ++j) {
-            StrutType& m = out.struts[j];
+            const StrutType& m = out.struts[j];
             if (into[j] >= 0 || !sameKind(t, m) || !(m.cutLength - t.cutLength < within)) {
                 continue;
             }
