@@ -369,7 +369,13 @@ TEST_CASE("the JSON validates against schema/analysis.schema.json; build writes 
     REQUIRE(fs::exists(dir / "analysis.json"));
     REQUIRE(fs::exists(dir / "forces.svg"));
     const auto a = nlohmann::json::parse(slurp(dir / "analysis.json"));
-    CHECK(a["cases"].size() == 2);
+    // Each --load as given (for deflection) and its EN 1990 design combinations (strength).
+    REQUIRE(a["cases"].size() == 4);
+    CHECK(a["cases"][0]["name"] == "self+snow=1kPa");
+    CHECK(a["cases"][0]["use"] == "deflection");
+    CHECK(a["cases"][1]["name"] == "1.35*self+1.5*snow=1kPa");
+    CHECK(a["cases"][1]["use"] == "strength");
+    CHECK(a["cases"][3]["name"] == "1.5*wind=0.6kPa@90");
     CHECK(a["members"].size() == 165);
     CHECK(a["nodes"].size() == 61);
     CHECK(a["supports"].size() == 15);
@@ -756,9 +762,16 @@ TEST_CASE("wind by EN 1991-1-4's dome procedure: qp by hand, A-B-C along the win
     DomeOptions tall;
     tall.cut = 5.0 / 8;
     const Dome high = makeDome(buildGeodesic(4, 0, {3.0}), tall);
-    CHECK_THROWS_AS(
-        caseLoads(structuralModel(high, makeCutList(high, {})), o, parseLoadCase("wind-a=26m/s@0")),
-        Error);
+    // Past Figure 7.12's range (f/d 0.625 here) the user's coefficients are taken, and
+    // every output says the figure does not cover the dome (issue 38).
+    const StructuralModel highModel = structuralModel(high, makeCutList(high, {}));
+    CHECK(!windInRange(domeShape(highModel)));
+    const CaseResult highWind = solveCase(highModel, o, parseLoadCase("self+wind-a=26m/s@0"));
+    CHECK(highWind.loadSum.z > 0); // suction lifts it more than its weight holds it
+    AnalysisOptions highOptions = o;
+    const AnalysisSummary highVerdict = summarize(highModel, highOptions, {highWind}, {});
+    CHECK(highVerdict.verdict.find("lies outside EN 1991-1-4 Figure 7.12's range") !=
+          std::string::npos);
     CHECK_THROWS_AS(parseLoadCase("wind-a=26m/s"), Error);
     CHECK_THROWS_AS(parseLoadCase("wind-b=fast@0"), Error);
 
@@ -776,4 +789,199 @@ TEST_CASE("wind by EN 1991-1-4's dome procedure: qp by hand, A-B-C along the win
     CHECK(refused.err.find("f/d = 0.500 and h/d = 0.000") != std::string::npos);
     CHECK(runGeodome(cmd + " --wind-cp 0.5,-1.0").code == 2);
     CHECK(runGeodome(cmd + " --wind-cp 0.5,-1,-0.4 --terrain V").code == 2);
+}
+
+namespace {
+
+// The joint results of an analysis.json for one mode: each one's resistance and force.
+std::vector<nlohmann::json> jointRows(const nlohmann::json& a, const std::string& mode) {
+    std::vector<nlohmann::json> out;
+    for (const auto& r : a["jointChecks"]["results"]) {
+        if (r["mode"] == mode) {
+            out.push_back(r);
+        }
+    }
+    return out;
+}
+
+nlohmann::json analysisOf(const std::string& args, const std::string& name) {
+    const fs::path json = scratch() / (name + ".json");
+    const Run r = runGeodome("analyze " + args + " --json " + json.string());
+    INFO(args << ": " << r.err);
+    REQUIRE(r.code == 0);
+    return nlohmann::json::parse(slurp(json));
+}
+
+} // namespace
+
+TEST_CASE("EN 1990 6.10 by default: each combination's factors by hand on the load sums") {
+    // self, snow and wind: each variable part leading in turn (1.5, the others 1.5 psi0:
+    // snow 0.5, wind 0.6), and the wind with self weight holding the dome down (1.0).
+    const LoadCase c = parseLoadCase("self+snow=1kPa+wind=0.7kPa@0");
+    std::vector<std::string> names;
+    for (const LoadCase& d : designCombinations(c)) {
+        names.push_back(d.name);
+        CHECK(d.use == CaseUse::Strength);
+    }
+    CHECK(names == std::vector<std::string>{"1.35*self+1.5*snow=1kPa+0.9*wind=0.7kPa@0",
+                                            "1.35*self+0.75*snow=1kPa+1.5*wind=0.7kPa@0",
+                                            "self+1.5*wind=0.7kPa@0"});
+    CHECK(designCombinations(parseLoadCase("self")).front().name == "1.35*self");
+    // A point load (category H, psi0 = 0) does not accompany snow.
+    CHECK(designCombinations(parseLoadCase("self+snow=1kPa+point=1kN")).front().name ==
+          "1.35*self+1.5*snow=1kPa");
+
+    DomeOptions cut;
+    cut.cut = 5.0 / 8;
+    const Dome d = makeDome(buildGeodesic(3, 0, {3.0}), cut);
+    const StructuralModel m = structuralModel(d, makeCutList(d, {}));
+    AnalysisOptions o;
+    o.section = parseSection("emt-3/4");
+    o.material = parseMaterial("steel");
+    o.buckling = false;
+    const Vec3 self = solveCase(m, o, parseLoadCase("self")).loadSum;
+    const Vec3 snow = solveCase(m, o, parseLoadCase("snow=1kPa")).loadSum;
+    const Vec3 wind = solveCase(m, o, parseLoadCase("wind=0.7kPa@0")).loadSum;
+    const std::vector<Vec3> byHand = {1.35 * self + 1.5 * snow + 0.9 * wind,
+                                      1.35 * self + 0.75 * snow + 1.5 * wind, self + 1.5 * wind};
+    const std::vector<LoadCase> combos = designCombinations(c);
+    for (std::size_t i = 0; i < combos.size(); ++i) {
+        const Vec3 sum = solveCase(m, o, combos[i]).loadSum;
+        INFO(combos[i].name);
+        CHECK(norm(sum - byHand[i]) < 1e-9 * norm(byHand[i]));
+    }
+
+    // At the command line: strength under the combinations, deflection under the --load as
+    // given, and the verdict names the combination that governs.
+    const auto a = analysisOf("gd 3 0 --cut 5/8 --radius 3m --section emt-3/4 --material steel "
+                              "--load self+snow=1kPa",
+                              "en1990");
+    REQUIRE(a["cases"].size() == 2);
+    CHECK(a["cases"][0]["use"] == "deflection");
+    CHECK(a["cases"][1]["name"] == "1.35*self+1.5*snow=1kPa");
+    CHECK(a["worst"]["case"] == "1.35*self+1.5*snow=1kPa");
+    CHECK(a["maxDisplacement"]["case"] == "self+snow=1kPa");
+    CHECK(a["verdict"].get<std::string>().find("(EN 1990 6.10, snow leading)") !=
+          std::string::npos);
+    // The design forces are the characteristic ones times 1.35 and 1.5, strut by strut.
+    const auto& f0 = a["cases"][0]["forces"];
+    const auto& f1 = a["cases"][1]["forces"];
+    const auto g = analysisOf("gd 3 0 --cut 5/8 --radius 3m --section emt-3/4 --material steel "
+                              "--load self --load snow=1kPa --safety 1",
+                              "en1990-parts");
+    for (std::size_t e = 0; e < f0.size(); ++e) {
+        const double self_ = g["cases"][0]["forces"][e], snow_ = g["cases"][1]["forces"][e];
+        CHECK(f0[e].get<double>() == doctest::Approx(self_ + snow_).epsilon(1e-9));
+        CHECK(f1[e].get<double>() == doctest::Approx(1.35 * self_ + 1.5 * snow_).epsilon(1e-9));
+    }
+    CHECK(g["loadBasis"].get<std::string>().find("unfactored") != std::string::npos);
+}
+
+TEST_CASE("joints by hand: an M8 8.8 bolt in single shear and a 3/4 in EMT end in bearing") {
+    // Plate hubs with 8.5 mm holes take M8 bolts: Fv,Rd = alpha_v fub As / gamma_M2 =
+    // 0.6 x 800 MPa x 36.6 mm2 / 1.25 = 14054.4 N in one shear plane (EN 1993-1-8 Table 3.4).
+    const std::string dome = "gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --bolt-hole 8.5mm "
+                             "--section emt-3/4 --material steel --load self+snow=1kPa";
+    const auto a = analysisOf(dome, "plate-joints");
+    const auto shear = jointRows(a, "bolt shear");
+    REQUIRE(!shear.empty());
+    for (const auto& r : shear) {
+        CHECK(r["resistance"].get<double>() == doctest::Approx(14054.4).epsilon(1e-9));
+    }
+    // The flattened end of 3/4 in EMT (0.922 in OD, 0.049 in walls): two walls, t = 2 x
+    // 1.2446 mm, half the flat's width e2 = pi 23.42 / 4 mm across the load, so k1 = min(2.8
+    // e2 / d0 - 1.7, 2.5) = 2.5; toward the end, alpha_b = e1 / (3 d0) with the hole's real
+    // distance from the end, e1 from the cut list; fu 48 ksi (ANSI C80.3). Fb,Rd = k1
+    // alpha_b fu d t / 1.25; in compression alpha_b = min(fub / fu, 1) = 1.
+    const fs::path cl = scratch() / "plate-joints-cutlist.json";
+    REQUIRE(runGeodome("cutlist gd 2 0 --cut 1/2 --radius 1.5m --hub-style plate --bolt-hole 8.5mm "
+                       "--strut-diameter 23.42mm -o " +
+                       cl.string())
+                .code == 0);
+    const auto cut = nlohmann::json::parse(slurp(cl));
+    std::map<std::string, double> e1;
+    for (const auto& s : cut["struts"]) {
+        e1[s["type"]] = s["plateEnd"]["holeFromEnd"].get<double>() * 1000;
+    }
+    const double fu = 48000 * 6894.757 / 1e6, t = 2 * 0.049 * 25.4, d0 = 8.5;
+    CHECK(std::min(2.8 * (3.14159265358979 * 23.42 / 4) / d0 - 1.7, 2.5) == 2.5);
+    const auto bear = jointRows(a, "bearing, flattened end");
+    REQUIRE(!bear.empty());
+    for (const auto& r : bear) {
+        const double alpha = r["force"].get<double>() >= 0
+                                 ? std::min({e1.at(r["strut"]) / (3 * d0), 800 / fu, 1.0})
+                                 : 1.0;
+        INFO(r.dump());
+        CHECK(r["resistance"].get<double>() ==
+              doctest::Approx(2.5 * alpha * fu * 8 * t / 1.25).epsilon(1e-9));
+    }
+    // Net section: 0.9 (pi 0.922 in / 2 - 8.5 mm) x t x fu / 1.25.
+    for (const auto& r : jointRows(a, "net section, flattened end")) {
+        CHECK(r["resistance"].get<double>() ==
+              doctest::Approx(0.9 * (3.14159265358979 * 0.922 * 25.4 / 2 - 8.5) * t * fu / 1.25)
+                  .epsilon(1e-9));
+    }
+    // The printed plates are not checked without a tested capacity, and the verdict says so.
+    CHECK(a["verdict"].get<std::string>().find("not checked: the printed plates") !=
+          std::string::npos);
+    CHECK(!a["jointChecks"]["proofLoads"].empty());
+}
+
+TEST_CASE("joints by hand: a 2x4 on 12 mm plywood plates with an M10 bolt (EN 1995-1-1)") {
+    // Double shear, plates outside (8.7): d = 10 mm, t1 = 12 mm; fh1 = 0.11 (1 - 0.01 d) 410
+    // = 40.59 MPa (plywood, 8.36), fh2 = 0.082 (1 - 0.01 d) 350 = 25.83 MPa (C24 along the
+    // grain, 8.32), beta = 0.6364, My = 0.3 x 800 x 10^2.6 = 95546 N mm. Per plane: g =
+    // fh1 t1 d = 4870.8 N; j = 5774 N; k = 8932 N; h = 0.5 fh2 t2 d is over 7.7 kN for any
+    // seat the plates allow (t2 > 60 mm). So g: 2 x 4870.8 x kmod / 1.3, kmod 0.9 under snow
+    // (short-term, service class 2).
+    const auto a = analysisOf("gd 3 0 --cut 5/8 --radius 3m --hub-style flat-plate --bolt-hole "
+                              "10.5mm --section 2x4 --material wood --load self+snow=1kPa",
+                              "timber-joints");
+    const auto rows = jointRows(a, "bolt in timber, mode g");
+    REQUIRE(!rows.empty());
+    for (const auto& r : rows) {
+        CHECK(r["resistance"].get<double>() ==
+              doctest::Approx(2 * 4870.8 * 0.9 / 1.3).epsilon(1e-6));
+    }
+    // Service class 3 (exposed): kmod 0.7 for short-term loads.
+    const auto wet = analysisOf("gd 3 0 --cut 5/8 --radius 3m --hub-style flat-plate --bolt-hole "
+                                "10.5mm --section 2x4 --material wood --load self+snow=1kPa "
+                                "--service-class 3",
+                                "timber-joints-wet");
+    for (const auto& r : jointRows(wet, "bolt in timber, mode g")) {
+        CHECK(r["resistance"].get<double>() ==
+              doctest::Approx(2 * 4870.8 * 0.7 / 1.3).epsilon(1e-6));
+    }
+}
+
+TEST_CASE("a joint fails the verdict by name; printed hubs by a tested capacity") {
+    const std::string dome = "analyze gd 3 0 --cut 5/8 --radius 3m --section emt-3/4 "
+                             "--material steel --load self+snow=1kPa";
+    // A tested socket of 100 N: each strut end's design force x 2 must stay under it.
+    const Run weak = runGeodome(dome + " --hub-capacity 100N");
+    CHECK(weak.code == 0);
+    CHECK(weak.out.find("FAILS: ") != std::string::npos);
+    CHECK(weak.out.find("a joint printed socket at hub H") != std::string::npos);
+    const Run strong = runGeodome(dome + " --hub-capacity 20kN");
+    CHECK(strong.out.find("\nOK: ") != std::string::npos);
+    CHECK(strong.out.find("not checked: the printed sockets") == std::string::npos);
+    // Without one, OK says what it did not check, and the proof load is 2 x the larger force.
+    const auto a = analysisOf("gd 3 0 --cut 5/8 --radius 3m --section emt-3/4 --material steel "
+                              "--load self+snow=1kPa",
+                              "proof");
+    CHECK(a["verdict"].get<std::string>().find("not checked: the printed sockets") !=
+          std::string::npos);
+    for (const auto& p : a["jointChecks"]["proofLoads"]) {
+        CHECK(p["proof"].get<double>() ==
+              doctest::Approx(
+                  2 * std::max(p["tension"].get<double>(), p["compression"].get<double>())));
+    }
+    for (const std::string& bad :
+         {std::string(" --bolt-grade 9.9"), std::string(" --hub-capacity -1kN"),
+          std::string(" --service-class 4")}) {
+        const Run r = runGeodome(dome + bad);
+        INFO(bad << ": " << r.err);
+        CHECK(r.code == 2);
+        CHECK(lines(r.err) == 1);
+    }
 }

@@ -1420,10 +1420,17 @@ TEST_CASE("nothing non-finite is a verdict (issue 38)") {
     // fmod(1e308, 360) degrees, and its verdict that one's.
     const Run far = runGeodome(dome + "--section emt-3/4 --load wind=1kPa@1e308");
     REQUIRE(far.code == 0);
-    const Run near = runGeodome(
-        dome + fmt::format("--section emt-3/4 --load wind=1kPa@{:.17g}", std::fmod(1e308, 360.0)));
+    const std::string nearAzimuth = fmt::format("{:.17g}", std::fmod(1e308, 360.0));
+    const Run near = runGeodome(dome + "--section emt-3/4 --load wind=1kPa@" + nearAzimuth);
     REQUIRE(near.code == 0);
-    const auto verdict = [](const std::string& out) { return out.substr(out.rfind("\nOK")); };
+    // The same verdict, but for the azimuth as each names its cases.
+    const auto verdict = [&](std::string out) {
+        out = out.substr(out.rfind("\nOK"));
+        for (std::size_t at; (at = out.find("@1e308")) != std::string::npos;) {
+            out.replace(at, 6, "@" + nearAzimuth);
+        }
+        return out;
+    };
     CHECK(verdict(far.out) == verdict(near.out));
     CHECK(far.out.find("worst utilization 0.00") == std::string::npos);
 }

@@ -37,8 +37,10 @@ Section parseSection(std::string_view text);
 struct Material {
     std::string name; // the preset, or "custom"
     double E = 0, G = 0, fy = 0, density = 0;
+    double fu = 0; // the ultimate strength, for a bolted metal end (0: not a metal, or not given)
 };
-/// steel, aluminium, wood, pvc, or E=..,G=..,fy=..,density=.. (Pa, kPa, MPa, GPa; kg/m3).
+/// steel, aluminium, wood, pvc, or E=..,G=..,fy=..,density=..[,fu=..] (Pa, kPa, MPa, GPa;
+/// kg/m3).
 Material parseMaterial(std::string_view text);
 
 struct LoadPart {
@@ -56,16 +58,38 @@ struct LoadPart {
     double value = 0;   // Pa for snow and wind (sk for snow), N for a point load
     double azimuth = 0; // wind: from this azimuth; snow-half: the full half's, degrees
     double factor = 1;  // a combination's partial factor: 1.35*self
+    std::string text;   // the part as typed, without its factor: "snow=1kPa"
 };
+/// What a case is checked for: strength (the struts, the joints, buckling, the anchors)
+/// under design loads, deflection under characteristic ones, or both (a case as given).
+enum class CaseUse : std::uint8_t { Both, Strength, Deflection };
 struct LoadCase {
-    std::string name; // as given: "self+snow=1kPa"
+    std::string name; // as given: "self+snow=1kPa"; a combination: "1.35*self+1.5*snow=1kPa"
     std::vector<LoadPart> parts;
+    CaseUse use = CaseUse::Both;
+    std::string basis; // where a case made from another comes from, in words; empty as given
 };
 /// Parts joined by '+': self, snow=SK, snow-half=SK@AZ, snow-uniform=P, wind=Q@AZ, point=F,
 /// each optionally after a factor and '*' (1.35*self+1.5*snow=1kPa); pressures in Pa, kPa or
 /// psf, forces in N, kN or lbf. Throws Error(InvalidInput) for anything else, a negative
 /// load or factor.
 LoadCase parseLoadCase(std::string_view text);
+
+/// A force with its unit (N, kN, lbf; a bare number in N); none for anything else, or one
+/// that is not finite.
+std::optional<double> parseForce(std::string_view text);
+
+/// EN 1990's combination factor psi0 of a variable part (Table A1.1): snow 0.5 (sites up to
+/// 1000 m), wind 0.6, a point load 0 (category H, roofs: not combined with snow or wind).
+double combinationFactor(LoadPart::Kind kind);
+/// The design combinations of a characteristic case by EN 1990 (6.10) for strength (STR),
+/// with Table A1.2(B)'s factors: 1.35 on the permanent parts, 1.5 on the leading variable
+/// part and 1.5 psi0 on each other, one combination with each variable part leading; and
+/// with a wind part leading, also 1.0 on the permanent parts (where they hold the dome down)
+/// and nothing else. Each is named as --combine would take it, its basis saying which part
+/// leads; a case of permanent parts alone gives 1.35 on them. Every combination is
+/// CaseUse::Strength.
+std::vector<LoadCase> designCombinations(const LoadCase& characteristic);
 
 enum class Joints { Pinned, Rigid };
 
@@ -102,6 +126,10 @@ struct DomeShape {
     double f = 0, h = 0, d = 0;
 };
 DomeShape domeShape(const StructuralModel& m);
+/// Whether EN 1991-1-4 Figure 7.12 covers the shape: f/d up to 0.5 and h/d up to 1.
+inline bool windInRange(const DomeShape& s) {
+    return s.f / s.d <= 0.5 + 1e-9 && s.h / s.d <= 1 + 1e-9;
+}
 /// The external coefficient at a point of the dome (Case A, or B with its 25 degrees of A)
 /// from A, B, C: u is the point's distance downwind of the axis, m.
 double domeWindCoefficient(const StructuralModel& m, const std::array<double, 3>& abc, double u,
@@ -109,8 +137,15 @@ double domeWindCoefficient(const StructuralModel& m, const std::array<double, 3>
 /// Throws Error(InvalidInput) for a dome without ground hubs (a whole sphere).
 StructuralModel structuralModel(const Dome& dome, const CutList& cutList);
 
+/// EN 1995-1-1's load-duration classes (Table 2.1), for a timber joint's kmod: a case takes
+/// its shortest part's (self weight permanent, snow and a point load short-term, wind
+/// instantaneous; EN 1995-1-1 3.1.3(2)).
+enum class LoadDuration : std::uint8_t { Permanent, Long, Medium, Short, Instantaneous };
+LoadDuration loadDuration(const LoadCase& c);
+
 struct CaseResult {
     std::string name;
+    LoadDuration duration = LoadDuration::Permanent;
     std::vector<Vec3> loads;         // per node, N
     std::vector<Vec3> displacements; // per node, m
     std::vector<Vec3> rotations;     // per node, radians (rigid joints; zero for a truss)
@@ -119,6 +154,8 @@ struct CaseResult {
     std::vector<double> moments;     // per member, the largest end moment, N m (rigid)
     std::vector<double> utilization; // per member, times the safety factor
     std::vector<std::string> modes;  // per member: what governs it
+    CaseUse use = CaseUse::Both;     // and where it came from, as its LoadCase
+    std::string basis;
     Vec3 loadSum, reactionSum;
     double equilibrium = 0; // |loads + reactions| / |loads|
     /// Linear buckling: the factor on this case's loads at which the frame loses its
@@ -131,11 +168,22 @@ struct Mechanism : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// How the joints are checked (joints.cpp).
+struct JointOptions {
+    std::string boltGrade = "8.8"; // ISO 898-1: 4.6, 5.6, 8.8, 10.9
+    int serviceClass = 2;          // EN 1995-1-1 2.3.1.3: 1, 2 or 3
+    /// A printed hub's tested capacity: the least force one of its sockets (or a plate's arm)
+    /// held in a pull test, N; none: not tested, and the printed hubs are not checked.
+    std::optional<double> hubCapacity;
+};
+
 struct AnalysisOptions {
     Section section;
+    JointOptions jointOptions;
     Material material;
     Joints joints = Joints::Pinned;
     double safety = 1.0;
+    std::string loadBasis; // how the loads are factored, in words ("" : as given)
     /// The largest deflection that passes, m; 0: the floor diameter / 200.
     double deflectionLimit = 0;
     double snowExposure = 1, snowThermal = 1; // EN 1991-1-3's Ce and Ct
@@ -215,15 +263,84 @@ struct AnalysisSummary {
     std::optional<HubStiffness> weakestHub; // the weakest free hub
     double buckling = INFINITY;             // the lowest case's linear buckling factor
     std::size_t bucklingCase = 0;
+    std::optional<std::size_t> worstJoint; // index into JointCheck::results
     bool ok = true;
     /// "OK: worst utilization 0.41 (strut C at hubs 12-31, compression, buckling); largest
     /// deflection 3.1 mm, within 27.4 mm (the floor diameter / 200)", or "FAILS: " and each
     /// reason.
     std::string verdict;
 };
+/// A case's name, and where it comes from when it was made from another: "1.35*self+1.5*
+/// snow=1kPa (EN 1990 (6.10), snow leading)".
+std::string caseTitle(const CaseResult& c);
+struct JointCheck;
+/// joints: the joints' check too, failing the verdict on any over 1, and what it did not
+/// check said in it.
 AnalysisSummary summarize(const StructuralModel& model, const AnalysisOptions& options,
                           const std::vector<CaseResult>& cases,
-                          const std::vector<HubStiffness>& hubs);
+                          const std::vector<HubStiffness>& hubs,
+                          const JointCheck* joints = nullptr);
+
+// ---- the joints (joints.cpp) -------------------------------------------------------------
+
+/// A printed part's partial factor: its layer bond varies from print to print and printer to
+/// printer, and no standard gives one, so a tested hub must hold twice the design force.
+inline constexpr double kPrintedFactor = 2.0;
+/// EN 1993-1-8 Table 2.1's gamma_M2 (bolts, bearing, net section), EN 1995-1-1 Table 2.3's
+/// gamma_M for connections.
+inline constexpr double kGammaM2 = 1.25, kGammaTimberJoint = 1.3;
+
+/// One way a strut end can fail where its hub holds it, with its design resistance to the
+/// strut's tension and to its compression (N; INFINITY: not loaded that way) and the inputs
+/// it was worked from, in words. A timber mode's resistances are at kmod = 1: a case's own
+/// kmod multiplies them.
+struct JointMode {
+    std::string mode; // "bolt shear", "bearing, flattened end", ...
+    double tension = INFINITY, compression = INFINITY;
+    bool timber = false;
+    std::string inputs;
+};
+
+/// The joints as built, read from the cut list: per hub type and strut type that meet, the
+/// modes of each strut end there; and what is not checked, and why.
+struct JointPlan {
+    std::string kind; // "printed sockets", "printed plates, flattened ends bolted", ...
+    /// Keyed by hub type name, then strut type name.
+    std::vector<std::pair<std::pair<std::string, std::string>, std::vector<JointMode>>> ends;
+    std::vector<std::string> notChecked;
+    bool printed = false; // the hubs are printed: proof loads per hub type
+};
+/// Throws Error(InvalidInput) for a --bolt-grade it does not know.
+void checkBoltGrade(const std::string& grade);
+/// Throws as checkBoltGrade.
+JointPlan jointPlan(const CutList& cutList, const AnalysisOptions& options);
+/// kmod, EN 1995-1-1 Table 3.1, for solid timber and plywood (EN 636-2 in service classes 1
+/// and 2, EN 636-3 in 3).
+double kmod(int serviceClass, LoadDuration d);
+
+/// The worst of a mode at one hub type and strut type, over the strength cases.
+struct JointResult {
+    std::string hub, strut, mode;
+    double force = 0;    // N, the design force it takes (tension or compression, as it governs)
+    bool tension = true; // which
+    double resistance = 0, utilization = 0;
+    std::size_t caseIndex = 0;
+    std::string inputs;
+};
+/// A printed hub type's test: the largest design tension and compression in its struts, and
+/// the proof load one printed hub must hold (kPrintedFactor times the larger).
+struct ProofLoad {
+    std::string hub;
+    double tension = 0, compression = 0, proof = 0;
+};
+struct JointCheck {
+    std::string kind;
+    std::vector<JointResult> results; // per hub type, strut type and mode: worst first
+    std::vector<ProofLoad> proofs;    // printed hubs, in hub type order
+    std::vector<std::string> notChecked;
+};
+JointCheck checkJoints(const JointPlan& plan, const StructuralModel& model,
+                       const AnalysisOptions& options, const std::vector<CaseResult>& cases);
 
 /// The analysis of a dome as built: one result per load case.
 struct Analysis {
@@ -231,6 +348,7 @@ struct Analysis {
     AnalysisOptions options;
     std::vector<CaseResult> cases;
     std::vector<HubStiffness> hubs; // the frame's stiffness at its weakest hubs
+    JointCheck joints;
 };
 /// Every case solved on the dome's frame, and its hubs' stiffness. With candidates (--section
 /// auto), the lightest section whose verdict passes every case, options.sizing saying what

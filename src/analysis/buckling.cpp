@@ -90,7 +90,10 @@ double bucklingFactor(const StructuralModel& m, const Stiffness& st,
     Spectra::SymGEigsSolver<GeometricProduct, StiffnessInverse, Spectra::GEigsMode::RegularInverse>
         eigs(op, bop, 1, ncv);
     eigs.init();
-    eigs.compute(Spectra::SortRule::LargestAlge, 2000, 1e-9);
+    // The factor is reported to three figures and compared with one: a residual of 1e-4 of
+    // the eigenvalue puts the Ritz value far closer than that (its error is of the order of
+    // the residual squared over the gap), in half the Lanczos steps of 1e-9 (issue 38).
+    eigs.compute(Spectra::SortRule::LargestAlge, 2000, 1e-4);
     if (eigs.info() != Spectra::CompInfo::Successful) {
         throw std::runtime_error("the buckling eigenvalue did not converge");
     }

@@ -158,12 +158,13 @@ std::vector<Section> sectionCatalogue(std::string_view text) {
 Material parseMaterial(std::string_view text) {
     const std::string t(text);
     // Typical values, for a first check (state them to the user): structural steel (EMT is
-    // mild steel), 6061-T6 aluminium, softwood along the grain, rigid PVC.
+    // mild steel; fu the least ANSI C80.3 allows EMT, 48 ksi), 6061-T6 aluminium, softwood
+    // along the grain, rigid PVC. fu only for the metals, whose bolted ends EN 1993-1-8 checks.
     static const std::map<std::string, Material> presets{
-        {"steel", {"steel", 200e9, 79.3e9, 250e6, 7850}},
-        {"aluminium", {"aluminium", 68.9e9, 26e9, 240e6, 2700}},
-        {"wood", {"wood", 11e9, 0.69e9, 20e6, 450}},
-        {"pvc", {"pvc", 3.0e9, 1.1e9, 45e6, 1400}},
+        {"steel", {"steel", 200e9, 79.3e9, 250e6, 7850, 48000 * 6894.757}},
+        {"aluminium", {"aluminium", 68.9e9, 26e9, 240e6, 2700, 260e6}},
+        {"wood", {"wood", 11e9, 0.69e9, 20e6, 450, 0}},
+        {"pvc", {"pvc", 3.0e9, 1.1e9, 45e6, 1400, 0}},
     };
     if (const auto it = presets.find(t); it != presets.end()) {
         return it->second;
@@ -171,9 +172,9 @@ Material parseMaterial(std::string_view text) {
     if (t == "aluminum") {
         return presets.at("aluminium");
     }
-    Material m{"custom", 0, 0, 0, 0};
+    Material m{"custom", 0, 0, 0, 0, 0};
     std::map<std::string, double*> fields{
-        {"E", &m.E}, {"G", &m.G}, {"fy", &m.fy}, {"density", &m.density}};
+        {"E", &m.E}, {"G", &m.G}, {"fy", &m.fy}, {"density", &m.density}, {"fu", &m.fu}};
     std::map<std::string, bool> seen;
     for (std::string_view part : split(t, ',')) {
         const std::size_t eq = part.find('=');
@@ -181,7 +182,7 @@ Material parseMaterial(std::string_view text) {
         const auto f = fields.find(key);
         if (eq == std::string_view::npos || f == fields.end() || seen[key]) {
             throw bad("--material must be steel, aluminium, wood, pvc or "
-                      "E=..,G=..,fy=..,density=..: got '" +
+                      "E=..,G=..,fy=..,density=..[,fu=..]: got '" +
                       t + "'");
         }
         seen[key] = true;
@@ -195,7 +196,7 @@ Material parseMaterial(std::string_view text) {
         }
         *f->second = *q;
     }
-    if (seen.size() != 4) {
+    if (seen.size() - seen.count("fu") != 4) {
         throw bad("--material " + t + ": give all of E, G, fy and density");
     }
     return m;

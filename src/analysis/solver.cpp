@@ -354,7 +354,8 @@ std::vector<HubStiffness> localHubStiffness(const StructuralModel& m, const Anal
 }
 } // namespace
 
-std::vector<HubStiffness> hubStiffness(const StructuralModel& m, const AnalysisOptions& o) {
+std::vector<HubStiffness> detail::hubStiffness(const StructuralModel& m, const AnalysisOptions& o,
+                                               const Stiffness& st) {
     // The frame's stiffness at a hub: the least force that moves it a unit, 1 / the largest
     // eigenvalue of its 3 x 3 block of K^-1 (its translations' flexibility, the whole frame
     // taking part). Measured at the weakest hubs by their own struts, and at up to 24 hubs
@@ -363,7 +364,6 @@ std::vector<HubStiffness> hubStiffness(const StructuralModel& m, const AnalysisO
     if (local.empty()) {
         return {};
     }
-    const Stiffness st = stiffness(m, o);
     std::vector<std::uint32_t> sample, weakest;
     const std::size_t step = std::max<std::size_t>(1, local.size() / 24);
     std::vector<std::uint32_t> byNode;
@@ -390,7 +390,13 @@ std::vector<HubStiffness> hubStiffness(const StructuralModel& m, const AnalysisO
               static_cast<Eigen::Index>(3 * i + d)) = 1;
         }
     }
-    const Eigen::MatrixXd X = st.llt->solve(B);
+    // Eight columns a solve: CHOLMOD reads its factor once for them, where one solve of all
+    // of them costs more than the blocks together (the dense work no longer fits the cache).
+    Eigen::MatrixXd X(B.rows(), B.cols());
+    for (Eigen::Index c = 0; c < B.cols(); c += 8) {
+        const Eigen::Index w = std::min<Eigen::Index>(8, B.cols() - c);
+        X.middleCols(c, w) = st.llt->solve(B.middleCols(c, w));
+    }
     std::map<std::uint32_t, double> at;
     for (std::size_t i = 0; i < probe.size(); ++i) {
         Eigen::Matrix3d c;
@@ -421,6 +427,10 @@ std::vector<HubStiffness> hubStiffness(const StructuralModel& m, const AnalysisO
     });
     return out;
 }
+std::vector<HubStiffness> hubStiffness(const StructuralModel& m, const AnalysisOptions& o) {
+    return detail::hubStiffness(m, o, stiffness(m, o));
+}
+
 namespace {
 
 // The load vector on the free degrees of freedom: each node's force on its translations.
@@ -490,7 +500,12 @@ void addEquilibrium(CaseResult& r) {
 
 CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const std::string& name,
                       std::vector<Vec3> loads) {
-    const Stiffness st = stiffness(m, o);
+    return detail::solveLoads(m, o, stiffness(m, o), name, std::move(loads), o.buckling);
+}
+
+CaseResult detail::solveLoads(const StructuralModel& m, const AnalysisOptions& o,
+                              const Stiffness& st, const std::string& name, std::vector<Vec3> loads,
+                              bool buckling) {
     const bool rigid = st.rigid;
     const int per = st.per;
     const std::size_t n = m.nodes.size();
@@ -591,7 +606,7 @@ CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const 
         refuse("gives strut forces that are not finite");
     }
     addEquilibrium(r);
-    if (o.buckling) {
+    if (buckling) {
         r.buckling = bucklingFactor(m, st, r.forces);
     }
     return r;

@@ -3,6 +3,7 @@
 #include "analysis.hpp"
 #include "core/error.hpp"
 #include "core/measure.hpp"
+#include "detail/frame.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -19,24 +20,44 @@ struct View {
     const std::vector<HubStiffness>& hubs;
 };
 
+// Past Figure 7.12's range, what the wind cases rest on: the user's own coefficients.
+std::string windRange(const View& v, bool first) {
+    if (!v.options.windCp) {
+        return "";
+    }
+    const DomeShape shape = domeShape(v.model);
+    if (windInRange(shape)) {
+        return "";
+    }
+    return fmt::format("{}wind: this dome (f/d {:.3f}, h/d {:.3f}) lies outside EN 1991-1-4 "
+                       "Figure 7.12's range (f/d up to 0.5, h/d up to 1), so the --wind-cp "
+                       "coefficients are the user's own",
+                       first ? "" : "; ", shape.f / shape.d, shape.h / shape.d);
+}
+
 } // namespace
+
+std::string caseTitle(const CaseResult& c) {
+    return c.basis.empty() ? c.name : c.name + " (" + c.basis + ")";
+}
 
 AnalysisSummary summarize(const StructuralModel& model, const AnalysisOptions& options,
                           const std::vector<CaseResult>& cases,
-                          const std::vector<HubStiffness>& hubs) {
+                          const std::vector<HubStiffness>& hubs, const JointCheck* joints) {
     const View v{model, options, cases, hubs};
     AnalysisSummary s;
     s.worstUtilization = -1;
     for (std::size_t c = 0; c < v.cases.size(); ++c) {
         const CaseResult& r = v.cases[c];
-        for (std::size_t e = 0; e < r.utilization.size(); ++e) {
+        // Strength under design loads, deflection under characteristic ones.
+        for (std::size_t e = 0; e < r.utilization.size() && r.use != CaseUse::Deflection; ++e) {
             if (r.utilization[e] > s.worstUtilization) {
                 s.worstUtilization = r.utilization[e];
                 s.worstCase = c;
                 s.worstMember = e;
             }
         }
-        for (std::size_t n = 0; n < r.displacements.size(); ++n) {
+        for (std::size_t n = 0; n < r.displacements.size() && r.use != CaseUse::Strength; ++n) {
             if (norm(r.displacements[n]) > s.deflection) {
                 s.deflection = norm(r.displacements[n]);
                 s.deflectionCase = c;
@@ -50,7 +71,7 @@ AnalysisSummary summarize(const StructuralModel& model, const AnalysisOptions& o
     const std::string strength =
         fmt::format("worst utilization {:.2f} (strut {} at hubs {}-{}, {}{})", s.worstUtilization,
                     v.model.memberTypes[s.worstMember], a, b, r.modes[s.worstMember],
-                    several ? ", under " + r.name : "");
+                    several ? ", under " + caseTitle(r) : "");
     s.floorDiameter = floorDiameter(v.model);
     s.deflectionLimit = deflectionLimit(v.model, v.options);
     const std::string limitWhy =
@@ -59,7 +80,7 @@ AnalysisSummary summarize(const StructuralModel& model, const AnalysisOptions& o
             : fmt::format("the floor diameter {:.3f} m / 200", s.floorDiameter);
     const std::string deflection = fmt::format(
         "largest deflection {:.1f} mm at hub {}{}, {} {:.1f} mm ({})", s.deflection * 1000,
-        s.deflectionNode, several ? " under " + v.cases[s.deflectionCase].name : "",
+        s.deflectionNode, several ? " under " + caseTitle(v.cases[s.deflectionCase]) : "",
         s.deflection <= s.deflectionLimit ? "within" : "over the limit of",
         s.deflectionLimit * 1000, limitWhy);
     std::string weak;
@@ -86,10 +107,11 @@ AnalysisSummary summarize(const StructuralModel& model, const AnalysisOptions& o
         }
     }
     if (std::isfinite(s.buckling)) {
-        buckling = fmt::format("global buckling factor {:.3g}{} ({} {:.3g}, the --buckling-factor)",
-                               s.buckling, several ? " under " + v.cases[s.bucklingCase].name : "",
-                               s.buckling >= v.options.requiredBuckling ? "at least" : "under",
-                               v.options.requiredBuckling);
+        buckling =
+            fmt::format("global buckling factor {:.3g} ({} {:.3g}, the --buckling-factor){}",
+                        s.buckling, s.buckling >= v.options.requiredBuckling ? "at least" : "under",
+                        v.options.requiredBuckling,
+                        several ? " under " + caseTitle(v.cases[s.bucklingCase]) : "");
     }
     std::vector<std::string> fails;
     if (s.worstUtilization > 1.0) {
@@ -104,27 +126,71 @@ AnalysisSummary summarize(const StructuralModel& model, const AnalysisOptions& o
     if (!weak.empty()) {
         fails.push_back(weak);
     }
+    std::string joint, unchecked;
+    if (joints) {
+        const auto worst = std::max_element(joints->results.begin(), joints->results.end(),
+                                            [](const JointResult& x, const JointResult& y) {
+                                                return x.utilization < y.utilization;
+                                            });
+        if (worst != joints->results.end()) {
+            s.worstJoint = static_cast<std::size_t>(worst - joints->results.begin());
+            joint = fmt::format("{} joint {} at hub {}, strut {}: {:.2f} of {:.3g} kN ({}{})",
+                                worst->utilization > 1 ? "a" : "worst", worst->mode, worst->hub,
+                                worst->strut, worst->utilization, worst->resistance / 1000,
+                                worst->tension ? "tension" : "compression",
+                                several ? ", under " + caseTitle(v.cases[worst->caseIndex]) : "");
+            if (worst->utilization > 1.0) {
+                fails.push_back(joint);
+            }
+        }
+        for (const std::string& n : joints->notChecked) {
+            unchecked += (unchecked.empty() ? "not checked: " : "; ") + n;
+        }
+    }
+    unchecked += windRange(v, unchecked.empty());
     s.ok = fails.empty();
     if (s.ok) {
         s.verdict =
-            "OK: " + strength + "; " + deflection + (buckling.empty() ? "" : "; " + buckling);
+            "OK: " + strength + "; " + deflection + (buckling.empty() ? "" : "; " + buckling) +
+            (joint.empty() ? "" : "; " + joint) + (unchecked.empty() ? "" : "; " + unchecked);
     } else {
         s.verdict = "FAILS: ";
         for (std::size_t i = 0; i < fails.size(); ++i) {
             s.verdict += (i ? "; " : "") + fails[i];
         }
+        s.verdict += unchecked.empty() ? "" : "; " + unchecked;
     }
     return s;
 }
 
+namespace {
+
+// Every case on one factorization of the frame, buckling only where strength is checked
+// (a characteristic case is for deflection), and the hubs' stiffness on the same.
+void solveAll(Analysis& r, const CutList& cl, const std::vector<LoadCase>& cases) {
+    const JointPlan plan = jointPlan(cl, r.options);
+    const detail::Stiffness st = detail::stiffness(r.model, r.options);
+    r.cases.clear();
+    for (const LoadCase& c : cases) {
+        CaseResult k =
+            detail::solveLoads(r.model, r.options, st, c.name, caseLoads(r.model, r.options, c),
+                               r.options.buckling && c.use != CaseUse::Deflection);
+        k.use = c.use;
+        k.basis = c.basis;
+        k.duration = loadDuration(c);
+        r.cases.push_back(std::move(k));
+    }
+    r.hubs = detail::hubStiffness(r.model, r.options, st);
+    r.joints = checkJoints(plan, r.model, r.options, r.cases);
+}
+
+} // namespace
+
 Analysis analyze(const Dome& dome, const CutList& cl, const AnalysisOptions& options,
                  const std::vector<LoadCase>& cases) {
-    Analysis r{structuralModel(dome, cl), options, {}, {}};
+    Analysis r{structuralModel(dome, cl), options, {}, {}, {}};
     if (options.candidates.empty()) {
-        for (const LoadCase& c : cases) {
-            r.cases.push_back(solveCase(r.model, r.options, c));
-        }
-        r.hubs = hubStiffness(r.model, r.options);
+        solveAll(r, cl, cases);
         return r;
     }
     // --section auto: the lightest section of the catalogue whose verdict passes every
@@ -132,12 +198,8 @@ Analysis analyze(const Dome& dome, const CutList& cl, const AnalysisOptions& opt
     std::string lighter, name;
     for (const Section& s : options.candidates) {
         r.options.section = s;
-        r.cases.clear();
-        for (const LoadCase& c : cases) {
-            r.cases.push_back(solveCase(r.model, r.options, c));
-        }
-        r.hubs = hubStiffness(r.model, r.options);
-        const AnalysisSummary sum = summarize(r.model, r.options, r.cases, r.hubs);
+        solveAll(r, cl, cases);
+        const AnalysisSummary sum = summarize(r.model, r.options, r.cases, r.hubs, &r.joints);
         if (sum.ok) {
             r.options.sizing = fmt::format(
                 "{}, the lightest of the {} sections tried ({} to {}) that passes every case; "

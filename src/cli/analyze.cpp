@@ -4,6 +4,7 @@
 #include "emit/svg_writer.hpp"
 #include "folder.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -149,11 +150,49 @@ void AnalysisArgs::addTo(Declarations& d, bool required) {
                  "III or IV (Table 4.1)",
                  "II")
         ->option_text("0|I|II|III|IV");
-    d.choice<Joints>("--joints", joints, {{"pinned", Joints::Pinned}, {"rigid", Joints::Rigid}},
+    d.choice<Joints>("--joints", jointKind, {{"pinned", Joints::Pinned}, {"rigid", Joints::Rigid}},
                      "pinned (a space truss, the default) or rigid (a space frame of beams)",
                      "pinned");
-    d.value<double>("--safety", safety, readSafety, ValueShape::Number,
-                    "factor the utilizations are multiplied by", "1");
+    d.value<std::string>(
+         "--bolt-grade", joints.boltGrade,
+         [](const std::string& t) {
+             checkBoltGrade(t);
+             return t;
+         },
+         ValueShape::Word, "the bolts' property class (ISO 898-1), for their shear (EN 1993-1-8)",
+         "8.8")
+        ->option_text("4.6|5.6|8.8|10.9");
+    d.value<int>(
+         "--service-class", joints.serviceClass,
+         [](const std::string& t) {
+             return static_cast<int>(readNumber(t, "--service-class", 1, 3));
+         },
+         ValueShape::Number,
+         "EN 1995-1-1's service class for timber joints' kmod: 1 heated indoors, 2 "
+         "covered outdoors, 3 exposed",
+         "2")
+        ->option_text("1|2|3");
+    d.value<std::optional<double>>(
+         "--hub-capacity", joints.hubCapacity,
+         [](const std::string& t) {
+             const std::optional<double> f = parseForce(t);
+             if (!f || !(*f > 0)) {
+                 throw Error(ErrorCode::InvalidInput,
+                             "--hub-capacity must be a force > 0 with its unit, like 2.5kN: got '" +
+                                 t + "'");
+             }
+             return f;
+         },
+         ValueShape::Text,
+         "printed hubs: the least force one socket (or plate arm) held in a pull test; the "
+         "joints check it against twice the design force (default: not checked, and the "
+         "proof load to test to is given)")
+        ->option_text("F");
+    d.value<std::optional<double>>(
+        "--safety", safety, [](const std::string& t) { return std::optional(readSafety(t)); },
+        ValueShape::Number,
+        "check the --load cases unfactored, the utilizations multiplied by this, instead of by "
+        "EN 1990's design combinations (the default)");
 }
 
 void AnalysisArgs::checkUnused() const {
@@ -177,8 +216,10 @@ AnalysisOptions AnalysisArgs::options() const {
         o.section = *section->fixed;
     }
     o.material = *material;
-    o.joints = joints;
-    o.safety = safety;
+    o.joints = jointKind;
+    o.jointOptions = joints;
+    o.safety = safety.value_or(1.0);
+    o.loadBasis = loadBasis();
     o.snowExposure = snowExposure;
     o.snowThermal = snowThermal;
     o.panelWeight = panelWeight;
@@ -202,6 +243,14 @@ std::optional<double> AnalysisArgs::strutOuter() const {
                : std::nullopt;
 }
 
+std::optional<std::array<double, 2>> AnalysisArgs::strutRect() const {
+    if (!section || !section->fixed || section->fixed->shape != "rect") {
+        return std::nullopt;
+    }
+    const Section& s = *section->fixed;
+    return std::array<double, 2>{s.dims[0], s.dims[1]};
+}
+
 std::optional<double> AnalysisArgs::tubeWall() const {
     if (!section || !section->fixed) {
         return std::nullopt;
@@ -215,8 +264,49 @@ std::string readPrices(const std::string& file) {
     return readInputFile(file, kMaxPricesFile, "--prices");
 }
 
+namespace {
+
+// A --load with a factor in it is a combination as the user wrote it.
+bool factored(const LoadCase& c) {
+    return std::any_of(c.parts.begin(), c.parts.end(),
+                       [](const LoadPart& p) { return p.factor != 1; });
+}
+
+} // namespace
+
+bool AnalysisArgs::byEurocode() const {
+    return !safety && combinations.empty();
+}
+
+std::string AnalysisArgs::loadBasis() const {
+    if (!byEurocode()) {
+        return safety ? fmt::format("the cases as given, unfactored, each utilization times the "
+                                    "--safety {:g}",
+                                    *safety)
+                      : "the cases as given: the --combine factors, and the --load cases "
+                        "unfactored";
+    }
+    return "strength and buckling under EN 1990 (6.10) design combinations (1.35 on self "
+           "weight, 1.0 where it holds the dome down; 1.5 on the leading variable load, 1.5 "
+           "psi0 on the others: snow 0.5, wind 0.6, a point load 0), deflection under the "
+           "characteristic loads; --safety or --combine to check otherwise";
+}
+
 std::vector<LoadCase> AnalysisArgs::cases() const {
-    std::vector<LoadCase> out = loads;
+    std::vector<LoadCase> out;
+    for (const LoadCase& c : loads) {
+        if (!byEurocode() || factored(c)) {
+            out.push_back(c);
+            continue;
+        }
+        LoadCase characteristic = c;
+        characteristic.use = CaseUse::Deflection;
+        characteristic.basis = "characteristic, for deflection";
+        out.push_back(std::move(characteristic));
+        for (LoadCase& d : designCombinations(c)) {
+            out.push_back(std::move(d));
+        }
+    }
     out.insert(out.end(), combinations.begin(), combinations.end());
     if (out.empty()) {
         throw Error(ErrorCode::InvalidInput, "give a --load or a --combine to analyze");
@@ -242,15 +332,15 @@ void runAnalyze(const AnalyzeArgs& a) {
     const std::vector<double> page = a.sheet.in(units);
     const Polyhedron p = a.poly.build(units, kMaxAnalysisTriangulationNumber);
     const Dome dome = makeDome(p, a.fab.dome(units));
-    const FabricationOptions fo =
-        a.fab.fabrication(units, dome, nullptr, {a.analysis.strutOuter(), true});
+    const FabricationOptions fo = a.fab.fabrication(
+        units, dome, nullptr, {a.analysis.strutOuter(), a.analysis.strutRect(), true});
     if (a.fab.hubStyle == HubStyle::None) {
         requireFrame(fo); // the struts are what is analysed
     }
     const CutList cl = makeCutList(dome, fo);
     const Analysis r = analyze(dome, cl, options, cases);
     const CutListView dv{dome, cl, units};
-    const AnalysisView view{dv, r.model, r.options, r.cases, r.hubs};
+    const AnalysisView view{dv, r.model, r.options, r.cases, r.hubs, r.joints};
     // Both files are made before either is written.
     const std::string json = a.json.empty() ? "" : analysisJson(view).dump(2) + "\n";
     SheetOptions sheet;

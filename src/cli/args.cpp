@@ -272,14 +272,14 @@ void FabricationArgs::addTo(Declarations& d,
                      "0"),
         "--bolt-hole");
     flatPlateOnly.clear();
-    flatPlateOnly.emplace_back(
+    strutSectionOption =
         d.value<StrutSection>(
              "--strut-section", strutSection, readStrutSection, ValueShape::Text,
              "flat-plate hubs: round (a tube of --strut-diameter, flattened between the "
              "plates) or rect:WxH (timber, W across the plates and H between them; a "
-             "bare number is mm)")
-            ->option_text("round|rect:WxH"),
-        "--strut-section");
+             "bare number is mm; default: a rect --section's)")
+            ->option_text("round|rect:WxH");
+    flatPlateOnly.emplace_back(strutSectionOption, "--strut-section");
     flatPlateOnly.emplace_back(d.partLength("--plate-thickness", plateThickness, ranges::kWall,
                                             "flat-plate hubs: each plate's thickness (mm if bare)",
                                             "12mm"),
@@ -360,7 +360,7 @@ void checkPartScale(const char* what, const std::string& typed, double value, do
 }
 
 void FabricationArgs::flatPlateOptions(FabricationOptions& o, ScadOptions& so, const Dome& dome,
-                                       Unit u) const {
+                                       Unit u, const StrutFrom& from) const {
     for (const auto& [given, what] :
          {std::pair{o.hubOffset > 0, "--hub-offset"},
           {o.overlap > 0, "--overlap"},
@@ -377,12 +377,29 @@ void FabricationArgs::flatPlateOptions(FabricationOptions& o, ScadOptions& so, c
     fp.boltHole = so.boltHole > 0 ? so.boltHole : 6.5 / millimetresPer(u);
     fp.thickness = plateThickness.in(u);
     fp.gap = so.clearance;
-    if (!strutSection.timber) {
+    StrutSection strut = strutSection;
+    if (from.sectionRect) { // one strut: the timber the analysis checks
+        const double mm = millimetresPer(u);
+        const double w = (*from.sectionRect)[0] * 1000 / mm, h = (*from.sectionRect)[1] * 1000 / mm;
+        const bool given = strutSectionOption && strutSectionOption->count() > 0;
+        if (given && (!strut.timber || std::abs(strut.width.in(u)-w) > 0.05 / mm ||
+                      std::abs(strut.depth.in(u)-h) > 0.05 / mm)) {
+            throw Error(ErrorCode::InvalidInput,
+                        "--strut-section is not the --section's " + formatLength(w, u) + " x " +
+                            formatLength(h, u) +
+                            ": the plates are made for the strut the analysis checks; leave "
+                            "--strut-section out or give the same");
+        }
+        strut.timber = true;
+        strut.width = Length::of(w, u);
+        strut.depth = Length::of(h, u);
+    }
+    if (!strut.timber) {
         fp.width = 3.14159265358979323846 * so.strutDiameter / 2; // flattened: half the girth
     } else {
         fp.timber = true;
-        fp.width = strutSection.width.in(u);
-        fp.depth = strutSection.depth.in(u);
+        fp.width = strut.width.in(u);
+        fp.depth = strut.depth.in(u);
         fp.screw = screw.in(u);
         if (fp.screw > 0 && fp.width < 6 * fp.screw) {
             throw Error(ErrorCode::InvalidInput,
@@ -573,7 +590,7 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
         checkPartScale(what, typed->text(), value, radius, u);
     }
     if (flatPlates()) {
-        flatPlateOptions(o, so, dome, u);
+        flatPlateOptions(o, so, dome, u, from);
     } else if (!so.plateHubs) {
         socketHubs(o, dome, so, u, from);
     }

@@ -117,6 +117,9 @@ struct StrutSection {
 /// alone) rather than refused.
 struct StrutFrom {
     std::optional<double> sectionOuter;
+    /// A rect --section's W and H (metres): on flat plates, the timber strut they hold (a
+    /// different --strut-section beside it is refused).
+    std::optional<std::array<double, 2>> sectionRect;
     bool hubsOptional = false;
 };
 
@@ -138,6 +141,7 @@ struct FabricationArgs {
     CLI::Option* hubStyleOption = nullptr;
     CLI::Option* boltCircleOption = nullptr;
     CLI::Option* strutDiameterOption = nullptr;
+    CLI::Option* strutSectionOption = nullptr;
     CLI::Option* strutWallOption = nullptr;
     std::vector<std::pair<CLI::Option*, const char*>> flatPlateOnly; // given: flat plates
     std::vector<std::pair<CLI::Option*, const char*>> frameOnly;     // given: not none
@@ -173,7 +177,8 @@ struct FabricationArgs {
     /// under it is refused, naming it.
     void plateHubOffset(FabricationOptions& o, const Dome& dome, const ScadOptions& so,
                         Unit u) const;
-    void flatPlateOptions(FabricationOptions& o, ScadOptions& so, const Dome& dome, Unit u) const;
+    void flatPlateOptions(FabricationOptions& o, ScadOptions& so, const Dome& dome, Unit u,
+                          const StrutFrom& from) const;
 };
 
 /// The sheets panels, nets and hub plates are laid out on: --sheet (panels and nets),
@@ -223,12 +228,13 @@ struct SectionArg {
 struct AnalysisArgs {
     std::optional<SectionArg> section;
     std::optional<Material> material;
-    Joints joints = Joints::Pinned;
-    double safety = 1, snowExposure = 1, snowThermal = 1, panelWeight = 0, bucklingFactor = 5,
-           windCpi = 0;
+    Joints jointKind = Joints::Pinned;
+    std::optional<double> safety; // none: EN 1990's factors (designCombinations)
+    double snowExposure = 1, snowThermal = 1, panelWeight = 0, bucklingFactor = 5, windCpi = 0;
     std::optional<double> deflectionLimit; // m
     std::optional<std::array<double, 3>> windCp;
     int terrain = 2;
+    JointOptions joints;
     std::vector<LoadCase> loads, combinations; // --combine: more cases, with factors
 
     void addTo(Declarations& d, bool required);
@@ -236,12 +242,19 @@ struct AnalysisArgs {
     /// --section or --material without a --load: refused, naming both.
     void checkUnused() const;
     AnalysisOptions options() const;
+    /// Every case to solve: each --load as given (characteristic, for deflection) and its
+    /// EN 1990 design combinations, unless --safety or --combine is given or the --load has
+    /// factors of its own; then the --combine cases.
     std::vector<LoadCase> cases() const;
+    bool byEurocode() const;
+    std::string loadBasis() const; // in words, for the report
     /// The wall of a tube --section (emt-1, tube:OD,WALL), in m, for a bolt's stack; none for
     /// another section, auto or none.
     std::optional<double> tubeWall() const;
     /// A tube's or rod's outer diameter (m), the strut the hubs are made for.
     std::optional<double> strutOuter() const;
+    /// A rect section's W and H (m), the timber strut flat plates are made for.
+    std::optional<std::array<double, 2>> strutRect() const;
 };
 
 /// A part length that no dome of this radius can hold (a 30 m socket on a 2 m dome):

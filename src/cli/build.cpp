@@ -365,8 +365,8 @@ struct BuiltModel {
 BuiltModel makeModel(const BuildArgs& b, const BuildPlan& plan) {
     const Polyhedron p = b.poly.build(plan.units, kMaxBuildTriangulationNumber);
     BuiltModel m{makeDome(p, b.fab.dome(plan.units)), {}, plan.scad};
-    FabricationOptions fo =
-        b.fab.fabrication(plan.units, m.dome, &m.scad, {b.analysis.strutOuter(), false});
+    FabricationOptions fo = b.fab.fabrication(
+        plan.units, m.dome, &m.scad, {b.analysis.strutOuter(), b.analysis.strutRect(), false});
     b.fab.useSectionWall(fo, b.analysis.tubeWall());
     m.cutList = makeCutList(m.dome, fo);
     return m;
@@ -493,7 +493,7 @@ Checked checkStructure(const CutListView& view, const BuildPlan& plan) {
     requireFrame(view.cutList.options);
     c.analysis = analyze(view.dome, view.cutList, *plan.analysis, plan.loadCases);
     c.view.emplace(AnalysisView{view, c.analysis->model, c.analysis->options, c.analysis->cases,
-                                c.analysis->hubs});
+                                c.analysis->hubs, c.analysis->joints});
     c.files.push_back({"analysis.json", analysisJson(*c.view).dump(2) + "\n"});
     c.files.push_back({"forces.svg", forcesSvg(*c.view, plan.sheet).text});
     c.note = "\n" + summarize(*c.view).verdict;

@@ -144,7 +144,8 @@ void runInfo(const InfoArgs& a) {
     const Polyhedron p = a.poly.build(units, a.analysis.given() ? kMaxAnalysisTriangulationNumber
                                                                 : kMaxPartsTriangulationNumber);
     const Dome dome = makeDome(p, a.fab.dome(units));
-    FabricationOptions fo = a.fab.fabrication(units, dome, nullptr, {a.analysis.strutOuter()});
+    FabricationOptions fo =
+        a.fab.fabrication(units, dome, nullptr, {a.analysis.strutOuter(), a.analysis.strutRect()});
     a.fab.useSectionWall(fo, a.analysis.tubeWall());
     const CutList cl = makeCutList(dome, fo);
     const CutListView view{dome, cl, units};
@@ -154,7 +155,7 @@ void runInfo(const InfoArgs& a) {
         requireFrame(cl.options);
         analysis = analyze(dome, cl, a.analysis.options(), a.analysis.cases());
         analysisView.emplace(AnalysisView{view, analysis->model, analysis->options, analysis->cases,
-                                          analysis->hubs});
+                                          analysis->hubs, analysis->joints});
     }
     if (!a.csvDir.empty()) {
         writeCsvFiles(a, view, analysisView ? &*analysisView : nullptr);
@@ -162,7 +163,7 @@ void runInfo(const InfoArgs& a) {
     printSummary(p);
     fmt::print("\n{}", cutListTables(view));
     BomInputs bomIn;
-    a.fab.fabrication(units, dome, &bomIn.scad, {a.analysis.strutOuter()});
+    a.fab.fabrication(units, dome, &bomIn.scad, {a.analysis.strutOuter(), a.analysis.strutRect()});
     countSheets(a, view, bomIn);
     bomIn.prices = prices;
     fmt::print("\n{}", bomTable(billOfMaterials(view, bomIn)));

@@ -22,7 +22,7 @@ std::map<std::string, double> hubSummary(const AnalysisView& v) {
         out[t];
     }
     for (const CaseResult& c : v.cases) {
-        for (std::size_t e = 0; e < c.forces.size(); ++e) {
+        for (std::size_t e = 0; e < c.forces.size() && c.use != CaseUse::Deflection; ++e) {
             for (std::uint32_t node : v.model.members[e]) {
                 double& f = out[v.model.nodeTypes[node]];
                 f = std::max(f, std::abs(c.forces[e]));
@@ -53,7 +53,7 @@ std::map<std::string, StrutTypeResult> strutTypeResults(const AnalysisView& v) {
         out[t];
     }
     for (const CaseResult& c : v.cases) {
-        for (std::size_t e = 0; e < c.forces.size(); ++e) {
+        for (std::size_t e = 0; e < c.forces.size() && c.use != CaseUse::Deflection; ++e) {
             StrutTypeResult& s = out[v.model.memberTypes[e]];
             s.tension = std::max(s.tension, c.forces[e]);
             s.compression = std::max(s.compression, -c.forces[e]);
@@ -93,6 +93,9 @@ AnchorDemand anchorDemand(const AnalysisView& v) {
     AnchorDemand d;
     for (const auto& [number, support] : anchorSupports(v)) {
         for (std::size_t c = 0; c < v.cases.size(); ++c) {
+            if (v.cases[c].use == CaseUse::Deflection) {
+                continue; // anchors are designed for the design loads
+            }
             const Vec3 r = v.cases[c].reactions[support];
             if (-r.z > d.uplift) {
                 d.uplift = -r.z;
@@ -148,8 +151,11 @@ std::string footingCsv(const AnalysisView& v) {
         }
         anyPulls = anyPulls || pulls[c];
     }
+    const bool outside = v.options.windCp && !windInRange(domeShape(v.model));
     const std::string checked =
-        anyPulls ? "checked"
+        anyPulls ? outside ? "checked; with --wind-cp coefficients of the user's own for a dome "
+                             "outside EN 1991-1-4 Figure 7.12's range"
+                           : "checked"
                  : "not checked: no case pulls the dome up; a wind case with suction checks it "
                    "(--load self+wind-a=V@AZ with --wind-cp)";
     std::string out;
@@ -207,9 +213,11 @@ std::string analysisReport(const AnalysisView& v) {
         s += "sized (--section auto): " + v.options.sizing + "\n";
     }
     s += fmt::format("material {}: E = {:.4g} GPa, G = {:.4g} GPa, fy = {:.4g} MPa, density {:.4g} "
-                     "kg/m^3; safety factor {:.4g}\n",
-                     mat.name, mat.E / 1e9, mat.G / 1e9, mat.fy / 1e6, mat.density,
-                     v.options.safety);
+                     "kg/m^3\n",
+                     mat.name, mat.E / 1e9, mat.G / 1e9, mat.fy / 1e6, mat.density);
+    if (!v.options.loadBasis.empty()) {
+        s += "loads: " + v.options.loadBasis + "\n";
+    }
     bool wind = false;
     for (const CaseResult& c : v.cases) {
         wind = wind || c.name.find("wind") != std::string::npos;
@@ -221,7 +229,7 @@ std::string analysisReport(const AnalysisView& v) {
     for (const CaseResult& c : v.cases) {
         s += fmt::format("\ncase {}: loads sum to ({:.4g}, {:.4g}, {:.4g}) N; the reactions "
                          "balance them to {:.1e}{}\n",
-                         c.name, c.loadSum.x, c.loadSum.y, c.loadSum.z, c.equilibrium,
+                         caseTitle(c), c.loadSum.x, c.loadSum.y, c.loadSum.z, c.equilibrium,
                          c.buckling > 0 ? std::isfinite(c.buckling)
                                               ? fmt::format("; buckles at {:.4g} times", c.buckling)
                                               : "; nothing in compression to buckle it"
@@ -236,11 +244,7 @@ std::string analysisReport(const AnalysisView& v) {
         s += fmt::format("{:<5}{:>14.1f}{:>14.1f}{:>13.3f}  {}\n", t, x.tension, x.compression,
                          x.utilization, x.mode);
     }
-    const auto hubs = hubSummary(v);
-    s += fmt::format("\nHUB TYPES (the largest strut force at a hub: what a socket must hold)\n");
-    for (const std::string& t : ordered(hubs)) {
-        s += fmt::format("{:<5}{:>14.1f} N\n", t, hubs.at(t));
-    }
+    s += jointsText(v);
     const AnalysisSummary sum = summarize(v);
     s += fmt::format("\nlargest deflection {:.3f} mm at hub {}{}; the limit {:.3f} mm\n",
                      sum.deflection * 1000, sum.deflectionNode,
@@ -261,16 +265,89 @@ std::string analysisReport(const AnalysisView& v) {
     return s;
 }
 
+std::string jointsText(const AnalysisView& v) {
+    const JointCheck& j = v.joints;
+    std::string s;
+    if (!j.proofs.empty()) {
+        s += fmt::format("\nHUB TYPES ({}: the largest design tension and compression in a strut "
+                         "at the hub, and the proof load to pull-test one printed hub of the type "
+                         "to, {:g} x the larger; N)\n{:<5}{:>12}{:>14}{:>12}\n",
+                         j.kind, kPrintedFactor, "type", "tension", "compression", "proof");
+        for (const ProofLoad& p : j.proofs) {
+            s += fmt::format("{:<5}{:>12.1f}{:>14.1f}{:>12.1f}\n", p.hub, p.tension, p.compression,
+                             p.proof);
+        }
+    } else {
+        const auto hubs = hubSummary(v);
+        s += "\nHUB TYPES (the largest strut force at a hub)\n";
+        for (const std::string& t : ordered(hubs)) {
+            s += fmt::format("{:<5}{:>14.1f} N\n", t, hubs.at(t));
+        }
+    }
+    s += fmt::format("\nJOINTS ({}; each strut end where its hub holds it, over the design "
+                     "cases; N)\n",
+                     j.kind);
+    if (!j.results.empty()) {
+        s += fmt::format("{:<5}{:<7}{:<40}{:>12}{:>13}{:>13}\n", "hub", "strut", "mode", "force",
+                         "resistance", "utilization");
+    }
+    std::vector<std::string> how;
+    for (const JointResult& r : j.results) {
+        s += fmt::format("{:<5}{:<7}{:<40}{:>12.1f}{:>13.1f}{:>13.3f}\n", r.hub, r.strut, r.mode,
+                         r.tension ? r.force : -r.force, r.resistance, r.utilization);
+        const std::string line = r.mode + ": " + r.inputs;
+        if (std::find(how.begin(), how.end(), line) == how.end()) {
+            how.push_back(line);
+        }
+    }
+    for (const std::string& h : how) {
+        s += "  " + h + "\n";
+    }
+    for (const std::string& n : j.notChecked) {
+        s += "not checked: " + n + "\n";
+    }
+    return s;
+}
+
+Json jointsJson(const JointCheck& j, const std::vector<CaseResult>& cases) {
+    Json results = Json::array(), proofs = Json::array();
+    for (const JointResult& r : j.results) {
+        results.push_back({{"hub", r.hub},
+                           {"strut", r.strut},
+                           {"mode", r.mode},
+                           {"force", r.tension ? r.force : -r.force},
+                           {"resistance", r.resistance},
+                           {"utilization", r.utilization},
+                           {"case", cases[r.caseIndex].name},
+                           {"inputs", r.inputs}});
+    }
+    for (const ProofLoad& p : j.proofs) {
+        proofs.push_back({{"hub", p.hub},
+                          {"tension", p.tension},
+                          {"compression", p.compression},
+                          {"proof", p.proof}});
+    }
+    return {{"kind", j.kind},
+            {"results", std::move(results)},
+            {"proofLoads", std::move(proofs)},
+            {"printedFactor", kPrintedFactor},
+            {"notChecked", j.notChecked}};
+}
+
 std::string windText(const AnalysisView& v) {
     if (!v.options.windCp) {
         return "";
     }
     const DomeShape shape = domeShape(v.model);
     const auto [a, b, c] = *v.options.windCp;
+    const double fd = shape.f / shape.d, hd = shape.h / shape.d;
     return fmt::format("EN 1991-1-4's dome procedure with cpe A {:g}, B {:g}, C {:g} (--wind-cp, "
-                       "read at f/d = {:.3f}, h/d = {:.3f}), cpi {:g}, terrain z0 {:g} m",
-                       a, b, c, shape.f / shape.d, shape.h / shape.d, v.options.windCpi,
-                       v.options.terrain.z0);
+                       "read at f/d = {:.3f}, h/d = {:.3f}), cpi {:g}, terrain z0 {:g} m{}",
+                       a, b, c, fd, hd, v.options.windCpi, v.options.terrain.z0,
+                       windInRange(shape) ? ""
+                                          : "; this dome lies outside Figure 7.12's range (f/d "
+                                            "up to 0.5, h/d up to 1): the coefficients are the "
+                                            "user's own, for a shape the figure does not cover");
 }
 
 Json analysisJson(const AnalysisView& v) {
@@ -282,6 +359,7 @@ Json analysisJson(const AnalysisView& v) {
     j["units"] = {{"length", "m"}, {"force", "N"}, {"stress", "Pa"}, {"density", "kg/m3"}};
     j["joints"] = v.options.joints == Joints::Rigid ? "rigid" : "pinned";
     j["safety"] = v.options.safety;
+    j["loadBasis"] = v.options.loadBasis;
     j["section"] = {{"name", sec.text}, {"shape", sec.shape}, {"dims", sec.dims},
                     {"area", sec.area}, {"I", sec.minI()},    {"Iy", sec.Iy},
                     {"Iz", sec.Iz},     {"J", sec.J}};
@@ -317,6 +395,10 @@ Json analysisJson(const AnalysisView& v) {
         }
         cases.push_back(
             {{"name", c.name},
+             {"use", c.use == CaseUse::Both       ? "both"
+                     : c.use == CaseUse::Strength ? "strength"
+                                                  : "deflection"},
+             {"basis", c.basis},
              {"loads", std::move(loads)},
              {"forces", c.forces},
              {"moments", c.moments},
@@ -347,6 +429,7 @@ Json analysisJson(const AnalysisView& v) {
     }
     j["strutTypeSummary"] = std::move(st);
     j["hubTypeSummary"] = std::move(ht);
+    j["jointChecks"] = jointsJson(v.joints, v.cases);
     const AnalysisSummary s = summarize(v);
     j["worst"] = {{"case", v.cases[s.worstCase].name},
                   {"member", s.worstMember},
@@ -362,9 +445,10 @@ Json analysisJson(const AnalysisView& v) {
     if (v.options.windCp) {
         // The dome wind procedure's inputs: where the coefficients were read, and what.
         const DomeShape shape = domeShape(m);
-        j["wind"] = {{"cp", *v.options.windCp},     {"cpi", v.options.windCpi},
-                     {"z0", v.options.terrain.z0},  {"zmin", v.options.terrain.zmin},
-                     {"fOverD", shape.f / shape.d}, {"hOverD", shape.h / shape.d}};
+        j["wind"] = {{"cp", *v.options.windCp},       {"cpi", v.options.windCpi},
+                     {"z0", v.options.terrain.z0},    {"zmin", v.options.terrain.zmin},
+                     {"fOverD", shape.f / shape.d},   {"hOverD", shape.h / shape.d},
+                     {"inRange", windInRange(shape)}, {"text", windText(v)}};
     } else {
         j["wind"] = nullptr;
     }

@@ -19,11 +19,12 @@ struct AnalysisView {
     const AnalysisOptions& options;
     const std::vector<CaseResult>& cases;
     const std::vector<HubStiffness>& hubs; // hubStiffness(model, options), computed once
+    const JointCheck& joints;
 };
 
 /// The verdict on the view's cases (analysis.hpp's summarize).
 inline AnalysisSummary summarize(const AnalysisView& v) {
-    return summarize(v.model, v.options, v.cases, v.hubs);
+    return summarize(v.model, v.options, v.cases, v.hubs, &v.joints);
 }
 
 /// Per strut type, over every case: the largest tension and compression (N), and the
@@ -58,5 +59,12 @@ nlohmann::ordered_json analysisJson(const AnalysisView& v);
 /// With --wind-cp: the dome wind procedure's inputs in a sentence (what the coefficients
 /// are and the f/d, h/d they were read at); empty otherwise.
 std::string windText(const AnalysisView& v);
+
+/// The joints' check as a report's part: the hub types (printed: each one's proof load), and
+/// each hub type, strut type and mode with its force, resistance and utilization, how each
+/// resistance was worked out, and what was not checked.
+std::string jointsText(const AnalysisView& v);
+/// The same for analysis.json.
+nlohmann::ordered_json jointsJson(const JointCheck& joints, const std::vector<CaseResult>& cases);
 
 } // namespace geodome

@@ -44,10 +44,10 @@ std::string table(const std::string& id, const std::string& caption,
 // the most used struts with their hubs, and each anchor's reactions, by the hub numbers
 // the schematic and the 3D view show.
 std::string analysisFindings(const AnalysisView& a, const AnalysisSummary& s) {
-    std::string out =
-        fmt::format("<p id=\"deflection\">Largest deflection {:.3f} mm at hub {}{}.</p>",
-                    s.deflection * 1000, s.deflectionNode,
-                    a.cases.size() > 1 ? " under " + escape(a.cases[s.deflectionCase].name) : "");
+    std::string out = fmt::format(
+        "<p id=\"deflection\">Largest deflection {:.3f} mm at hub {}{}.</p>", s.deflection * 1000,
+        s.deflectionNode,
+        a.cases.size() > 1 ? " under " + escape(caseTitle(a.cases[s.deflectionCase])) : "");
     // The most used members over every case, most first.
     struct Use {
         double u;
@@ -57,7 +57,7 @@ std::string analysisFindings(const AnalysisView& a, const AnalysisSummary& s) {
     for (std::size_t m = 0; m < a.model.members.size(); ++m) {
         Use best{-1, m, 0};
         for (std::size_t c = 0; c < a.cases.size(); ++c) {
-            if (a.cases[c].utilization[m] > best.u) {
+            if (a.cases[c].use != CaseUse::Deflection && a.cases[c].utilization[m] > best.u) {
                 best = {a.cases[c].utilization[m], m, c};
             }
         }
@@ -94,6 +94,9 @@ std::string analysisFindings(const AnalysisView& a, const AnalysisSummary& s) {
         }
         double down = 0, up = 0, side = 0;
         for (const CaseResult& c : a.cases) {
+            if (c.use == CaseUse::Deflection) {
+                continue; // anchors are designed for the design loads
+            }
             const Vec3 f = c.reactions[k];
             down = std::max(down, f.z);
             up = std::max(up, -f.z);
@@ -103,7 +106,7 @@ std::string analysisFindings(const AnalysisView& a, const AnalysisSummary& s) {
                                    "<td>{:.1f}</td><td>{:.1f}</td></tr>",
                                    anchor.number, node, escape(anchor.hubType), down, up, side));
     }
-    out += table("reactions", "Anchor reactions over every case (N)",
+    out += table("reactions", "Anchor reactions over the design cases (N)",
                  {"anchor", "hub", "type", "bears (down)", "uplift", "sideways"}, rows);
     return out;
 }
@@ -520,6 +523,50 @@ std::string drawingsHtml(const ReportView& r) {
     return images;
 }
 
+// The joints: each printed hub type's proof load, each joint's mode with its utilization, how
+// each resistance was worked out, and what was not checked.
+std::string jointsHtml(const JointCheck& j) {
+    std::vector<std::string> rows;
+    for (const ProofLoad& p : j.proofs) {
+        rows.push_back(
+            fmt::format("<tr><td>{}</td><td>{:.1f}</td><td>{:.1f}</td><td>{:.1f}</td></tr>",
+                        escape(p.hub), p.tension, p.compression, p.proof));
+    }
+    std::string out;
+    if (!rows.empty()) {
+        out += table("proof-loads",
+                     fmt::format("Printed hubs: the design forces in their struts and the proof "
+                                 "load to pull-test one of each type to ({:g} x the larger; N)",
+                                 kPrintedFactor),
+                     {"hub", "tension", "compression", "proof load"}, rows);
+    }
+    rows.clear();
+    std::vector<std::string> how;
+    for (const JointResult& x : j.results) {
+        rows.push_back(fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1f}</td><td>{:.1f}"
+                                   "</td><td class=\"{}\">{:.3f}</td></tr>",
+                                   escape(x.hub), escape(x.strut), escape(x.mode),
+                                   x.tension ? x.force : -x.force, x.resistance,
+                                   x.utilization <= 1 ? "ok" : "fails", x.utilization));
+        const std::string line = escape(x.mode) + ": " + escape(x.inputs);
+        if (std::find(how.begin(), how.end(), line) == how.end()) {
+            how.push_back(line);
+        }
+    }
+    out += table("joints",
+                 "Joints (" + escape(j.kind) +
+                     "): each strut end where its hub holds it, over the design cases (N, "
+                     "tension positive)",
+                 {"hub", "strut", "mode", "force", "resistance", "utilization"}, rows);
+    for (const std::string& h : how) {
+        out += "<p class=\"joint-inputs\">" + h + "</p>";
+    }
+    for (const std::string& n : j.notChecked) {
+        out += "<p class=\"not-checked\">Not checked: " + escape(n) + ".</p>";
+    }
+    return out;
+}
+
 // "Will it stand?": the verdict, the anchors, the cases and the strut forces; "" without
 // an analysis.
 std::string analysisHtml(const ReportView& r) {
@@ -542,6 +589,10 @@ std::string analysisHtml(const ReportView& r) {
         }
         analysis += ". The force map is <a href=\"forces.svg\">forces.svg</a>, the numbers <a "
                     "href=\"analysis.json\">analysis.json</a>.</p>";
+        if (!r.analysis->options.loadBasis.empty()) {
+            analysis +=
+                "<p id=\"load-basis\">Loads: " + escape(r.analysis->options.loadBasis) + ".</p>";
+        }
         if (const std::string w = windText(*r.analysis); !w.empty()) {
             analysis += "<p id=\"wind\">Wind: " + escape(w) + ".</p>";
         }
@@ -562,6 +613,7 @@ std::string analysisHtml(const ReportView& r) {
         analysis += table("forces", "Strut forces over every case (N, tension positive)",
                           {"type", "tension", "compression", "utilization", "governs"}, forceRows);
         analysis += analysisFindings(*r.analysis, s);
+        analysis += jointsHtml(r.analysis->joints);
     }
 
     return analysis;

@@ -12,6 +12,7 @@ namespace geodome {
 struct Metric {
     int size = 0;
     double pitch = 0, nut = 0, washer = 0;
+    double stressArea = 0; // ISO 898-1's tensile stress area As, mm^2
 };
 
 /// The largest bolt that passes a hole of this many mm with 0.2 mm to spare, if any.

@@ -74,4 +74,11 @@ Stiffness stiffness(const StructuralModel& m, const AnalysisOptions& o);
 double bucklingFactor(const StructuralModel& m, const Stiffness& st,
                       const std::vector<double>& forces);
 
+/// analysis.hpp's solveLoads on a frame already factored; buckling: its factor too.
+CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const Stiffness& st,
+                      const std::string& name, std::vector<Vec3> loads, bool buckling);
+/// analysis.hpp's hubStiffness on a frame already factored.
+std::vector<HubStiffness> hubStiffness(const StructuralModel& m, const AnalysisOptions& o,
+                                       const Stiffness& st);
+
 } // namespace geodome::detail

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fmt/format.h>
 #include <optional>
 
 namespace geodome {
@@ -50,6 +51,7 @@ LoadCase parseLoadCase(std::string_view text) {
             p.factor = *f;
             part = part.substr(star + 1);
         }
+        p.text = std::string(part);
         const std::size_t eq = part.find('=');
         const std::string_view key = part.substr(0, eq),
                                value = eq == std::string_view::npos ? "" : part.substr(eq + 1);
@@ -98,6 +100,113 @@ LoadCase parseLoadCase(std::string_view text) {
     }
     return c;
 }
+std::optional<double> parseForce(std::string_view text) {
+    const auto q = quantity(text, kForces, 1.0);
+    return q && std::isfinite(*q) ? q : std::nullopt;
+}
+
+double combinationFactor(LoadPart::Kind kind) {
+    switch (kind) {
+    case LoadPart::Snow:
+    case LoadPart::SnowHalf:
+    case LoadPart::SnowUniform:
+        return 0.5;
+    case LoadPart::Wind:
+    case LoadPart::DomeWindA:
+    case LoadPart::DomeWindB:
+        return 0.6;
+    case LoadPart::Point:
+    case LoadPart::Self:
+        break;
+    }
+    return 0;
+}
+
+namespace {
+
+bool isWind(LoadPart::Kind k) {
+    return k == LoadPart::Wind || k == LoadPart::DomeWindA || k == LoadPart::DomeWindB;
+}
+
+const char* kindWord(LoadPart::Kind k) {
+    switch (k) {
+    case LoadPart::Snow:
+    case LoadPart::SnowHalf:
+    case LoadPart::SnowUniform:
+        return "snow";
+    case LoadPart::Wind:
+    case LoadPart::DomeWindA:
+    case LoadPart::DomeWindB:
+        return "wind";
+    case LoadPart::Point:
+        return "the point load";
+    case LoadPart::Self:
+        break;
+    }
+    return "self weight";
+}
+
+// One combination: the permanent parts times gammaG, the leading part (if any) times 1.5,
+// and every other variable part times 1.5 psi0 (left out where that is 0, or when `alone`).
+LoadCase combination(const LoadCase& c, double gammaG, std::optional<std::size_t> leading,
+                     bool alone) {
+    LoadCase out;
+    out.use = CaseUse::Strength;
+    for (std::size_t i = 0; i < c.parts.size(); ++i) {
+        LoadPart p = c.parts[i];
+        if (p.kind == LoadPart::Self) {
+            p.factor = gammaG;
+        } else if (leading && i == *leading) {
+            p.factor = 1.5;
+        } else {
+            p.factor = alone ? 0 : 1.5 * combinationFactor(p.kind);
+        }
+        if (p.factor == 0) {
+            continue;
+        }
+        out.name += (out.name.empty() ? "" : "+") +
+                    (p.factor == 1 ? p.text : fmt::format("{:g}*{}", p.factor, p.text));
+        out.parts.push_back(p);
+    }
+    const std::string lead = leading ? std::string(kindWord(c.parts[*leading].kind)) + " leading"
+                                     : "permanent loads alone";
+    out.basis = fmt::format("EN 1990 6.10, {}{}", lead,
+                            gammaG < 1.35 ? ", self weight holding it down (1.0)" : "");
+    return out;
+}
+
+} // namespace
+
+std::vector<LoadCase> designCombinations(const LoadCase& c) {
+    std::vector<LoadCase> out;
+    auto add = [&](LoadCase k) {
+        for (const LoadCase& o : out) {
+            if (o.name == k.name) {
+                return;
+            }
+        }
+        if (!k.parts.empty()) {
+            out.push_back(std::move(k));
+        }
+    };
+    bool variable = false;
+    for (std::size_t i = 0; i < c.parts.size(); ++i) {
+        if (c.parts[i].kind != LoadPart::Self) {
+            variable = true;
+            add(combination(c, 1.35, i, false));
+        }
+    }
+    for (std::size_t i = 0; i < c.parts.size(); ++i) {
+        if (isWind(c.parts[i].kind)) {
+            add(combination(c, 1.0, i, true));
+        }
+    }
+    if (!variable) {
+        add(combination(c, 1.35, std::nullopt, false));
+    }
+    return out;
+}
+
 std::vector<Vec3> caseLoads(const StructuralModel& m, const AnalysisOptions& o, const LoadCase& c) {
     std::vector<Vec3> f(m.nodes.size());
     // The dome's axis, for which half a panel is on: the mean of the hubs, in plan.
@@ -177,12 +286,9 @@ std::vector<Vec3> caseLoads(const StructuralModel& m, const AnalysisOptions& o, 
                           "Figure 7.12 (or ASCE 7 Fig. 27.3-2) at this dome's " +
                           std::string(at) + ", and give them as --wind-cp A,B,C");
             }
-            if (fd > 0.5 + 1e-9 || hd > 1 + 1e-9) {
-                throw bad("--load " + c.name +
-                          ": the dome wind procedure covers rises up to half "
-                          "the diameter and risers up to the diameter; this dome has " +
-                          std::string(at) + " (a lower --cut, such as 1/2, is within it)");
-            }
+            // Past Figure 7.12's range (f/d over 0.5, h/d over 1) the coefficients are still
+            // the user's to give; windText says in every output that the figure does not
+            // cover the dome (issue 38), rather than refusing the commonest domes.
             const double qp =
                 p.speed ? peakVelocityPressure(p.value, shape.h + shape.f, o.terrain) : p.value;
             for (const auto& panel : m.panels) {
@@ -215,6 +321,9 @@ std::vector<Vec3> caseLoads(const StructuralModel& m, const AnalysisOptions& o, 
 }
 
 CaseResult solveCase(const StructuralModel& m, const AnalysisOptions& o, const LoadCase& c) {
-    return solveLoads(m, o, c.name, caseLoads(m, o, c));
+    CaseResult r = solveLoads(m, o, c.name, caseLoads(m, o, c));
+    r.use = c.use;
+    r.basis = c.basis;
+    return r;
 }
 } // namespace geodome
