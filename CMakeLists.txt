@@ -95,7 +95,7 @@ find_package(spectra 1.0 REQUIRED CONFIG)
 # and sizing (fmt for the verdict's words).
 add_library(geodome_analysis src/analysis/model.cpp src/analysis/loads/load_case.cpp
   src/analysis/loads/en1991_1_3_snow.cpp src/analysis/loads/en1991_1_4_wind.cpp
-  src/analysis/solver.cpp src/analysis/buckling.cpp src/analysis/verdict.cpp
+  src/analysis/solver.cpp src/analysis/supernodal.cpp src/analysis/buckling.cpp src/analysis/verdict.cpp
   src/analysis/joints.cpp
   src/analysis/detail/quantity.cpp)
 add_library(geodome::analysis ALIAS geodome_analysis)

@@ -43,7 +43,7 @@ geodome_test(test_shelter test_shelter.cpp)
 target_link_libraries(test_shelter PRIVATE geodome::fab)
 add_dependencies(test_shelter geodome)
 geodome_test(test_analysis test_analysis.cpp)
-target_link_libraries(test_analysis PRIVATE geodome::analysis Eigen3::Eigen)
+target_link_libraries(test_analysis PRIVATE geodome::analysis Eigen3::Eigen CHOLMOD::CHOLMOD)
 add_dependencies(test_analysis geodome)
 add_test(NAME test_examples COMMAND ${PROJECT_SOURCE_DIR}/tests/test_examples.sh
   $<TARGET_FILE:geodome> ${PROJECT_SOURCE_DIR}/examples)

@@ -2,6 +2,7 @@
 // a real engine (CalculiX on the 3V 5/8 dome), and against the symmetry and equilibrium any
 // answer must have.
 #include "analysis/analysis.hpp"
+#include "analysis/detail/frame.hpp"
 #include "cli_harness.hpp"
 #include "core/core.hpp"
 #include "fab/fab.hpp"
@@ -652,6 +653,58 @@ TEST_CASE("global buckling agrees with a dense generalized eigen-solve on small 
         REQUIRE(mu > 0);
         CHECK(r.buckling == doctest::Approx(1 / mu).epsilon(1e-6));
     }
+}
+
+TEST_CASE("the factor's halves on both cores, a hub's block of K^-1 and buckling's Lanczos "
+          "agree with CHOLMOD's solve and with Spectra") {
+    // GD(16,0)'s hemisphere: a factor large enough to be split between the cores.
+    DomeOptions opt;
+    opt.cut = 0.5;
+    const Dome d = makeDome(buildGeodesic(16, 0, {3.0}), opt);
+    const StructuralModel sm = structuralModel(d, makeCutList(d, {}));
+    AnalysisOptions o;
+    o.section = parseSection("emt-3/4");
+    o.material = parseMaterial("steel");
+    const detail::Stiffness st = detail::stiffness(sm, o);
+    REQUIRE(st.llt->halves() != nullptr);
+    CHECK(st.llt->halves()->split());
+    Eigen::VectorXd b(st.free);
+    for (Eigen::Index i = 0; i < b.size(); ++i) {
+        b(i) = std::sin(0.37 * static_cast<double>(i)) + 0.1;
+    }
+    // P^T L^-T (L^-1 P b) = K^-1 b, and K x = b.
+    const Eigen::VectorXd cholmod = st.llt->solve(b);
+    const Eigen::VectorXd halves = st.llt->backward(st.llt->forward(b));
+    CHECK((halves - cholmod).norm() <= 1e-10 * cholmod.norm());
+    const detail::SparseMatrix K = st.K.selfadjointView<Eigen::Lower>();
+    CHECK((K * halves - b).norm() <= 1e-9 * b.norm());
+    // A hub's 3 x 3 block of K^-1 from its sparse paths, against three full solves.
+    for (std::uint32_t v : {5u, 200u, 611u}) {
+        if (st.held[v]) {
+            continue;
+        }
+        const std::vector<std::int64_t> dofs = {st.eq[3 * v], st.eq[3 * v + 1], st.eq[3 * v + 2]};
+        Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(st.free, 3);
+        for (int k = 0; k < 3; ++k) {
+            unit(dofs[static_cast<std::size_t>(k)], k) = 1;
+        }
+        const Eigen::MatrixXd full = st.llt->solve(unit);
+        const Eigen::MatrixXd block = st.llt->inverseBlock(dofs);
+        for (int i = 0; i < 3; ++i) {
+            for (int k = 0; k < 3; ++k) {
+                CHECK(block(i, k) == doctest::Approx(full(dofs[static_cast<std::size_t>(i)], k))
+                                         .epsilon(1e-9)
+                                         .scale(full.cwiseAbs().maxCoeff()));
+            }
+        }
+    }
+    // Buckling under snow: our Lanczos, and Spectra's on the same operator.
+    const CaseResult r = solveCase(sm, o, parseLoadCase("self+snow=1kPa"));
+    const double ours = detail::bucklingFactor(sm, st, r.forces, detail::EigenMethod::Lanczos);
+    const double spectra = detail::bucklingFactor(sm, st, r.forces, detail::EigenMethod::Spectra);
+    CHECK(std::isfinite(ours));
+    CHECK(ours == doctest::Approx(spectra).epsilon(1e-5));
+    CHECK(ours == doctest::Approx(r.buckling).epsilon(1e-12));
 }
 
 TEST_CASE("wind by EN 1991-1-4's dome procedure: qp by hand, A-B-C along the wind, suction "

@@ -246,8 +246,8 @@ CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const 
 /// The lowest positive lambda at which K + lambda K_G(N) is singular, for the member forces N
 /// of a case (K_G: each member's (N / L)(I - e e^T) on its ends' translations, the string
 /// stiffness, so a beam's own bending between hubs is left to each strut's Euler check);
-/// INFINITY when no load factor buckles it. Spectra's Lanczos in regular inverse mode finds
-/// the largest mu of -K_G x = mu K x, lambda = 1 / mu, with CHOLMOD solving K.
+/// INFINITY when no load factor buckles it. Lanczos finds the largest mu of -K_G x = mu K x,
+/// lambda = 1 / mu, on CHOLMOD's factor of K (buckling.cpp).
 double bucklingFactor(const StructuralModel& m, const AnalysisOptions& o,
                       const std::vector<double>& forces);
 

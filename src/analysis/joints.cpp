@@ -99,6 +99,20 @@ double yieldMoment(const Bolted& b) {
     return 0.3 * b.grade.fub * std::pow(b.bolt.size, 2.6);
 }
 
+// A timber joint's capacity: its least Johansen mode per shear plane, two planes, over
+// gamma_M (kmod applied by the caller for the case's duration).
+template <std::size_t N>
+JointMode leastMode(const std::pair<const char*, double> (&modes)[N], const char* what) {
+    const auto* least =
+        std::min_element(std::begin(modes), std::end(modes),
+                         [](const auto& x, const auto& y) { return x.second < y.second; });
+    JointMode m;
+    m.timber = true;
+    m.mode = fmt::format("{}, mode {}", what, least->first);
+    m.tension = m.compression = 2 * least->second / kGammaTimberJoint;
+    return m;
+}
+
 // A bolt through two plywood plates and a timber strut between them, in double shear: EN
 // 1995-1-1 (8.7), modes g, h, j and k per shear plane, the rope effect left out; the plates'
 // embedment (8.36) 0.11 (1 - 0.01 d) rho_k, the strut's along its grain (8.32) 0.082 (1 -
@@ -116,13 +130,7 @@ JointMode timberBolt(const Bolted& b, double t1, double t2) {
              (std::sqrt(2 * beta * (1 + beta) + 4 * beta * (2 + beta) * my / (fh1 * d * t1 * t1)) -
               beta)},
         {"k", 1.15 * std::sqrt(2 * beta / (1 + beta)) * std::sqrt(2 * my * fh1 * d)}};
-    const auto* least =
-        std::min_element(std::begin(modes), std::end(modes),
-                         [](const auto& x, const auto& y) { return x.second < y.second; });
-    JointMode m;
-    m.timber = true;
-    m.mode = fmt::format("bolt in timber, mode {}", least->first);
-    m.tension = m.compression = 2 * least->second / kGammaTimberJoint;
+    JointMode m = leastMode(modes, "bolt in timber");
     m.inputs = fmt::format(
         "EN 1995-1-1 (8.7), M{} {} in two shear planes: plates t1 {:g} mm (plywood, rho_k "
         "{:g}, fh {:.3g} MPa), strut t2 {:.3g} mm (C24, rho_k {:g}, fh,0 {:.3g} MPa), My {:.4g} "
@@ -142,13 +150,7 @@ JointMode plywoodOnSteel(const Bolted& b, double t1) {
         {"f", fh1 * t1 * d},
         {"g", fh1 * t1 * d * (std::sqrt(2 + 4 * my / (fh1 * d * t1 * t1)) - 1)},
         {"h", 2.3 * std::sqrt(my * fh1 * d)}};
-    const auto* least =
-        std::min_element(std::begin(modes), std::end(modes),
-                         [](const auto& x, const auto& y) { return x.second < y.second; });
-    JointMode m;
-    m.timber = true;
-    m.mode = fmt::format("bolt in the plywood plates, mode {}", least->first);
-    m.tension = m.compression = 2 * least->second / kGammaTimberJoint;
+    JointMode m = leastMode(modes, "bolt in the plywood plates");
     m.inputs = fmt::format("EN 1995-1-1 (8.11), M{} {} in two shear planes: plates t1 {:g} mm "
                            "(plywood, rho_k {:g}, fh {:.3g} MPa), My {:.4g} N mm; modes f {:.0f}, "
                            "g {:.0f}, h {:.0f} N a plane; x 2 x kmod / {:g}",

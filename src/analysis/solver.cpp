@@ -11,6 +11,7 @@
 #include <Eigen/SparseQR>
 #include <algorithm>
 #include <cmath>
+#include <dlfcn.h>
 #include <map>
 #include <memory>
 #include <utility>
@@ -19,6 +20,37 @@ namespace geodome {
 using namespace detail;
 
 namespace detail {
+
+namespace {
+// OpenBLAS's own calls, where it is the BLAS (Debian's libblas3 alternatives may be another).
+using SetThreads = void (*)(int);
+using GetThreads = int (*)();
+SetThreads setBlasThreads() {
+    static const auto f =
+        reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    return f;
+}
+GetThreads getBlasThreads() {
+    static const auto f =
+        reinterpret_cast<GetThreads>(::dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    return f;
+}
+} // namespace
+
+SerialBlas::SerialBlas() {
+    if (setBlasThreads() && getBlasThreads()) {
+        threads_ = getBlasThreads()();
+        if (threads_ > 1) {
+            setBlasThreads()(1);
+        }
+    }
+}
+
+SerialBlas::~SerialBlas() {
+    if (threads_ > 1) {
+        setBlasThreads()(threads_);
+    }
+}
 
 Cholesky::Cholesky(const SparseMatrix& lower, const std::vector<std::int32_t>& nodeOfDof,
                    const std::vector<std::array<std::uint32_t, 2>>& nodeEdges, std::size_t nodes) {
@@ -59,26 +91,79 @@ Cholesky::Cholesky(const SparseMatrix& lower, const std::vector<std::int32_t>& n
     factor_ = cholmod_analyze_p(&a_, ordered ? perm.data() : nullptr, nullptr, 0, &c_);
     ok_ = factor_ != nullptr && cholmod_factorize(&a_, factor_, &c_) && c_.status == CHOLMOD_OK &&
           factor_->minor == factor_->n && cholmod_rcond(factor_, &c_) > 1e-9;
+    if (ok_ && factor_->is_super && factor_->is_ll) {
+        const auto* p = static_cast<const int*>(factor_->Perm);
+        perm_.assign(p, p + factor_->n);
+        rowOf_.assign(factor_->n, 0);
+        for (std::size_t k = 0; k < perm_.size(); ++k) {
+            rowOf_[static_cast<std::size_t>(perm_[k])] = static_cast<int>(k);
+        }
+        halves_ = std::make_unique<Supernodal>(*factor_);
+    }
 }
 
 Cholesky::~Cholesky() {
+    halves_.reset();
+    for (cholmod_dense** d : {&x_, &y_, &e_}) {
+        if (*d) {
+            cholmod_free_dense(d, &c_);
+        }
+    }
     if (factor_) {
         cholmod_free_factor(&factor_, &c_);
     }
     cholmod_finish(&c_);
 }
 
-Eigen::MatrixXd Cholesky::solve(Eigen::MatrixXd b) {
-    cholmod_dense B = Eigen::viewAsCholmod(b);
-    cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor_, &B, &c_);
-    if (!x) {
+void Cholesky::step(int sys, cholmod_dense* b) {
+    const SerialBlas serial;
+    if (!cholmod_solve2(sys, factor_, b, nullptr, &x_, nullptr, &y_, &e_, &c_)) {
         throw std::runtime_error("CHOLMOD could not solve");
     }
-    Eigen::MatrixXd out =
-        Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), static_cast<Eigen::Index>(x->nrow),
-                                    static_cast<Eigen::Index>(x->ncol));
-    cholmod_free_dense(&x, &c_);
-    return out;
+}
+
+Eigen::MatrixXd Cholesky::solve(Eigen::MatrixXd b) {
+    cholmod_dense B = Eigen::viewAsCholmod(b);
+    step(CHOLMOD_A, &B);
+    return Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(x_->x),
+                                             static_cast<Eigen::Index>(x_->nrow),
+                                             static_cast<Eigen::Index>(x_->ncol));
+}
+
+Eigen::VectorXd Cholesky::forward(const Eigen::VectorXd& b) const {
+    if (!halves_) {
+        throw std::runtime_error("CHOLMOD gave no supernodal factor");
+    }
+    Eigen::VectorXd y(b.size());
+    for (Eigen::Index k = 0; k < b.size(); ++k) {
+        y(k) = b(perm_[static_cast<std::size_t>(k)]);
+    }
+    halves_->lower(y);
+    return y;
+}
+
+Eigen::VectorXd Cholesky::backward(const Eigen::VectorXd& b) const {
+    if (!halves_) {
+        throw std::runtime_error("CHOLMOD gave no supernodal factor");
+    }
+    Eigen::VectorXd z = b;
+    halves_->upper(z);
+    Eigen::VectorXd x(b.size());
+    for (Eigen::Index k = 0; k < b.size(); ++k) {
+        x(perm_[static_cast<std::size_t>(k)]) = z(k);
+    }
+    return x;
+}
+
+Eigen::MatrixXd Cholesky::inverseBlock(const std::vector<std::int64_t>& dofs) const {
+    if (!halves_) {
+        throw std::runtime_error("CHOLMOD gave no supernodal factor");
+    }
+    std::vector<int> rows;
+    for (std::int64_t d : dofs) {
+        rows.push_back(rowOf_[static_cast<std::size_t>(d)]);
+    }
+    return halves_->inverseBlock(rows);
 }
 
 // A member's local axes (rows): x along a -> b, z toward the dome's radius at its middle.
@@ -359,7 +444,7 @@ std::vector<HubStiffness> detail::hubStiffness(const StructuralModel& m, const A
     // The frame's stiffness at a hub: the least force that moves it a unit, 1 / the largest
     // eigenvalue of its 3 x 3 block of K^-1 (its translations' flexibility, the whole frame
     // taking part). Measured at the weakest hubs by their own struts, and at up to 24 hubs
-    // spread over the dome for the median; each one is three solves, all at once.
+    // spread over the dome for the median; each block is three sparse half-solves.
     const std::vector<HubStiffness> local = localHubStiffness(m, o);
     if (local.empty()) {
         return {};
@@ -382,34 +467,12 @@ std::vector<HubStiffness> detail::hubStiffness(const StructuralModel& m, const A
     std::sort(probe.begin(), probe.end());
     probe.erase(std::unique(probe.begin(), probe.end()), probe.end());
     const auto per = static_cast<std::size_t>(st.per);
-    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(st.free),
-                                              static_cast<Eigen::Index>(3 * probe.size()));
-    for (std::size_t i = 0; i < probe.size(); ++i) {
-        for (std::size_t d = 0; d < 3; ++d) {
-            B(static_cast<Eigen::Index>(st.eq[probe[i] * per + d]),
-              static_cast<Eigen::Index>(3 * i + d)) = 1;
-        }
-    }
-    // Eight columns a solve: CHOLMOD reads its factor once for them, where one solve of all
-    // of them costs more than the blocks together (the dense work no longer fits the cache).
-    Eigen::MatrixXd X(B.rows(), B.cols());
-    for (Eigen::Index c = 0; c < B.cols(); c += 8) {
-        const Eigen::Index w = std::min<Eigen::Index>(8, B.cols() - c);
-        X.middleCols(c, w) = st.llt->solve(B.middleCols(c, w));
-    }
     std::map<std::uint32_t, double> at;
-    for (std::size_t i = 0; i < probe.size(); ++i) {
-        Eigen::Matrix3d c;
-        for (std::size_t r = 0; r < 3; ++r) {
-            for (std::size_t d = 0; d < 3; ++d) {
-                c(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(d)) =
-                    X(static_cast<Eigen::Index>(st.eq[probe[i] * per + r]),
-                      static_cast<Eigen::Index>(3 * i + d));
-            }
-        }
-        const Eigen::Matrix3d sym = (c + c.transpose()) / 2;
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(sym, Eigen::EigenvaluesOnly);
-        at[probe[i]] = 1 / eig.eigenvalues()(2);
+    for (std::uint32_t v : probe) {
+        const Eigen::Matrix3d c =
+            st.llt->inverseBlock({st.eq[v * per], st.eq[v * per + 1], st.eq[v * per + 2]});
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c, Eigen::EigenvaluesOnly);
+        at[v] = 1 / eig.eigenvalues()(2);
     }
     std::vector<double> values;
     for (std::uint32_t v : sample) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "analysis/analysis.hpp"
+#include "supernodal.hpp"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
@@ -32,6 +33,21 @@ Mat12 rotation12(const std::array<Vec3, 3>& ax);
 /// an Euler-Bernoulli beam's.
 Mat12 memberLocal(const AnalysisOptions& o, bool rigid, double L);
 
+// The BLAS on one thread while it lives: a triangular solve calls it once per supernode,
+// on blocks too small to share, and OpenBLAS's threads then spend more time waking and
+// yielding than solving (GD(100,0): 2.7 s of system time in a 4 s verdict). The
+// factorization's large products keep both cores.
+class SerialBlas {
+  public:
+    SerialBlas();
+    SerialBlas(const SerialBlas&) = delete;
+    SerialBlas& operator=(const SerialBlas&) = delete;
+    ~SerialBlas();
+
+  private:
+    int threads_ = 0;
+};
+
 // CHOLMOD's supernodal Cholesky of K (its lower triangle), ordered by METIS's nested
 // dissection of the hubs' graph rather than of the degrees of freedom: a ninth of the graph
 // to order, and each hub's degrees of freedom kept together. ok() is false when K is not
@@ -47,12 +63,29 @@ class Cholesky {
     bool ok() const { return ok_; }
     /// K^-1 B, for one right-hand side or many at once.
     Eigen::MatrixXd solve(Eigen::MatrixXd b);
+    /// The halves of that solve, K = P^T L L^T P: L^-1 P b and P^T L^-T b, on both cores.
+    /// The eigenproblem of buckling is symmetric in them, with no product by K.
+    Eigen::VectorXd forward(const Eigen::VectorXd& b) const;
+    Eigen::VectorXd backward(const Eigen::VectorXd& b) const;
+    /// The block of K^-1 at the degrees of freedom given, as (L^-1 P e_i) . (L^-1 P e_j):
+    /// each L^-1 P e_i is sparse (the unit's path up the elimination tree), so a hub's
+    /// block costs a few branches of the tree where a full solve reads the whole factor.
+    Eigen::MatrixXd inverseBlock(const std::vector<std::int64_t>& dofs) const;
+    /// The factor's halves, or null when CHOLMOD did not give a supernodal LL^T.
+    const Supernodal* halves() const { return halves_.get(); }
 
   private:
+    // CHOLMOD's solve on b into the buffer x_, reused from call to call (a fresh solution
+    // of a large frame is megabytes of pages the kernel zeroes).
+    void step(int sys, cholmod_dense* b);
+
     cholmod_common c_{};
     cholmod_sparse a_{};
     cholmod_factor* factor_ = nullptr;
     bool ok_ = false;
+    cholmod_dense *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;
+    std::vector<int> perm_, rowOf_; // the factor's row k is K's perm_[k]; rowOf_ the inverse
+    std::unique_ptr<Supernodal> halves_;
 };
 
 // The frame's stiffness matrix, its equation numbers and its factorization.
@@ -69,10 +102,14 @@ struct Stiffness {
 // Assembles and factors K. Throws Mechanism when the frame can move without straining.
 Stiffness stiffness(const StructuralModel& m, const AnalysisOptions& o);
 
+/// How buckling's eigenvalue is found: our Lanczos, testing for convergence at every step
+/// (Spectra its fallback), or Spectra's alone, the check beside it.
+enum class EigenMethod { Lanczos, Spectra };
+
 /// The lowest positive buckling factor of the frame st under member forces (see
 /// analysis.hpp's bucklingFactor), with K already factored.
 double bucklingFactor(const StructuralModel& m, const Stiffness& st,
-                      const std::vector<double>& forces);
+                      const std::vector<double>& forces, EigenMethod method = EigenMethod::Lanczos);
 
 /// analysis.hpp's solveLoads on a frame already factored; buckling: its factor too.
 CaseResult solveLoads(const StructuralModel& m, const AnalysisOptions& o, const Stiffness& st,
