@@ -6,6 +6,8 @@
 //   build/geodome_bench_analysis              # M = 16 and 50
 //   build/geodome_bench_analysis 16 50 100    # M = 100: ccx needs about 135 s and 10 GiB
 //   build/geodome_bench_analysis --no-ccx 100 # geodome alone
+// Then global buckling alone, and the whole verdict (static, buckling, hubs, joints) of the
+// same hemispheres in 3/4" EMT under self weight.
 #include "analysis/analysis.hpp"
 #include "core/core.hpp"
 #include "fab/fab.hpp"
@@ -141,7 +143,7 @@ int main(int argc, char** argv) {
                    theirs.ok ? fmt::format("{:.0f}x", theirs.seconds / ours.seconds) : "-");
     }
     // Global buckling of the same hemispheres under the same loads: the static solve, then
-    // Spectra's Lanczos on -K_G x = mu K x with CHOLMOD solving K.
+    // Lanczos on L^-1 P (-K_G) P^T L^-T, the factor's halves solved on both cores.
     fmt::print(
         "\nglobal (linear) buckling, the same domes and loads\n{:>5} {:>10} {:>10}  {:>10}\n", "M",
         "geodome s", "MiB", "factor");
@@ -160,6 +162,37 @@ int main(int argc, char** argv) {
         double factor = 0;
         std::ifstream(out) >> factor;
         fmt::print("{:>5} {:>10.3f} {:>10.1f}  {:>10.5g}\n", m, ours.seconds, ours.mib, factor);
+    }
+    // The whole verdict as a user runs it: `geodome analyze gd M 0 --cut 1/2 --radius 3m
+    // --section emt-3/4 --material steel --load self`, the program beside this one, from
+    // its start to its exit (the dome, its cut list, EN 1990's cases: 1.35 self for strength
+    // and buckling, self for deflection; the hubs' stiffness, the joints, the summary).
+    const fs::path program = fs::absolute(fs::path(argv[0])).parent_path() / "geodome";
+    fmt::print("\nthe whole verdict, {} analyze gd M 0 --cut 1/2 --radius 3m --section emt-3/4 "
+               "--material steel --load self\n{:>5} {:>10} {:>10}  {:>10}\n",
+               program.filename().string(), "M", "geodome s", "MiB", "factor");
+    for (int m : sizes) {
+        const fs::path out = dir / "verdict.txt";
+        const std::string size = std::to_string(m);
+        const Measure ours = inChild([&] {
+            if (!std::freopen(out.c_str(), "w", stdout)) {
+                return false;
+            }
+            ::execl(program.c_str(), "geodome", "analyze", "gd", size.c_str(), "0", "--cut", "1/2",
+                    "--radius", "3m", "--section", "emt-3/4", "--material", "steel", "--load",
+                    "self", static_cast<char*>(nullptr));
+            return false; // not run
+        });
+        std::ifstream in(out);
+        std::string text, line;
+        while (std::getline(in, line)) {
+            text += line + "\n";
+        }
+        const std::size_t at = text.find("buckles at ");
+        const std::string factor =
+            at == std::string::npos ? "-" : text.substr(at + 11, text.find(' ', at + 11) - at - 11);
+        fmt::print("{:>5} {:>10.3f} {:>10.1f}  {:>10}\n", m, ours.seconds, ours.mib,
+                   ours.ok || at != std::string::npos ? factor : "failed");
     }
     fs::remove_all(dir);
     return 0;

@@ -46,7 +46,7 @@ template <class Map> std::vector<std::string> ordered(const Map& m) {
 
 } // namespace
 
-// Per strut type over all cases: the largest tension and compression and utilization.
+// Per strut type over the design cases: the largest tension and compression and utilization.
 std::map<std::string, StrutTypeResult> strutTypeResults(const AnalysisView& v) {
     std::map<std::string, StrutTypeResult> out;
     for (const std::string& t : v.model.memberTypes) {
@@ -182,9 +182,13 @@ std::string footingCsv(const AnalysisView& v) {
             const bool shown = pulls[c] || u >= 0.05; // a pull found is shown, checked or not
             out += (shown ? fmt::format(",{:.1f}", u) : std::string(",")) +
                    fmt::format(",{:.1f},{:.1f}", dn, s);
-            up = std::max(up, u);
-            down = std::max(down, dn);
-            shear = std::max(shear, s);
+            if (v.cases[c].use != CaseUse::Deflection) {
+                // The most, as the anchor's design: over the design cases, never over a
+                // characteristic one that is there for deflection.
+                up = std::max(up, u);
+                down = std::max(down, dn);
+                shear = std::max(shear, s);
+            }
         }
         out += (anyPulls || up >= 0.05 ? fmt::format(",{:.1f}", up) : std::string(",")) +
                fmt::format(",{:.1f},{:.1f},{}\n", down, shear, checked);
@@ -236,9 +240,10 @@ std::string analysisReport(const AnalysisView& v) {
                                         : "");
     }
     const auto struts = strutTypeResults(v);
-    s += fmt::format("\nSTRUT TYPES (over all cases; N, tension positive)\n{:<5}{:>14}{:>14}{:>"
-                     "13}  {}\n",
-                     "type", "tension", "compression", "utilization", "governs");
+    s += fmt::format(
+        "\nSTRUT TYPES (over the design cases; N, tension positive)\n{:<5}{:>14}{:>14}{:>"
+        "13}  {}\n",
+        "type", "tension", "compression", "utilization", "governs");
     for (const std::string& t : ordered(struts)) {
         const StrutTypeResult& x = struts.at(t);
         s += fmt::format("{:<5}{:>14.1f}{:>14.1f}{:>13.3f}  {}\n", t, x.tension, x.compression,

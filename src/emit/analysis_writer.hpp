@@ -27,7 +27,7 @@ inline AnalysisSummary summarize(const AnalysisView& v) {
     return summarize(v.model, v.options, v.cases, v.hubs, &v.joints);
 }
 
-/// Per strut type, over every case: the largest tension and compression (N), and the
+/// Per strut type, over the design cases: the largest tension and compression (N), and the
 /// largest utilization with what governs it.
 struct StrutTypeResult {
     double tension = 0, compression = 0, utilization = 0;
@@ -35,7 +35,7 @@ struct StrutTypeResult {
 };
 std::map<std::string, StrutTypeResult> strutTypeResults(const AnalysisView& v);
 
-/// What the anchors must hold, over every case: the largest uplift (the frame pulling a
+/// What the anchors must hold, over the design cases: the largest uplift (the frame pulling a
 /// support up) and the largest shear (sideways), N, each with its anchor number (as
 /// footing.csv numbers them) and case.
 struct AnchorDemand {
@@ -50,7 +50,7 @@ AnchorDemand anchorDemand(const AnalysisView& v);
 
 /// footing.csv with, per case k (the --load cases, then the --combine ones), each anchor's
 /// reaction: up_N_k (what it must hold up against), down_N_k (what it bears), shear_N_k
-/// (sideways), and over every case most_up_N, most_down_N, most_shear_N.
+/// (sideways), and over the design cases most_up_N, most_down_N, most_shear_N.
 std::string footingCsv(const AnalysisView& v);
 
 std::string analysisReport(const AnalysisView& v);

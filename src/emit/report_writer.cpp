@@ -48,7 +48,7 @@ std::string analysisFindings(const AnalysisView& a, const AnalysisSummary& s) {
         "<p id=\"deflection\">Largest deflection {:.3f} mm at hub {}{}.</p>", s.deflection * 1000,
         s.deflectionNode,
         a.cases.size() > 1 ? " under " + escape(caseTitle(a.cases[s.deflectionCase])) : "");
-    // The most used members over every case, most first.
+    // The most used members over the design cases, most first.
     struct Use {
         double u;
         std::size_t member, c;
@@ -78,7 +78,7 @@ std::string analysisFindings(const AnalysisView& a, const AnalysisSummary& s) {
     }
     out += table("worst", "The most used struts (force in N, tension positive)",
                  {"strut", "hubs", "case", "force", "utilization", "governs"}, rows);
-    // Each anchor: the hub it holds, and over every case the most it is pushed down, pulled
+    // Each anchor: the hub it holds, and over the design cases the most it is pushed down, pulled
     // up and pushed sideways (the reaction on the dome: +z holds it up).
     // In the anchor plan's order and numbers (footing.svg, footing.csv).
     rows.clear();
@@ -610,7 +610,7 @@ std::string analysisHtml(const ReportView& r) {
                                             x.utilization <= 1 ? "ok" : "fails", x.utilization,
                                             escape(x.mode)));
         }
-        analysis += table("forces", "Strut forces over every case (N, tension positive)",
+        analysis += table("forces", "Strut forces over the design cases (N, tension positive)",
                           {"type", "tension", "compression", "utilization", "governs"}, forceRows);
         analysis += analysisFindings(*r.analysis, s);
         analysis += jointsHtml(r.analysis->joints);
