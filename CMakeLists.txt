@@ -146,6 +146,7 @@ set(GEODOME_CLI_SOURCES src/cli/analyze.cpp src/cli/args.cpp src/cli/build.cpp s
   src/cli/docs.cpp
   src/cli/cutlist.cpp src/cli/export.cpp src/cli/fit.cpp src/cli/info.cpp src/cli/interrupt.cpp
   src/cli/child.cpp src/cli/folder.cpp src/cli/manifest.cpp src/cli/openscad_runner.cpp
+  src/cli/slicer_profiles.cpp
   src/cli/options.cpp src/cli/parse.cpp src/cli/render.cpp)
 add_library(geodome_cli STATIC ${GEODOME_CLI_SOURCES})
 add_library(geodome::cli ALIAS geodome_cli)
@@ -155,6 +156,8 @@ add_library(geodome::cli ALIAS geodome_cli)
 # namespaces must therefore differ across src/cli files.
 set_target_properties(geodome_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0
   GEODOME_NULL_DEREFERENCE_OFF ON)
+# The vendor bundles' reader includes no CLI11: compiled on its own, its helpers' names free.
+set_source_files_properties(src/cli/slicer_profiles.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(geodome_cli PUBLIC geodome::core geodome::fab geodome::emit fmt::fmt
   CLI11::CLI11 PRIVATE OpenSSL::Crypto geodome::options)
 target_compile_definitions(geodome_cli PRIVATE GEODOME_VERSION="${PROJECT_VERSION}")

@@ -46,7 +46,9 @@
       (t.print_time ? ", " + t.print_time + " of printing (PrusaSlicer's estimate)"
                     : " as geodome estimates it for the slicing profile (slice with --slice for PrusaSlicer's figure and print time)") + "." +
       (big.length ? " Too big for the " + printed.bed.join(" x ") + " mm bed: " +
-        big.map(function (b) { return b.stl + " (" + b.size_mm + " mm)"; }).join(", ") + "." : "");
+        big.map(function (b) { return b.stl + " (" + b.size_mm + " mm)"; }).join(", ") + "." : "") +
+      // The slicing profile the figures are for: --printer's presets, or the generic one.
+      (printed.profile ? " Profile: " + printed.profile + "." : "");
   }
   const data = JSON.parse(document.getElementById("geodome-data").textContent);
   const canvas = document.getElementById("dome");

@@ -30,7 +30,7 @@ add_dependencies(test_cli geodome)
 geodome_test(test_fab test_fab.cpp)
 target_link_libraries(test_fab PRIVATE geodome::fab)
 geodome_test(test_scad test_scad.cpp)
-target_link_libraries(test_scad PRIVATE geodome::fab)
+target_link_libraries(test_scad PRIVATE geodome::fab geodome::cli)
 add_dependencies(test_scad geodome)
 
 find_package(pugixml REQUIRED)

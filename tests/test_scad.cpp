@@ -1,4 +1,5 @@
 // The OpenSCAD project, rendered by the real openscad binary; every STL read back.
+#include "cli/slicer_profiles.hpp"
 #include "cli_harness.hpp"
 #include "core/core.hpp"
 #include "emit/scad_project.hpp"
@@ -385,6 +386,113 @@ TEST_CASE("render --slice: prusa-slicer's print time and filament per hub in pri
                    "PATH=" + empty.string());
     CHECK(r.code != 0);
     CHECK(r.err.find("prusa-slicer") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
+
+TEST_CASE("PrusaSlicer's compatibility conditions, read as PrusaSlicer reads them") {
+    using cli::conditionHolds;
+    const std::map<std::string, std::string> mk3 = {
+        {"printer_notes", "Don't remove\\nPRINTER_VENDOR_PRUSA3D\\nPRINTER_MODEL_MK3\\n"},
+        {"nozzle_diameter", "0.4"},
+        {"printer_model", "MK3S"},
+        {"single_extruder_multi_material", "0"},
+        {"num_extruders", "1"}};
+    CHECK(conditionHolds("printer_notes=~/.*PRINTER_VENDOR_PRUSA3D.*/ and "
+                         "printer_notes=~/.*PRINTER_MODEL_MK3.*/ and nozzle_diameter[0]==0.4",
+                         mk3));
+    CHECK_FALSE(
+        conditionHolds("printer_notes=~/.*PRINTER_MODEL_MK3.*/ and nozzle_diameter[0]==0.6", mk3));
+    CHECK(
+        conditionHolds("nozzle_diameter[0]!=0.8 and ! (printer_notes=~/.*PRINTER_VENDOR_PRUSA3D.*/ "
+                       "and printer_notes=~/.*PRINTER_MODEL_MK(2.5|3).*/ and "
+                       "single_extruder_multi_material)",
+                       mk3)); // Generic PLA: every MK3 but the MMU's
+    CHECK(conditionHolds("printer_model!=\"MINI\" and num_extruders==1", mk3));
+    CHECK_FALSE(conditionHolds("printer_model==\"MINI\" or num_extruders>1", mk3));
+    CHECK(conditionHolds("printer_notes!~/.*PRINTER_MODEL_MK(2|2.5).*/ and nozzle_diameter[0]>=0.4",
+                         mk3));
+    // What it cannot read holds for nothing: an unknown key, an unclosed bracket, a stray sign.
+    CHECK_FALSE(conditionHolds("no_such_key==1", mk3));
+    CHECK_FALSE(conditionHolds("(nozzle_diameter[0]==0.4", mk3));
+    CHECK_FALSE(conditionHolds("nozzle_diameter[0]==0.4 $", mk3));
+}
+
+TEST_CASE("--printer: the bundle's presets, as PrusaResearch.ini gives them by hand") {
+    // [printer:Original Prusa i3 MK3S & MK3S+] inherits MK3's bed_shape 0x0,250x0,250x210,0x210,
+    // max_print_height 210, default_filament_profile Prusament PLA; [print:0.30mm DRAFT @MK3]
+    // (*0.30mm*; *MK3*) is 0.3 mm layers, 2 perimeters, 20% infill, top 4, bottom 3.
+    const cli::SlicerProfile mk3s =
+        cli::slicerProfile(cli::kSlicerProfiles, "Original Prusa i3 MK3S & MK3S+", 0.3, "pla");
+    CHECK(mk3s.vendor == "Prusa Research");
+    CHECK(mk3s.print == "0.30mm DRAFT @MK3");
+    CHECK(mk3s.filament == "Prusament PLA");
+    CHECK(mk3s.bedWidth == 250);
+    CHECK(mk3s.bedDepth == 210);
+    CHECK(mk3s.bedHeight == 210);
+    CHECK(mk3s.estimate.perimeters == 2);
+    CHECK(mk3s.estimate.infill == doctest::Approx(0.2));
+    CHECK(mk3s.estimate.topLayers == 4);
+    CHECK(mk3s.estimate.bottomLayers == 3);
+    CHECK(mk3s.config.at("print_settings_id") == "0.30mm DRAFT @MK3");
+    CHECK(mk3s.config.at("support_material") == "0");
+    CHECK(mk3s.config.count("inherits") == 0);
+    // The MINI's bed is 180 x 180 x 180.
+    const cli::SlicerProfile mini =
+        cli::slicerProfile(cli::kSlicerProfiles, "Original Prusa MINI & MINI+", 0.2, "petg");
+    CHECK(mini.bedWidth == 180);
+    CHECK(mini.bedHeight == 180);
+    CHECK(mini.config.at("filament_type") == "PETG");
+    // Refusals say what there is.
+    try {
+        cli::slicerProfile(cli::kSlicerProfiles, "Original Prusa i3 MK3S & MK3S+", 0.33, "pla");
+        FAIL("0.33 mm layers were accepted");
+    } catch (const Error& e) {
+        CHECK(std::string(e.what()).find("0.05; 0.07; 0.1; 0.15; 0.2; 0.3 mm") !=
+              std::string::npos);
+    }
+    CHECK_THROWS_AS(cli::slicerProfile(cli::kSlicerProfiles, "No Such Printer", 0.2, "pla"), Error);
+    const Run list = runGeodome("build --printer list");
+    CHECK(list.code == 0);
+    CHECK(list.out.find("Prusa Research: Original Prusa i3 MK3S & MK3S+\n") != std::string::npos);
+    CHECK(list.out.find("Creality: Creality Ender-3 (0.4 mm nozzle)\n") != std::string::npos);
+}
+
+TEST_CASE("render --slice --printer: the MK3S's own presets slice the hub, and print-list.csv "
+          "and print-list.js name them") {
+    const Project& readme = project("gd30", "gd 3 0 --cut 5/8 --radius 2m");
+    const fs::path dir = scratch() / "printer";
+    fs::remove_all(dir);
+    fs::copy(readme.dir, dir, fs::copy_options::recursive);
+    const std::string mk3s = "--printer 'Original Prusa i3 MK3S & MK3S+' --layer-height 0.3";
+    Run r = runGeodome("render " + dir.string() + " --only H1 " + mk3s);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const PrintRow estimated = printList(dir).at("hub_H1.stl");
+    r = runGeodome("render " + dir.string() + " --only H1 --slice " + mk3s);
+    REQUIRE(r.code == 0);
+    const PrintRow sliced = printList(dir).at("hub_H1.stl");
+    CHECK(sliced.massFrom == "sliced");
+    CHECK(sliced.seconds > 600);
+    MESSAGE("H1 on the MK3S at 0.30 mm: estimated " << estimated.filament << " cm3, sliced "
+                                                    << sliced.filament << " cm3 in "
+                                                    << sliced.seconds << " s");
+    CHECK(std::abs(estimated.filament / sliced.filament - 1) < 0.15);
+    const std::string csv = slurp(dir / "print-list.csv");
+    CHECK(csv.find(",profile\n") != std::string::npos);
+    CHECK(csv.find(",Original Prusa i3 MK3S & MK3S+ / 0.30mm DRAFT @MK3 / Prusament PLA (Prusa "
+                   "Research)\n") != std::string::npos);
+    CHECK(slurp(dir / "print-list.js")
+              .find("\"profile\":\"Original Prusa i3 MK3S & MK3S+ / 0.30mm "
+                    "DRAFT @MK3") != std::string::npos);
+    // Without --printer, the list says its profile is the generic one.
+    r = runGeodome("render " + dir.string() + " --only H1");
+    REQUIRE(r.code == 0);
+    CHECK(slurp(dir / "print-list.csv").find(",generic (no --printer): 0.2 mm layers") !=
+          std::string::npos);
+    // Its bed is the printer's: --bed beside it is refused, in one line, and nothing written.
+    r = runGeodome("render " + dir.string() + " --only H1 --bed 200x200x200 " + mk3s);
+    CHECK(r.code == 2);
+    CHECK(r.err.find("--bed and --printer both give the bed") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 }
 

@@ -577,7 +577,9 @@ TEST_CASE("a print bed: the print list holds what fits, and names the rest once 
     const std::string all = slurp(d / "print-list.csv");
     const auto row = all.find("\npanel_P1.stl,panel,P1,20,");
     REQUIRE(row != std::string::npos);
-    CHECK(all.find(",estimate,105 x 91 x 3\n") != std::string::npos);
+    CHECK(all.find(",estimate,105 x 91 x 3,generic (no --printer): 0.2 mm layers; 2 "
+                   "perimeters; 15% infill; 0.4 mm nozzle; 300 x 300 x 300 mm bed\n") !=
+          std::string::npos);
     // By hand: the 3 mm panel's edges are bevelled by half the icosahedron's outside angle,
     // (180 - acos(-sqrt 5 / 3)) / 2 = 20.905 degrees, so its inside face is a triangle
     // 2 sqrt 3 x 3 tan 20.905 = 3.964 mm smaller. It prints outside face up, so its sides

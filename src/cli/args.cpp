@@ -1,5 +1,6 @@
 #include "args.hpp"
 
+#include "child.hpp"
 #include "fab/bolts.hpp"
 #include "folder.hpp"
 
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
+#include <iostream>
 #include <string_view>
 #include <tuple>
 
@@ -680,7 +682,35 @@ void RenderArgs::addTo(Declarations& d) {
     d.value<double>("--layer-height", layerHeight, readLayerHeight, ValueShape::Number,
                     "layer height for --slice, in mm", "0.2")
         ->type_name("FLOAT");
-    d.value<Sizes>(
+    d.whereOrHow(
+        d.app()
+            ->add_option_function<std::string>(
+                "--printer",
+                [this](const std::string& name) {
+                    if (name != "list") {
+                        printer = name;
+                        return;
+                    }
+                    const auto printers = slicerPrinters(kSlicerProfiles);
+                    if (printers.empty()) {
+                        throw ToolError(std::string("--printer list needs PrusaSlicer's vendor "
+                                                    "bundles in ") +
+                                        kSlicerProfiles +
+                                        ": install prusa-slicer (apt-get install prusa-slicer, "
+                                        "or tools/setup)");
+                    }
+                    for (const auto& [vendor, p] : printers) {
+                        std::cout << vendor << ": " << p << "\n";
+                    }
+                    std::cout << std::flush;
+                    throw CLI::Success();
+                },
+                "slice and estimate with a printer of PrusaSlicer's vendor bundles: its printer "
+                "preset, its print preset of --layer-height and its filament preset of "
+                "--filament, and its bed; 'list' lists the printers")
+            ->trigger_on_parse()
+            ->option_text("NAME|list"));
+    bedOption = d.value<Sizes>(
         "--bed", bed,
         [](const std::string& t) {
             return Sizes::read(t, "--bed", "WxDxH, like 250x210x210 or 10x8x8in",
@@ -714,11 +744,36 @@ RenderOptions RenderArgs::options() const {
         throw Error(ErrorCode::InvalidInput, "-j must be at most " + std::to_string(kMaxChildren) +
                                                  ": got " + std::to_string(jobs));
     }
-    RenderOptions o{openscad, jobs, filament, slice, layerHeight, !noSandbox};
+    RenderOptions o;
+    o.openscad = openscad;
+    o.jobs = jobs;
+    o.filament = filament;
+    o.slice = slice;
+    o.layerHeight = layerHeight;
+    o.sandbox = !noSandbox;
     const auto bedSides = bed.in(Unit::Millimetre);
     o.bedWidth = bedSides[0];
     o.bedDepth = bedSides[1];
     o.bedHeight = bedSides[2];
+    if (!printer.empty()) {
+        if (slicerPrinters(kSlicerProfiles).empty()) {
+            throw ToolError(std::string("--printer needs PrusaSlicer's vendor bundles in ") +
+                            kSlicerProfiles +
+                            ": install prusa-slicer (apt-get install prusa-slicer, or "
+                            "tools/setup)");
+        }
+        o.profile = slicerProfile(kSlicerProfiles, printer, layerHeight, filament);
+        if (bedOption && bedOption->count() > 0) {
+            throw Error(ErrorCode::InvalidInput,
+                        fmt::format("--bed and --printer both give the bed: leave --bed out "
+                                    "(the {}'s is {:g}x{:g}x{:g} mm)",
+                                    printer, o.profile->bedWidth, o.profile->bedDepth,
+                                    o.profile->bedHeight));
+        }
+        o.bedWidth = o.profile->bedWidth;
+        o.bedDepth = o.profile->bedDepth;
+        o.bedHeight = o.profile->bedHeight;
+    }
     return o;
 }
 

@@ -212,6 +212,8 @@ struct RenderArgs {
     std::string only;       // --only hubs|panels|frame|NAME: a part of the folder, found there
     bool wait = false;      // --wait: for another geodome writing the folder
     bool noSandbox = false; // --no-sandbox: run openscad and prusa-slicer unconfined
+    std::string printer;    // --printer NAME: a printer of PrusaSlicer's vendor bundles
+    CLI::Option* bedOption = nullptr;
 
     void addTo(Declarations& d);
     RenderOptions options() const;

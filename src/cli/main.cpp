@@ -245,6 +245,8 @@ std::optional<int> parseArguments(CLI::App& app, const std::vector<std::string>&
         return app.exit(e);
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
+    } catch (const CLI::Success& e) {
+        return app.exit(e); // --printer list: listed, nothing else to do
     } catch (const CLI::ParseError& e) {
         throw Usage(e.what());
     }

@@ -101,8 +101,11 @@ struct PrintFacts {
     double estimate = 0;  // mm^3 of filament as estimateFilament reckons it
 };
 
-// The profile geodome slices with and estimates with.
+// The profile geodome slices with and estimates with: --printer's presets, or the generic one.
 PrintProfile printProfile(const RenderOptions& o) {
+    if (o.profile) {
+        return o.profile->estimate;
+    }
     PrintProfile p;
     p.layerHeight = o.layerHeight;
     return p;
@@ -238,8 +241,11 @@ double slicerSeconds(const std::string& text) {
     return any ? total : -1;
 }
 
-// Slices one STL with supports off, the profile stated in docs/reference.md, and reads the
-// estimate from the G-code's comments.
+// The flattened --printer presets in the render's temp folder.
+constexpr const char* kProfileFile = "slicer-profile.ini";
+
+// Slices one STL with supports off, --printer's presets or the profile stated in
+// docs/reference.md, and reads the estimate from the G-code's comments.
 void sliceHub(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
               const std::string& stl, const Folder& temp, const RenderOptions& o,
               PrintFacts& facts) {
@@ -247,33 +253,44 @@ void sliceHub(const Sandbox& sandbox, const std::string& slicer, const Folder& d
     const int log = openLog(temp, stem + ".slice.log");
     const PrintProfile pr = printProfile(o);
     const std::string layer = fmt::format("{}", pr.layerHeight);
-    const std::vector<std::string> args = {"--export-gcode",
-                                           "--layer-height",
-                                           layer,
-                                           "--first-layer-height",
-                                           layer,
-                                           "--nozzle-diameter",
-                                           fmt::format("{}", pr.nozzle),
-                                           "--filament-diameter",
-                                           fmt::format("{}", pr.filamentDiameter),
-                                           "--perimeters",
-                                           std::to_string(pr.perimeters),
-                                           "--top-solid-layers",
-                                           std::to_string(pr.topLayers),
-                                           "--bottom-solid-layers",
-                                           std::to_string(pr.bottomLayers),
-                                           "--fill-density",
-                                           fmt::format("{}%", 100 * pr.infill),
-                                           "--skirts",
-                                           "0",
-                                           "--bed-shape",
-                                           "0x0,250x0,250x210,0x210",
-                                           "--center",
-                                           "125,105",
-                                           "--output",
-                                           childOutput(sandbox) + "/" + gcode,
-                                           childInput(sandbox) + "/" + stl};
-    const pid_t pid = spawnChild(sandbox, slicer, args, dir.fd(), temp.fd(), log);
+    // --printer: the presets flattened into one config (sliceHubs wrote it), on its bed.
+    const std::vector<std::string> withProfile = {
+        "--export-gcode",
+        "--load",
+        childOutput(sandbox) + "/" + kProfileFile,
+        "--center",
+        fmt::format("{:g},{:g}", o.bedWidth / 2, o.bedDepth / 2),
+        "--output",
+        childOutput(sandbox) + "/" + gcode,
+        childInput(sandbox) + "/" + stl};
+    const std::vector<std::string> generic = {"--export-gcode",
+                                              "--layer-height",
+                                              layer,
+                                              "--first-layer-height",
+                                              layer,
+                                              "--nozzle-diameter",
+                                              fmt::format("{}", pr.nozzle),
+                                              "--filament-diameter",
+                                              fmt::format("{}", pr.filamentDiameter),
+                                              "--perimeters",
+                                              std::to_string(pr.perimeters),
+                                              "--top-solid-layers",
+                                              std::to_string(pr.topLayers),
+                                              "--bottom-solid-layers",
+                                              std::to_string(pr.bottomLayers),
+                                              "--fill-density",
+                                              fmt::format("{}%", 100 * pr.infill),
+                                              "--skirts",
+                                              "0",
+                                              "--bed-shape",
+                                              "0x0,250x0,250x210,0x210",
+                                              "--center",
+                                              "125,105",
+                                              "--output",
+                                              childOutput(sandbox) + "/" + gcode,
+                                              childInput(sandbox) + "/" + stl};
+    const pid_t pid =
+        spawnChild(sandbox, slicer, o.profile ? withProfile : generic, dir.fd(), temp.fd(), log);
     if (pid < 0) {
         ::close(log);
         throw ToolError(std::string("cannot start prusa-slicer: ") + std::strerror(errno));
@@ -340,6 +357,15 @@ std::vector<ProjectPart> selectParts(const std::vector<ProjectPart>& parts,
                         only + "'");
     }
     return out;
+}
+
+std::string RenderOptions::profileName() const {
+    if (profile) {
+        return profile->name();
+    }
+    return fmt::format("generic (no --printer): {:g} mm layers; 2 perimeters; 15% infill; 0.4 "
+                       "mm nozzle; {:g} x {:g} x {:g} mm bed",
+                       layerHeight, bedWidth, bedDepth, bedHeight);
 }
 
 double filamentDensity(const std::string& f) {
@@ -457,6 +483,9 @@ void sliceHubs(const Sandbox& sandbox, const std::string& slicer, const Folder& 
                const std::vector<ProjectPart>& parts, const Folder& temp,
                const RenderOptions& options, std::vector<PrintFacts>& facts,
                std::ostream& progress) {
+    if (options.profile) {
+        temp.write(kProfileFile, options.profile->ini());
+    }
     for (std::size_t i = 0; i < parts.size(); ++i) {
         if (parts[i].kind != "hub") {
             continue;
@@ -479,9 +508,19 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
                            const PlaceFile& place, std::ostream& progress) {
     const double density = filamentDensity(options.filament);
     std::string list = fmt::format("stl,kind,name,count,volume_cm3,{}_g,print_time,print_s,"
-                                   "filament_cm3,print_matrix,mass_from,size_mm\n",
+                                   "filament_cm3,print_matrix,mass_from,size_mm,profile\n",
                                    options.filament);
+    // A preset's name may hold a comma or a quote: the cell quoted then (RFC 4180).
+    std::string profile = csvText(options.profileName());
+    if (profile.find_first_of(",\"\n") != std::string::npos) {
+        std::string quoted = "\"";
+        for (char c : profile) {
+            quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+        }
+        profile = quoted + "\"";
+    }
     nlohmann::json js{{"filament", options.filament},
+                      {"profile", options.profileName()},
                       {"parts", nlohmann::json::object()},
                       {"bed", {options.bedWidth, options.bedDepth, options.bedHeight}},
                       {"tooBig", nlohmann::json::array()}};
@@ -506,11 +545,11 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
         const double used = f.filament >= 0 ? f.filament : f.estimate;
         const double grams = density * used / 1000;
         const char* from = f.filament >= 0 ? "sliced" : "estimate";
-        list += fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{},{},{}\n", csvText(p.stl),
+        list += fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{},{},{},{}\n", csvText(p.stl),
                             csvText(p.kind), csvText(p.name), p.count, f.volume / 1000, grams,
                             f.seconds >= 0 ? clock(f.seconds) : "",
                             f.seconds >= 0 ? fmt::format("{:.0f}", f.seconds) : "",
-                            fmt::format("{:.2f}", used / 1000), f.matrix, from, size);
+                            fmt::format("{:.2f}", used / 1000), f.matrix, from, size, profile);
         nlohmann::json row{{"volume_cm3", f.volume / 1000},
                            {"mass_g", grams},
                            {"mass_from", from},
@@ -532,10 +571,10 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
             seconds += n * f.seconds;
         }
     }
-    list += fmt::format("total,,,{:.0f},{:.2f},{:.1f},{},{},{:.2f},,{},\n", count, volume, mass,
+    list += fmt::format("total,,,{:.0f},{:.2f},{:.1f},{},{},{:.2f},,{},,{}\n", count, volume, mass,
                         options.slice ? clock(seconds) : "",
                         options.slice ? fmt::format("{:.0f}", seconds) : "", filament,
-                        options.slice ? "sliced" : "estimate");
+                        options.slice ? "sliced" : "estimate", profile);
     if (!tooBig.empty()) {
         progress << fmt::format("too big for the {:.0f} x {:.0f} x {:.0f} mm bed (--bed), so not "
                                 "in print-list.csv; models to look at: {}\n",

@@ -7,12 +7,14 @@
 #pragma once
 
 #include "child.hpp"
+#include "cli/slicer_profiles.hpp"
 #include "emit/scad_project.hpp"
 #include "folder.hpp"
 #include "interrupt.hpp"
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -30,6 +32,11 @@ struct RenderOptions {
     /// The print bed, mm: a part fits in its print orientation (turned about z if need be).
     /// The print list holds what fits; what does not is named once, with its size.
     double bedWidth = 250, bedDepth = 210, bedHeight = 210;
+    /// --printer: PrusaSlicer's presets to slice and estimate with, and the bed; none: the
+    /// generic profile docs/reference.md states.
+    std::optional<SlicerProfile> profile;
+    /// The profile's name for print-list.csv and the report.
+    std::string profileName() const;
 };
 
 /// The parts --only names: hubs, panels, frame, or one part by name (H3, P2) or STL.

@@ -175,6 +175,11 @@ async function checkPage(browser, dir, cut) {
     check(kg !== null && Math.abs(Number(kg[1]) - grams / 1000) < 0.011,
           "the print total '" + measured.total + "' is the hubs' " + (grams / 1000).toFixed(2) + " kg");
     check(/of printing/.test(measured.total), "the print total names the print time: " + measured.total);
+    // And the profile the figures are for, as print-list.csv's total row names it.
+    const totalRow = fs.readFileSync(csvPath, "utf8").trim().split("\n").pop();
+    const profile = totalRow.split(",").slice(12).join(",").replace(/^"|"$/g, "");
+    check(profile !== "" && measured.total.indexOf(" Profile: " + profile + ".") >= 0,
+          "the print total names the profile '" + profile + "': " + measured.total);
     // The bill of materials' filament line: render wrote it into bom.csv, and the page shows
     // the same figure from print-list.js.
     const bomLine = fs.readFileSync(path.join(dir, "bom.csv"), "utf8").split("\n")
