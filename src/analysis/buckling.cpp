@@ -72,7 +72,8 @@ struct Symmetric {
 
 // The largest eigenvalue of C by Lanczos with full reorthogonalization, testing the
 // largest Ritz value at every step (its residual |C y - theta y| = beta |s_last|, under
-// `tol` of it) where Spectra tests only when its basis is full: a third fewer solves here.
+// `tol` of it) where Spectra tests only when its basis is full (GD(100,0) at 1e-4: 40 steps,
+// Spectra 49).
 // Restarted from that Ritz vector when 64 vectors did not settle it; NaN after 8 restarts.
 double lanczosLargest(const Symmetric& c, double tol) {
     const Eigen::Index n = c.rows(), cap = std::min<Eigen::Index>(n, 64);

@@ -92,11 +92,10 @@ Cholesky::Cholesky(const SparseMatrix& lower, const std::vector<std::int32_t>& n
     ok_ = factor_ != nullptr && cholmod_factorize(&a_, factor_, &c_) && c_.status == CHOLMOD_OK &&
           factor_->minor == factor_->n && cholmod_rcond(factor_, &c_) > 1e-9;
     if (ok_ && factor_->is_super && factor_->is_ll) {
-        const auto* p = static_cast<const int*>(factor_->Perm);
-        perm_.assign(p, p + factor_->n);
+        const auto* order = static_cast<const int*>(factor_->Perm);
         rowOf_.assign(factor_->n, 0);
-        for (std::size_t k = 0; k < perm_.size(); ++k) {
-            rowOf_[static_cast<std::size_t>(perm_[k])] = static_cast<int>(k);
+        for (std::size_t k = 0; k < factor_->n; ++k) {
+            rowOf_[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
         }
         halves_ = std::make_unique<Supernodal>(*factor_);
     }
@@ -134,9 +133,10 @@ Eigen::VectorXd Cholesky::forward(const Eigen::VectorXd& b) const {
     if (!halves_) {
         throw std::runtime_error("CHOLMOD gave no supernodal factor");
     }
+    const auto* perm = static_cast<const int*>(factor_->Perm);
     Eigen::VectorXd y(b.size());
     for (Eigen::Index k = 0; k < b.size(); ++k) {
-        y(k) = b(perm_[static_cast<std::size_t>(k)]);
+        y(k) = b(perm[k]);
     }
     halves_->lower(y);
     return y;
@@ -148,9 +148,10 @@ Eigen::VectorXd Cholesky::backward(const Eigen::VectorXd& b) const {
     }
     Eigen::VectorXd z = b;
     halves_->upper(z);
+    const auto* perm = static_cast<const int*>(factor_->Perm);
     Eigen::VectorXd x(b.size());
     for (Eigen::Index k = 0; k < b.size(); ++k) {
-        x(perm_[static_cast<std::size_t>(k)]) = z(k);
+        x(perm[k]) = z(k);
     }
     return x;
 }

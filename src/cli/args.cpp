@@ -1,6 +1,5 @@
 #include "args.hpp"
 
-#include "child.hpp"
 #include "fab/bolts.hpp"
 #include "folder.hpp"
 
@@ -691,15 +690,7 @@ void RenderArgs::addTo(Declarations& d) {
                         printer = name;
                         return;
                     }
-                    const auto printers = slicerPrinters(kSlicerProfiles);
-                    if (printers.empty()) {
-                        throw ToolError(std::string("--printer list needs PrusaSlicer's vendor "
-                                                    "bundles in ") +
-                                        kSlicerProfiles +
-                                        ": install prusa-slicer (apt-get install prusa-slicer, "
-                                        "or tools/setup)");
-                    }
-                    for (const auto& [vendor, p] : printers) {
+                    for (const auto& [vendor, p] : slicerPrinters(kSlicerProfiles)) {
                         std::cout << vendor << ": " << p << "\n";
                     }
                     std::cout << std::flush;
@@ -756,12 +747,6 @@ RenderOptions RenderArgs::options() const {
     o.bedDepth = bedSides[1];
     o.bedHeight = bedSides[2];
     if (!printer.empty()) {
-        if (slicerPrinters(kSlicerProfiles).empty()) {
-            throw ToolError(std::string("--printer needs PrusaSlicer's vendor bundles in ") +
-                            kSlicerProfiles +
-                            ": install prusa-slicer (apt-get install prusa-slicer, or "
-                            "tools/setup)");
-        }
         o.profile = slicerProfile(kSlicerProfiles, printer, layerHeight, filament);
         if (bedOption && bedOption->count() > 0) {
             throw Error(ErrorCode::InvalidInput,

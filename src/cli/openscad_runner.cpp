@@ -2,6 +2,7 @@
 
 #include "child.hpp"
 #include "core/error.hpp"
+#include "emit/bom_writer.hpp"
 #include "emit/stl.hpp"
 
 #include <algorithm>
@@ -363,9 +364,11 @@ std::string RenderOptions::profileName() const {
     if (profile) {
         return profile->name();
     }
-    return fmt::format("generic (no --printer): {:g} mm layers; 2 perimeters; 15% infill; 0.4 "
-                       "mm nozzle; {:g} x {:g} x {:g} mm bed",
-                       layerHeight, bedWidth, bedDepth, bedHeight);
+    const PrintProfile p = printProfile(*this);
+    return fmt::format("generic (no --printer): {:g} mm layers; {} perimeters; {:g}% infill; "
+                       "{:g} mm nozzle; {:g} x {:g} x {:g} mm bed",
+                       p.layerHeight, p.perimeters, 100 * p.infill, p.nozzle, bedWidth, bedDepth,
+                       bedHeight);
 }
 
 double filamentDensity(const std::string& f) {
@@ -510,15 +513,8 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
     std::string list = fmt::format("stl,kind,name,count,volume_cm3,{}_g,print_time,print_s,"
                                    "filament_cm3,print_matrix,mass_from,size_mm,profile\n",
                                    options.filament);
-    // A preset's name may hold a comma or a quote: the cell quoted then (RFC 4180).
-    std::string profile = csvText(options.profileName());
-    if (profile.find_first_of(",\"\n") != std::string::npos) {
-        std::string quoted = "\"";
-        for (char c : profile) {
-            quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-        }
-        profile = quoted + "\"";
-    }
+    // A preset's name may hold a comma or a quote: the cell quoted then.
+    const std::string profile = csvField(csvText(options.profileName()));
     nlohmann::json js{{"filament", options.filament},
                       {"profile", options.profileName()},
                       {"parts", nlohmann::json::object()},

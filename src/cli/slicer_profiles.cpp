@@ -2,6 +2,7 @@
 // conditions that pick a printer's print and filament presets (see slicer_profiles.hpp).
 #include "cli/slicer_profiles.hpp"
 
+#include "cli/child.hpp"
 #include "core/error.hpp"
 
 #include <algorithm>
@@ -63,6 +64,7 @@ Bundle readBundle(const fs::path& file) {
     return b;
 }
 
+// Every bundle in dir; ToolError when there is none (prusa-slicer is not installed).
 std::vector<Bundle> readBundles(const std::string& dir) {
     std::vector<fs::path> files;
     std::error_code ec;
@@ -72,6 +74,10 @@ std::vector<Bundle> readBundles(const std::string& dir) {
         }
     }
     std::sort(files.begin(), files.end());
+    if (files.empty()) {
+        throw ToolError("--printer needs PrusaSlicer's vendor bundles in " + dir +
+                        ": install prusa-slicer (apt-get install prusa-slicer, or tools/setup)");
+    }
     std::vector<Bundle> out;
     for (const fs::path& f : files) {
         out.push_back(readBundle(f));

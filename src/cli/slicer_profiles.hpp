@@ -31,7 +31,8 @@ struct SlicerProfile {
 };
 
 /// Every printer preset of the bundles in dir that a maker can pick (no abstract "*...*"
-/// ones), as (vendor, printer), in the bundles' order.
+/// ones), as (vendor, printer), in the bundles' order. Throws ToolError, saying how to get
+/// them, when dir holds no bundle (as slicerProfile does).
 std::vector<std::pair<std::string, std::string>> slicerPrinters(const std::string& dir);
 
 /// The presets for --printer NAME at the layer height (mm) and filament (pla, petg, abs,

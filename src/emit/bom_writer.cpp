@@ -9,11 +9,6 @@
 #include <fmt/format.h>
 
 namespace geodome {
-namespace {
-
-std::size_t withSpares(std::size_t n) {
-    return n + static_cast<std::size_t>(std::ceil(static_cast<double>(n) * kSpareShare - 1e-9));
-}
 
 std::string csvField(const std::string& s) {
     if (s.find_first_of(",\"\n") == std::string::npos) {
@@ -24,6 +19,12 @@ std::string csvField(const std::string& s) {
         out += c == '"' ? std::string("\"\"") : std::string(1, c);
     }
     return out + "\"";
+}
+
+namespace {
+
+std::size_t withSpares(std::size_t n) {
+    return n + static_cast<std::size_t>(std::ceil(static_cast<double>(n) * kSpareShare - 1e-9));
 }
 
 // The ISO 4017 length for a bolt through `stack` mm, with two washers, a nut and two

@@ -69,6 +69,8 @@ std::optional<double> bomTotal(const std::vector<BomLine>& bom);
 
 /// bom.csv: item, kind, quantity, unit, note, price, cost, and a total line with prices.
 std::string bomCsv(const std::vector<BomLine>& bom);
+/// A CSV cell as written: quoted (RFC 4180) when it holds a comma, a quote or a newline.
+std::string csvField(const std::string& s);
 /// The same as a table for info.
 std::string bomTable(const std::vector<BomLine>& bom);
 

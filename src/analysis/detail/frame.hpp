@@ -84,7 +84,7 @@ class Cholesky {
     cholmod_factor* factor_ = nullptr;
     bool ok_ = false;
     cholmod_dense *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;
-    std::vector<int> perm_, rowOf_; // the factor's row k is K's perm_[k]; rowOf_ the inverse
+    std::vector<int> rowOf_; // K's row d is the factor's rowOf_[d] (the inverse of its Perm)
     std::unique_ptr<Supernodal> halves_;
 };
 
