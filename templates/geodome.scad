@@ -19,10 +19,10 @@
 strut_diameter = 21.3; // [5:0.1:60]
 // Added to the socket's radius so a strut slides in
 clearance = 0.3; // [0:0.05:2]
-// How far each strut goes into its socket
-socket_depth = 30; // [5:1:100]
-// Socket wall thickness
-wall = 3; // [1:0.5:10]
+// How far each strut goes into its socket: geodome sets it to the strut's diameter
+socket_depth = 21.3; // [5:0.1:100]
+// Socket wall thickness: geodome sets whole perimeters, a loop from each face per perimeter
+wall = 1.8; // [0.4:0.1:10]
 // Bolt hole across each socket, diameter; 0 for none
 bolt_hole = 0; // [0:0.5:12]
 

@@ -490,15 +490,16 @@ TEST_CASE("plate hubs: --bolt-hole and --bolt-circle, and where to drill and fla
 
 TEST_CASE("socket hubs: each hub its own offset, each strut its own two hubs' (by hand)") {
     // The icosahedron: five struts 60 degrees apart at every hub, so a 21.3 mm strut with
-    // 0.3 mm clearance and a 3 mm wall ends (10.65 + 0.3 + 1.5) / sin 30 = 24.9 mm out,
-    // 25 mm rounded up to half a millimetre; the 1 m sphere's edge is
-    // 4 / sqrt(10 + 2 sqrt 5) = 1.0514622 m, so every strut is cut to 1.0014622 m.
+    // 0.3 mm clearance and the default wall, 2 perimeters of 0.45 mm lines from each face
+    // (1.8 mm), ends (10.65 + 0.3 + 0.9) / sin 30 = 23.7 mm out, 24 mm rounded up to half a
+    // millimetre; the 1 m sphere's edge is 4 / sqrt(10 + 2 sqrt 5) = 1.0514622 m, so every
+    // strut is cut to 1.0034622 m.
     const auto ico = nlohmann::json::parse(runGeodome("cutlist gd 1 0 --radius 1m").out);
     REQUIRE(ico["struts"].size() == 1);
     CHECK(ico["options"]["hubOffset"].is_null());
-    CHECK(ico["hubs"][0]["hubOffset"].get<double>() == doctest::Approx(0.025).epsilon(1e-12));
+    CHECK(ico["hubs"][0]["hubOffset"].get<double>() == doctest::Approx(0.024).epsilon(1e-12));
     CHECK(ico["struts"][0]["cutLength"].get<double>() ==
-          doctest::Approx(4 / std::sqrt(10 + 2 * std::sqrt(5.0)) - 0.05).epsilon(1e-12));
+          doctest::Approx(4 / std::sqrt(10 + 2 * std::sqrt(5.0)) - 0.048).epsilon(1e-12));
     // A riser's tight brace corners make the base hubs' offsets larger, and no other hub's:
     // the dome's own hubs, and the struts between two of them, are as without the riser.
     const std::string dome = "cutlist gd 3 0 --cut 5/8 --radius 3m --strut-diameter 29.5mm";
@@ -698,8 +699,9 @@ TEST_CASE("fit: the radius that wastes least stock, listed and built (issue 25)"
 TEST_CASE("the bill of materials: counts, bolt lengths and costs by hand (issue 25)") {
     // 3V 5/8, socket hubs with a 6.5 mm bolt hole: 165 struts, 330 strut ends; 10% spare is
     // 363 bolts and nuts and 726 washers. A bolt across the socket clamps its outer
-    // diameter, 21.3 + 2 x 0.3 + 2 x 3 = 27.9 mm, with two 1.6 mm washers, a 5.2 mm nut and
-    // two 1 mm threads: 38.3 mm, so M6 x 40. Priced: 363 x 0.25 = 90.75.
+    // diameter, 21.3 + 2 x 0.3 + 2 x 1.8 = 25.5 mm (the default wall, 2 perimeters of
+    // 0.45 mm lines from each face), with two 1.6 mm washers, a 5.2 mm nut and two 1 mm
+    // threads: 35.9 mm, so M6 x 40. Priced: 363 x 0.25 = 90.75.
     const fs::path prices = scratch() / "prices.csv";
     writeFile(prices, "item,price\nstrut,1.5\nbolt,0.25\nnut M6,0.05\nwasher,0.03\nanchor,9\n");
     const fs::path out = scratch() / "bom";
@@ -711,7 +713,7 @@ TEST_CASE("the bill of materials: counts, bolt lengths and costs by hand (issue 
     const std::string csv = slurp(out / "bom.csv");
     INFO(csv);
     CHECK(csv.find("bolt M6 x 40,bolt,363,pcs,") != std::string::npos);
-    CHECK(csv.find("38.3 mm; 330 strut ends and 10% spare") != std::string::npos);
+    CHECK(csv.find("35.9 mm; 330 strut ends and 10% spare") != std::string::npos);
     CHECK(csv.find(",0.25,90.75\n") != std::string::npos);
     CHECK(csv.find("nut M6,nut,363,pcs,") != std::string::npos);
     CHECK(csv.find("washer M6,washer,726,pcs,") != std::string::npos);

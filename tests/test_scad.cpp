@@ -55,7 +55,10 @@ const Project& project(const std::string& name, const std::string& args) {
 }
 
 // The build options every project here uses, in mm.
-constexpr double kStrut = 21.3, kClearance = 0.3, kDepth = 30, kWall = 3;
+// The default socket for the default 21.3 mm strut, by the stated rule: as deep as the
+// strut's diameter, and a wall of 2 perimeters from each face of the generic profile's
+// 0.45 mm lines (2 x 2 x 0.45 = 1.8 mm, over a twelfth of 21.3).
+constexpr double kStrut = 21.3, kClearance = 0.3, kDepth = 21.3, kWall = 1.8;
 
 Vec3 socketDir(const nlohmann::json& s) {
     const double az = s["azimuth"].get<double>() * kPi / 180,
@@ -223,7 +226,8 @@ double overhangShare(const TriangleSoup& soup) {
 // overhang, and each socket, carried into the print frame by that matrix, open along its
 // axis and 0.5 mm inside its radius all the way down, and solid 0.5 mm outside its radius
 // except under its teardrop roof (within 60 degrees of up).
-void checkSupportFreeHubs(const Project& p, double strut, double mostOverhang = 0.01) {
+void checkSupportFreeHubs(const Project& p, double strut, double mostOverhang = 0.01,
+                          double depth = kDepth) {
     checkStrutEnds(p);
     const double rb = strut / 2 + kClearance;
     const auto rows = printList(p.dir);
@@ -260,7 +264,7 @@ void checkSupportFreeHubs(const Project& p, double strut, double mostOverhang = 
             const Vec3 up = norm(up0) > 1e-6 ? normalized(up0) : normalized(cross(d, {1, 0, 0}));
             const Vec3 across = cross(d, up);
             const double at = s["end"].get<double>() * mmPerUnit(p.cut);
-            for (const double t : {at + 1, at + kDepth / 2, at + kDepth - 1}) {
+            for (const double t : {at + 1, at + depth / 2, at + depth - 1}) {
                 const Vec3 axis = place(t * socketDir(s));
                 CHECK_FALSE(insideSolid(soup, axis));
                 for (int k = 0; k < 12; ++k) {
@@ -286,7 +290,7 @@ TEST_CASE("support-free hubs of a 3V 5/8 dome and a GP(2,1) lamp: under 1% overh
           "open along their exact axes in the print frame") {
     checkSupportFreeHubs(project("gd30", "gd 3 0 --cut 5/8 --radius 2m"), kStrut);
     const Project& gp = project("lamp", "gp 2 1 --radius 150mm --strut-diameter 4mm");
-    checkSupportFreeHubs(gp, 4);
+    checkSupportFreeHubs(gp, 4, 0.01, 10); // a 4 mm strut's socket: the least, 10 mm deep
     for (const auto& hub : gp.cut["hubs"]) {
         CHECK(hub["valence"] == 3);
     }
@@ -296,7 +300,10 @@ TEST_CASE("support-free hubs on the octahedron and the tetrahedron: 4- and 3-str
           "sockets along their exact axes (issue 27)") {
     // The octahedral 2V half dome: the top hub has 4 struts, the four on the equator 3.
     const Project& oct = project("oct20", "gd 2 0 --base octahedron --cut 1/2 --radius 1.5m");
-    checkSupportFreeHubs(oct, kStrut);
+    // Its hubs' sockets point 22.5 to 30 degrees below their tangent planes, twice an
+    // icosahedral dome's: the unsupported strip under each mouth (test tet30 below) is
+    // 1.1% of the lean socket's smaller surface.
+    checkSupportFreeHubs(oct, kStrut, 0.015);
     std::map<int, int> valences;
     for (const auto& hub : oct.cut["hubs"]) {
         valences[hub["valence"].get<int>()] += hub["count"].get<int>();
@@ -318,7 +325,7 @@ TEST_CASE("support-free hubs of a stretched dome: the new hub types, sockets alo
     // The 2V half dome's 4 hub types (gd20 above) become 6 at 1.25.
     const Project& tall = project("tall20", "gd 2 0 --cut 1/2 --radius 1.5m --stretch 1.25");
     CHECK(tall.cut["hubs"].size() == 6);
-    checkSupportFreeHubs(tall, kStrut);
+    checkSupportFreeHubs(tall, kStrut, 0.015); // its base hubs' sockets point further down
 }
 
 TEST_CASE("render --slice: prusa-slicer's print time and filament per hub in print-list.csv, "
@@ -433,6 +440,8 @@ TEST_CASE("--printer: the bundle's presets, as PrusaResearch.ini gives them by h
     CHECK(mk3s.estimate.infill == doctest::Approx(0.2));
     CHECK(mk3s.estimate.topLayers == 4);
     CHECK(mk3s.estimate.bottomLayers == 3);
+    // Its perimeters are 0.5 mm lines (perimeter_extrusion_width = 0.5 in *0.30mm*).
+    CHECK(mk3s.estimate.perimeterLine() == doctest::Approx(0.5));
     CHECK(mk3s.config.at("print_settings_id") == "0.30mm DRAFT @MK3");
     CHECK(mk3s.config.at("support_material") == "0");
     CHECK(mk3s.config.count("inherits") == 0);
@@ -455,6 +464,35 @@ TEST_CASE("--printer: the bundle's presets, as PrusaResearch.ini gives them by h
     CHECK(list.code == 0);
     CHECK(list.out.find("Prusa Research: Original Prusa i3 MK3S & MK3S+\n") != std::string::npos);
     CHECK(list.out.find("Creality: Creality Ender-3 (0.4 mm nozzle)\n") != std::string::npos);
+}
+
+TEST_CASE("lean sockets: as deep as the strut, walls of whole perimeters, by hand (issue 39)") {
+    // The generic profile: 2 perimeters of 1.125 x 0.4 = 0.45 mm lines from each face.
+    const PrintProfile generic;
+    CHECK(socketWallFor(21.3, generic) == doctest::Approx(1.8));
+    CHECK(socketDepthFor(21.3) == doctest::Approx(21.3));
+    // A 4 mm strut's socket is 10 mm deep, the least; a 48.3 mm one's wall is at least
+    // 48.3 / 12 = 4.03 mm: 5 loops a face, 4.5 mm.
+    CHECK(socketDepthFor(4) == doctest::Approx(10));
+    CHECK(socketWallFor(48.3, generic) == doctest::Approx(4.5));
+    // The MK3S's 0.30 mm DRAFT: 2 perimeters of 0.5 mm lines a face, 2 mm; built for it,
+    // the project's sockets are, and --wall and --socket-depth still win.
+    const fs::path dir = scratch() / "lean";
+    const std::string mk3s = "--printer 'Original Prusa i3 MK3S & MK3S+' --layer-height 0.3";
+    fs::remove_all(dir);
+    Run r = runGeodome("build gd 3 0 --cut 5/8 --radius 2m -o " + dir.string() + " " + mk3s);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    std::string data = slurp(dir / "dome_data.scad");
+    CHECK(data.find("\nwall = 2.0;\n") != std::string::npos);
+    CHECK(data.find("\nsocket_depth = 21.3;\n") != std::string::npos);
+    fs::remove_all(dir);
+    r = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --wall 3mm --socket-depth 30mm -o " +
+                   dir.string() + " " + mk3s);
+    REQUIRE(r.code == 0);
+    data = slurp(dir / "dome_data.scad");
+    CHECK(data.find("\nwall = 3.0;\n") != std::string::npos);
+    CHECK(data.find("\nsocket_depth = 30.0;\n") != std::string::npos);
 }
 
 TEST_CASE("render --slice --printer: the MK3S's own presets slice the hub, and print-list.csv "

@@ -456,7 +456,7 @@ TEST_CASE("the shelter's frame renders as one closed shell; its vertical sockets
     ScadOptions so;
     so.strutDiameter = 21.3;
     so.clearance = 0.3;
-    so.wall = 3;
+    so.wall = 1.8; // the default: 2 perimeters a face, 0.45 mm lines (the generic profile)
     FabricationOptions fo;
     fo.hubOffsets = socketHubOffsets(d, so.socket(), Unit::Millimetre);
     const CutList cl = makeCutList(d, fo);
@@ -483,9 +483,10 @@ TEST_CASE("the shelter's frame renders as one closed shell; its vertical sockets
             const Vec3 side = normalized(cross(local, Vec3{0.3, -0.7, 0.64}));
             INFO(t.name);
             CHECK(t.hubOffset == cut["hubs"][&t - cl.hubs.data()]["hubOffset"].get<double>());
-            const Vec3 mid = (t.hubOffset + 15) * local; // mid-depth of a 30 mm socket
+            // mid-depth of the default socket, as deep as the 21.3 mm strut
+            const Vec3 mid = (t.hubOffset + 21.3 / 2) * local;
             CHECK_FALSE(insideSolid(*hubStl, mid));
-            CHECK(insideSolid(*hubStl, mid + (21.3 / 2 + 0.3 + 1.5) * side));
+            CHECK(insideSolid(*hubStl, mid + (21.3 / 2 + 0.3 + 0.9) * side));
             ++checked;
         }
     }

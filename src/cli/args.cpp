@@ -258,13 +258,17 @@ void FabricationArgs::addTo(Declarations& d,
                                         "added to each socket's radius (mm if bare)", "0.3mm"),
                            "--clearance");
     frameOnly.emplace_back(
-        d.partLength("--wall", wall, ranges::kWall, "socket wall thickness (mm if bare)", "3mm"),
+        d.partLength("--wall", wall, ranges::kWall,
+                     "socket wall thickness (mm if bare); default: whole perimeters, a loop from "
+                     "each face per perimeter of the print profile meeting with no infill between "
+                     "(2 x 2 x 0.45 = 1.8 mm on the generic profile; build --printer: that "
+                     "printer's), more loops while under a twelfth of --strut-diameter"),
         "--wall");
     frameOnly.emplace_back(
         d.partLength("--socket-depth", socketDepth, ranges::kStrut,
                      "how far a strut goes into its socket: the insertion mark this far from each "
-                     "end meets the socket's mouth (mm if bare)",
-                     "30mm"),
+                     "end meets the socket's mouth (mm if bare); default: the strut's diameter, "
+                     "at least 10 mm"),
         "--socket-depth");
     frameOnly.emplace_back(
         d.partLength("--bolt-hole", boltHole, ranges::kFit,
@@ -508,7 +512,8 @@ void FabricationArgs::panelsAlone(FabricationOptions& o, const Dome& dome, Unit 
 }
 
 FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOptions* scad,
-                                                const StrutFrom& from) const {
+                                                const StrutFrom& from,
+                                                const PrintProfile& printer) const {
     FabricationOptions o;
     o.hubOffset = hubOffset.in(u);
     o.overlap = overlap.in(u);
@@ -542,12 +547,15 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
         so.strutDiameter = outer;
     }
     so.clearance = clearance.in(u);
-    so.wall = wall.in(u);
+    // Left out, the socket follows the strut and the printer (socketWallFor, socketDepthFor).
+    const double mm = millimetresPer(u);
+    so.wall = wall.given() ? wall.in(u) : socketWallFor(so.strutDiameter * mm, printer) / mm;
     so.plateHubs = plateHubs();
     so.panelThickness = o.panelThickness;
     so.boltHole = boltHole.in(u);
     so.boltCircle = boltCircle.in(u);
-    so.socketDepth = socketDepth.in(u);
+    so.socketDepth =
+        socketDepth.given() ? socketDepth.in(u) : socketDepthFor(so.strutDiameter * mm) / mm;
     if (hubStyle == HubStyle::None) {
         panelsAlone(o, dome, u);
         return o;

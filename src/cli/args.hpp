@@ -160,8 +160,11 @@ struct FabricationArgs {
     /// style nor the strut was given and the default strut cannot reach its socket hubs, the
     /// options make no frame (FabricationOptions::frame), saying why: a panel job goes on
     /// without struts, and a job that needs them calls `requireFrame`.
+    /// A socket's wall and depth left out follow the strut and `printer`'s perimeters
+    /// (socketWallFor, socketDepthFor): build --printer's profile, else the generic one.
     FabricationOptions fabrication(Unit u, const Dome& dome, ScadOptions* scad = nullptr,
-                                   const StrutFrom& from = {}) const;
+                                   const StrutFrom& from = {},
+                                   const PrintProfile& printer = {}) const;
 
     /// A tube --section's wall (metres) for the bolts, unless --strut-wall says otherwise.
     void useSectionWall(FabricationOptions& o, std::optional<double> wallMetres) const;

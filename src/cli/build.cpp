@@ -325,7 +325,6 @@ BuildPlan readPlan(const BuildArgs& b) {
         b.prices.empty() ? std::map<std::string, double>{} : parsePrices(readPrices(b.prices));
     const Unit units = plan.units = b.fab.outputUnits(b.poly);
     ScadOptions& so = plan.scad;
-    so.socketDepth = b.fab.socketDepth.in(units);
     so.labels = b.labels;
     so.supportFree = b.supportFree;
     so.cylinderCore = b.cylinderCore;
@@ -366,7 +365,8 @@ BuiltModel makeModel(const BuildArgs& b, const BuildPlan& plan) {
     const Polyhedron p = b.poly.build(plan.units, kMaxBuildTriangulationNumber);
     BuiltModel m{makeDome(p, b.fab.dome(plan.units)), {}, plan.scad};
     FabricationOptions fo = b.fab.fabrication(
-        plan.units, m.dome, &m.scad, {b.analysis.strutOuter(), b.analysis.strutRect(), false});
+        plan.units, m.dome, &m.scad, {b.analysis.strutOuter(), b.analysis.strutRect(), false},
+        plan.render.printProfile());
     b.fab.useSectionWall(fo, b.analysis.tubeWall());
     m.cutList = makeCutList(m.dome, fo);
     return m;

@@ -102,14 +102,8 @@ struct PrintFacts {
     double estimate = 0;  // mm^3 of filament as estimateFilament reckons it
 };
 
-// The profile geodome slices with and estimates with: --printer's presets, or the generic one.
 PrintProfile printProfile(const RenderOptions& o) {
-    if (o.profile) {
-        return o.profile->estimate;
-    }
-    PrintProfile p;
-    p.layerHeight = o.layerHeight;
-    return p;
+    return o.printProfile();
 }
 
 // The hub's print matrix from openscad's log: "ECHO: print_matrix = [[1, 0, 0, 0], ...]",
@@ -360,11 +354,20 @@ std::vector<ProjectPart> selectParts(const std::vector<ProjectPart>& parts,
     return out;
 }
 
+PrintProfile RenderOptions::printProfile() const {
+    if (profile) {
+        return profile->estimate;
+    }
+    PrintProfile p;
+    p.layerHeight = layerHeight;
+    return p;
+}
+
 std::string RenderOptions::profileName() const {
     if (profile) {
         return profile->name();
     }
-    const PrintProfile p = printProfile(*this);
+    const PrintProfile p = printProfile();
     return fmt::format("generic (no --printer): {:g} mm layers; {} perimeters; {:g}% infill; "
                        "{:g} mm nozzle; {:g} x {:g} x {:g} mm bed",
                        p.layerHeight, p.perimeters, 100 * p.infill, p.nozzle, bedWidth, bedDepth,

@@ -37,6 +37,9 @@ struct RenderOptions {
     std::optional<SlicerProfile> profile;
     /// The profile's name for print-list.csv and the report.
     std::string profileName() const;
+    /// The profile geodome slices with and estimates with, and fits the sockets' walls to:
+    /// --printer's presets, or the generic one.
+    PrintProfile printProfile() const;
 };
 
 /// The parts --only names: hubs, panels, frame, or one part by name (H3, P2) or STL.

@@ -422,6 +422,16 @@ PrintProfile estimateOf(const Config& config, double layerHeight) {
     e.topLayers = static_cast<int>(key("top_solid_layers").value_or(e.topLayers));
     e.bottomLayers = static_cast<int>(key("bottom_solid_layers").value_or(e.bottomLayers));
     e.infill = key("fill_density").value_or(100 * e.infill) / 100;
+    // An extrusion width is mm, or a percentage of the layer height; 0 passes it on (a
+    // perimeter's to extrusion_width, and that one to PrusaSlicer's own 1.125 nozzles).
+    for (const char* k : {"perimeter_extrusion_width", "extrusion_width"}) {
+        const auto it = config.find(k);
+        const std::optional<double> w = it == config.end() ? std::nullopt : number(it->second);
+        if (w && *w > 0) {
+            e.perimeterWidth = it->second.ends_with('%') ? *w / 100 * layerHeight : *w;
+            break;
+        }
+    }
     return e;
 }
 

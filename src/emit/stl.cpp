@@ -165,7 +165,20 @@ MeshCheck checkMesh(const TriangleSoup& soup) {
 }
 
 double PrintProfile::perimeterSpacing() const {
-    return 1.125 * nozzle - layerHeight * (1 - std::atan(1.0));
+    return perimeterLine() - layerHeight * (1 - std::atan(1.0));
+}
+
+double socketWallFor(double strut, const PrintProfile& profile) {
+    const double pair = 2 * profile.perimeterLine(); // a loop from each face
+    int loops = std::max(1, profile.perimeters);
+    while (loops * pair < strut / 12) {
+        ++loops;
+    }
+    return loops * pair;
+}
+
+double socketDepthFor(double strut) {
+    return std::max(10.0, strut);
 }
 
 double estimateFilament(const TriangleSoup& soup, const PrintProfile& pr) {

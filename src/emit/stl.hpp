@@ -49,11 +49,25 @@ struct PrintProfile {
     double filamentDiameter = 1.75;
     int perimeters = 2;
     int topLayers = 5, bottomLayers = 4;
-    double infill = 0.15; // sparse infill's share of the inside
-    /// A perimeter's share of the wall: PrusaSlicer's default extrusion, 1.125 nozzles wide,
-    /// less the rounded edges' (1 - pi/4) layer heights.
+    double infill = 0.15;      // sparse infill's share of the inside
+    double perimeterWidth = 0; // a perimeter's extrusion width; 0: PrusaSlicer's 1.125 nozzles
+    /// The perimeter's extrusion width: perimeterWidth, or 1.125 nozzles.
+    double perimeterLine() const { return perimeterWidth > 0 ? perimeterWidth : 1.125 * nozzle; }
+    /// A perimeter's share of the wall: its extrusion width less the rounded edges'
+    /// (1 - pi/4) layer heights.
     double perimeterSpacing() const;
 };
+
+/// A socket's wall when --wall is left out, in mm: whole perimeters, the profile's loops
+/// from both faces meeting with no infill between them, 2 x perimeters x extrusion width
+/// (1.8 mm on the generic profile, 2.0 mm on the MK3S's 0.30 mm DRAFT); more pairs of loops
+/// while that is under a twelfth of the strut's diameter `strut` (mm).
+double socketWallFor(double strut, const PrintProfile& profile);
+
+/// A socket's depth when --socket-depth is left out, in mm: the strut's diameter, about a
+/// plumbing socket's for the same pipe (ASTM D2466's for 1/2 inch, 21.3 mm pipe: 0.875 in,
+/// 22.2 mm), and never under 10 mm.
+double socketDepthFor(double strut);
 
 /// The plastic a slicer lays down for a solid, in mm^3, without slicing it: its surface
 /// carries walls and skins, each triangle of area A with an outward normal of vertical
