@@ -146,7 +146,7 @@ set(GEODOME_CLI_SOURCES src/cli/analyze.cpp src/cli/args.cpp src/cli/build.cpp s
   src/cli/docs.cpp
   src/cli/cutlist.cpp src/cli/export.cpp src/cli/fit.cpp src/cli/info.cpp src/cli/interrupt.cpp
   src/cli/child.cpp src/cli/folder.cpp src/cli/manifest.cpp src/cli/openscad_runner.cpp
-  src/cli/slicer_profiles.cpp
+  src/cli/slicer_profiles.cpp src/cli/plates.cpp
   src/cli/options.cpp src/cli/parse.cpp src/cli/render.cpp)
 add_library(geodome_cli STATIC ${GEODOME_CLI_SOURCES})
 add_library(geodome::cli ALIAS geodome_cli)

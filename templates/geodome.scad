@@ -1,7 +1,8 @@
 // geodome OpenSCAD library: printable hubs, struts, the frame and the panels of a geodesic
 // dome. A generated project folder carries a copy of this file and needs nothing else.
 //
-//   hub(name)        printable connector: one socket per strut, along its exact direction
+//   hub(name)        printable connector: one socket per strut, along its exact direction, or
+//                    (hub_style = "insert") a prong inside each tube strut
 //   hub_plate(name)  flat bolted plate with a bolt hole at each strut's azimuth
 //   strut(name)      a strut at its cut length, with an end mark near each end
 //   frame()          the whole dome, hubs and struts, one closed solid
@@ -19,12 +20,19 @@
 strut_diameter = 21.3; // [5:0.1:60]
 // Added to the socket's radius so a strut slides in
 clearance = 0.3; // [0:0.05:2]
-// How far each strut goes into its socket: geodome sets it to the strut's diameter
-socket_depth = 21.3; // [5:0.1:100]
+// How far each strut goes into its socket: geodome sets the strut's diameter, rounded up
+socket_depth = 21.5; // [5:0.5:100]
 // Socket wall thickness: geodome sets whole perimeters, a loop from each face per perimeter
 wall = 1.8; // [0.4:0.1:10]
 // Bolt hole across each socket, diameter; 0 for none
 bolt_hole = 0; // [0:0.5:12]
+
+/* [Insert hubs] */
+// socket: each strut end in a socket; insert: a prong inside each tube strut, with a stop
+// collar (hub_style is geodome's --hub-style)
+hub_style = "socket"; // [socket, insert]
+// The tube struts' inner diameter: each prong touches it at four lines
+strut_bore = 16.1; // [2:0.1:60]
 
 /* [Core] */
 core = "sphere"; // [sphere, cylinder]
@@ -90,7 +98,11 @@ socket_outer = socket_radius + wall;
 // where each socket's strut ends (at least that), and each strut type's one cut length; a -D
 // that makes the sockets too big for the written offset stops here rather than print hubs
 // whose sockets collide.
-function socket_offset_needed(h) = (socket_radius + wall / 2) / sin(smallest_angle(hub_dirs(h)) / 2);
+// An insert hub's struts are the tubes themselves, so their ends need only keep a clearance
+// apart, as their collars, no wider than the tube, do.
+function socket_offset_needed(h) = (hub_style == "insert" ? strut_diameter / 2 + clearance
+                                                          : socket_radius + wall / 2)
+    / sin(smallest_angle(hub_dirs(h)) / 2);
 function hub_offset_of(h) =
     assert(socket_offset_needed(h) <= h[4] + 1e-6,
            str("geodome: hub ", h[0], "'s sockets need an offset of ", socket_offset_needed(h),
@@ -149,10 +161,60 @@ module hub(name) {
     h = hub_type(name);
     $hub_offset = hub_offset_of(h);
     // geodome render reads this into print-list.csv: where each socket went
-    echo(print_matrix = support_free ? hub_print_matrix(h)
-                                     : [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
-    if (support_free) multmatrix(hub_print_matrix(h)) hub_support_free(h);
+    echo(print_matrix = hub_style == "insert" ? insert_print_matrix(h)
+                        : support_free ? hub_print_matrix(h)
+                                       : [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
+    if (hub_style == "insert") hub_insert_printed(h);
+    else if (support_free) multmatrix(hub_print_matrix(h)) hub_support_free(h);
     else hub_round(h);
+}
+
+// Insert hubs: a prong inside each tube strut, along its exact axis, from where the strut
+// ends to socket_depth inside it, and a stop collar the strut's end bears on, joined by an
+// arm to the hub's centre. Every cross-section is a diamond, its corners up, down and to the
+// sides, so that no surface leans out more than 45 degrees from vertical: the prong's four
+// corners touch the bore (less the clearance) along four lines; the collar, 2 walls thick,
+// covers the tube's end all round and is cut off at the tube's outer diameter at the sides,
+// where the neighbouring struts are. Printed turned so the prongs rise from the centre, on a
+// post under it.
+function insert_prong() = strut_bore / 2 - clearance;
+function insert_collar() = (strut_bore / 2 + min(1.5, (strut_diameter - strut_bore) / 4)) * sqrt(2);
+function insert_flip(h) = sum_z(hub_dirs(h), 0) < 0;
+// The lowest point of a diamond prism of half-diagonal r along d from a to b.
+function diamond_low(d, a, b, r) = min(a * d[2], b * d[2]) - r * sqrt(max(0, 1 - d[2] * d[2]));
+function insert_low(h) = let(f = insert_flip(h))
+    min([for (s = h[3]) let(d = flipped(socket_dir(s), f), at = socket_end(s))
+            min(diamond_low(d, 0, at + socket_depth, insert_prong()),
+                diamond_low(d, at - 2 * wall, at, insert_collar()))]);
+// The flat bottom: this far above the lowest point, so the bed holds the lowest collars'
+// corners as small feet; a post under the centre stands on it too.
+function insert_cut() = 1;
+function insert_print_matrix(h) = let(f = insert_flip(h), s = f ? -1 : 1)
+    [[1, 0, 0, 0], [0, s, 0, 0], [0, 0, s, -insert_low(h) - insert_cut()], [0, 0, 0, 1]];
+
+module diamond(r) polygon([[r, 0], [0, r], [-r, 0], [0, -r]]);
+
+module hub_insert(h) {
+    for (s = h[3]) along(socket_dir(s)) {
+        linear_extrude(socket_end(s) + socket_depth) diamond(insert_prong());
+        translate([0, 0, socket_end(s) - 2 * wall]) linear_extrude(2 * wall) intersection() {
+            diamond(insert_collar());
+            // the sides (local y) at the tube's outer radius
+            square([2 * insert_collar() + 1, strut_diameter], center = true);
+        }
+    }
+}
+
+module hub_insert_printed(h) {
+    m = insert_print_matrix(h);
+    intersection() {
+        union() {
+            multmatrix(m) hub_insert(h);
+            // the post: from the bed up into the arms, where they all meet
+            cylinder(r = 0.8 * insert_prong(), h = m[2][3] + 1);
+        }
+        translate([-500, -500, 0]) cube(1000);
+    }
 }
 
 // A hub that prints without support, built in its hub frame: turned over about x when the

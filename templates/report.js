@@ -41,9 +41,32 @@
       td[4].textContent = Math.round(t.mass_g) + " g of " + printed.filament + ", " +
         (t.print_time ? "sliced by prusa-slicer" : "estimated") + " for the hubs as print-list.csv counts them";
     }
+    // The full beds (--slice): each plate once, with how often to print it.
+    const plates = printed.plates || [];
+    const plateTable = document.getElementById("plates");
+    if (plateTable) {
+      plates.forEach(function (p) {
+        const tr = document.createElement("tr");
+        [String(p.plate), p.hubs, p.times + (p.times > 1 ? " times" : " time"), p.print_time,
+         p.filament_cm3.toFixed(1), p.mass_g.toFixed(1)].forEach(function (v) {
+          const td = document.createElement("td");
+          td.textContent = v;
+          tr.appendChild(td);
+        });
+        plateTable.querySelector("tbody").appendChild(tr);
+      });
+      plateTable.hidden = plates.length === 0;
+    }
+    let prints = 0;
+    plates.forEach(function (p) { prints += p.times; });
+    const onPrinters = printed.printers;
     document.getElementById("print-total").textContent = "The hubs: " + t.count + " parts, " +
       (t.mass_g / 1000).toFixed(2) + " kg of " + printed.filament.toUpperCase() +
-      (t.print_time ? ", " + t.print_time + " of printing (PrusaSlicer's estimate)"
+      (t.print_time ? ", " + t.print_time + " of printing (PrusaSlicer's estimate), " +
+                      t.days.toFixed(1) + " days" +
+                      (plates.length ? " in " + prints + " prints of " + plates.length + " plates" : "") +
+                      (onPrinters ? "; " + onPrinters.days.toFixed(1) + " days (" + onPrinters.print_time +
+                                    ") on " + onPrinters.printers + " printer" + (onPrinters.printers > 1 ? "s" : "") : "")
                     : " as geodome estimates it for the slicing profile (slice with --slice for PrusaSlicer's figure and print time)") + "." +
       (big.length ? " Too big for the " + printed.bed.join(" x ") + " mm bed: " +
         big.map(function (b) { return b.stl + " (" + b.size_mm + " mm)"; }).join(", ") + "." : "") +

@@ -138,7 +138,7 @@ TEST_CASE("a plain parts.csv still renders, and leaves no temporary behind") {
     // openscad's echo) and the hubs' total.
     const std::string list = slurp(box / "dome" / "print-list.csv");
     CHECK(list.starts_with("stl,kind,name,count,volume_cm3,pla_g,print_time,print_s,filament_cm3,"
-                           "print_matrix,mass_from,size_mm,profile\nhub_H1.stl,hub,H1,5,"));
+                           "print_matrix,mass_from,size_mm,days,profile\nhub_H1.stl,hub,H1,5,"));
     CHECK(std::count(list.begin(), list.end(), '\n') == 3);
     CHECK(list.find("\ntotal,,,5,") != std::string::npos);
     for (const auto& e : fs::directory_iterator(box / "dome")) {

@@ -1208,7 +1208,7 @@ TEST_CASE("options are read once, as the command line is parsed (issue 36)") {
     // The man page and the completion come from the same declarations: every word of a
     // choice is offered.
     const Run man = runGeodome("--help-man");
-    CHECK(man.out.find("socket|plate|flat\\-plate") != std::string::npos);
+    CHECK(man.out.find("socket|insert|plate|flat\\-plate") != std::string::npos);
     const Run completion = runGeodome("--help-bash-completion");
     CHECK(completion.out.find("--hub-style") != std::string::npos);
 }

@@ -51,7 +51,7 @@ done
 got="$(bash -c 'source "$1"; COMP_WORDS=(geodome build gd 3 0 --cut ""); COMP_CWORD=6; _geodome; echo "${COMPREPLY[*]}"' _ "$completion")"
 [ -z "$got" ] || fail "--cut <TAB> offers '$got' (file names?), not nothing"
 got="$(bash -c 'source "$1"; COMP_WORDS=(geodome info gd 3 0 --hub-style ""); COMP_CWORD=6; _geodome; echo "${COMPREPLY[*]}"' _ "$completion")"
-[ "$got" = "socket plate flat-plate none" ] || fail "--hub-style completes to '$got'"
+[ "$got" = "socket insert plate flat-plate none" ] || fail "--hub-style completes to '$got'"
 
 # The .deb: its files, and dependencies found from the binary.
 cpack --config "$build/CPackConfig.cmake" -B "$tmp/deb" >cpack.log 2>&1 || fail "cpack: $(tail -5 cpack.log)"

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -56,9 +57,9 @@ const Project& project(const std::string& name, const std::string& args) {
 
 // The build options every project here uses, in mm.
 // The default socket for the default 21.3 mm strut, by the stated rule: as deep as the
-// strut's diameter, and a wall of 2 perimeters from each face of the generic profile's
-// 0.45 mm lines (2 x 2 x 0.45 = 1.8 mm, over a twelfth of 21.3).
-constexpr double kStrut = 21.3, kClearance = 0.3, kDepth = 21.3, kWall = 1.8;
+// strut's diameter rounded up to half a millimetre, and a wall of 2 perimeters from each
+// face of the generic profile's 0.45 mm lines (2 x 2 x 0.45 = 1.8 mm, over a twelfth of 21.3).
+constexpr double kStrut = 21.3, kClearance = 0.3, kDepth = 21.5, kWall = 1.8;
 
 Vec3 socketDir(const nlohmann::json& s) {
     const double az = s["azimuth"].get<double>() * kPi / 180,
@@ -280,6 +281,111 @@ void checkSupportFreeHubs(const Project& p, double strut, double mostOverhang = 
     }
 }
 
+// prusa-slicer run by the test itself on the folder's STLs with the generic profile
+// docs/reference.md states: the G-code's print time (s) and filament (cm3), or none when
+// it cannot arrange them on the 250 x 210 bed.
+std::optional<std::pair<double, double>> slicePlate(const fs::path& dir, const std::string& hub,
+                                                    int copies) {
+    const fs::path gcode = scratch() / "plate-check.gcode";
+    fs::remove(gcode);
+    const std::string cmd =
+        "cd " + dir.string() +
+        " && prusa-slicer --export-gcode --layer-height 0.2 --first-layer-height 0.2 "
+        "--nozzle-diameter 0.4 --filament-diameter 1.75 --perimeters 2 --top-solid-layers 5 "
+        "--bottom-solid-layers 4 --fill-density 15% --skirts 0 --bed-shape "
+        "0x0,250x0,250x210,0x210 --output " +
+        gcode.string() + " --duplicate " + std::to_string(copies) + " hub_" + hub +
+        ".stl > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0) {
+        return std::nullopt;
+    }
+    double seconds = -1, cm3 = -1;
+    std::istringstream in(slurp(gcode));
+    for (std::string line; std::getline(in, line);) {
+        if (line.starts_with("; estimated printing time (normal mode) = ")) {
+            seconds = 0;
+            std::istringstream t(line.substr(42));
+            for (std::string tok; t >> tok;) {
+                const double v = std::stod(tok);
+                seconds += v * (tok.back() == 'd'   ? 86400
+                                : tok.back() == 'h' ? 3600
+                                : tok.back() == 'm' ? 60
+                                                    : 1);
+            }
+        } else if (line.starts_with("; filament used [cm3] = ")) {
+            cm3 = std::stod(line.substr(24));
+        }
+    }
+    return std::pair(seconds, cm3);
+}
+
+// The plates print-list.csv gives after render --slice --printers N: every hub the dome
+// needs on them, as often as it needs it; a bed of one hub type holds as many as
+// prusa-slicer (run here) arranges, one more it refuses, and its time and filament are
+// that slice's; the total is the plates' sum, and N printers take between the even share
+// and it plus the longest plate.
+void checkPlates(const fs::path& dir, int printers) {
+    std::istringstream in(slurp(dir / "print-list.csv"));
+    std::string line;
+    std::map<std::string, int> onPlates;
+    double total = 0, longest = 0, listedTotal = -1, onPrinters = -1;
+    int checkedFull = 0, plates = 0;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::istringstream cells(line);
+        for (std::string c; std::getline(cells, c, ',');) {
+            f.push_back(c);
+        }
+        if (f.size() < 9) {
+            continue;
+        }
+        if (f[0] == "total") {
+            listedTotal = std::stod(f[7]);
+        } else if (f[0] == "printers") {
+            CHECK(f[3] == std::to_string(printers));
+            onPrinters = std::stod(f[7]);
+        }
+        if (f[1] != "plate") {
+            continue;
+        }
+        INFO(line);
+        ++plates;
+        const int times = std::stoi(f[3]);
+        const double seconds = std::stod(f[7]), cm3 = std::stod(f[8]);
+        total += times * seconds;
+        longest = std::max(longest, seconds);
+        std::istringstream items(f[2]);
+        std::vector<std::pair<int, std::string>> parts;
+        for (std::string item; std::getline(items, item, '+');) {
+            std::istringstream words(item);
+            int n = 0;
+            std::string x, name;
+            words >> n >> x >> name;
+            onPlates[name] += n * times;
+            parts.emplace_back(n, name);
+        }
+        if (parts.size() == 1 && checkedFull < 2) { // two beds of one type, checked by hand
+            ++checkedFull;
+            const auto same = slicePlate(dir, parts[0].second, parts[0].first);
+            REQUIRE(same.has_value());
+            // to a few seconds in a day: geodome's command gives the infill as 100 x 0.15
+            CHECK(same->first == doctest::Approx(seconds).epsilon(1e-4));
+            CHECK(same->second == doctest::Approx(cm3).epsilon(1e-3));
+            if (times > 1) { // a full bed, with more of the type left for the next
+                CHECK_FALSE(slicePlate(dir, parts[0].second, parts[0].first + 1).has_value());
+            }
+        }
+    }
+    for (const auto& hub : nlohmann::json::parse(slurp(dir / "cutlist.json"))["hubs"]) {
+        CHECK(onPlates[hub["type"].get<std::string>()] == hub["count"].get<int>());
+    }
+    CHECK(checkedFull > 0);
+    CHECK(std::abs(listedTotal - total) <= plates); // each plate's seconds rounded
+    CHECK(onPrinters >= total / printers - 1);
+    CHECK(onPrinters >= longest - 1);
+    CHECK(onPrinters <= total / printers + longest + 1);
+}
+
 } // namespace
 
 TEST_CASE("round hubs (--support-free off) of a 2V dome render printable, sockets in place") {
@@ -293,6 +399,102 @@ TEST_CASE("support-free hubs of a 3V 5/8 dome and a GP(2,1) lamp: under 1% overh
     checkSupportFreeHubs(gp, 4, 0.01, 10); // a 4 mm strut's socket: the least, 10 mm deep
     for (const auto& hub : gp.cut["hubs"]) {
         CHECK(hub["valence"] == 3);
+    }
+}
+
+TEST_CASE("insert hubs: a prong inside each tube along its exact axis, a stop collar, no "
+          "support; sliced under the lean socket's plastic (issue 39)") {
+    // The README dome on 1/2 inch EN 10255 medium tube, 21.3 x 2.6 mm: a 16.1 mm bore. The
+    // struts' ends keep a clearance apart: (10.65 + 0.3) / sin(theta / 2), rounded up to
+    // half a millimetre; each prong a diamond whose corners touch the bore less the 0.3 mm
+    // clearance (7.75 mm from the axis), 21.5 mm in (the strut's diameter rounded up); the
+    // collar, 2 walls (3.6 mm) thick, covers the tube's end (8.05 to 10.65 mm) all round.
+    const Project& p = project("insert", "gd 3 0 --cut 5/8 --radius 2m --hub-style insert");
+    CHECK(p.cut["options"]["insertBore"].get<double>() == doctest::Approx(0.0161));
+    CHECK(p.cut["options"]["insertDepth"].get<double>() == doctest::Approx(0.0215));
+    CHECK(p.cut["struts"][0]["insertionMark"].is_null());
+    checkStrutEnds(p);
+    const auto rows = printList(p.dir);
+    const double prong = 16.1 / 2 - kClearance, depth = 21.5, collar = 2 * kWall;
+    for (const auto& hub : p.cut["hubs"]) {
+        const std::string name = hub["type"], stl = "hub_" + name + ".stl";
+        INFO("insert hub " << name);
+        double smallest = kPi;
+        for (std::size_t i = 0; i < hub["struts"].size(); ++i) {
+            for (std::size_t j = i + 1; j < hub["struts"].size(); ++j) {
+                smallest = std::min(smallest, std::acos(std::clamp(dot(socketDir(hub["struts"][i]),
+                                                                       socketDir(hub["struts"][j])),
+                                                                   -1.0, 1.0)));
+            }
+        }
+        const double least = (kStrut / 2 + kClearance) / std::sin(smallest / 2);
+        CHECK(hub["hubOffset"].get<double>() * 1000 ==
+              doctest::Approx(0.5 * std::ceil(least / 0.5 - 1e-9)));
+        const TriangleSoup soup = readStl(p.dir / stl);
+        checkPrintable(soup, name);
+        CHECK(std::abs(checkMesh(soup).min.z) < 1e-6);
+        CHECK(overhangShare(soup) < 0.01);
+        const std::vector<double>& m = rows.at(stl).matrix;
+        REQUIRE(m.size() == 16);
+        auto turn = [&](Vec3 v) {
+            return Vec3{m[0] * v.x + m[1] * v.y + m[2] * v.z, m[4] * v.x + m[5] * v.y + m[6] * v.z,
+                        m[8] * v.x + m[9] * v.y + m[10] * v.z};
+        };
+        auto place = [&](Vec3 v) { return turn(v) + Vec3{m[3], m[7], m[11]}; };
+        for (const auto& s : hub["struts"]) {
+            const Vec3 d = turn(socketDir(s));
+            const Vec3 up0 = Vec3{0, 0, 1} - d.z * d;
+            const Vec3 up = normalized(up0), across = cross(d, up);
+            const double at = s["end"].get<double>() * 1000;
+            for (const double t : {at + 1, at + depth / 2, at + depth - 1}) {
+                const Vec3 axis = place(t * socketDir(s));
+                CHECK(insideSolid(soup, axis)); // the prong is on the strut's axis
+                for (int k = 0; k < 12; ++k) {
+                    const double psi = k * kPi / 6;
+                    const Vec3 ring = std::cos(psi) * up + std::sin(psi) * across;
+                    // nothing where the tube's wall goes
+                    CHECK_FALSE(insideSolid(soup, axis + (16.1 / 2 + 0.3) * ring));
+                    if (k % 3 == 0) { // its corners reach the bore, up, down and to the sides
+                        CHECK(insideSolid(soup, axis + (prong - 0.3) * ring));
+                    }
+                }
+            }
+            // The collar: solid across the tube's end all round, and no wider than the tube
+            // at the sides, where the next strut is.
+            const Vec3 c = place((at - collar / 2) * socketDir(s));
+            for (int k = 0; k < 12; ++k) {
+                const double psi = k * kPi / 6;
+                const Vec3 ring = std::cos(psi) * up + std::sin(psi) * across;
+                CHECK(insideSolid(soup, c + 9.0 * ring));
+            }
+            CHECK_FALSE(insideSolid(soup, c + (kStrut / 2 + 0.3) * across));
+            CHECK_FALSE(insideSolid(soup, c - (kStrut / 2 + 0.3) * across));
+        }
+    }
+    // The 6-strut hub sliced on the MK3S at 0.30 mm, its walls fitted to it: far less than
+    // the lean socket hub's plastic (57 cm3 sliced, docs/reference.md).
+    const fs::path dir = scratch() / "insert-mk3s";
+    fs::remove_all(dir);
+    const std::string mk3s = "--printer 'Original Prusa i3 MK3S & MK3S+' --layer-height 0.3";
+    const Run r = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --hub-style insert --stl "
+                             "--only H5 --slice -o " +
+                             dir.string() + " " + mk3s);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const PrintRow h5 = printList(dir).at("hub_H5.stl");
+    MESSAGE("insert H5 on the MK3S: " << h5.filament << " cm3 in " << h5.seconds << " s");
+    CHECK(h5.massFrom == "sliced");
+    CHECK(h5.filament < 0.5 * 57);
+    // Refused: a strut of no known bore, a bore wider than the strut, a bolt across.
+    for (const char* bad :
+         {"--strut-diameter 25mm", "--strut-bore 22mm", "--bolt-hole 6mm", "--labels"}) {
+        const Run no = runGeodome(std::string("build gd 2 0 --cut 1/2 --radius 1m --hub-style "
+                                              "insert -o ") +
+                                  (scratch() / "no-insert").string() + " " + bad);
+        INFO(bad << ": " << no.err);
+        CHECK(no.code != 0);
+        CHECK(std::count(no.err.begin(), no.err.end(), '\n') == 1);
+        CHECK_FALSE(fs::exists(scratch() / "no-insert"));
     }
 }
 
@@ -358,9 +560,11 @@ TEST_CASE("render --slice: prusa-slicer's print time and filament per hub in pri
     const fs::path dir = scratch() / "slice";
     fs::remove_all(dir);
     fs::copy(readme.dir, dir, fs::copy_options::recursive);
-    Run r = runGeodome("render " + dir.string() + " --slice --filament petg --only hubs");
+    Run r =
+        runGeodome("render " + dir.string() + " --slice --filament petg --only hubs --printers 3");
     INFO(r.err);
     REQUIRE(r.code == 0);
+    checkPlates(dir, 3);
     const auto rows = printList(dir);
     std::size_t sliced = 0;
     for (const auto& [file, row] : rows) {
@@ -470,7 +674,8 @@ TEST_CASE("lean sockets: as deep as the strut, walls of whole perimeters, by han
     // The generic profile: 2 perimeters of 1.125 x 0.4 = 0.45 mm lines from each face.
     const PrintProfile generic;
     CHECK(socketWallFor(21.3, generic) == doctest::Approx(1.8));
-    CHECK(socketDepthFor(21.3) == doctest::Approx(21.3));
+    CHECK(socketDepthFor(21.3) == doctest::Approx(21.5));
+    CHECK(socketDepthFor(29.5402) == doctest::Approx(30)); // EMT 1 inch
     // A 4 mm strut's socket is 10 mm deep, the least; a 48.3 mm one's wall is at least
     // 48.3 / 12 = 4.03 mm: 5 loops a face, 4.5 mm.
     CHECK(socketDepthFor(4) == doctest::Approx(10));
@@ -485,7 +690,7 @@ TEST_CASE("lean sockets: as deep as the strut, walls of whole perimeters, by han
     REQUIRE(r.code == 0);
     std::string data = slurp(dir / "dome_data.scad");
     CHECK(data.find("\nwall = 2.0;\n") != std::string::npos);
-    CHECK(data.find("\nsocket_depth = 21.3;\n") != std::string::npos);
+    CHECK(data.find("\nsocket_depth = 21.5;\n") != std::string::npos);
     fs::remove_all(dir);
     r = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --wall 3mm --socket-depth 30mm -o " +
                    dir.string() + " " + mk3s);

@@ -483,8 +483,8 @@ TEST_CASE("the shelter's frame renders as one closed shell; its vertical sockets
             const Vec3 side = normalized(cross(local, Vec3{0.3, -0.7, 0.64}));
             INFO(t.name);
             CHECK(t.hubOffset == cut["hubs"][&t - cl.hubs.data()]["hubOffset"].get<double>());
-            // mid-depth of the default socket, as deep as the 21.3 mm strut
-            const Vec3 mid = (t.hubOffset + 21.3 / 2) * local;
+            // mid-depth of the default socket, 21.5 mm: the 21.3 mm strut's diameter rounded up
+            const Vec3 mid = (t.hubOffset + 21.5 / 2) * local;
             CHECK_FALSE(insideSolid(*hubStl, mid));
             CHECK(insideSolid(*hubStl, mid + (21.3 / 2 + 0.3 + 0.9) * side));
             ++checked;

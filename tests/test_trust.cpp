@@ -577,7 +577,7 @@ TEST_CASE("a print bed: the print list holds what fits, and names the rest once 
     const std::string all = slurp(d / "print-list.csv");
     const auto row = all.find("\npanel_P1.stl,panel,P1,20,");
     REQUIRE(row != std::string::npos);
-    CHECK(all.find(",estimate,105 x 91 x 3,generic (no --printer): 0.2 mm layers; 2 "
+    CHECK(all.find(",estimate,105 x 91 x 3,,generic (no --printer): 0.2 mm layers; 2 "
                    "perimeters; 15% infill; 0.4 mm nozzle; 300 x 300 x 300 mm bed\n") !=
           std::string::npos);
     // By hand: the 3 mm panel's edges are bevelled by half the icosahedron's outside angle,

@@ -206,11 +206,13 @@ JointPlan jointPlan(const CutList& cl, const AnalysisOptions& o) {
         plan.notChecked.push_back("the joints: no hub is made for these struts");
         return plan;
     }
-    const bool socket = f.socketDepth > 0, flat = f.flatPlates.has_value(),
+    const bool insert = f.insertBore > 0;
+    const bool socket = f.socketDepth > 0 && !insert, flat = f.flatPlates.has_value(),
                timber = flat && f.flatPlates->timber;
-    const bool plate = !socket && !flat && f.boltCircle > 0;
-    plan.printed = socket || plate;
-    plan.kind = socket   ? "printed sockets"
+    const bool plate = !socket && !insert && !flat && f.boltCircle > 0;
+    plan.printed = socket || plate || insert;
+    plan.kind = insert   ? "printed inserts, a prong inside each tube strut"
+                : socket ? "printed sockets"
                 : plate  ? "printed plates, each strut's flattened end bolted to one"
                 : timber ? "timber struts bolted between two plywood plates"
                          : "flattened tube ends bolted between two plywood plates";
@@ -287,7 +289,7 @@ JointPlan jointPlan(const CutList& cl, const AnalysisOptions& o) {
             }
             if (plan.printed && o.jointOptions.hubCapacity) {
                 JointMode m;
-                m.mode = socket ? "printed socket" : "printed plate";
+                m.mode = insert ? "printed insert" : socket ? "printed socket" : "printed plate";
                 m.tension = m.compression = *o.jointOptions.hubCapacity / kPrintedFactor;
                 m.inputs = fmt::format("--hub-capacity {} / {:g} (printed plastic)",
                                        kn(*o.jointOptions.hubCapacity), kPrintedFactor);
@@ -300,7 +302,9 @@ JointPlan jointPlan(const CutList& cl, const AnalysisOptions& o) {
         plan.notChecked.push_back(fmt::format(
             "the printed {}: pull-test one printed hub of each type to its proof load (the "
             "joints table), or give the tested capacity as --hub-capacity",
-            socket ? "sockets" : "plates"));
+            insert   ? "inserts"
+            : socket ? "sockets"
+                     : "plates"));
     }
     return plan;
 }

@@ -236,19 +236,22 @@ void FabricationArgs::addTo(Declarations& d,
          ValueShape::Word, "output units: mm, cm, m, in, ft (default: the radius's unit, else m)")
         ->option_text("mm|cm|m|in|ft");
     shape.addTo(d);
-    hubStyleOption = d.choice<HubStyle>("--hub-style", hubStyle,
-                                        {{"socket", HubStyle::Socket},
-                                         {"plate", HubStyle::Plate},
-                                         {"flat-plate", HubStyle::FlatPlate},
-                                         {"none", HubStyle::None}},
-                                        "socket (printed sockets, which set where each strut "
-                                        "ends), plate (a printed bolted plate, flattened conduit: "
-                                        "--hub-offset sets it; a --hub-offset alone means plate) "
-                                        "or flat-plate (two plates cut from sheet, the strut ends "
-                                        "between them, as close in as their angles allow), or "
-                                        "none (panels, nets and the report alone: no struts or "
-                                        "hubs)",
-                                        "socket");
+    hubStyleOption = d.choice<HubStyle>(
+        "--hub-style", hubStyle,
+        {{"socket", HubStyle::Socket},
+         {"insert", HubStyle::Insert},
+         {"plate", HubStyle::Plate},
+         {"flat-plate", HubStyle::FlatPlate},
+         {"none", HubStyle::None}},
+        "socket (printed sockets, which set where each strut "
+        "ends), insert (printed prongs inside tube struts, "
+        "each with a stop collar: --strut-bore), plate (a printed bolted plate, flattened conduit: "
+        "--hub-offset sets it; a --hub-offset alone means plate) "
+        "or flat-plate (two plates cut from sheet, the strut ends "
+        "between them, as close in as their angles allow), or "
+        "none (panels, nets and the report alone: no struts or "
+        "hubs)",
+        "socket");
     frameOnly.clear();
     strutDiameterOption =
         d.partLength("--strut-diameter", strutDiameter, ranges::kStrut,
@@ -267,9 +270,14 @@ void FabricationArgs::addTo(Declarations& d,
     frameOnly.emplace_back(
         d.partLength("--socket-depth", socketDepth, ranges::kStrut,
                      "how far a strut goes into its socket: the insertion mark this far from each "
-                     "end meets the socket's mouth (mm if bare); default: the strut's diameter, "
-                     "at least 10 mm"),
+                     "end meets the socket's mouth (mm if bare); default: the strut's diameter "
+                     "rounded up to half a millimetre, at least 10 mm"),
         "--socket-depth");
+    strutBoreOption = d.partLength(
+        "--strut-bore", strutBore, ranges::kStrut,
+        "insert hubs: the tube struts' inner diameter, which each prong touches along four "
+        "lines less --clearance (mm if bare); default: the EMT or EN 10255 medium tube's of "
+        "--strut-diameter, or --strut-diameter less twice --strut-wall");
     frameOnly.emplace_back(
         d.partLength("--bolt-hole", boltHole, ranges::kFit,
                      "socket hubs: a bolt hole across each socket, 0 for none; plate hubs: the "
@@ -487,6 +495,38 @@ void FabricationArgs::socketHubs(FabricationOptions& o, const Dome& dome, const 
     o.noFrameRefusal = refusal;
 }
 
+double FabricationArgs::insertBore(const ScadOptions& so, const FabricationOptions& o,
+                                   Unit u) const {
+    if (boltHole.in(u) > 0) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--bolt-hole is for socket and plate hubs: an insert hub's strut stops at "
+                    "its collar; leave --bolt-hole out, or use --hub-style socket");
+    }
+    const double d = so.strutDiameter;
+    double bore = strutBore.given() ? strutBore.in(u) : 0;
+    if (!(bore > 0) && o.strutWall > 0) {
+        bore = d - 2 * o.strutWall;
+    }
+    if (!(bore > 0)) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--hub-style insert needs the tubes' bore: give --strut-bore (no EMT or EN "
+                    "10255 tube is " +
+                        formatLength(d, u) + " across)");
+    }
+    if (bore >= d) {
+        throw Error(ErrorCode::InvalidInput, "--strut-bore " + formatLength(bore, u) +
+                                                 " must be less than --strut-diameter " +
+                                                 formatLength(d, u));
+    }
+    if (bore / 2 - so.clearance < 1 / millimetresPer(u)) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--strut-bore " + formatLength(bore, u) +
+                        " leaves no prong inside it with this --clearance: at least 2 mm more "
+                        "than twice the clearance");
+    }
+    return bore;
+}
+
 void FabricationArgs::useSectionWall(FabricationOptions& o,
                                      std::optional<double> wallMetres) const {
     if (wallMetres && !(strutWallOption && strutWallOption->count() > 0)) {
@@ -572,6 +612,14 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
         throw Error(ErrorCode::InvalidInput,
                     "--merge-within is for socket hubs, which reach out to a shorter strut: on "
                     "plate and flat-plate hubs each chord's holes and bends are its own");
+    }
+    if (hubStyle == HubStyle::Insert) {
+        so.strutBore = insertBore(so, o, u);
+        o.insertBore = so.strutBore;
+    } else if (strutBoreOption->count() > 0) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--strut-bore is for insert hubs, whose prongs go inside the tubes: add "
+                    "--hub-style insert");
     }
     if (!so.plateHubs && !flatPlates()) {
         o.socketDepth = so.socketDepth;
@@ -709,6 +757,12 @@ void RenderArgs::addTo(Declarations& d) {
                 "--filament, and its bed; 'list' lists the printers")
             ->trigger_on_parse()
             ->option_text("NAME|list"));
+    d.plain(d.app()
+                ->add_option("--printers", printers,
+                             "with --slice: how many printers share the plates, for the time "
+                             "they take together in print-list.csv and the report")
+                ->check(CLI::Range(1, 1000)),
+            ValueShape::Number);
     bedOption = d.value<Sizes>(
         "--bed", bed,
         [](const std::string& t) {
@@ -749,6 +803,7 @@ RenderOptions RenderArgs::options() const {
     o.filament = filament;
     o.slice = slice;
     o.layerHeight = layerHeight;
+    o.printers = printers;
     o.sandbox = !noSandbox;
     const auto bedSides = bed.in(Unit::Millimetre);
     o.bedWidth = bedSides[0];

@@ -103,7 +103,7 @@ struct DomeArgs {
 };
 
 /// The hubs' kinds (--hub-style).
-enum class HubStyle { Socket, Plate, FlatPlate, None };
+enum class HubStyle { Socket, Insert, Plate, FlatPlate, None };
 
 /// --strut-section for flat plates: round (a tube) or rect:WxH (timber).
 struct StrutSection {
@@ -135,7 +135,7 @@ struct FabricationArgs {
     std::optional<Unit> units;
     Length hubOffset, overlap, panelThickness, stock, kerf, sawKerf, strutDiameter, clearance, wall,
         boltHole, boltCircle, plateThickness, screw, // kerf: the laser's; sawKerf: the saw's
-        socketDepth, strutWall, mergeWithin;
+        socketDepth, strutWall, mergeWithin, strutBore;
     HubStyle hubStyle = HubStyle::Socket;
     StrutSection strutSection;
     CLI::Option* hubStyleOption = nullptr;
@@ -143,6 +143,7 @@ struct FabricationArgs {
     CLI::Option* strutDiameterOption = nullptr;
     CLI::Option* strutSectionOption = nullptr;
     CLI::Option* strutWallOption = nullptr;
+    CLI::Option* strutBoreOption = nullptr;
     std::vector<std::pair<CLI::Option*, const char*>> flatPlateOnly; // given: flat plates
     std::vector<std::pair<CLI::Option*, const char*>> frameOnly;     // given: not none
 
@@ -180,6 +181,9 @@ struct FabricationArgs {
     /// under it is refused, naming it.
     void plateHubOffset(FabricationOptions& o, const Dome& dome, const ScadOptions& so,
                         Unit u) const;
+    /// Insert hubs: --strut-bore, else the tube's; refused when none is known, or one that
+    /// leaves no prong, or a --bolt-hole.
+    double insertBore(const ScadOptions& so, const FabricationOptions& o, Unit u) const;
     void flatPlateOptions(FabricationOptions& o, ScadOptions& so, const Dome& dome, Unit u,
                           const StrutFrom& from) const;
 };
@@ -216,6 +220,7 @@ struct RenderArgs {
     bool wait = false;      // --wait: for another geodome writing the folder
     bool noSandbox = false; // --no-sandbox: run openscad and prusa-slicer unconfined
     std::string printer;    // --printer NAME: a printer of PrusaSlicer's vendor bundles
+    int printers = 1;       // --printers N: printers sharing the plates
     CLI::Option* bedOption = nullptr;
 
     void addTo(Declarations& d);

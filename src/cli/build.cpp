@@ -328,6 +328,14 @@ BuildPlan readPlan(const BuildArgs& b) {
     so.labels = b.labels;
     so.supportFree = b.supportFree;
     so.cylinderCore = b.cylinderCore;
+    if (b.fab.hubStyle == HubStyle::Insert && (b.labels || !b.supportFree || b.cylinderCore)) {
+        throw Error(ErrorCode::InvalidInput,
+                    std::string(b.labels         ? "--labels"
+                                : !b.supportFree ? "--support-free off"
+                                                 : "--core cylinder") +
+                        " is for socket hubs: an insert hub is prongs and collars, printed as "
+                        "they stand");
+    }
     so.frameSides = b.frameSides;
     so.nodeFactor = b.nodeSize;
     plan.sheet = b.sheets.panels(units, "600x400", b.fab.kerf.in(units));

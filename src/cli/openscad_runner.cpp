@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "emit/bom_writer.hpp"
 #include "emit/stl.hpp"
+#include "plates.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -17,6 +18,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -239,53 +241,44 @@ double slicerSeconds(const std::string& text) {
 // The flattened --printer presets in the render's temp folder.
 constexpr const char* kProfileFile = "slicer-profile.ini";
 
-// Slices one STL with supports off, --printer's presets or the profile stated in
-// docs/reference.md, and reads the estimate from the G-code's comments.
-void sliceHub(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
-              const std::string& stl, const Folder& temp, const RenderOptions& o,
-              PrintFacts& facts) {
-    const std::string stem = fs::path(stl).stem().string(), gcode = stem + ".gcode";
-    const int log = openLog(temp, stem + ".slice.log");
+// The slicer's settings: --printer's presets flattened into one config (sliceHubs wrote it),
+// or the profile stated in docs/reference.md on the --bed; supports off either way.
+std::vector<std::string> slicerSettings(const Sandbox& sandbox, const RenderOptions& o) {
+    if (o.profile) {
+        return {"--load", childOutput(sandbox) + "/" + kProfileFile};
+    }
     const PrintProfile pr = printProfile(o);
     const std::string layer = fmt::format("{}", pr.layerHeight);
-    // --printer: the presets flattened into one config (sliceHubs wrote it), on its bed.
-    const std::vector<std::string> withProfile = {
-        "--export-gcode",
-        "--load",
-        childOutput(sandbox) + "/" + kProfileFile,
-        "--center",
-        fmt::format("{:g},{:g}", o.bedWidth / 2, o.bedDepth / 2),
-        "--output",
-        childOutput(sandbox) + "/" + gcode,
-        childInput(sandbox) + "/" + stl};
-    const std::vector<std::string> generic = {"--export-gcode",
-                                              "--layer-height",
-                                              layer,
-                                              "--first-layer-height",
-                                              layer,
-                                              "--nozzle-diameter",
-                                              fmt::format("{}", pr.nozzle),
-                                              "--filament-diameter",
-                                              fmt::format("{}", pr.filamentDiameter),
-                                              "--perimeters",
-                                              std::to_string(pr.perimeters),
-                                              "--top-solid-layers",
-                                              std::to_string(pr.topLayers),
-                                              "--bottom-solid-layers",
-                                              std::to_string(pr.bottomLayers),
-                                              "--fill-density",
-                                              fmt::format("{}%", 100 * pr.infill),
-                                              "--skirts",
-                                              "0",
-                                              "--bed-shape",
-                                              "0x0,250x0,250x210,0x210",
-                                              "--center",
-                                              "125,105",
-                                              "--output",
-                                              childOutput(sandbox) + "/" + gcode,
-                                              childInput(sandbox) + "/" + stl};
-    const pid_t pid =
-        spawnChild(sandbox, slicer, o.profile ? withProfile : generic, dir.fd(), temp.fd(), log);
+    return {"--layer-height",
+            layer,
+            "--first-layer-height",
+            layer,
+            "--nozzle-diameter",
+            fmt::format("{}", pr.nozzle),
+            "--filament-diameter",
+            fmt::format("{}", pr.filamentDiameter),
+            "--perimeters",
+            std::to_string(pr.perimeters),
+            "--top-solid-layers",
+            std::to_string(pr.topLayers),
+            "--bottom-solid-layers",
+            std::to_string(pr.bottomLayers),
+            "--fill-density",
+            fmt::format("{}%", 100 * pr.infill),
+            "--skirts",
+            "0",
+            "--bed-shape",
+            fmt::format("0x0,{0:g}x0,{0:g}x{1:g},0x{1:g}", o.bedWidth, o.bedDepth)};
+}
+
+// Runs prusa-slicer with args (its log `stem`.slice.log in temp), forwarding a signal to it;
+// its exit status and what it said.
+std::pair<int, std::string> runSlicer(const Sandbox& sandbox, const std::string& slicer,
+                                      const Folder& dir, const Folder& temp,
+                                      const std::vector<std::string>& args,
+                                      const std::string& stem) {
+    const int log = openLog(temp, stem + ".slice.log");
+    const pid_t pid = spawnChild(sandbox, slicer, args, dir.fd(), temp.fd(), log);
     if (pid < 0) {
         ::close(log);
         throw ToolError(std::string("cannot start prusa-slicer: ") + std::strerror(errno));
@@ -301,31 +294,146 @@ void sliceHub(const Sandbox& sandbox, const std::string& slicer, const Folder& d
         }
     }
     forgetChild(pid);
-    const std::string said = readLog(log);
+    std::string said = readLog(log);
+    temp.remove(stem + ".slice.log");
     if (const int sig = pendingSignal()) {
         throw Interrupted(sig);
     }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        const std::string problem = firstProblem(said);
-        throw ToolError("slicing " + stl + " failed: " +
-                        (problem.empty()
-                             ? "prusa-slicer exited with status " +
-                                   std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1)
-                             : problem));
+    return {status, std::move(said)};
+}
+
+bool exitedWell(int status) {
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+std::string slicerFailure(int status, const std::string& said) {
+    const std::string problem = firstProblem(said);
+    if (!problem.empty()) {
+        return problem;
     }
+    return WIFEXITED(status)
+               ? "prusa-slicer exited with status " + std::to_string(WEXITSTATUS(status))
+               : "prusa-slicer was killed by signal " +
+                     std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : -1);
+}
+
+// The print time (s) and filament (mm^3) in a G-code's closing comments, which it removes.
+std::pair<double, double> gcodeFigures(const Folder& temp, const std::string& gcode,
+                                       const std::string& what) {
+    double seconds = -1, filament = -1;
     std::istringstream g(temp.read(gcode, kMaxStl).value_or(""));
+    temp.remove(gcode);
     std::string line;
     while (std::getline(g, line)) {
         if (line.starts_with("; estimated printing time (normal mode) = ")) {
-            facts.seconds = slicerSeconds(line.substr(42));
+            seconds = slicerSeconds(line.substr(42));
         } else if (line.starts_with("; filament used [cm3] = ")) {
-            facts.filament = 1000 * std::strtod(line.c_str() + 24, nullptr);
+            filament = 1000 * std::strtod(line.c_str() + 24, nullptr);
         }
     }
-    if (facts.seconds < 0 || facts.filament < 0) {
-        throw ToolError("slicing " + stl +
+    if (seconds < 0 || filament < 0) {
+        throw ToolError("slicing " + what +
                         ": prusa-slicer's G-code gave no print time or filament");
     }
+    return {seconds, filament};
+}
+
+// Slices one STL alone, centred on the bed, and reads the estimate from the G-code.
+void sliceHub(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
+              const std::string& stl, const Folder& temp, const RenderOptions& o,
+              PrintFacts& facts) {
+    const std::string stem = fs::path(stl).stem().string(), gcode = stem + ".gcode";
+    std::vector<std::string> args = {"--export-gcode"};
+    for (std::string& a : slicerSettings(sandbox, o)) {
+        args.push_back(std::move(a));
+    }
+    for (const std::string& a :
+         {std::string("--center"), fmt::format("{:g},{:g}", o.bedWidth / 2, o.bedDepth / 2),
+          std::string("--output"), childOutput(sandbox) + "/" + gcode,
+          childInput(sandbox) + "/" + stl}) {
+        args.push_back(a);
+    }
+    const auto [status, said] = runSlicer(sandbox, slicer, dir, temp, args, stem);
+    if (!exitedWell(status)) {
+        throw ToolError("slicing " + stl + " failed: " + slicerFailure(status, said));
+    }
+    std::tie(facts.seconds, facts.filament) = gcodeFigures(temp, gcode, stl);
+}
+
+// The plates, asked of prusa-slicer and arranged by its own arrange. Copies of one hub
+// (--duplicate) are checked cheaply, by a 3MF export, which refuses what does not fit; a
+// mixed bed (--merge) only by slicing it, which the 3MF export does not check, so those
+// figures are kept for the plate's slice.
+PlateSlicer plateSlicer(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
+                        const Folder& temp, const RenderOptions& o,
+                        const std::vector<ProjectPart>& parts) {
+    auto inputs = [&sandbox, &parts](const std::vector<PlateItem>& items) {
+        std::vector<std::string> args;
+        if (items.size() == 1) {
+            args = {"--duplicate", std::to_string(items[0].copies),
+                    childInput(sandbox) + "/" + parts[items[0].part].stl};
+            return args;
+        }
+        args.push_back("--merge");
+        for (const PlateItem& i : items) {
+            args.insert(args.end(), static_cast<std::size_t>(i.copies),
+                        childInput(sandbox) + "/" + parts[i.part].stl);
+        }
+        return args;
+    };
+    auto run = [&sandbox, &slicer, &dir, &temp, settings = slicerSettings(sandbox, o)](
+                   const std::string& action, const std::string& output,
+                   const std::vector<std::string>& files) {
+        std::vector<std::string> args = {action};
+        args.insert(args.end(), settings.begin(), settings.end());
+        args.push_back("--output");
+        args.push_back(childOutput(sandbox) + "/" + output);
+        args.insert(args.end(), files.begin(), files.end());
+        auto [status, said] = runSlicer(sandbox, slicer, dir, temp, args, "plate");
+        if (exitedWell(status)) {
+            return std::optional<std::string>();
+        }
+        if (said.find("could not fit on the bed") != std::string::npos) {
+            return std::optional<std::string>(""); // refused: too many
+        }
+        return std::optional<std::string>(slicerFailure(status, said));
+    };
+    using Figures = std::map<std::vector<std::string>, std::pair<double, double>>;
+    auto sliced = std::make_shared<Figures>();
+    auto slice = [run, &temp, sliced](const std::vector<std::string>& in) {
+        if (const auto it = sliced->find(in); it != sliced->end()) {
+            return std::optional<std::pair<double, double>>(it->second);
+        }
+        if (const std::optional<std::string> failed = run("--export-gcode", "plate.gcode", in)) {
+            if (failed->empty()) {
+                return std::optional<std::pair<double, double>>();
+            }
+            throw ToolError("slicing a plate of hubs failed: " + *failed);
+        }
+        const auto figures = gcodeFigures(temp, "plate.gcode", "a plate of hubs");
+        (*sliced)[in] = figures;
+        return std::optional<std::pair<double, double>>(figures);
+    };
+    PlateSlicer s;
+    s.fits = [inputs, run, slice, &temp](const std::vector<PlateItem>& items) {
+        if (items.size() > 1) {
+            return slice(inputs(items)).has_value();
+        }
+        const std::optional<std::string> failed = run("--export-3mf", "plate.3mf", inputs(items));
+        temp.remove("plate.3mf");
+        if (failed && !failed->empty()) {
+            throw ToolError("arranging the hubs on the bed failed: " + *failed);
+        }
+        return !failed.has_value();
+    };
+    s.slice = [inputs, slice](const std::vector<PlateItem>& items) {
+        const auto figures = slice(inputs(items));
+        if (!figures) {
+            throw ToolError("prusa-slicer did not fit on the bed a plate it arranged before");
+        }
+        return *figures;
+    };
+    return s;
 }
 
 } // namespace
@@ -484,14 +592,21 @@ void stopRenders(std::map<pid_t, Running>& running, int sig) {
     running.clear();
 }
 
-// Each hub sliced, one at a time (prusa-slicer uses every core itself).
-void sliceHubs(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
-               const std::vector<ProjectPart>& parts, const Folder& temp,
-               const RenderOptions& options, std::vector<PrintFacts>& facts,
-               std::ostream& progress) {
+// Whether a part fits the bed in its print orientation, turned about z if need be.
+bool fitsBed(const PrintFacts& f, const RenderOptions& o) {
+    return f.size.z <= o.bedHeight && ((f.size.x <= o.bedWidth && f.size.y <= o.bedDepth) ||
+                                       (f.size.y <= o.bedWidth && f.size.x <= o.bedDepth));
+}
+
+// Each hub sliced, one at a time (prusa-slicer uses every core itself); then the full beds.
+std::vector<Plate> sliceHubs(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
+                             const std::vector<ProjectPart>& parts, const Folder& temp,
+                             const RenderOptions& options, std::vector<PrintFacts>& facts,
+                             std::ostream& progress) {
     if (options.profile) {
         temp.write(kProfileFile, options.profile->ini());
     }
+    std::vector<PlatePart> hubs;
     for (std::size_t i = 0; i < parts.size(); ++i) {
         if (parts[i].kind != "hub") {
             continue;
@@ -503,18 +618,42 @@ void sliceHubs(const Sandbox& sandbox, const std::string& slicer, const Folder& 
         progress << fmt::format("{} sliced: {} and {:.1f} cm3 of filament\n", parts[i].stl,
                                 clock(facts[i].seconds), facts[i].filament / 1000)
                  << std::flush;
+        if (fitsBed(facts[i], options)) {
+            hubs.push_back(
+                {i, static_cast<int>(parts[i].count), facts[i].size.x * facts[i].size.y});
+        }
     }
+    std::vector<Plate> plates =
+        planPlates(hubs, plateSlicer(sandbox, slicer, dir, temp, options, parts));
+    std::vector<std::string> names;
+    for (const ProjectPart& p : parts) {
+        names.push_back(p.name);
+    }
+    for (std::size_t k = 0; k < plates.size(); ++k) {
+        progress << fmt::format("plate {} ({}) sliced: {} and {:.1f} cm3, printed {} time(s)\n",
+                                k + 1, plateName(plates[k], names), clock(plates[k].seconds),
+                                plates[k].filament / 1000, plates[k].times)
+                 << std::flush;
+    }
+    return plates;
+}
+
+// Days, for a long print.
+std::string days(double seconds) {
+    return fmt::format("{:.2f}", seconds / 86400);
 }
 
 // print-list.csv, and the same for the report page, print-list.js, which it reads as a script
-// beside it (file:// pages cannot read a CSV): what each part takes to print, and the hubs'
-// total. Only what fits the bed; the rest named once.
+// beside it (file:// pages cannot read a CSV): what each part takes to print, the plates
+// (sliced: the hubs arranged on full beds), and the hubs' total, on one printer and on
+// --printers. Only what fits the bed; the rest named once.
 PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
-                           const std::vector<PrintFacts>& facts, const RenderOptions& options,
-                           const PlaceFile& place, std::ostream& progress) {
+                           const std::vector<PrintFacts>& facts, const std::vector<Plate>& plates,
+                           const RenderOptions& options, const PlaceFile& place,
+                           std::ostream& progress) {
     const double density = filamentDensity(options.filament);
     std::string list = fmt::format("stl,kind,name,count,volume_cm3,{}_g,print_time,print_s,"
-                                   "filament_cm3,print_matrix,mass_from,size_mm,profile\n",
+                                   "filament_cm3,print_matrix,mass_from,size_mm,days,profile\n",
                                    options.filament);
     // A preset's name may hold a comma or a quote: the cell quoted then.
     const std::string profile = csvField(csvText(options.profileName()));
@@ -530,10 +669,7 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
         const PrintFacts& f = facts[i];
         const std::string size =
             fmt::format("{:.0f} x {:.0f} x {:.0f}", f.size.x, f.size.y, f.size.z);
-        const bool fits = f.size.z <= options.bedHeight &&
-                          ((f.size.x <= options.bedWidth && f.size.y <= options.bedDepth) ||
-                           (f.size.y <= options.bedWidth && f.size.x <= options.bedDepth));
-        if (!fits) {
+        if (!fitsBed(f, options)) {
             js["tooBig"].push_back({{"stl", p.stl}, {"kind", p.kind}, {"size_mm", size}});
             tooBig += (tooBig.empty() ? "" : ", ") + p.stl + " (" + size + " mm)";
             continue;
@@ -544,7 +680,7 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
         const double used = f.filament >= 0 ? f.filament : f.estimate;
         const double grams = density * used / 1000;
         const char* from = f.filament >= 0 ? "sliced" : "estimate";
-        list += fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{},{},{},{}\n", csvText(p.stl),
+        list += fmt::format("{},{},{},{},{:.2f},{:.1f},{},{},{},{},{},{},,{}\n", csvText(p.stl),
                             csvText(p.kind), csvText(p.name), p.count, f.volume / 1000, grams,
                             f.seconds >= 0 ? clock(f.seconds) : "",
                             f.seconds >= 0 ? fmt::format("{:.0f}", f.seconds) : "",
@@ -570,10 +706,54 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
             seconds += n * f.seconds;
         }
     }
-    list += fmt::format("total,,,{:.0f},{:.2f},{:.1f},{},{},{:.2f},,{},,{}\n", count, volume, mass,
-                        options.slice ? clock(seconds) : "",
+    // The plates, when sliced: what the printer does, so the total is theirs.
+    std::vector<std::string> names;
+    for (const ProjectPart& p : parts) {
+        names.push_back(p.name);
+    }
+    js["plates"] = nlohmann::json::array();
+    if (!plates.empty()) {
+        seconds = filament = mass = 0;
+    }
+    const std::string bed = fmt::format("{:g} x {:g}", options.bedWidth, options.bedDepth);
+    for (std::size_t k = 0; k < plates.size(); ++k) {
+        const Plate& pl = plates[k];
+        double solid = 0;
+        int hubs = 0;
+        for (const PlateItem& i : pl.items) {
+            solid += i.copies * facts[i.part].volume / 1000;
+            hubs += i.copies;
+        }
+        const double grams = density * pl.filament / 1000;
+        const std::string name = plateName(pl, names);
+        list +=
+            fmt::format("plate {},plate,{},{},{:.2f},{:.1f},{},{:.0f},{:.2f},,sliced,{},{},{}\n",
+                        k + 1, name, pl.times, solid, grams, clock(pl.seconds), pl.seconds,
+                        pl.filament / 1000, bed, days(pl.seconds), profile);
+        js["plates"].push_back({{"plate", k + 1},
+                                {"hubs", name},
+                                {"count", hubs},
+                                {"times", pl.times},
+                                {"volume_cm3", solid},
+                                {"mass_g", grams},
+                                {"filament_cm3", pl.filament / 1000},
+                                {"print_time", clock(pl.seconds)},
+                                {"print_s", std::round(pl.seconds)}});
+        seconds += pl.times * pl.seconds;
+        filament += pl.times * pl.filament / 1000;
+        mass += pl.times * grams;
+    }
+    list += fmt::format("total,,,{:.0f},{:.2f},{:.1f},{},{},{:.2f},,{},,{},{}\n", count, volume,
+                        mass, options.slice ? clock(seconds) : "",
                         options.slice ? fmt::format("{:.0f}", seconds) : "", filament,
-                        options.slice ? "sliced" : "estimate", profile);
+                        options.slice ? "sliced" : "estimate", options.slice ? days(seconds) : "",
+                        profile);
+    const double onPrinters = printersTime(plates, options.printers);
+    if (!plates.empty()) {
+        list += fmt::format("printers,,on {} printer(s),{},,,{},{:.0f},,,sliced,,{},{}\n",
+                            options.printers, options.printers, clock(onPrinters), onPrinters,
+                            days(onPrinters), profile);
+    }
     if (!tooBig.empty()) {
         progress << fmt::format("too big for the {:.0f} x {:.0f} x {:.0f} mm bed (--bed), so not "
                                 "in print-list.csv; models to look at: {}\n",
@@ -589,6 +769,13 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
     if (options.slice) {
         js["total"]["print_time"] = clock(seconds);
         js["total"]["print_s"] = std::round(seconds);
+        js["total"]["days"] = seconds / 86400;
+    }
+    if (!plates.empty()) {
+        js["printers"] = {{"printers", options.printers},
+                          {"print_time", clock(onPrinters)},
+                          {"print_s", std::round(onPrinters)},
+                          {"days", onPrinters / 86400}};
     }
     const std::string script = "window.geodomePrintList = " + js.dump() + ";\n";
     place("print-list.js", script);
@@ -756,10 +943,11 @@ PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts
                                 std::chrono::duration<double>(Clock::now() - begin).count())
                  << std::flush;
     }
+    std::vector<Plate> plates;
     if (options.slice) {
-        sliceHubs(sandbox, slicer, dir, parts, temp.folder(), options, facts, progress);
+        plates = sliceHubs(sandbox, slicer, dir, parts, temp.folder(), options, facts, progress);
     }
-    return writePrintList(parts, facts, options, place, progress);
+    return writePrintList(parts, facts, plates, options, place, progress);
 }
 
 } // namespace geodome::cli

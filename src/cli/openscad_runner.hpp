@@ -35,6 +35,8 @@ struct RenderOptions {
     /// --printer: PrusaSlicer's presets to slice and estimate with, and the bed; none: the
     /// generic profile docs/reference.md states.
     std::optional<SlicerProfile> profile;
+    /// --printers: how many printers share the plates, for the time they take together.
+    int printers = 1;
     /// The profile's name for print-list.csv and the report.
     std::string profileName() const;
     /// The profile geodome slices with and estimates with, and fits the sockets' walls to:

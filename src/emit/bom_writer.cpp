@@ -203,8 +203,9 @@ void strutLines(const CutListView& v, std::vector<BomLine>& out) {
                        "cut to " + humanLengthWithUnit(t.cutLength, v.units) + " (" +
                            humanLengthWithUnit(t.length, v.units) + " hub to hub" +
                            (t.merged.empty() ? "" : "; also " + mergedText(t, v.units)) + ")" +
-                           (cl.options.socketDepth > 0 ? "; " + socketEndText(cl.options, v.units)
-                                                       : std::string()),
+                           (!socketEndText(cl.options, v.units).empty()
+                                ? "; " + socketEndText(cl.options, v.units)
+                                : std::string()),
                        {}});
     }
 }
@@ -220,9 +221,10 @@ std::size_t hubLines(const CutListView& v, const BomInputs& in, std::vector<BomL
                        static_cast<double>(h.count),
                        "pcs",
                        fmt::format("{} struts, {}{}", h.valence,
-                                   cl.options.flatPlates ? "two flat plates"
-                                   : in.scad.plateHubs   ? "plate hub"
-                                                         : "printed socket hub",
+                                   cl.options.flatPlates   ? "two flat plates"
+                                   : in.scad.plateHubs     ? "plate hub"
+                                   : in.scad.strutBore > 0 ? "printed insert hub"
+                                                           : "printed socket hub",
                                    h.mirrorOf ? ", the mirror of " + cl.hubs[*h.mirrorOf].name
                                               : std::string()),
                        {}});

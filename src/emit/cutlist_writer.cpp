@@ -133,7 +133,7 @@ std::string benchLength(double value, Unit units) {
 }
 
 std::string socketEndText(const FabricationOptions& o, Unit units) {
-    if (!(o.socketDepth > 0)) {
+    if (!(o.socketDepth > 0) || o.insertBore > 0) {
         return "";
     }
     std::string s = "mark " + benchLength(o.socketDepth, units) + " from each end";
@@ -318,8 +318,9 @@ Json strutsJson(const CutList& cl) {
                                   {"longPoint", s.saw->longPoint},
                                   {"shortPoint", s.saw->shortPoint}}
                            : Json(nullptr)},
-             {"insertionMark",
-              cl.options.socketDepth > 0 ? Json(cl.options.socketDepth) : Json(nullptr)}});
+             {"insertionMark", cl.options.socketDepth > 0 && !(cl.options.insertBore > 0)
+                                   ? Json(cl.options.socketDepth)
+                                   : Json(nullptr)}});
         Json merged = Json::array(); // --merge-within: what each merge changed
         for (const MergedChord& m : s.merged) {
             merged.push_back({{"length", m.length},
@@ -481,7 +482,10 @@ Json cutListJson(const CutListView& v) {
         {"panelThickness", cl.options.panelThickness},
         {"stock", optionalNumber(cl.options.stock)},
         {"kerf", cl.options.kerf},
-        {"boltCircle", cl.options.boltCircle > 0 ? Json(cl.options.boltCircle) : Json(nullptr)}};
+        {"boltCircle", cl.options.boltCircle > 0 ? Json(cl.options.boltCircle) : Json(nullptr)},
+        // Insert hubs: the tubes' bore their prongs go inside, and how far; null otherwise.
+        {"insertBore", cl.options.insertBore > 0 ? Json(cl.options.insertBore) : Json(nullptr)},
+        {"insertDepth", cl.options.insertBore > 0 ? Json(cl.options.socketDepth) : Json(nullptr)}};
     j["counts"] = {{"struts", cl.options.frame ? v.dome.struts.size() : 0},
                    {"hubs", cl.options.frame ? v.dome.hubs.size() : 0},
                    {"panels", v.dome.panels.size()}};
@@ -651,6 +655,12 @@ std::string strutEndsText(const CutListView& v) {
                          "the flat's end\n",
                          benchLength(cl.options.boltHole, v.units));
         s += rows("flatten");
+    } else if (cl.options.insertBore > 0) {
+        s += fmt::format("\nSTRUT ENDS on insert hubs, every strut alike: push it onto its "
+                         "prong, which reaches {} into its {} bore, until its end meets the "
+                         "collar\n",
+                         benchLength(cl.options.socketDepth, v.units),
+                         benchLength(cl.options.insertBore, v.units));
     } else if (cl.options.socketDepth > 0) {
         s += fmt::format("\nSTRUT ENDS in socket hubs, every strut alike: {}; pushed home, a "
                          "strut's mark meets its socket's mouth (--socket-depth)\n",
@@ -821,8 +831,9 @@ std::string strutsCsv(const CutListView& v) {
             t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->flatLength) : "", t.hubOffsets[0],
             t.hubOffsets[1], t.atDoor ? "yes" : "no", t.atRiser ? "yes" : "no",
             t.plateEnd ? fmt::format("{:.6f}", t.plateEnd->holeToHole) : "",
-            v.cutList.options.socketDepth > 0 ? fmt::format("{:.6f}", v.cutList.options.socketDepth)
-                                              : "",
+            v.cutList.options.socketDepth > 0 && !(v.cutList.options.insertBore > 0)
+                ? fmt::format("{:.6f}", v.cutList.options.socketDepth)
+                : "",
             t.saw ? fmt::format("{:.4f},{:.4f}", t.saw->mitre[0], t.saw->mitre[1]) : ",",
             t.saw ? fmt::format("{:.6f},{:.6f}", t.saw->longPoint, t.saw->shortPoint) : ",", bolt,
             mergedCsv(t), t.plateEnd ? fmt::format("{:.6f}", v.cutList.options.boltHole) : "");

@@ -251,7 +251,7 @@ std::string strutsTable(const CutListView& v) {
     std::vector<std::string> rows;
     // Plate hubs: where to drill each end and how far to flatten it, as the cut list says.
     const bool plates = !frameStruts(cl).empty() && frameStruts(cl).front().plateEnd.has_value();
-    const bool sockets = !plates && cl.options.socketDepth > 0;
+    const bool sockets = !plates && cl.options.socketDepth > 0 && !(cl.options.insertBore > 0);
     for (std::size_t t = 0; t < frameStruts(cl).size(); ++t) {
         const StrutType& s = cl.struts[t];
         const std::string ends =
@@ -460,6 +460,13 @@ std::string printTable(const ReportView& r) {
                      "print time", "filament cm<sup>3</sup>"},
                     rows);
     tables += "<p id=\"print-total\"></p>\n";
+    // The full beds of a render with --slice, which report.js fills from print-list.js.
+    std::string plates =
+        table("plates", "Plates: the hubs on full beds, as the slicer arranges them",
+              {"plate", "hubs", "print it", "print time", "filament cm<sup>3</sup>", "mass g"}, {});
+    plates.replace(0, std::string_view("<table id=\"plates\"").size(),
+                   "<table id=\"plates\" hidden");
+    tables += plates;
     return tables;
 }
 

@@ -240,6 +240,8 @@ ProjectFile domeData(const CutListView& view, const ScadOptions& o, const std::s
                  {"CLEARANCE", number(o.clearance * mm)},
                  {"SOCKET_DEPTH", number(o.socketDepth * mm)},
                  {"WALL", number(o.wall * mm)},
+                 {"HUB_STYLE", o.strutBore > 0 ? "\"insert\"" : "\"socket\""},
+                 {"STRUT_BORE", number(o.strutBore > 0 ? o.strutBore * mm : 16.1)},
                  {"BOLT_HOLE", number(o.plateHubs ? 0 : o.boltHole * mm)},
                  {"PLATE_BOLT", number(o.plateHubs && o.boltHole > 0 ? o.boltHole * mm : 6.5)},
                  {"PLATE_BOLT_CIRCLE", number(o.boltCircle > 0 ? o.boltCircle * mm : 45)},

@@ -23,12 +23,14 @@ struct ScadOptions {
     bool labels = false;       // engrave hub and strut names
     bool cylinderCore = false; // a puck instead of a ball at the hub's centre
     bool plateHubs = false;    // bolted plates instead of socket hubs
+    double strutBore = 0;      // insert hubs: the tube struts' bore (0: socket hubs)
     bool supportFree = true;   // socket hubs that print without support, in print orientation
     int frameSides = 16;       // sides of each strut prism in the fused frame
     double nodeFactor = 1.25;  // see FrameMeshOptions
 
-    /// What sets the sockets' size (fab/hubs/socket.hpp).
-    SocketSizes socket() const { return {strutDiameter, clearance, wall}; }
+    /// What sets the sockets' size (fab/hubs/socket.hpp); insert hubs' struts are the tubes
+    /// themselves, no wall round them.
+    SocketSizes socket() const { return {strutDiameter, clearance, strutBore > 0 ? 0 : wall}; }
 };
 
 struct ProjectFile {

@@ -178,7 +178,7 @@ double socketWallFor(double strut, const PrintProfile& profile) {
 }
 
 double socketDepthFor(double strut) {
-    return std::max(10.0, strut);
+    return std::max(10.0, 0.5 * std::ceil(strut / 0.5 - 1e-9)); // to a round half millimetre
 }
 
 double estimateFilament(const TriangleSoup& soup, const PrintProfile& pr) {

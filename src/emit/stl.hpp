@@ -64,9 +64,9 @@ struct PrintProfile {
 /// while that is under a twelfth of the strut's diameter `strut` (mm).
 double socketWallFor(double strut, const PrintProfile& profile);
 
-/// A socket's depth when --socket-depth is left out, in mm: the strut's diameter, about a
-/// plumbing socket's for the same pipe (ASTM D2466's for 1/2 inch, 21.3 mm pipe: 0.875 in,
-/// 22.2 mm), and never under 10 mm.
+/// A socket's depth when --socket-depth is left out, in mm: the strut's diameter rounded up
+/// to half a millimetre, about a plumbing socket's for the same pipe (ASTM D2466's for
+/// 1/2 inch, 21.3 mm pipe: 0.875 in, 22.2 mm), and never under 10 mm.
 double socketDepthFor(double strut);
 
 /// The plastic a slicer lays down for a solid, in mm^3, without slicing it: its surface

@@ -83,6 +83,9 @@ struct FabricationOptions {
     /// far from each end (0: not socket hubs). A --bolt-hole across the socket (boltHole)
     /// goes through the strut at half of it.
     double socketDepth = 0;
+    /// Insert hubs: the tube struts' bore, which each hub's prongs go inside, socketDepth
+    /// then how far (0: not insert hubs). Their ends need no mark: each stops at a collar.
+    double insertBore = 0;
     /// Flat-plate hubs (hubs/flat_plate.hpp): per sphere vertex, where its struts leave the
     /// plates, in the plates' plane; hubOffsets then holds where they end, in the same
     /// plane. A strut end's offset along the strut follows from its bend b there:

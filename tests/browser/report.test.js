@@ -176,8 +176,37 @@ async function checkPage(browser, dir, cut) {
           "the print total '" + measured.total + "' is the hubs' " + (grams / 1000).toFixed(2) + " kg");
     check(/of printing/.test(measured.total), "the print total names the print time: " + measured.total);
     // And the profile the figures are for, as print-list.csv's total row names it.
-    const totalRow = fs.readFileSync(csvPath, "utf8").trim().split("\n").pop();
-    const profile = totalRow.split(",").slice(12).join(",").replace(/^"|"$/g, "");
+    const lines = fs.readFileSync(csvPath, "utf8").trim().split("\n");
+    const totalRow = lines.find(function (l) { return l.startsWith("total,"); });
+    const profile = totalRow.split(",").slice(13).join(",").replace(/^"|"$/g, "");
+    // The plates: the page's table is print-list.csv's plate rows, every hub of the cut list
+    // on one of them as often as the dome needs it, and the total says how many days.
+    const plateRows = lines.filter(function (l) { return l.startsWith("plate "); }).map(function (l) {
+      const f = l.split(",");
+      return { hubs: f[2], times: Number(f[3]), time: f[6] };
+    });
+    const shownPlates = await page.evaluate(function () {
+      const t = document.getElementById("plates");
+      return { hidden: t.hidden, rows: Array.from(t.querySelectorAll("tbody tr")).map(function (tr) {
+        return [tr.cells[1].textContent, tr.cells[2].textContent, tr.cells[3].textContent]; }) };
+    });
+    check(plateRows.length > 0 && !shownPlates.hidden && shownPlates.rows.length === plateRows.length,
+          "the page shows " + shownPlates.rows.length + " plates, print-list.csv has " + plateRows.length);
+    const onPlates = {};
+    plateRows.forEach(function (p, i) {
+      const row = shownPlates.rows[i] || [];
+      check(row[0] === p.hubs && parseInt(row[1], 10) === p.times && row[2] === p.time,
+            "plate " + (i + 1) + " shows " + JSON.stringify(row) + ", print-list.csv " + JSON.stringify(p));
+      p.hubs.split(" + ").forEach(function (item) {
+        const m = item.match(/^([0-9]+) x (.+)$/);
+        onPlates[m[2]] = (onPlates[m[2]] || 0) + Number(m[1]) * p.times;
+      });
+    });
+    cut.hubs.forEach(function (h) {
+      check(onPlates[h.type] === h.count, "hub " + h.type + ": " + onPlates[h.type] + " on the plates, the dome needs " + h.count);
+    });
+    check(/ days in [0-9]+ prints of [0-9]+ plates; [0-9.]+ days \(.*\) on 1 printer/.test(measured.total),
+          "the print total gives the days and the plates: " + measured.total);
     check(profile !== "" && measured.total.indexOf(" Profile: " + profile + ".") >= 0,
           "the print total names the profile '" + profile + "': " + measured.total);
     // The bill of materials' filament line: render wrote it into bom.csv, and the page shows
