@@ -368,7 +368,8 @@ void checkPlates(const fs::path& dir, int printers) {
             ++checkedFull;
             const auto same = slicePlate(dir, parts[0].second, parts[0].first);
             REQUIRE(same.has_value());
-            // to a few seconds in a day: geodome's command gives the infill as 100 x 0.15
+            // to seconds in a day: prusa-slicer here runs on every core, whose threads vary
+            // the G-code by that much from run to run (geodome runs it on one)
             CHECK(same->first == doctest::Approx(seconds).epsilon(1e-4));
             CHECK(same->second == doctest::Approx(cm3).epsilon(1e-3));
             if (times > 1) { // a full bed, with more of the type left for the next

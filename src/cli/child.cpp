@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
+#include <sched.h>
 #include <sstream>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -112,7 +113,22 @@ std::string childOutput(const Sandbox& s) {
 }
 
 pid_t spawnChild(const Sandbox& s, const std::string& program, const std::vector<std::string>& args,
-                 int readFolder, int writeFolder, int log) {
+                 int readFolder, int writeFolder, int log, bool oneCpu) {
+    // One CPU, the first this process may use, chosen before the fork.
+    cpu_set_t cpu;
+    CPU_ZERO(&cpu);
+    if (oneCpu) {
+        cpu_set_t allowed;
+        CPU_ZERO(&allowed);
+        if (::sched_getaffinity(0, sizeof allowed, &allowed) == 0) {
+            for (int c = 0; c < CPU_SETSIZE; ++c) {
+                if (CPU_ISSET(c, &allowed)) {
+                    CPU_SET(c, &cpu);
+                    break;
+                }
+            }
+        }
+    }
     std::vector<std::string> all =
         s.bwrap.empty() ? std::vector<std::string>{program} : sandboxArgs(s, program);
     all.insert(all.end(), args.begin(), args.end());
@@ -143,6 +159,9 @@ pid_t spawnChild(const Sandbox& s, const std::string& program, const std::vector
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
     ::signal(SIGPIPE, SIG_DFL);
     if (s.bwrap.empty() && ::fchdir(kReadFd) != 0) {
+        ::_exit(126);
+    }
+    if (oneCpu && CPU_COUNT(&cpu) == 1 && ::sched_setaffinity(0, sizeof cpu, &cpu) != 0) {
         ::_exit(126);
     }
     ::execv(argv[0], const_cast<char* const*>(argv.data()));

@@ -278,7 +278,7 @@ std::pair<int, std::string> runSlicer(const Sandbox& sandbox, const std::string&
                                       const std::vector<std::string>& args,
                                       const std::string& stem) {
     const int log = openLog(temp, stem + ".slice.log");
-    const pid_t pid = spawnChild(sandbox, slicer, args, dir.fd(), temp.fd(), log);
+    const pid_t pid = spawnChild(sandbox, slicer, args, dir.fd(), temp.fd(), log, true);
     if (pid < 0) {
         ::close(log);
         throw ToolError(std::string("cannot start prusa-slicer: ") + std::strerror(errno));
@@ -643,6 +643,53 @@ std::string days(double seconds) {
     return fmt::format("{:.2f}", seconds / 86400);
 }
 
+// What every print of the plates takes: s, cm^3 and g.
+struct PlateSums {
+    double seconds = 0, filament = 0, mass = 0;
+};
+
+// The plates' rows of print-list.csv and print-list.js: each distinct plate, what is on it,
+// how often to print it, and one print's figures; returns their sum.
+PlateSums listPlates(const std::vector<ProjectPart>& parts, const std::vector<PrintFacts>& facts,
+                     const std::vector<Plate>& plates, const RenderOptions& options,
+                     const std::string& profile, std::string& list, nlohmann::json& js) {
+    const double density = filamentDensity(options.filament);
+    std::vector<std::string> names;
+    for (const ProjectPart& p : parts) {
+        names.push_back(p.name);
+    }
+    PlateSums sum;
+    const std::string bed = fmt::format("{:g} x {:g}", options.bedWidth, options.bedDepth);
+    for (std::size_t k = 0; k < plates.size(); ++k) {
+        const Plate& pl = plates[k];
+        double solid = 0;
+        int hubs = 0;
+        for (const PlateItem& i : pl.items) {
+            solid += i.copies * facts[i.part].volume / 1000;
+            hubs += i.copies;
+        }
+        const double grams = density * pl.filament / 1000;
+        const std::string name = plateName(pl, names);
+        list +=
+            fmt::format("plate {},plate,{},{},{:.2f},{:.1f},{},{:.0f},{:.2f},,sliced,{},{},{}\n",
+                        k + 1, name, pl.times, solid, grams, clock(pl.seconds), pl.seconds,
+                        pl.filament / 1000, bed, days(pl.seconds), profile);
+        js["plates"].push_back({{"plate", k + 1},
+                                {"hubs", name},
+                                {"count", hubs},
+                                {"times", pl.times},
+                                {"volume_cm3", solid},
+                                {"mass_g", grams},
+                                {"filament_cm3", pl.filament / 1000},
+                                {"print_time", clock(pl.seconds)},
+                                {"print_s", std::round(pl.seconds)}});
+        sum.seconds += pl.times * pl.seconds;
+        sum.filament += pl.times * pl.filament / 1000;
+        sum.mass += pl.times * grams;
+    }
+    return sum;
+}
+
 // print-list.csv, and the same for the report page, print-list.js, which it reads as a script
 // beside it (file:// pages cannot read a CSV): what each part takes to print, the plates
 // (sliced: the hubs arranged on full beds), and the hubs' total, on one printer and on
@@ -707,41 +754,12 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
         }
     }
     // The plates, when sliced: what the printer does, so the total is theirs.
-    std::vector<std::string> names;
-    for (const ProjectPart& p : parts) {
-        names.push_back(p.name);
-    }
     js["plates"] = nlohmann::json::array();
     if (!plates.empty()) {
-        seconds = filament = mass = 0;
-    }
-    const std::string bed = fmt::format("{:g} x {:g}", options.bedWidth, options.bedDepth);
-    for (std::size_t k = 0; k < plates.size(); ++k) {
-        const Plate& pl = plates[k];
-        double solid = 0;
-        int hubs = 0;
-        for (const PlateItem& i : pl.items) {
-            solid += i.copies * facts[i.part].volume / 1000;
-            hubs += i.copies;
-        }
-        const double grams = density * pl.filament / 1000;
-        const std::string name = plateName(pl, names);
-        list +=
-            fmt::format("plate {},plate,{},{},{:.2f},{:.1f},{},{:.0f},{:.2f},,sliced,{},{},{}\n",
-                        k + 1, name, pl.times, solid, grams, clock(pl.seconds), pl.seconds,
-                        pl.filament / 1000, bed, days(pl.seconds), profile);
-        js["plates"].push_back({{"plate", k + 1},
-                                {"hubs", name},
-                                {"count", hubs},
-                                {"times", pl.times},
-                                {"volume_cm3", solid},
-                                {"mass_g", grams},
-                                {"filament_cm3", pl.filament / 1000},
-                                {"print_time", clock(pl.seconds)},
-                                {"print_s", std::round(pl.seconds)}});
-        seconds += pl.times * pl.seconds;
-        filament += pl.times * pl.filament / 1000;
-        mass += pl.times * grams;
+        const PlateSums onPlates = listPlates(parts, facts, plates, options, profile, list, js);
+        seconds = onPlates.seconds;
+        filament = onPlates.filament;
+        mass = onPlates.mass;
     }
     list += fmt::format("total,,,{:.0f},{:.2f},{:.1f},{},{},{:.2f},,{},,{},{}\n", count, volume,
                         mass, options.slice ? clock(seconds) : "",
