@@ -117,16 +117,22 @@ $hub_offset = 0;
 
 module along(d) rotate([0, acos(d[2] / norm(d)), atan2(d[1], d[0])]) children();
 
+// The core: a ball as far out as the struts end, but never over core_most outer socket
+// radii, so a hub whose struts meet at a shallow angle (a riser's brace and post, whose ends
+// are far out) does not balloon: its sockets reach out from the smaller core as solid tubes
+// to where their bores start.
+core_most = 2.5; // [1.5:0.1:10]
+function core_radius() = min($hub_offset, core_most * socket_outer);
 // A socket's tube starts just inside the core, where its surface meets the sphere, so the
 // tubes need not be unioned with each other near the centre (a third of the render time).
-function socket_start() = core == "sphere" && $hub_offset > socket_outer
-    ? 0.9 * sqrt(pow($hub_offset, 2) - pow(socket_outer, 2)) : 0;
+function socket_start() = core == "sphere" && core_radius() > socket_outer
+    ? 0.9 * sqrt(pow(core_radius(), 2) - pow(socket_outer, 2)) : 0;
 
 module hub_core() {
     if (core == "cylinder")
-        cylinder(r = $hub_offset, h = 2 * socket_outer, center = true);
+        cylinder(r = core_radius(), h = 2 * socket_outer, center = true);
     else
-        sphere(r = $hub_offset, $fn = core_fn);
+        sphere(r = core_radius(), $fn = core_fn);
 }
 
 // Printing without support. A surface may lean out at most 45 degrees from vertical; the
@@ -141,7 +147,7 @@ function flipped(d, flip) = flip ? [d[0], -d[1], -d[2]] : d;
 // The lowest point of a socket's tube along d, and of the core.
 function tube_low(d, at) = min(socket_start() * d[2], (at + socket_depth) * d[2])
     - socket_outer * sqrt(max(0, 1 - d[2] * d[2]));
-function core_low() = core == "cylinder" ? -socket_outer : -$hub_offset * sin(core_cut);
+function core_low() = core == "cylinder" ? -socket_outer : -core_radius() * sin(core_cut);
 function hub_bed(h) = let(f = hub_flip(h))
     min(concat([core_low()], [for (s = h[3]) tube_low(flipped(socket_dir(s), f), socket_end(s))]));
 // From the hub frame (the cut list's) to the print frame: turned, then lifted onto z = 0.
@@ -230,13 +236,13 @@ module hub_support_free(h) {
                                : [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, bed], [0, 0, 0, 1]]) children();
     module core_part() {
         if (core == "cylinder")
-            cylinder(r = $hub_offset, h = 2 * socket_outer, center = true);
+            cylinder(r = core_radius(), h = 2 * socket_outer, center = true);
         else
             intersection() {
-                sphere(r = $hub_offset, $fn = core_fn);
+                sphere(r = core_radius(), $fn = core_fn);
                 // the core's half toward the bed ends at core_cut below its equator
-                translate([0, 0, f ? -2 * $hub_offset - 1 : -$hub_offset * sin(core_cut)])
-                    cylinder(r = $hub_offset + 1, h = 2 * $hub_offset + 1 + $hub_offset * sin(core_cut));
+                translate([0, 0, f ? -2 * core_radius() - 1 : -core_radius() * sin(core_cut)])
+                    cylinder(r = core_radius() + 1, h = 2 * core_radius() + 1 + core_radius() * sin(core_cut));
             }
     }
     difference() {
@@ -244,7 +250,7 @@ module hub_support_free(h) {
             hull() {
                 core_part();
                 // its shadow: the flat bottom's disk (flattening a CSG result would empty it)
-                down() cylinder(r = core == "cylinder" ? $hub_offset : $hub_offset * cos(core_cut), h = 1);
+                down() cylinder(r = core == "cylinder" ? core_radius() : core_radius() * cos(core_cut), h = 1);
             }
             // Each socket's tube has the bore's roof too, a wall higher, so the roof keeps
             // its wall; hulled with its shadow on the bed, its underside is walls straight down.
@@ -266,7 +272,7 @@ module hub_support_free(h) {
                 rotate([90, 0, 0]) linear_extrude(2 * socket_outer + 2, center = true)
                     rotate(f ? 180 : 0) teardrop(bolt_hole / 2);
         if (labels) {
-            top = core == "cylinder" ? socket_outer : $hub_offset;
+            top = core == "cylinder" ? socket_outer : core_radius();
             // on the core's top in print, readable from above
             rotate([f ? 180 : 0, 0, 0]) translate([0, 0, top - label_depth]) linear_extrude(label_depth + 1)
                 text(h[0], size = label_size, halign = "center", valign = "center");
@@ -298,7 +304,7 @@ module hub_round(h) {
             for (s = h[3]) along(socket_dir(s)) translate([0, 0, socket_end(s) + socket_depth / 2])
                 rotate([90, 0, 0]) cylinder(d = bolt_hole, h = 2 * socket_outer + 2, center = true);
         if (labels) {
-            top = core == "cylinder" ? socket_outer : $hub_offset;
+            top = core == "cylinder" ? socket_outer : core_radius();
             translate([0, 0, top - label_depth]) linear_extrude(label_depth + 1)
                 text(name, size = label_size, halign = "center", valign = "center");
             for (i = [0:len(dirs) - 1]) along(dirs[i])

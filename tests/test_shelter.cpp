@@ -493,6 +493,44 @@ TEST_CASE("the shelter's frame renders as one closed shell; its vertical sockets
     CHECK(checked == 30); // a vertical at each of 15 base hubs and 15 ground hubs
 }
 
+TEST_CASE("riser feet a maker would print: no hub of the riser dome over 3 times the median "
+          "hub's volume (issue 39)") {
+    // The issue's dome: a brace meets a post at a shallow angle, so that hub's struts end far
+    // out; its core is at most 2.5 outer socket radii, its sockets reach out as tubes. The
+    // volumes are the STLs' own, summed here by the divergence theorem.
+    const fs::path dir = scratch() / "riser-feet";
+    fs::remove_all(dir);
+    const Run b = runGeodome("build gd 3 0 --cut 5/8 --radius 3m --riser 0.6m --door 2m "
+                             "--strut-diameter 29.54mm --stl --only hubs -o " +
+                             dir.string());
+    INFO(b.err);
+    REQUIRE(b.code == 0);
+    const auto cut = nlohmann::json::parse(slurp(dir / "cutlist.json"));
+    std::vector<double> each; // every hub of the dome
+    double largest = 0;
+    std::string largestName;
+    for (const auto& h : cut["hubs"]) {
+        const std::string name = h["type"];
+        const auto soup = parseStl(slurp(dir / ("hub_" + name + ".stl")));
+        REQUIRE(soup.has_value());
+        double v = 0;
+        for (const auto& t : *soup) {
+            v += dot(t[0], cross(t[1], t[2])) / 6;
+        }
+        each.insert(each.end(), h["count"].get<std::size_t>(), v);
+        if (v > largest) {
+            largest = v;
+            largestName = name;
+        }
+    }
+    std::sort(each.begin(), each.end());
+    const double median = each.size() % 2 ? each[each.size() / 2]
+                                          : (each[each.size() / 2 - 1] + each[each.size() / 2]) / 2;
+    MESSAGE("riser dome: median hub " << median / 1000 << " cm3, largest " << largestName << " "
+                                      << largest / 1000 << " cm3");
+    CHECK(largest <= 3 * median);
+}
+
 TEST_CASE("the raised door hub is a door hub; the base is the dome's base ring") {
     // Issue 22: the raised hub was flagged base, and the base hubs on top of a riser were not.
     for (const std::string& args :
