@@ -566,6 +566,13 @@ TEST_CASE("render --slice: prusa-slicer's print time and filament per hub in pri
     INFO(r.err);
     REQUIRE(r.code == 0);
     checkPlates(dir, 3);
+    {
+        // --printers shares sliced plates: without --slice it is refused, not ignored.
+        const Run no = runGeodome("render " + dir.string() + " --only hubs --printers 2");
+        CHECK(no.code == 2);
+        CHECK(no.err.find("--printers") != std::string::npos);
+        CHECK(std::count(no.err.begin(), no.err.end(), '\n') == 1);
+    }
     const auto rows = printList(dir);
     std::size_t sliced = 0;
     for (const auto& [file, row] : rows) {

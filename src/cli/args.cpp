@@ -757,12 +757,13 @@ void RenderArgs::addTo(Declarations& d) {
                 "--filament, and its bed; 'list' lists the printers")
             ->trigger_on_parse()
             ->option_text("NAME|list"));
-    d.plain(d.app()
-                ->add_option("--printers", printers,
-                             "with --slice: how many printers share the plates, for the time "
-                             "they take together in print-list.csv and the report")
-                ->check(CLI::Range(1, 1000)),
-            ValueShape::Number);
+    printersOption =
+        d.plain(d.app()
+                    ->add_option("--printers", printers,
+                                 "with --slice: how many printers share the plates, for the time "
+                                 "they take together in print-list.csv and the report")
+                    ->check(CLI::Range(1, 1000)),
+                ValueShape::Number);
     bedOption = d.value<Sizes>(
         "--bed", bed,
         [](const std::string& t) {
@@ -804,6 +805,10 @@ RenderOptions RenderArgs::options() const {
     o.slice = slice;
     o.layerHeight = layerHeight;
     o.printers = printers;
+    if (printersOption && printersOption->count() > 0 && !slice) {
+        throw Error(ErrorCode::InvalidInput,
+                    "--printers shares the sliced plates between printers: add --slice");
+    }
     o.sandbox = !noSandbox;
     const auto bedSides = bed.in(Unit::Millimetre);
     o.bedWidth = bedSides[0];

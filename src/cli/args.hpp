@@ -221,6 +221,7 @@ struct RenderArgs {
     bool noSandbox = false; // --no-sandbox: run openscad and prusa-slicer unconfined
     std::string printer;    // --printer NAME: a printer of PrusaSlicer's vendor bundles
     int printers = 1;       // --printers N: printers sharing the plates
+    CLI::Option* printersOption = nullptr;
     CLI::Option* bedOption = nullptr;
 
     void addTo(Declarations& d);
