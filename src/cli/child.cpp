@@ -2,6 +2,7 @@
 
 #include "emit/file_names.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -113,17 +114,18 @@ std::string childOutput(const Sandbox& s) {
 }
 
 pid_t spawnChild(const Sandbox& s, const std::string& program, const std::vector<std::string>& args,
-                 int readFolder, int writeFolder, int log, bool oneCpu) {
-    // One CPU, the first this process may use, chosen before the fork.
-    cpu_set_t cpu;
-    CPU_ZERO(&cpu);
-    if (oneCpu) {
+                 int readFolder, int writeFolder, int log, int cpu) {
+    // The cpu-th CPU this process may use (counted round), chosen before the fork.
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    if (cpu >= 0) {
         cpu_set_t allowed;
         CPU_ZERO(&allowed);
-        if (::sched_getaffinity(0, sizeof allowed, &allowed) == 0) {
+        if (::sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_COUNT(&allowed) > 0) {
+            int k = cpu % CPU_COUNT(&allowed);
             for (int c = 0; c < CPU_SETSIZE; ++c) {
-                if (CPU_ISSET(c, &allowed)) {
-                    CPU_SET(c, &cpu);
+                if (CPU_ISSET(c, &allowed) && k-- == 0) {
+                    CPU_SET(c, &one);
                     break;
                 }
             }
@@ -161,7 +163,7 @@ pid_t spawnChild(const Sandbox& s, const std::string& program, const std::vector
     if (s.bwrap.empty() && ::fchdir(kReadFd) != 0) {
         ::_exit(126);
     }
-    if (oneCpu && CPU_COUNT(&cpu) == 1 && ::sched_setaffinity(0, sizeof cpu, &cpu) != 0) {
+    if (cpu >= 0 && CPU_COUNT(&one) == 1 && ::sched_setaffinity(0, sizeof one, &one) != 0) {
         ::_exit(126);
     }
     ::execv(argv[0], const_cast<char* const*>(argv.data()));
@@ -173,6 +175,13 @@ pid_t spawnChild(const Sandbox& s, const std::string& program, const std::vector
     (void)!::write(2, why, std::strlen(why));
     (void)!::write(2, "\n", 1);
     ::_exit(127);
+}
+
+int usableCpus() {
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    return ::sched_getaffinity(0, sizeof allowed, &allowed) == 0 ? std::max(1, CPU_COUNT(&allowed))
+                                                                 : 1;
 }
 
 void checkSandbox(const Sandbox& s, int readFolder, int writeFolder) {

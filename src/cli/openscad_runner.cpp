@@ -271,35 +271,84 @@ std::vector<std::string> slicerSettings(const Sandbox& sandbox, const RenderOpti
             fmt::format("0x0,{0:g}x0,{0:g}x{1:g},0x{1:g}", o.bedWidth, o.bedDepth)};
 }
 
-// Runs prusa-slicer with args (its log `stem`.slice.log in temp), forwarding a signal to it;
-// its exit status and what it said.
+// A prusa-slicer run: its arguments, and the stem of its log (`stem`.slice.log in temp).
+struct SliceJob {
+    std::vector<std::string> args;
+    std::string stem;
+};
+
+// Runs the jobs, as many at once as this process has CPUs, each pinned to its own (one
+// thread's G-code is the same every run), forwarding a signal to them; each job's exit status
+// and what it said, in order.
+std::vector<std::pair<int, std::string>> runSlicers(const Sandbox& sandbox,
+                                                    const std::string& slicer, const Folder& dir,
+                                                    const Folder& temp,
+                                                    const std::vector<SliceJob>& jobs) {
+    struct Run {
+        std::size_t job;
+        int log, cpu;
+    };
+    std::vector<std::pair<int, std::string>> out(jobs.size());
+    std::map<pid_t, Run> running;
+    std::vector<int> freeCpus;
+    for (int c = std::min<int>(usableCpus(), kMaxChildren) - 1; c >= 0; --c) {
+        freeCpus.push_back(c);
+    }
+    auto reap = [&](pid_t pid, int status) {
+        const auto it = running.find(pid);
+        if (it == running.end()) {
+            return;
+        }
+        forgetChild(pid);
+        out[it->second.job] = {status, readLog(it->second.log)};
+        temp.remove(jobs[it->second.job].stem + ".slice.log");
+        freeCpus.push_back(it->second.cpu);
+        running.erase(it);
+    };
+    bool forwarded = false;
+    for (std::size_t next = 0; (next < jobs.size() && !pendingSignal()) || !running.empty();) {
+        if (const int sig = pendingSignal(); sig && !forwarded) {
+            for (const auto& [p, r] : running) {
+                ::kill(p, childSignal(sig));
+            }
+            forwarded = true;
+        }
+        while (next < jobs.size() && !freeCpus.empty() && !pendingSignal()) {
+            const int log = openLog(temp, jobs[next].stem + ".slice.log");
+            const int cpu = freeCpus.back();
+            const pid_t pid =
+                spawnChild(sandbox, slicer, jobs[next].args, dir.fd(), temp.fd(), log, cpu);
+            if (pid < 0) {
+                ::close(log);
+                for (const auto& [p, r] : running) {
+                    ::kill(p, SIGTERM);
+                }
+                throw ToolError(std::string("cannot start prusa-slicer: ") + std::strerror(errno));
+            }
+            watchChild(pid);
+            freeCpus.pop_back();
+            running[pid] = {next++, log, cpu};
+        }
+        int status = 0;
+        const pid_t pid = ::waitpid(-1, &status, 0);
+        if (pid > 0) {
+            reap(pid, status);
+        } else if (errno != EINTR) {
+            break; // no child left to wait for
+        }
+    }
+    if (const int sig = pendingSignal()) {
+        throw Interrupted(sig);
+    }
+    return out;
+}
+
+// One prusa-slicer run; its exit status and what it said.
 std::pair<int, std::string> runSlicer(const Sandbox& sandbox, const std::string& slicer,
                                       const Folder& dir, const Folder& temp,
                                       const std::vector<std::string>& args,
                                       const std::string& stem) {
-    const int log = openLog(temp, stem + ".slice.log");
-    const pid_t pid = spawnChild(sandbox, slicer, args, dir.fd(), temp.fd(), log, true);
-    if (pid < 0) {
-        ::close(log);
-        throw ToolError(std::string("cannot start prusa-slicer: ") + std::strerror(errno));
-    }
-    watchChild(pid);
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) {
-            break;
-        }
-        if (const int sig = pendingSignal()) {
-            ::kill(pid, childSignal(sig));
-        }
-    }
-    forgetChild(pid);
-    std::string said = readLog(log);
-    temp.remove(stem + ".slice.log");
-    if (const int sig = pendingSignal()) {
-        throw Interrupted(sig);
-    }
-    return {status, std::move(said)};
+    return runSlicers(sandbox, slicer, dir, temp, {{args, stem}}).front();
 }
 
 bool exitedWell(int status) {
@@ -338,26 +387,20 @@ std::pair<double, double> gcodeFigures(const Folder& temp, const std::string& gc
     return {seconds, filament};
 }
 
-// Slices one STL alone, centred on the bed, and reads the estimate from the G-code.
-void sliceHub(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
-              const std::string& stl, const Folder& temp, const RenderOptions& o,
-              PrintFacts& facts) {
-    const std::string stem = fs::path(stl).stem().string(), gcode = stem + ".gcode";
-    std::vector<std::string> args = {"--export-gcode"};
+// The run that slices one STL alone, centred on the bed, into `stem`.gcode.
+SliceJob hubJob(const Sandbox& sandbox, const std::string& stl, const RenderOptions& o) {
+    const std::string stem = fs::path(stl).stem().string();
+    SliceJob job{{"--export-gcode"}, stem};
     for (std::string& a : slicerSettings(sandbox, o)) {
-        args.push_back(std::move(a));
+        job.args.push_back(std::move(a));
     }
     for (const std::string& a :
          {std::string("--center"), fmt::format("{:g},{:g}", o.bedWidth / 2, o.bedDepth / 2),
-          std::string("--output"), childOutput(sandbox) + "/" + gcode,
+          std::string("--output"), childOutput(sandbox) + "/" + stem + ".gcode",
           childInput(sandbox) + "/" + stl}) {
-        args.push_back(a);
+        job.args.push_back(a);
     }
-    const auto [status, said] = runSlicer(sandbox, slicer, dir, temp, args, stem);
-    if (!exitedWell(status)) {
-        throw ToolError("slicing " + stl + " failed: " + slicerFailure(status, said));
-    }
-    std::tie(facts.seconds, facts.filament) = gcodeFigures(temp, gcode, stl);
+    return job;
 }
 
 // The plates, asked of prusa-slicer and arranged by its own arrange. Copies of one hub
@@ -426,12 +469,38 @@ PlateSlicer plateSlicer(const Sandbox& sandbox, const std::string& slicer, const
         }
         return !failed.has_value();
     };
-    s.slice = [inputs, slice](const std::vector<PlateItem>& items) {
-        const auto figures = slice(inputs(items));
-        if (!figures) {
-            throw ToolError("prusa-slicer did not fit on the bed a plate it arranged before");
+    // The plates not sliced yet, all at once, one a CPU.
+    s.slice = [=, &sandbox, &slicer, &dir, &temp, settings = slicerSettings(sandbox, o)](
+                  const std::vector<std::vector<PlateItem>>& plates) {
+        std::vector<SliceJob> jobs;
+        std::vector<std::size_t> which;
+        for (std::size_t k = 0; k < plates.size(); ++k) {
+            const std::vector<std::string> in = inputs(plates[k]);
+            if (sliced->count(in) > 0) {
+                continue;
+            }
+            SliceJob job{{"--export-gcode"}, "plate-" + std::to_string(k + 1)};
+            job.args.insert(job.args.end(), settings.begin(), settings.end());
+            job.args.push_back("--output");
+            job.args.push_back(childOutput(sandbox) + "/" + job.stem + ".gcode");
+            job.args.insert(job.args.end(), in.begin(), in.end());
+            jobs.push_back(std::move(job));
+            which.push_back(k);
         }
-        return *figures;
+        const auto ran = runSlicers(sandbox, slicer, dir, temp, jobs);
+        for (std::size_t j = 0; j < jobs.size(); ++j) {
+            if (!exitedWell(ran[j].first)) {
+                throw ToolError("slicing a plate of hubs failed: " +
+                                slicerFailure(ran[j].first, ran[j].second));
+            }
+            (*sliced)[inputs(plates[which[j]])] =
+                gcodeFigures(temp, jobs[j].stem + ".gcode", "a plate of hubs");
+        }
+        std::vector<std::pair<double, double>> figures;
+        for (const std::vector<PlateItem>& items : plates) {
+            figures.push_back(sliced->at(inputs(items)));
+        }
+        return figures;
     };
     return s;
 }
@@ -606,15 +675,24 @@ std::vector<Plate> sliceHubs(const Sandbox& sandbox, const std::string& slicer, 
     if (options.profile) {
         temp.write(kProfileFile, options.profile->ini());
     }
-    std::vector<PlatePart> hubs;
+    std::vector<std::size_t> hubParts;
+    std::vector<SliceJob> jobs;
     for (std::size_t i = 0; i < parts.size(); ++i) {
-        if (parts[i].kind != "hub") {
-            continue;
+        if (parts[i].kind == "hub") {
+            hubParts.push_back(i);
+            jobs.push_back(hubJob(sandbox, parts[i].stl, options));
         }
-        if (const int sig = pendingSignal()) {
-            throw Interrupted(sig);
+    }
+    const auto ran = runSlicers(sandbox, slicer, dir, temp, jobs);
+    std::vector<PlatePart> hubs;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        const std::size_t i = hubParts[j];
+        if (!exitedWell(ran[j].first)) {
+            throw ToolError("slicing " + parts[i].stl +
+                            " failed: " + slicerFailure(ran[j].first, ran[j].second));
         }
-        sliceHub(sandbox, slicer, dir, parts[i].stl, temp, options, facts[i]);
+        std::tie(facts[i].seconds, facts[i].filament) =
+            gcodeFigures(temp, jobs[j].stem + ".gcode", parts[i].stl);
         progress << fmt::format("{} sliced: {} and {:.1f} cm3 of filament\n", parts[i].stl,
                                 clock(facts[i].seconds), facts[i].filament / 1000)
                  << std::flush;

@@ -67,8 +67,13 @@ std::vector<Plate> planPlates(const std::vector<PlatePart>& parts, const PlateSl
             ++first;
         }
     }
-    for (Plate& p : plates) {
-        std::tie(p.seconds, p.filament) = slicer.slice(p.items);
+    std::vector<std::vector<PlateItem>> beds;
+    for (const Plate& p : plates) {
+        beds.push_back(p.items);
+    }
+    const std::vector<std::pair<double, double>> figures = slicer.slice(beds);
+    for (std::size_t k = 0; k < plates.size(); ++k) {
+        std::tie(plates[k].seconds, plates[k].filament) = figures.at(k);
     }
     return plates;
 }

@@ -25,11 +25,13 @@ struct Plate {
     double filament = 0; // mm^3
 };
 
-/// What planPlates asks the slicer: whether the items can be arranged on one bed, and a
-/// plate's sliced time (s) and filament (mm^3).
+/// What planPlates asks the slicer: whether the items can be arranged on one bed, and the
+/// plates' sliced times (s) and filament (mm^3), all at once.
 struct PlateSlicer {
     std::function<bool(const std::vector<PlateItem>&)> fits;
-    std::function<std::pair<double, double>(const std::vector<PlateItem>&)> slice;
+    std::function<std::vector<std::pair<double, double>>(
+        const std::vector<std::vector<PlateItem>>&)>
+        slice;
 };
 
 /// A part to print: its index, how many the dome needs, and its footprint on the bed (mm^2,
