@@ -68,8 +68,9 @@ Vec3 socketDir(const nlohmann::json& s) {
 }
 
 // The spec's hub offset, each hub its own: (d/2 + clearance + wall/2) / sin(theta/2), theta
-// the smallest angle between its sockets, rounded up to half a millimetre.
-double expectedHubOffset(const nlohmann::json& hub, double strut) {
+// the smallest angle between its sockets, rounded up to half a millimetre (insert hubs: no
+// wall round the strut, wall 0).
+double expectedHubOffset(const nlohmann::json& hub, double strut, double wall = kWall) {
     double smallest = kPi;
     for (std::size_t i = 0; i < hub["struts"].size(); ++i) {
         for (std::size_t j = i + 1; j < hub["struts"].size(); ++j) {
@@ -78,7 +79,7 @@ double expectedHubOffset(const nlohmann::json& hub, double strut) {
                                                                -1.0, 1.0)));
         }
     }
-    const double exact = (strut / 2 + kClearance + kWall / 2) / std::sin(smallest / 2);
+    const double exact = (strut / 2 + kClearance + wall / 2) / std::sin(smallest / 2);
     return 0.5 * std::ceil(exact / 0.5 - 1e-9);
 }
 
@@ -94,6 +95,17 @@ void checkPrintable(const TriangleSoup& soup, const std::string& what) {
     CHECK(c.shells == 1);
     CHECK(c.volume > 0);
 }
+
+// print-list.csv's print matrix of a hub (16 numbers, row by row): turn() carries a direction
+// of the hub frame into the print frame, place() a point.
+struct PrintFrame {
+    std::vector<double> m;
+    Vec3 turn(Vec3 v) const {
+        return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[4] * v.x + m[5] * v.y + m[6] * v.z,
+                m[8] * v.x + m[9] * v.y + m[10] * v.z};
+    }
+    Vec3 place(Vec3 v) const { return turn(v) + Vec3{m[3], m[7], m[11]}; }
+};
 
 // Every hub of a project: printable, the size the geometry says, sockets where struts go.
 // Each strut type has one cut length, its chord less its two ends' offsets: every socket
@@ -247,13 +259,10 @@ void checkSupportFreeHubs(const Project& p, double strut, double mostOverhang = 
                                           << "% of the surface, " << c.volume / 1000 << " cm3");
         CHECK(share < mostOverhang);
         REQUIRE(rows.count(stl) == 1);
-        const std::vector<double>& m = rows.at(stl).matrix;
-        REQUIRE(m.size() == 16);
-        auto turn = [&](Vec3 v) {
-            return Vec3{m[0] * v.x + m[1] * v.y + m[2] * v.z, m[4] * v.x + m[5] * v.y + m[6] * v.z,
-                        m[8] * v.x + m[9] * v.y + m[10] * v.z};
-        };
-        auto place = [&](Vec3 v) { return turn(v) + Vec3{m[3], m[7], m[11]}; };
+        const PrintFrame frame{rows.at(stl).matrix};
+        REQUIRE(frame.m.size() == 16);
+        auto turn = [&](Vec3 v) { return frame.turn(v); };
+        auto place = [&](Vec3 v) { return frame.place(v); };
         // A rotation: its columns orthonormal, right-handed.
         const Vec3 X = turn({1, 0, 0}), Y = turn({0, 1, 0}), Z = turn({0, 0, 1});
         CHECK(std::abs(norm(X) - 1) < 1e-9);
@@ -420,33 +429,21 @@ TEST_CASE("insert hubs: a prong inside each tube along its exact axis, a stop co
     for (const auto& hub : p.cut["hubs"]) {
         const std::string name = hub["type"], stl = "hub_" + name + ".stl";
         INFO("insert hub " << name);
-        double smallest = kPi;
-        for (std::size_t i = 0; i < hub["struts"].size(); ++i) {
-            for (std::size_t j = i + 1; j < hub["struts"].size(); ++j) {
-                smallest = std::min(smallest, std::acos(std::clamp(dot(socketDir(hub["struts"][i]),
-                                                                       socketDir(hub["struts"][j])),
-                                                                   -1.0, 1.0)));
-            }
-        }
-        const double least = (kStrut / 2 + kClearance) / std::sin(smallest / 2);
-        CHECK(hub["hubOffset"].get<double>() * 1000 ==
-              doctest::Approx(0.5 * std::ceil(least / 0.5 - 1e-9)));
+        CHECK(hub["hubOffset"].get<double>() * mmPerUnit(p.cut) ==
+              doctest::Approx(expectedHubOffset(hub, kStrut, 0)).epsilon(1e-9));
         const TriangleSoup soup = readStl(p.dir / stl);
         checkPrintable(soup, name);
         CHECK(std::abs(checkMesh(soup).min.z) < 1e-6);
         CHECK(overhangShare(soup) < 0.01);
-        const std::vector<double>& m = rows.at(stl).matrix;
-        REQUIRE(m.size() == 16);
-        auto turn = [&](Vec3 v) {
-            return Vec3{m[0] * v.x + m[1] * v.y + m[2] * v.z, m[4] * v.x + m[5] * v.y + m[6] * v.z,
-                        m[8] * v.x + m[9] * v.y + m[10] * v.z};
-        };
-        auto place = [&](Vec3 v) { return turn(v) + Vec3{m[3], m[7], m[11]}; };
+        const PrintFrame frame{rows.at(stl).matrix};
+        REQUIRE(frame.m.size() == 16);
+        auto turn = [&](Vec3 v) { return frame.turn(v); };
+        auto place = [&](Vec3 v) { return frame.place(v); };
         for (const auto& s : hub["struts"]) {
             const Vec3 d = turn(socketDir(s));
             const Vec3 up0 = Vec3{0, 0, 1} - d.z * d;
             const Vec3 up = normalized(up0), across = cross(d, up);
-            const double at = s["end"].get<double>() * 1000;
+            const double at = s["end"].get<double>() * mmPerUnit(p.cut);
             for (const double t : {at + 1, at + depth / 2, at + depth - 1}) {
                 const Vec3 axis = place(t * socketDir(s));
                 CHECK(insideSolid(soup, axis)); // the prong is on the strut's axis

@@ -661,6 +661,15 @@ void stopRenders(std::map<pid_t, Running>& running, int sig) {
     running.clear();
 }
 
+// The parts' names, by index, for plateName.
+std::vector<std::string> partNames(const std::vector<ProjectPart>& parts) {
+    std::vector<std::string> names;
+    for (const ProjectPart& p : parts) {
+        names.push_back(p.name);
+    }
+    return names;
+}
+
 // Whether a part fits the bed in its print orientation, turned about z if need be.
 bool fitsBed(const PrintFacts& f, const RenderOptions& o) {
     return f.size.z <= o.bedHeight && ((f.size.x <= o.bedWidth && f.size.y <= o.bedDepth) ||
@@ -703,10 +712,7 @@ std::vector<Plate> sliceHubs(const Sandbox& sandbox, const std::string& slicer, 
     }
     std::vector<Plate> plates =
         planPlates(hubs, plateSlicer(sandbox, slicer, dir, temp, options, parts));
-    std::vector<std::string> names;
-    for (const ProjectPart& p : parts) {
-        names.push_back(p.name);
-    }
+    const std::vector<std::string> names = partNames(parts);
     for (std::size_t k = 0; k < plates.size(); ++k) {
         progress << fmt::format("plate {} ({}) sliced: {} and {:.1f} cm3, printed {} time(s)\n",
                                 k + 1, plateName(plates[k], names), clock(plates[k].seconds),
@@ -732,10 +738,7 @@ PlateSums listPlates(const std::vector<ProjectPart>& parts, const std::vector<Pr
                      const std::vector<Plate>& plates, const RenderOptions& options,
                      const std::string& profile, std::string& list, nlohmann::json& js) {
     const double density = filamentDensity(options.filament);
-    std::vector<std::string> names;
-    for (const ProjectPart& p : parts) {
-        names.push_back(p.name);
-    }
+    const std::vector<std::string> names = partNames(parts);
     PlateSums sum;
     const std::string bed = fmt::format("{:g} x {:g}", options.bedWidth, options.bedDepth);
     for (std::size_t k = 0; k < plates.size(); ++k) {
