@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <sched.h>
 #include <sstream>
+#include <sys/personality.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -164,6 +165,12 @@ pid_t spawnChild(const Sandbox& s, const std::string& program, const std::vector
         ::_exit(126);
     }
     if (cpu >= 0 && CPU_COUNT(&one) == 1 && ::sched_setaffinity(0, sizeof one, &one) != 0) {
+        ::_exit(126);
+    }
+    // The same addresses every run too: prusa-slicer orders some paths by where they sit in
+    // memory, so on one CPU its G-code still differed from run to run under ASLR.
+    if (cpu >= 0 && ::personality(static_cast<unsigned long>(::personality(0xffffffff)) |
+                                  ADDR_NO_RANDOMIZE) < 0) {
         ::_exit(126);
     }
     ::execv(argv[0], const_cast<char* const*>(argv.data()));

@@ -46,9 +46,10 @@ std::string childOutput(const Sandbox& s);
 
 /// Starts program (an absolute path) with args, confined as s says: readFolder seen at
 /// childInput, writeFolder at childOutput, standard output and error into log, no standard
-/// input; with cpu >= 0, on one CPU, the cpu-th (counted round) this process may use
-/// (prusa-slicer's threads give G-code that differs from run to run, by seconds on a plate,
-/// else). The child's pid, or -1 with errno.
+/// input; with cpu >= 0, on one CPU, the cpu-th (counted round) this process may use, and
+/// without address space randomization (else prusa-slicer's threads, and where its paths sit
+/// in memory, give G-code that differs from run to run, by seconds on a plate). The child's
+/// pid, or -1 with errno.
 pid_t spawnChild(const Sandbox& s, const std::string& program, const std::vector<std::string>& args,
                  int readFolder, int writeFolder, int log, int cpu = -1);
 
