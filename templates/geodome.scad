@@ -177,21 +177,28 @@ module hub(name) {
 
 // Insert hubs: a prong inside each tube strut, along its exact axis, from where the strut
 // ends to socket_depth inside it, and a stop collar the strut's end bears on, joined by an
-// arm to the hub's centre. Every cross-section is a diamond, its corners up, down and to the
-// sides, so that no surface leans out more than 45 degrees from vertical: the prong's four
-// corners touch the bore (less the clearance) along four lines; the collar, 2 walls thick,
-// covers the tube's end all round and is cut off at the tube's outer diameter at the sides,
-// where the neighbouring struts are. Printed turned so the prongs rise from the centre, on a
-// post under it.
+// arm to the hub's centre. Below each axis every section is a diamond, its corners up, down
+// and to the sides, so that no surface leans out more than 45 degrees from vertical (above
+// it, a roof needs no support): the prong's four corners touch the bore (less the clearance)
+// along four lines, and it is hollow, its walls one --wall across (whole perimeters, which
+// the slicer lays with no infill between); the collar, one wall thick, reaches the tube's
+// outer radius at its corners and is the tube's round above the axis, so it is nowhere wider
+// than the tube; a gusset backs it, sloping in to the arm, a solid diamond the size of the
+// prong's hollow. Printed turned so the prongs rise from the centre, on a post under it.
 function insert_prong() = strut_bore / 2 - clearance;
-function insert_collar() = (strut_bore / 2 + min(1.5, (strut_diameter - strut_bore) / 4)) * sqrt(2);
+// A prong too thin for a hollow a wall across stays solid.
+function insert_hollow() = insert_prong() - wall > wall;
+function insert_arm() = insert_hollow() ? insert_prong() - wall : insert_prong();
+function insert_collar() = strut_diameter / 2;
+// The gusset's length along the axis: half the collar's reach beyond the arm.
+function insert_gusset() = (insert_collar() - insert_arm()) / 2;
 function insert_flip(h) = sum_z(hub_dirs(h), 0) < 0;
 // The lowest point of a diamond prism of half-diagonal r along d from a to b.
 function diamond_low(d, a, b, r) = min(a * d[2], b * d[2]) - r * sqrt(max(0, 1 - d[2] * d[2]));
 function insert_low(h) = let(f = insert_flip(h))
     min([for (s = h[3]) let(d = flipped(socket_dir(s), f), at = socket_end(s))
             min(diamond_low(d, 0, at + socket_depth, insert_prong()),
-                diamond_low(d, at - 2 * wall, at, insert_collar()))]);
+                diamond_low(d, at - wall, at, insert_collar()))]);
 // The flat bottom: this far above the lowest point, so the bed holds the lowest collars'
 // corners as small feet; a post under the centre stands on it too.
 function insert_cut() = 1;
@@ -199,14 +206,30 @@ function insert_print_matrix(h) = let(f = insert_flip(h), s = f ? -1 : 1)
     [[1, 0, 0, 0], [0, s, 0, 0], [0, 0, s, -insert_low(h) - insert_cut()], [0, 0, 0, 1]];
 
 module diamond(r) polygon([[r, 0], [0, r], [-r, 0], [0, -r]]);
+// The collar's outline: the diamond below the axis, the round tube above it. along() puts the
+// hub frame's up toward local -x, which the print frame turns down when it flips the hub.
+module insert_collar_outline(flip) {
+    r = insert_collar();
+    diamond(r);
+    intersection() {
+        circle(r = r, $fn = 48);
+        translate([flip ? 0 : -r, -r]) square([r, 2 * r]);
+    }
+}
 
 module hub_insert(h) {
+    f = insert_flip(h);
     for (s = h[3]) along(socket_dir(s)) {
-        linear_extrude(socket_end(s) + socket_depth) diamond(insert_prong());
-        translate([0, 0, socket_end(s) - 2 * wall]) linear_extrude(2 * wall) intersection() {
-            diamond(insert_collar());
-            // the sides (local y) at the tube's outer radius
-            square([2 * insert_collar() + 1, strut_diameter], center = true);
+        at = socket_end(s);
+        back = at - wall - insert_gusset();
+        linear_extrude(back + 0.01) diamond(insert_arm());
+        hull() {
+            translate([0, 0, back]) linear_extrude(0.01) diamond(insert_arm());
+            translate([0, 0, at - wall]) linear_extrude(wall) insert_collar_outline(f);
+        }
+        translate([0, 0, at - 0.01]) linear_extrude(socket_depth + 0.01) difference() {
+            diamond(insert_prong());
+            if (insert_hollow()) diamond(insert_prong() - wall);
         }
     }
 }
@@ -217,7 +240,7 @@ module hub_insert_printed(h) {
         union() {
             multmatrix(m) hub_insert(h);
             // the post: from the bed up into the arms, where they all meet
-            cylinder(r = 0.8 * insert_prong(), h = m[2][3] + 1);
+            cylinder(r = 0.8 * insert_arm(), h = m[2][3] + 1);
         }
         translate([-500, -500, 0]) cube(1000);
     }

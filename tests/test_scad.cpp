@@ -417,15 +417,17 @@ TEST_CASE("insert hubs: a prong inside each tube along its exact axis, a stop co
     // The README dome on 1/2 inch EN 10255 medium tube, 21.3 x 2.6 mm: a 16.1 mm bore. The
     // struts' ends keep a clearance apart: (10.65 + 0.3) / sin(theta / 2), rounded up to
     // half a millimetre; each prong a diamond whose corners touch the bore less the 0.3 mm
-    // clearance (7.75 mm from the axis), 21.5 mm in (the strut's diameter rounded up); the
-    // collar, 2 walls (3.6 mm) thick, covers the tube's end (8.05 to 10.65 mm) all round.
+    // clearance (7.75 mm from the axis), 21.5 mm in (the strut's diameter rounded up), hollow
+    // inside a wall 1.8 mm across (its hollow's corners 5.95 mm out); the collar, a wall thick,
+    // reaches the tube's outer radius (10.65 mm) at its corners and above the axis all round,
+    // and nowhere further.
     const Project& p = project("insert", "gd 3 0 --cut 5/8 --radius 2m --hub-style insert");
     CHECK(p.cut["options"]["insertBore"].get<double>() == doctest::Approx(0.0161));
     CHECK(p.cut["options"]["insertDepth"].get<double>() == doctest::Approx(0.0215));
     CHECK(p.cut["struts"][0]["insertionMark"].is_null());
     checkStrutEnds(p);
     const auto rows = printList(p.dir);
-    const double prong = 16.1 / 2 - kClearance, depth = 21.5, collar = 2 * kWall;
+    const double prong = 16.1 / 2 - kClearance, hollow = prong - kWall, depth = 21.5;
     for (const auto& hub : p.cut["hubs"]) {
         const std::string name = hub["type"], stl = "hub_" + name + ".stl";
         INFO("insert hub " << name);
@@ -443,46 +445,56 @@ TEST_CASE("insert hubs: a prong inside each tube along its exact axis, a stop co
             const Vec3 d = turn(socketDir(s));
             const Vec3 up0 = Vec3{0, 0, 1} - d.z * d;
             const Vec3 up = normalized(up0), across = cross(d, up);
+            auto ring = [&](int k) { // 12 directions round the axis, k = 0 straight up
+                const double psi = k * kPi / 6;
+                return std::cos(psi) * up + std::sin(psi) * across;
+            };
             const double at = s["end"].get<double>() * mmPerUnit(p.cut);
             for (const double t : {at + 1, at + depth / 2, at + depth - 1}) {
                 const Vec3 axis = place(t * socketDir(s));
-                CHECK(insideSolid(soup, axis)); // the prong is on the strut's axis
+                CHECK_FALSE(insideSolid(soup, axis)); // the prong is hollow round its axis
                 for (int k = 0; k < 12; ++k) {
-                    const double psi = k * kPi / 6;
-                    const Vec3 ring = std::cos(psi) * up + std::sin(psi) * across;
                     // nothing where the tube's wall goes
-                    CHECK_FALSE(insideSolid(soup, axis + (16.1 / 2 + 0.3) * ring));
+                    CHECK_FALSE(insideSolid(soup, axis + (16.1 / 2 + 0.3) * ring(k)));
                     if (k % 3 == 0) { // its corners reach the bore, up, down and to the sides
-                        CHECK(insideSolid(soup, axis + (prong - 0.3) * ring));
+                        CHECK(insideSolid(soup, axis + (prong - 0.3) * ring(k)));
+                        CHECK(insideSolid(soup, axis + (hollow + 0.3) * ring(k)));
+                        CHECK_FALSE(insideSolid(soup, axis + (hollow - 0.3) * ring(k)));
                     }
                 }
             }
-            // The collar: solid across the tube's end all round, and no wider than the tube
-            // at the sides, where the next strut is.
-            const Vec3 c = place((at - collar / 2) * socketDir(s));
+            // The collar: solid across the tube's end at its four corners and all round its
+            // upper half, and no wider than the tube anywhere, where the next struts are.
+            const Vec3 c = place((at - kWall / 2) * socketDir(s));
             for (int k = 0; k < 12; ++k) {
-                const double psi = k * kPi / 6;
-                const Vec3 ring = std::cos(psi) * up + std::sin(psi) * across;
-                CHECK(insideSolid(soup, c + 9.0 * ring));
+                if (k % 3 == 0 || k <= 3 || k >= 9) {
+                    CHECK(insideSolid(soup, c + 9.3 * ring(k)));
+                }
+                CHECK_FALSE(insideSolid(soup, c + (kStrut / 2 + 0.3) * ring(k)));
             }
-            CHECK_FALSE(insideSolid(soup, c + (kStrut / 2 + 0.3) * across));
-            CHECK_FALSE(insideSolid(soup, c - (kStrut / 2 + 0.3) * across));
         }
     }
     // The 6-strut hub sliced on the MK3S at 0.30 mm, its walls fitted to it: far less than
-    // the lean socket hub's plastic (57 cm3 sliced, docs/reference.md).
-    const fs::path dir = scratch() / "insert-mk3s";
-    fs::remove_all(dir);
+    // the lean socket hub's plastic (57 cm3 sliced, docs/reference.md). Sliced twice, the
+    // same print list byte for byte: the slicer's G-code, and so its time, once differed by
+    // seconds from run to run.
     const std::string mk3s = "--printer 'Original Prusa i3 MK3S & MK3S+' --layer-height 0.3";
-    const Run r = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --hub-style insert --stl "
-                             "--only H5 --slice -o " +
-                             dir.string() + " " + mk3s);
-    INFO(r.err);
-    REQUIRE(r.code == 0);
+    auto sliceH5 = [&mk3s](const std::string& name) {
+        const fs::path dir = scratch() / name;
+        fs::remove_all(dir);
+        const Run r = runGeodome("build gd 3 0 --cut 5/8 --radius 2m --hub-style insert --stl "
+                                 "--only H5 --slice -o " +
+                                 dir.string() + " " + mk3s);
+        INFO(r.err);
+        REQUIRE(r.code == 0);
+        return dir;
+    };
+    const fs::path dir = sliceH5("insert-mk3s"), again = sliceH5("insert-mk3s-again");
     const PrintRow h5 = printList(dir).at("hub_H5.stl");
     MESSAGE("insert H5 on the MK3S: " << h5.filament << " cm3 in " << h5.seconds << " s");
     CHECK(h5.massFrom == "sliced");
     CHECK(h5.filament < 0.5 * 57);
+    CHECK(slurp(dir / "print-list.csv") == slurp(again / "print-list.csv"));
     // Refused: a strut of no known bore, a bore wider than the strut, a bolt across.
     for (const char* bad :
          {"--strut-diameter 25mm", "--strut-bore 22mm", "--bolt-hole 6mm", "--labels"}) {
