@@ -47,7 +47,14 @@
     if (plateTable) {
       plates.forEach(function (p) {
         const tr = document.createElement("tr");
-        [String(p.plate), p.hubs, p.times + (p.times > 1 ? " times" : " time"), p.print_time,
+        // the plate's G-code, beside the page: the file to print
+        const file = document.createElement("td");
+        const link = document.createElement("a");
+        link.href = p.gcode;
+        link.textContent = p.gcode;
+        file.appendChild(link);
+        tr.appendChild(file);
+        [p.hubs, p.times + (p.times > 1 ? " times" : " time"), p.print_time,
          p.filament_cm3.toFixed(1), p.mass_g.toFixed(1)].forEach(function (v) {
           const td = document.createElement("td");
           td.textContent = v;

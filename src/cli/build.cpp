@@ -622,8 +622,12 @@ void writeFolder(const Folder& dir, const std::vector<ProjectFile>& files, const
     if (!parts.empty()) {
         // The STLs land after the build's files, but a maker's own STL of that name is in the
         // way as any other file would be: found before anything is written (issue 35).
+        std::vector<std::string> outputs = renderedFiles(parts);
+        for (const std::string& plate : plateFilesIn(dir)) {
+            outputs.push_back(plate); // the earlier plates' G-code: written again or removed
+        }
         const std::string stlAside =
-            claimOutputs(dir, plan.previous, renderedFiles(parts), force, "build again");
+            claimOutputs(dir, plan.previous, outputs, force, "build again");
         if (!stlAside.empty()) {
             fmt::print("moved the files in the way of the STLs into {}\n", dir.shown(stlAside));
         }
@@ -655,6 +659,7 @@ void renderBuilt(const Folder& dir, const std::vector<ProjectPart>& parts, const
                                       [&](const std::string& name, const std::string& bytes) {
                                           writeOwned(dir, manifest, name, bytes);
                                       });
+    removeUnwritten(dir, &manifest, plateFilesIn(dir), t.plateFiles);
     if (allParts) {
         updateBomFilament(dir, manifest, t.filament, t.mass, t.material, t.sliced, t.tooBig,
                           std::cout);

@@ -173,6 +173,24 @@ void writeOwned(const Folder& dir, Manifest& manifest, const std::string& name,
     writeManifest(dir, manifest);
 }
 
+void removeUnwritten(const Folder& dir, Manifest* manifest, const std::vector<std::string>& before,
+                     const std::vector<std::string>& written) {
+    for (const std::string& name : before) {
+        if (std::find(written.begin(), written.end(), name) != written.end()) {
+            continue;
+        }
+        // The file first: killed in between, the manifest lists a file that is gone, which
+        // a later build or render passes over, never one it does not own.
+        dir.remove(name);
+        if (manifest) {
+            for (auto* list : {&manifest->files, &manifest->pending}) {
+                std::erase_if(*list, [&](const ManifestFile& f) { return f.name == name; });
+            }
+            writeManifest(dir, *manifest);
+        }
+    }
+}
+
 std::string claimOutputs(const Folder& dir, const std::optional<Manifest>& manifest,
                          const std::vector<std::string>& names, bool force,
                          const std::string& retry) {

@@ -66,6 +66,12 @@ std::string claimOutputs(const Folder& dir, const std::optional<Manifest>& manif
                          const std::vector<std::string>& names, bool force,
                          const std::string& retry);
 
+/// After a render: each name of before (the plates' G-code there before it, claimed with
+/// claimOutputs) that it did not write again removed from dir and from the manifest if
+/// there is one, so that the folder's plates are the ones print-list.csv lists.
+void removeUnwritten(const Folder& dir, Manifest* manifest, const std::vector<std::string>& before,
+                     const std::vector<std::string>& written);
+
 /// After a render of every part: bom.csv's filament line set to the print list's total, the
 /// manifest kept true. Left alone (and says so on `progress`) when bom.csv is not as the
 /// manifest records it: an edit is never lost.

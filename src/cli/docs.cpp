@@ -156,6 +156,7 @@ std::string manFiles() {
         {"print-list.csv, print-list.js", "with STLs: what to print, each part's size, "
                                           "filament and mass, and the parts too large for "
                                           "\\-\\-bed"},
+        {"plate-N.gcode", "with \\-\\-slice: each plate's G-code, the hubs on a full bed"},
         {"schematic.svg", "the assembly map seen from above"},
         {"panels-N.svg", "laser-cut panel sheets of \\-\\-sheet"},
         {"plates-N.svg, plate_H*.scad", "with \\-\\-hub\\-style flat\\-plate: both flat "

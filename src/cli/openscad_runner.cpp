@@ -368,10 +368,12 @@ std::string slicerFailure(int status, const std::string& said) {
 
 // The print time (s) and filament (mm^3) in a G-code's closing comments, which it removes.
 std::pair<double, double> gcodeFigures(const Folder& temp, const std::string& gcode,
-                                       const std::string& what) {
+                                       const std::string& what, bool keep = false) {
     double seconds = -1, filament = -1;
     std::istringstream g(temp.read(gcode, kMaxStl).value_or(""));
-    temp.remove(gcode);
+    if (!keep) {
+        temp.remove(gcode);
+    }
     std::string line;
     while (std::getline(g, line)) {
         if (line.starts_with("; estimated printing time (normal mode) = ")) {
@@ -403,26 +405,41 @@ SliceJob hubJob(const Sandbox& sandbox, const std::string& stl, const RenderOpti
     return job;
 }
 
+// What prusa-slicer is given for a plate: copies of one hub, or a mixed bed.
+std::vector<std::string> plateInputs(const Sandbox& sandbox, const std::vector<ProjectPart>& parts,
+                                     const std::vector<PlateItem>& items) {
+    std::vector<std::string> args;
+    if (items.size() == 1) {
+        args = {"--duplicate", std::to_string(items[0].copies),
+                childInput(sandbox) + "/" + parts[items[0].part].stl};
+        return args;
+    }
+    args.push_back("--merge");
+    for (const PlateItem& i : items) {
+        args.insert(args.end(), static_cast<std::size_t>(i.copies),
+                    childInput(sandbox) + "/" + parts[i.part].stl);
+    }
+    return args;
+}
+
+// Each plate sliced so far, by what prusa-slicer was given: its time (s), filament (mm^3)
+// and its G-code, kept in the render's temporary folder until the plates are chosen.
+struct SlicedPlate {
+    double seconds = 0, filament = 0;
+    std::string gcode;
+};
+using SlicedPlates = std::map<std::vector<std::string>, SlicedPlate>;
+
 // The plates, asked of prusa-slicer and arranged by its own arrange. Copies of one hub
 // (--duplicate) are checked cheaply, by a 3MF export, which refuses what does not fit; a
 // mixed bed (--merge) only by slicing it, which the 3MF export does not check, so those
-// figures are kept for the plate's slice.
+// slices are kept for the plate's. Every slice is kept in sliced.
 PlateSlicer plateSlicer(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
                         const Folder& temp, const RenderOptions& o,
-                        const std::vector<ProjectPart>& parts) {
+                        const std::vector<ProjectPart>& parts,
+                        const std::shared_ptr<SlicedPlates>& sliced) {
     auto inputs = [&sandbox, &parts](const std::vector<PlateItem>& items) {
-        std::vector<std::string> args;
-        if (items.size() == 1) {
-            args = {"--duplicate", std::to_string(items[0].copies),
-                    childInput(sandbox) + "/" + parts[items[0].part].stl};
-            return args;
-        }
-        args.push_back("--merge");
-        for (const PlateItem& i : items) {
-            args.insert(args.end(), static_cast<std::size_t>(i.copies),
-                        childInput(sandbox) + "/" + parts[i.part].stl);
-        }
-        return args;
+        return plateInputs(sandbox, parts, items);
     };
     auto run = [&sandbox, &slicer, &dir, &temp, settings = slicerSettings(sandbox, o)](
                    const std::string& action, const std::string& output,
@@ -441,20 +458,20 @@ PlateSlicer plateSlicer(const Sandbox& sandbox, const std::string& slicer, const
         }
         return std::optional<std::string>(slicerFailure(status, said));
     };
-    using Figures = std::map<std::vector<std::string>, std::pair<double, double>>;
-    auto sliced = std::make_shared<Figures>();
     auto slice = [run, &temp, sliced](const std::vector<std::string>& in) {
         if (const auto it = sliced->find(in); it != sliced->end()) {
-            return std::optional<std::pair<double, double>>(it->second);
+            return std::optional<std::pair<double, double>>(
+                std::pair(it->second.seconds, it->second.filament));
         }
-        if (const std::optional<std::string> failed = run("--export-gcode", "plate.gcode", in)) {
+        const std::string gcode = fmt::format("slice-{}.gcode", sliced->size() + 1);
+        if (const std::optional<std::string> failed = run("--export-gcode", gcode, in)) {
             if (failed->empty()) {
                 return std::optional<std::pair<double, double>>();
             }
             throw ToolError("slicing a plate of hubs failed: " + *failed);
         }
-        const auto figures = gcodeFigures(temp, "plate.gcode", "a plate of hubs");
-        (*sliced)[in] = figures;
+        const auto figures = gcodeFigures(temp, gcode, "a plate of hubs", true);
+        (*sliced)[in] = {figures.first, figures.second, gcode};
         return std::optional<std::pair<double, double>>(figures);
     };
     PlateSlicer s;
@@ -479,7 +496,8 @@ PlateSlicer plateSlicer(const Sandbox& sandbox, const std::string& slicer, const
             if (sliced->count(in) > 0) {
                 continue;
             }
-            SliceJob job{{"--export-gcode"}, "plate-" + std::to_string(k + 1)};
+            SliceJob job{{"--export-gcode"},
+                         fmt::format("slice-{}", sliced->size() + jobs.size() + 1)};
             job.args.insert(job.args.end(), settings.begin(), settings.end());
             job.args.push_back("--output");
             job.args.push_back(childOutput(sandbox) + "/" + job.stem + ".gcode");
@@ -493,12 +511,14 @@ PlateSlicer plateSlicer(const Sandbox& sandbox, const std::string& slicer, const
                 throw ToolError("slicing a plate of hubs failed: " +
                                 slicerFailure(ran[j].first, ran[j].second));
             }
-            (*sliced)[inputs(plates[which[j]])] =
-                gcodeFigures(temp, jobs[j].stem + ".gcode", "a plate of hubs");
+            const std::string gcode = jobs[j].stem + ".gcode";
+            const auto figures = gcodeFigures(temp, gcode, "a plate of hubs", true);
+            (*sliced)[inputs(plates[which[j]])] = {figures.first, figures.second, gcode};
         }
         std::vector<std::pair<double, double>> figures;
         for (const std::vector<PlateItem>& items : plates) {
-            figures.push_back(sliced->at(inputs(items)));
+            const SlicedPlate& done = sliced->at(inputs(items));
+            figures.emplace_back(done.seconds, done.filament);
         }
         return figures;
     };
@@ -578,6 +598,29 @@ std::string findOpenscad(const std::string& given) {
     throw ToolError(
         "openscad was not found on PATH: install it (apt-get install openscad, or tools/setup) or "
         "pass --openscad PATH");
+}
+
+std::string plateFile(std::size_t k) {
+    return fmt::format("plate-{}.gcode", k + 1);
+}
+
+std::vector<std::string> plateFilesIn(const Folder& dir) {
+    constexpr std::string_view head = "plate-", tail = ".gcode";
+    auto isPlate = [&](std::string_view n) {
+        if (n.size() <= head.size() + tail.size() || !n.starts_with(head) || !n.ends_with(tail)) {
+            return false;
+        }
+        const std::string_view k = n.substr(head.size(), n.size() - head.size() - tail.size());
+        return k.front() != '0' &&
+               std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    std::vector<std::string> names;
+    for (const std::string& n : entryNames(dir.fd()).value_or(std::vector<std::string>())) {
+        if (isPlate(n)) {
+            names.push_back(n);
+        }
+    }
+    return names;
 }
 
 std::vector<std::string> renderedFiles(const std::vector<ProjectPart>& parts) {
@@ -710,16 +753,39 @@ std::vector<Plate> sliceHubs(const Sandbox& sandbox, const std::string& slicer, 
                 {i, static_cast<int>(parts[i].count), facts[i].size.x * facts[i].size.y});
         }
     }
+    const auto sliced = std::make_shared<SlicedPlates>();
     std::vector<Plate> plates =
-        planPlates(hubs, plateSlicer(sandbox, slicer, dir, temp, options, parts));
+        planPlates(hubs, plateSlicer(sandbox, slicer, dir, temp, options, parts, sliced));
     const std::vector<std::string> names = partNames(parts);
     for (std::size_t k = 0; k < plates.size(); ++k) {
+        plates[k].gcode = sliced->at(plateInputs(sandbox, parts, plates[k].items)).gcode;
         progress << fmt::format("plate {} ({}) sliced: {} and {:.1f} cm3, printed {} time(s)\n",
                                 k + 1, plateName(plates[k], names), clock(plates[k].seconds),
                                 plates[k].filament / 1000, plates[k].times)
                  << std::flush;
     }
     return plates;
+}
+
+// The plates' G-code into the folder, plate-1.gcode and on, as prusa-slicer wrote it but for
+// the date in its first line, so that the same folder gives the same bytes; their names.
+std::vector<std::string> placePlates(const Folder& temp, const std::vector<Plate>& plates,
+                                     const PlaceFile& place) {
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < plates.size(); ++k) {
+        std::string g = temp.read(plates[k].gcode, kMaxStl).value_or("");
+        // "; generated by PrusaSlicer 2.5.0 on 2026-12-22 at 05:02:44 UTC"
+        const std::size_t eol = g.find('\n');
+        const std::size_t on = g.rfind(" on ", eol);
+        if (eol == std::string::npos || !g.starts_with("; generated by ") ||
+            on == std::string::npos) {
+            throw ToolError("slicing a plate of hubs: prusa-slicer's G-code is not one");
+        }
+        g.erase(on, eol - on);
+        names.push_back(plateFile(k));
+        place(names.back(), g);
+    }
+    return names;
 }
 
 // Days, for a long print.
@@ -751,11 +817,11 @@ PlateSums listPlates(const std::vector<ProjectPart>& parts, const std::vector<Pr
         }
         const double grams = density * pl.filament / 1000;
         const std::string name = plateName(pl, names);
-        list +=
-            fmt::format("plate {},plate,{},{},{:.2f},{:.1f},{},{:.0f},{:.2f},,sliced,{},{},{}\n",
-                        k + 1, name, pl.times, solid, grams, clock(pl.seconds), pl.seconds,
-                        pl.filament / 1000, bed, days(pl.seconds), profile);
+        list += fmt::format("{},plate,{},{},{:.2f},{:.1f},{},{:.0f},{:.2f},,sliced,{},{},{}\n",
+                            plateFile(k), name, pl.times, solid, grams, clock(pl.seconds),
+                            pl.seconds, pl.filament / 1000, bed, days(pl.seconds), profile);
         js["plates"].push_back({{"plate", k + 1},
+                                {"gcode", plateFile(k)},
                                 {"hubs", name},
                                 {"count", hubs},
                                 {"times", pl.times},
@@ -878,7 +944,7 @@ PrintTotals writePrintList(const std::vector<ProjectPart>& parts,
     }
     const std::string script = "window.geodomePrintList = " + js.dump() + ";\n";
     place("print-list.js", script);
-    return {filament, mass, options.slice, options.filament, js["tooBig"].size()};
+    return {filament, mass, options.slice, options.filament, js["tooBig"].size(), {}};
 }
 
 constexpr std::size_t kMostEntries = 100000; // in a folder openscad reads from, all told
@@ -1043,10 +1109,14 @@ PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts
                  << std::flush;
     }
     std::vector<Plate> plates;
+    std::vector<std::string> plateFiles;
     if (options.slice) {
         plates = sliceHubs(sandbox, slicer, dir, parts, temp.folder(), options, facts, progress);
+        plateFiles = placePlates(temp.folder(), plates, place);
     }
-    return writePrintList(parts, facts, plates, options, place, progress);
+    PrintTotals totals = writePrintList(parts, facts, plates, options, place, progress);
+    totals.plateFiles = std::move(plateFiles);
+    return totals;
 }
 
 } // namespace geodome::cli

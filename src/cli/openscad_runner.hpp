@@ -59,7 +59,8 @@ std::string findSlicer();
 /// PATH. Throws ToolError saying how to get one.
 std::string findOpenscad(const std::string& given);
 
-/// Puts each file renderParts makes (each STL, then print-list.csv and print-list.js) into
+/// Puts each file renderParts makes (each STL, each plate's G-code when sliced, then
+/// print-list.csv and print-list.js) into
 /// the folder; by default Folder::write. A build folder's writes it through its manifest
 /// (writeOwned).
 using PlaceFile = std::function<void(const std::string& name, const std::string& bytes)>;
@@ -73,6 +74,13 @@ void checkNothingToHang(const Folder& dir);
 /// The files renderParts writes for parts: print-list.csv, print-list.js and each STL.
 std::vector<std::string> renderedFiles(const std::vector<ProjectPart>& parts);
 
+/// The k-th plate's G-code (from 0), which a sliced render writes: plate-1.gcode and on.
+std::string plateFile(std::size_t k);
+
+/// The plates' G-code files in dir now (plate-N.gcode), which a render writes again or
+/// removes, so that they are always the plates print-list.csv lists.
+std::vector<std::string> plateFilesIn(const Folder& dir);
+
 /// Refuses, with Error(InvalidInput) naming the parts.csv row, a part whose .scad is not a
 /// plain file in dir or whose .stl (or print-list.csv) is there as anything but a plain file:
 /// a symbolic link, a folder. Checked before any render starts.
@@ -84,7 +92,8 @@ struct PrintTotals {
     double mass = 0;     // g
     bool sliced = false; // else estimated
     std::string material;
-    std::size_t tooBig = 0; // parts left out, too big for the bed
+    std::size_t tooBig = 0;              // parts left out, too big for the bed
+    std::vector<std::string> plateFiles; // the plates' G-code written, when sliced
 };
 
 /// Renders parts (their .scad files in dir) to their .stl, printing a progress line per

@@ -41,7 +41,7 @@ std::vector<Plate> planPlates(const std::vector<PlatePart>& parts, const PlateSl
         }
         const int full = mostThatFit(slicer, {}, p.part, 1, p.count);
         if (p.count / full > 0) {
-            plates.push_back({{{p.part, full}}, p.count / full, 0, 0});
+            plates.push_back({{{p.part, full}}, p.count / full, 0, 0, {}});
         }
         if (p.count % full > 0) {
             rest.push_back({p.part, p.count % full, p.footprint});

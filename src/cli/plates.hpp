@@ -23,6 +23,7 @@ struct Plate {
     int times = 1;
     double seconds = 0;  // the slicer's estimate
     double filament = 0; // mm^3
+    std::string gcode;   // its G-code, in the render's temporary folder
 };
 
 /// What planPlates asks the slicer: whether the items can be arranged on one bed, and the

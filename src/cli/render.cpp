@@ -32,8 +32,11 @@ void runRender(const RenderCommandArgs& a) {
     const std::vector<ProjectPart> parts = selectParts(parsePartsCsv(*text), a.render.only);
     // Build's rule (issue 35): render replaces only the files the manifest owns unchanged.
     checkPartFiles(dir, parts); // a link or a folder in the way: refused before anything moves
-    const std::string aside =
-        claimOutputs(dir, manifest, renderedFiles(parts), a.force, "render again");
+    std::vector<std::string> outputs = renderedFiles(parts);
+    for (const std::string& plate : plateFilesIn(dir)) {
+        outputs.push_back(plate); // written again or removed: print-list.csv's plates
+    }
+    const std::string aside = claimOutputs(dir, manifest, outputs, a.force, "render again");
     if (!aside.empty()) {
         std::cout << "moved the files in the way into " << dir.shown(aside) << "\n";
     }
@@ -45,6 +48,7 @@ void runRender(const RenderCommandArgs& a) {
                                               dir.write(name, bytes);
                                           }
                                       });
+    removeUnwritten(dir, manifest ? &*manifest : nullptr, plateFilesIn(dir), t.plateFiles);
     if (manifest && a.render.only.empty()) { // every part: the bill gets its filament
         updateBomFilament(dir, *manifest, t.filament, t.mass, t.material, t.sliced, t.tooBig,
                           std::cout);

@@ -461,9 +461,9 @@ std::string printTable(const ReportView& r) {
                     rows);
     tables += "<p id=\"print-total\"></p>\n";
     // The full beds of a render with --slice, which report.js fills from print-list.js.
-    std::string plates =
-        table("plates", "Plates: the hubs on full beds, as the slicer arranges them",
-              {"plate", "hubs", "print it", "print time", "filament cm<sup>3</sup>", "mass g"}, {});
+    std::string plates = table(
+        "plates", "Plates: the hubs on full beds, as the slicer arranges them",
+        {"G-code", "hubs", "print it", "print time", "filament cm<sup>3</sup>", "mass g"}, {});
     plates.replace(0, std::string_view("<table id=\"plates\"").size(),
                    "<table id=\"plates\" hidden");
     tables += plates;

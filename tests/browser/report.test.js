@@ -181,22 +181,27 @@ async function checkPage(browser, dir, cut) {
     const profile = totalRow.split(",").slice(13).join(",").replace(/^"|"$/g, "");
     // The plates: the page's table is print-list.csv's plate rows, every hub of the cut list
     // on one of them as often as the dome needs it, and the total says how many days.
-    const plateRows = lines.filter(function (l) { return l.startsWith("plate "); }).map(function (l) {
+    // Each links its G-code, a file beside the page.
+    const plateRows = lines.filter(function (l) { return l.split(",")[1] === "plate"; }).map(function (l) {
       const f = l.split(",");
-      return { hubs: f[2], times: Number(f[3]), time: f[6] };
+      return { gcode: f[0], hubs: f[2], times: Number(f[3]), time: f[6] };
     });
     const shownPlates = await page.evaluate(function () {
       const t = document.getElementById("plates");
       return { hidden: t.hidden, rows: Array.from(t.querySelectorAll("tbody tr")).map(function (tr) {
-        return [tr.cells[1].textContent, tr.cells[2].textContent, tr.cells[3].textContent]; }) };
+        const a = tr.cells[0].querySelector("a");
+        return [a ? a.getAttribute("href") : "", tr.cells[1].textContent, tr.cells[2].textContent,
+                tr.cells[3].textContent]; }) };
     });
     check(plateRows.length > 0 && !shownPlates.hidden && shownPlates.rows.length === plateRows.length,
           "the page shows " + shownPlates.rows.length + " plates, print-list.csv has " + plateRows.length);
     const onPlates = {};
     plateRows.forEach(function (p, i) {
       const row = shownPlates.rows[i] || [];
-      check(row[0] === p.hubs && parseInt(row[1], 10) === p.times && row[2] === p.time,
+      check(row[0] === p.gcode && row[1] === p.hubs && parseInt(row[2], 10) === p.times && row[3] === p.time,
             "plate " + (i + 1) + " shows " + JSON.stringify(row) + ", print-list.csv " + JSON.stringify(p));
+      check(/^plate-[0-9]+\.gcode$/.test(p.gcode) && fs.existsSync(path.join(path.dirname(csvPath), p.gcode)),
+            "plate " + (i + 1) + "'s G-code " + p.gcode + " is beside the page");
       p.hubs.split(" + ").forEach(function (item) {
         const m = item.match(/^([0-9]+) x (.+)$/);
         onPlates[m[2]] = (onPlates[m[2]] || 0) + Number(m[1]) * p.times;
