@@ -509,6 +509,19 @@ TEST_CASE("insert hubs: a prong inside each tube along its exact axis, a stop co
     CHECK(h5.massFrom == "sliced");
     CHECK(h5.filament < 0.5 * 57);
     CHECK(slurp(dir / "print-list.csv") == slurp(again / "print-list.csv"));
+    // A tube --section's wall gives the bore when no stock tube does: 25 - 2 x 2 mm.
+    {
+        const fs::path sec = scratch() / "insert-section";
+        fs::remove_all(sec);
+        const Run r = runGeodome("build gd 2 0 --cut 1/2 --radius 1m --strut-diameter 25mm "
+                                 "--section tube:25mm,2mm --material steel --load self "
+                                 "--hub-style insert -o " +
+                                 sec.string());
+        INFO(r.err);
+        REQUIRE(r.code == 0);
+        const auto cut = nlohmann::json::parse(slurp(sec / "cutlist.json"));
+        CHECK(cut["options"]["insertBore"].get<double>() == doctest::Approx(0.021));
+    }
     // Refused: a strut of no known bore, a bore wider than the strut, a bolt across.
     for (const char* bad :
          {"--strut-diameter 25mm", "--strut-bore 22mm", "--bolt-hole 6mm", "--labels"}) {

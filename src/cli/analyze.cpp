@@ -333,7 +333,8 @@ void runAnalyze(const AnalyzeArgs& a) {
     const Polyhedron p = a.poly.build(units, kMaxAnalysisTriangulationNumber);
     const Dome dome = makeDome(p, a.fab.dome(units));
     const FabricationOptions fo = a.fab.fabrication(
-        units, dome, nullptr, {a.analysis.strutOuter(), a.analysis.strutRect(), true});
+        units, dome, nullptr,
+        {a.analysis.strutOuter(), a.analysis.strutRect(), true, a.analysis.tubeWall()});
     if (a.fab.hubStyle == HubStyle::None) {
         requireFrame(fo); // the struts are what is analysed
     }

@@ -276,8 +276,8 @@ void FabricationArgs::addTo(Declarations& d,
     strutBoreOption = d.partLength(
         "--strut-bore", strutBore, ranges::kStrut,
         "insert hubs: the tube struts' inner diameter, which each prong touches along four "
-        "lines less --clearance (mm if bare); default: the EMT or EN 10255 medium tube's of "
-        "--strut-diameter, or --strut-diameter less twice --strut-wall");
+        "lines less --clearance (mm if bare); default: --strut-diameter less twice "
+        "--strut-wall (given, a tube --section's, or the EMT or EN 10255 medium tube's)");
     frameOnly.emplace_back(
         d.partLength("--bolt-hole", boltHole, ranges::kFit,
                      "socket hubs: a bolt hole across each socket, 0 for none; plate hubs: the "
@@ -527,14 +527,6 @@ double FabricationArgs::insertBore(const ScadOptions& so, const FabricationOptio
     return bore;
 }
 
-void FabricationArgs::useSectionWall(FabricationOptions& o,
-                                     std::optional<double> wallMetres) const {
-    if (wallMetres && !(strutWallOption && strutWallOption->count() > 0)) {
-        o.strutWall = *wallMetres * 1000 / millimetresPer(o.units);
-        o.strutWallFrom = "the --section tube";
-    }
-}
-
 void FabricationArgs::panelsAlone(FabricationOptions& o, const Dome& dome, Unit u) const {
     for (const auto& [option, name] : frameOnly) {
         if (option && option->count() > 0) {
@@ -602,7 +594,10 @@ FabricationOptions FabricationArgs::fabrication(Unit u, const Dome& dome, ScadOp
     }
     o.strutWall = strutWall.in(u);
     o.strutWallFrom = "--strut-wall";
-    if (!(o.strutWall > 0)) {
+    if (!(o.strutWall > 0) && from.sectionWall) {
+        o.strutWall = *from.sectionWall * 1000 / millimetresPer(u);
+        o.strutWallFrom = "the --section tube";
+    } else if (!(o.strutWall > 0)) {
         const std::optional<StockTube> tube = stockTube(so.strutDiameter * millimetresPer(u));
         o.strutWall = tube ? tube->wall / millimetresPer(u) : 0;
         o.strutWallFrom = tube ? tube->name : "";

@@ -121,6 +121,9 @@ struct StrutFrom {
     /// different --strut-section beside it is refused).
     std::optional<std::array<double, 2>> sectionRect;
     bool hubsOptional = false;
+    /// A tube --section's wall (metres): the struts' wall (--strut-wall) unless given, for
+    /// the bolts through flattened ends and an insert hub's bore.
+    std::optional<double> sectionWall;
 };
 
 /// What the cut list takes beyond the polyhedron, the same for info, cutlist, analyze and
@@ -166,9 +169,6 @@ struct FabricationArgs {
     FabricationOptions fabrication(Unit u, const Dome& dome, ScadOptions* scad = nullptr,
                                    const StrutFrom& from = {},
                                    const PrintProfile& printer = {}) const;
-
-    /// A tube --section's wall (metres) for the bolts, unless --strut-wall says otherwise.
-    void useSectionWall(FabricationOptions& o, std::optional<double> wallMetres) const;
 
   private:
     /// --hub-style none: the options' frame-only parts refused, no frame made.

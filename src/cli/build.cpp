@@ -373,9 +373,9 @@ BuiltModel makeModel(const BuildArgs& b, const BuildPlan& plan) {
     const Polyhedron p = b.poly.build(plan.units, kMaxBuildTriangulationNumber);
     BuiltModel m{makeDome(p, b.fab.dome(plan.units)), {}, plan.scad};
     FabricationOptions fo = b.fab.fabrication(
-        plan.units, m.dome, &m.scad, {b.analysis.strutOuter(), b.analysis.strutRect(), false},
+        plan.units, m.dome, &m.scad,
+        {b.analysis.strutOuter(), b.analysis.strutRect(), false, b.analysis.tubeWall()},
         plan.render.printProfile());
-    b.fab.useSectionWall(fo, b.analysis.tubeWall());
     m.cutList = makeCutList(m.dome, fo);
     return m;
 }

@@ -144,9 +144,9 @@ void runInfo(const InfoArgs& a) {
     const Polyhedron p = a.poly.build(units, a.analysis.given() ? kMaxAnalysisTriangulationNumber
                                                                 : kMaxPartsTriangulationNumber);
     const Dome dome = makeDome(p, a.fab.dome(units));
-    FabricationOptions fo =
-        a.fab.fabrication(units, dome, nullptr, {a.analysis.strutOuter(), a.analysis.strutRect()});
-    a.fab.useSectionWall(fo, a.analysis.tubeWall());
+    FabricationOptions fo = a.fab.fabrication(
+        units, dome, nullptr,
+        {a.analysis.strutOuter(), a.analysis.strutRect(), false, a.analysis.tubeWall()});
     const CutList cl = makeCutList(dome, fo);
     const CutListView view{dome, cl, units};
     std::optional<Analysis> analysis;
@@ -163,7 +163,9 @@ void runInfo(const InfoArgs& a) {
     printSummary(p);
     fmt::print("\n{}", cutListTables(view));
     BomInputs bomIn;
-    a.fab.fabrication(units, dome, &bomIn.scad, {a.analysis.strutOuter(), a.analysis.strutRect()});
+    a.fab.fabrication(
+        units, dome, &bomIn.scad,
+        {a.analysis.strutOuter(), a.analysis.strutRect(), false, a.analysis.tubeWall()});
     countSheets(a, view, bomIn);
     bomIn.prices = prices;
     fmt::print("\n{}", bomTable(billOfMaterials(view, bomIn)));
