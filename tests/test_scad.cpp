@@ -509,6 +509,17 @@ TEST_CASE("insert hubs: a prong inside each tube along its exact axis, a stop co
     CHECK(h5.massFrom == "sliced");
     CHECK(h5.filament < 0.5 * 57);
     CHECK(slurp(dir / "print-list.csv") == slurp(again / "print-list.csv"));
+    // geodome's estimate, where the hollow prongs' thin walls carry no more shell than they
+    // are thick, within 15% of prusa-slicer's own slice of the same hub.
+    for (const char* name : {"H1", "H5"}) {
+        const auto sliced = slicePlate(p.dir, name, 1);
+        REQUIRE(sliced.has_value());
+        const double guess = rows.at(std::string("hub_") + name + ".stl").filament;
+        MESSAGE("insert " << std::string(name) << ": estimated " << guess << " cm3, sliced "
+                          << sliced->second << " cm3 (" << 100 * (guess / sliced->second - 1)
+                          << "%)");
+        CHECK(std::abs(guess / sliced->second - 1) < 0.15);
+    }
     // A tube --section's wall gives the bore when no stock tube does: 25 - 2 x 2 mm.
     {
         const fs::path sec = scratch() / "insert-section";
@@ -724,6 +735,38 @@ TEST_CASE("--printer: the bundle's presets, as PrusaResearch.ini gives them by h
     CHECK(list.code == 0);
     CHECK(list.out.find("Prusa Research: Original Prusa i3 MK3S & MK3S+\n") != std::string::npos);
     CHECK(list.out.find("Creality: Creality Ender-3 (0.4 mm nozzle)\n") != std::string::npos);
+}
+
+// An axis-aligned box's 12 triangles, wound outward.
+TriangleSoup boxSoup(Vec3 lo, Vec3 hi) {
+    auto at = [&](int i) {
+        return Vec3{i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z};
+    };
+    TriangleSoup soup;
+    for (const auto& q : std::vector<std::array<int, 4>>{
+             {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}) {
+        soup.push_back({at(q[0]), at(q[1]), at(q[2])});
+        soup.push_back({at(q[0]), at(q[2]), at(q[3])});
+    }
+    return soup;
+}
+
+TEST_CASE("the filament estimate, by hand: a wall thinner than both faces' shells carries "
+          "only itself") {
+    // The generic profile: walls 2 x (0.45 - 0.2 (1 - pi/4)) = 0.81416 mm, skin 5 top and 4
+    // bottom layers of 0.2 mm, 15% infill. A 20 mm cube: sides 1600 mm2 x 0.81416 + top
+    // 400 x 1.0 + bottom 400 x 0.8 = 2022.65 mm3 of shell. Beside it a plate 20 wide, 1 thick
+    // and 20 tall: its two big faces carry half its 1 mm each (400 mm3, not 800 x 0.81416),
+    // its edges 2 x 20 x 0.81416, its top 20 x 1.0 and bottom 20 x 0.8: 468.57. Together
+    // 2491.22 of the 8400 mm3, and 15% of the rest: 3377.54 mm3.
+    const PrintProfile generic;
+    TriangleSoup soup = boxSoup({0, 0, 0}, {20, 20, 20});
+    const TriangleSoup plate = boxSoup({40, 0, 0}, {60, 1, 20});
+    soup.insert(soup.end(), plate.begin(), plate.end());
+    CHECK(estimateFilament(soup, generic) == doctest::Approx(3377.54).epsilon(1e-5));
+    // The cube alone: nothing thin, 2022.65 + 0.15 x (8000 - 2022.65).
+    CHECK(estimateFilament(boxSoup({0, 0, 0}, {20, 20, 20}), generic) ==
+          doctest::Approx(2919.26).epsilon(1e-5));
 }
 
 TEST_CASE("lean sockets: as deep as the strut, walls of whole perimeters, by hand (issue 39)") {

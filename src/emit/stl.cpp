@@ -1,9 +1,14 @@
 #include "stl.hpp"
 
 #include <algorithm>
+#include <boost/geometry/algorithms/intersects.hpp>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/point.hpp>
+#include <boost/geometry/index/rtree.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -182,23 +187,86 @@ double socketDepthFor(double strut) {
 }
 
 double estimateFilament(const TriangleSoup& soup, const PrintProfile& pr) {
-    double volume = 0, walls = 0, skin = 0;
+    namespace bg = boost::geometry;
+    namespace bgi = boost::geometry::index;
+    using Point = bg::model::point<double, 3, bg::cs::cartesian>;
+    using Box = bg::model::box<Point>;
     const double wall = pr.perimeters * pr.perimeterSpacing();
-    for (const auto& t : soup) {
+    double volume = 0;
+    struct Face {
+        std::size_t triangle = 0;
+        double area = 0, shell = 0; // mm^2; the walls' and skin's depth it carries, mm
+        Vec3 centre, in;            // its centroid, and its inward unit normal
+    };
+    std::vector<Face> faces;
+    std::vector<std::pair<Box, std::size_t>> boxes;
+    for (std::size_t i = 0; i < soup.size(); ++i) {
+        const auto& t = soup[i];
         const Vec3 n = cross(t[1] - t[0], t[2] - t[0]); // twice the area, outward
         volume += dot(t[0], cross(t[1], t[2])) / 6;
         const double twice = norm(n);
         if (twice == 0) {
             continue;
         }
-        const double area = twice / 2, nz = n.z / twice;
-        walls += area * std::sqrt(std::max(0.0, 1 - nz * nz)) * wall;
-        skin += area * std::abs(nz) * (nz > 0 ? pr.topLayers : pr.bottomLayers) * pr.layerHeight;
+        const double nz = n.z / twice;
+        const double depth =
+            std::sqrt(std::max(0.0, 1 - nz * nz)) * wall +
+            std::abs(nz) * (nz > 0 ? pr.topLayers : pr.bottomLayers) * pr.layerHeight;
+        boxes.emplace_back(
+            Box(Point(std::min({t[0].x, t[1].x, t[2].x}), std::min({t[0].y, t[1].y, t[2].y}),
+                      std::min({t[0].z, t[1].z, t[2].z})),
+                Point(std::max({t[0].x, t[1].x, t[2].x}), std::max({t[0].y, t[1].y, t[2].y}),
+                      std::max({t[0].z, t[1].z, t[2].z}))),
+            faces.size());
+        faces.push_back({i, twice / 2, depth, (t[0] + t[1] + t[2]) / 3, -(1 / twice) * n});
     }
     if (!(volume > 0)) {
         return 0;
     }
-    const double shell = std::min(volume, walls + skin);
+    // Where the part is thinner than both faces' shells together (a thin wall, a hollow
+    // prong's), each face carries at most half of it: the other face across the part, found
+    // along the inward normal among the triangles near it.
+    const bgi::rtree<std::pair<Box, std::size_t>, bgi::quadratic<16>> tree(boxes.begin(),
+                                                                           boxes.end());
+    double shell = 0;
+    // At most this many triangles looked at near a face: a mesh heaped in one place (a part
+    // of many tiny facets) gets the face's whole shell rather than work without bound.
+    constexpr std::size_t kNearest = 256;
+    std::vector<std::size_t> near;
+    for (const Face& f : faces) {
+        const Vec3 far = f.centre + 2 * f.shell * f.in;
+        near.clear();
+        const Box reach(Point(std::min(f.centre.x, far.x), std::min(f.centre.y, far.y),
+                              std::min(f.centre.z, far.z)),
+                        Point(std::max(f.centre.x, far.x), std::max(f.centre.y, far.y),
+                              std::max(f.centre.z, far.z)));
+        for (auto it = tree.qbegin(bgi::intersects(reach)); it != tree.qend(); ++it) {
+            if (near.size() == kNearest) {
+                near.clear();
+                break;
+            }
+            near.push_back(it->second);
+        }
+        double across = 2 * f.shell;
+        for (const std::size_t k : near) {
+            const auto& t = soup[faces[k].triangle];
+            // Moller-Trumbore: where the inward ray meets triangle t, if it does
+            const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0], p = cross(f.in, e2);
+            const double det = dot(e1, p);
+            if (std::abs(det) < 1e-12) {
+                continue;
+            }
+            const Vec3 s = f.centre - t[0];
+            const double u = dot(s, p) / det;
+            const Vec3 q = cross(s, e1);
+            const double v = dot(f.in, q) / det, at = dot(e2, q) / det;
+            if (u >= 0 && v >= 0 && u + v <= 1 && at > 1e-6) {
+                across = std::min(across, at);
+            }
+        }
+        shell += f.area * std::min(f.shell, across / 2);
+    }
+    shell = std::min(volume, shell);
     return shell + (volume - shell) * pr.infill;
 }
 

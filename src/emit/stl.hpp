@@ -72,9 +72,11 @@ double socketDepthFor(double strut);
 /// The plastic a slicer lays down for a solid, in mm^3, without slicing it: its surface
 /// carries walls and skins, each triangle of area A with an outward normal of vertical
 /// share n_z giving A sqrt(1 - n_z^2) x perimeters x spacing of walls (in plan, the loops)
-/// and A |n_z| x top or bottom layers x layer height of skin (in section, the solid layers);
-/// the rest of the volume is filled at the infill share. Walls and skin never exceed the
-/// volume. Within 15% of PrusaSlicer for the README dome's hubs (test_scad checks).
+/// and A |n_z| x top or bottom layers x layer height of skin (in section, the solid layers),
+/// but never more than half the part's thickness behind it along its normal (where a thin
+/// wall's two faces meet, as a hollow prong's do); the rest of the volume is filled at the
+/// infill share. Walls and skin never exceed the volume. Within 15% of PrusaSlicer for the
+/// README dome's socket and insert hubs (test_scad checks).
 double estimateFilament(const TriangleSoup& soup, const PrintProfile& profile);
 
 } // namespace geodome
