@@ -622,12 +622,8 @@ void writeFolder(const Folder& dir, const std::vector<ProjectFile>& files, const
     if (!parts.empty()) {
         // The STLs land after the build's files, but a maker's own STL of that name is in the
         // way as any other file would be: found before anything is written (issue 35).
-        std::vector<std::string> outputs = renderedFiles(parts);
-        for (const std::string& plate : plateFilesIn(dir)) {
-            outputs.push_back(plate); // the earlier plates' G-code: written again or removed
-        }
         const std::string stlAside =
-            claimOutputs(dir, plan.previous, outputs, force, "build again");
+            claimOutputs(dir, plan.previous, renderedFiles(dir, parts), force, "build again");
         if (!stlAside.empty()) {
             fmt::print("moved the files in the way of the STLs into {}\n", dir.shown(stlAside));
         }

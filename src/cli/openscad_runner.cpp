@@ -104,10 +104,6 @@ struct PrintFacts {
     double estimate = 0;  // mm^3 of filament as estimateFilament reckons it
 };
 
-PrintProfile printProfile(const RenderOptions& o) {
-    return o.printProfile();
-}
-
 // The hub's print matrix from openscad's log: "ECHO: print_matrix = [[1, 0, 0, 0], ...]",
 // as 16 numbers row by row that geodome formats itself; "" if the log has none. The log is
 // the child's, so it is parsed to that shape and nothing else is passed on (issue 35): any
@@ -247,7 +243,7 @@ std::vector<std::string> slicerSettings(const Sandbox& sandbox, const RenderOpti
     if (o.profile) {
         return {"--load", childOutput(sandbox) + "/" + kProfileFile};
     }
-    const PrintProfile pr = printProfile(o);
+    const PrintProfile pr = o.printProfile();
     const std::string layer = fmt::format("{}", pr.layerHeight);
     return {"--layer-height",
             layer,
@@ -366,7 +362,8 @@ std::string slicerFailure(int status, const std::string& said) {
                      std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : -1);
 }
 
-// The print time (s) and filament (mm^3) in a G-code's closing comments, which it removes.
+// The print time (s) and filament (mm^3) in a G-code's closing comments; the G-code is
+// removed unless kept (a plate's, to be written into the folder).
 std::pair<double, double> gcodeFigures(const Folder& temp, const std::string& gcode,
                                        const std::string& what, bool keep = false) {
     double seconds = -1, filament = -1;
@@ -441,15 +438,22 @@ PlateSlicer plateSlicer(const Sandbox& sandbox, const std::string& slicer, const
     auto inputs = [&sandbox, &parts](const std::vector<PlateItem>& items) {
         return plateInputs(sandbox, parts, items);
     };
-    auto run = [&sandbox, &slicer, &dir, &temp, settings = slicerSettings(sandbox, o)](
-                   const std::string& action, const std::string& output,
-                   const std::vector<std::string>& files) {
+    // prusa-slicer's arguments for action (--export-gcode, --export-3mf) into output in temp
+    auto plateArgs = [&sandbox, settings = slicerSettings(sandbox, o)](
+                         const std::string& action, const std::string& output,
+                         const std::vector<std::string>& files) {
         std::vector<std::string> args = {action};
         args.insert(args.end(), settings.begin(), settings.end());
         args.push_back("--output");
         args.push_back(childOutput(sandbox) + "/" + output);
         args.insert(args.end(), files.begin(), files.end());
-        auto [status, said] = runSlicer(sandbox, slicer, dir, temp, args, "plate");
+        return args;
+    };
+    auto run = [&sandbox, &slicer, &dir, &temp, plateArgs](const std::string& action,
+                                                           const std::string& output,
+                                                           const std::vector<std::string>& files) {
+        auto [status, said] =
+            runSlicer(sandbox, slicer, dir, temp, plateArgs(action, output, files), "plate");
         if (exitedWell(status)) {
             return std::optional<std::string>();
         }
@@ -487,8 +491,8 @@ PlateSlicer plateSlicer(const Sandbox& sandbox, const std::string& slicer, const
         return !failed.has_value();
     };
     // The plates not sliced yet, all at once, one a CPU.
-    s.slice = [=, &sandbox, &slicer, &dir, &temp, settings = slicerSettings(sandbox, o)](
-                  const std::vector<std::vector<PlateItem>>& plates) {
+    s.slice = [=, &sandbox, &slicer, &dir,
+               &temp](const std::vector<std::vector<PlateItem>>& plates) {
         std::vector<SliceJob> jobs;
         std::vector<std::size_t> which;
         for (std::size_t k = 0; k < plates.size(); ++k) {
@@ -496,13 +500,8 @@ PlateSlicer plateSlicer(const Sandbox& sandbox, const std::string& slicer, const
             if (sliced->count(in) > 0) {
                 continue;
             }
-            SliceJob job{{"--export-gcode"},
-                         fmt::format("slice-{}", sliced->size() + jobs.size() + 1)};
-            job.args.insert(job.args.end(), settings.begin(), settings.end());
-            job.args.push_back("--output");
-            job.args.push_back(childOutput(sandbox) + "/" + job.stem + ".gcode");
-            job.args.insert(job.args.end(), in.begin(), in.end());
-            jobs.push_back(std::move(job));
+            const std::string stem = fmt::format("slice-{}", sliced->size() + jobs.size() + 1);
+            jobs.push_back({plateArgs("--export-gcode", stem + ".gcode", in), stem});
             which.push_back(k);
         }
         const auto ran = runSlicers(sandbox, slicer, dir, temp, jobs);
@@ -623,10 +622,13 @@ std::vector<std::string> plateFilesIn(const Folder& dir) {
     return names;
 }
 
-std::vector<std::string> renderedFiles(const std::vector<ProjectPart>& parts) {
+std::vector<std::string> renderedFiles(const Folder& dir, const std::vector<ProjectPart>& parts) {
     std::vector<std::string> names{"print-list.csv", "print-list.js"};
     for (const ProjectPart& p : parts) {
         names.push_back(p.stl);
+    }
+    for (const std::string& plate : plateFilesIn(dir)) {
+        names.push_back(plate);
     }
     return names;
 }
@@ -719,7 +721,8 @@ bool fitsBed(const PrintFacts& f, const RenderOptions& o) {
                                        (f.size.y <= o.bedWidth && f.size.x <= o.bedDepth));
 }
 
-// Each hub sliced, one at a time (prusa-slicer uses every core itself); then the full beds.
+// Each hub sliced alone, one a CPU (runSlicers); then the full beds, each plate's G-code
+// kept in temp for placePlates.
 std::vector<Plate> sliceHubs(const Sandbox& sandbox, const std::string& slicer, const Folder& dir,
                              const std::vector<ProjectPart>& parts, const Folder& temp,
                              const RenderOptions& options, std::vector<PrintFacts>& facts,
@@ -1086,7 +1089,7 @@ PrintTotals renderParts(const Folder& dir, const std::vector<ProjectPart>& parts
         const ProjectPart& part = parts[r.part];
         std::string stl;
         const std::string why =
-            judge(status, r, temp.folder(), stl, printProfile(options), facts[r.part]);
+            judge(status, r, temp.folder(), stl, options.printProfile(), facts[r.part]);
         if (!why.empty()) {
             stopAll(SIGTERM);
             if (const int sig = pendingSignal()) {

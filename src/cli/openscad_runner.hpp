@@ -71,8 +71,10 @@ using PlaceFile = std::function<void(const std::string& name, const std::string&
 /// deep. openscad may include any file there.
 void checkNothingToHang(const Folder& dir);
 
-/// The files renderParts writes for parts: print-list.csv, print-list.js and each STL.
-std::vector<std::string> renderedFiles(const std::vector<ProjectPart>& parts);
+/// The files a render of parts writes in dir, or removes: print-list.csv, print-list.js,
+/// each STL, and the plates' G-code there now (plateFilesIn), which it writes again or
+/// removes. Claimed (claimOutputs) before it starts.
+std::vector<std::string> renderedFiles(const Folder& dir, const std::vector<ProjectPart>& parts);
 
 /// The k-th plate's G-code (from 0), which a sliced render writes: plate-1.gcode and on.
 std::string plateFile(std::size_t k);

@@ -32,11 +32,8 @@ void runRender(const RenderCommandArgs& a) {
     const std::vector<ProjectPart> parts = selectParts(parsePartsCsv(*text), a.render.only);
     // Build's rule (issue 35): render replaces only the files the manifest owns unchanged.
     checkPartFiles(dir, parts); // a link or a folder in the way: refused before anything moves
-    std::vector<std::string> outputs = renderedFiles(parts);
-    for (const std::string& plate : plateFilesIn(dir)) {
-        outputs.push_back(plate); // written again or removed: print-list.csv's plates
-    }
-    const std::string aside = claimOutputs(dir, manifest, outputs, a.force, "render again");
+    const std::string aside =
+        claimOutputs(dir, manifest, renderedFiles(dir, parts), a.force, "render again");
     if (!aside.empty()) {
         std::cout << "moved the files in the way into " << dir.shown(aside) << "\n";
     }

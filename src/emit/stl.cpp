@@ -1,6 +1,7 @@
 #include "stl.hpp"
 
 #include <algorithm>
+#include <boost/geometry/algorithms/expand.hpp>
 #include <boost/geometry/algorithms/intersects.hpp>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point.hpp>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <iterator>
 #include <map>
 #include <numeric>
@@ -191,6 +193,13 @@ double estimateFilament(const TriangleSoup& soup, const PrintProfile& pr) {
     namespace bgi = boost::geometry::index;
     using Point = bg::model::point<double, 3, bg::cs::cartesian>;
     using Box = bg::model::box<Point>;
+    auto bounds = [](std::initializer_list<Vec3> points) {
+        Box b(Point(HUGE_VAL, HUGE_VAL, HUGE_VAL), Point(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL));
+        for (const Vec3& v : points) {
+            bg::expand(b, Point(v.x, v.y, v.z));
+        }
+        return b;
+    };
     const double wall = pr.perimeters * pr.perimeterSpacing();
     double volume = 0;
     struct Face {
@@ -212,12 +221,7 @@ double estimateFilament(const TriangleSoup& soup, const PrintProfile& pr) {
         const double depth =
             std::sqrt(std::max(0.0, 1 - nz * nz)) * wall +
             std::abs(nz) * (nz > 0 ? pr.topLayers : pr.bottomLayers) * pr.layerHeight;
-        boxes.emplace_back(
-            Box(Point(std::min({t[0].x, t[1].x, t[2].x}), std::min({t[0].y, t[1].y, t[2].y}),
-                      std::min({t[0].z, t[1].z, t[2].z})),
-                Point(std::max({t[0].x, t[1].x, t[2].x}), std::max({t[0].y, t[1].y, t[2].y}),
-                      std::max({t[0].z, t[1].z, t[2].z}))),
-            faces.size());
+        boxes.emplace_back(bounds({t[0], t[1], t[2]}), faces.size());
         faces.push_back({i, twice / 2, depth, (t[0] + t[1] + t[2]) / 3, -(1 / twice) * n});
     }
     if (!(volume > 0)) {
@@ -234,13 +238,10 @@ double estimateFilament(const TriangleSoup& soup, const PrintProfile& pr) {
     constexpr std::size_t kNearest = 256;
     std::vector<std::size_t> near;
     for (const Face& f : faces) {
-        const Vec3 far = f.centre + 2 * f.shell * f.in;
         near.clear();
-        const Box reach(Point(std::min(f.centre.x, far.x), std::min(f.centre.y, far.y),
-                              std::min(f.centre.z, far.z)),
-                        Point(std::max(f.centre.x, far.x), std::max(f.centre.y, far.y),
-                              std::max(f.centre.z, far.z)));
-        for (auto it = tree.qbegin(bgi::intersects(reach)); it != tree.qend(); ++it) {
+        const Vec3 far = f.centre + 2 * f.shell * f.in;
+        for (auto it = tree.qbegin(bgi::intersects(bounds({f.centre, far}))); it != tree.qend();
+             ++it) {
             if (near.size() == kNearest) {
                 near.clear();
                 break;
